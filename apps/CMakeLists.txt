@@ -1,0 +1,1 @@
+# command-line tool: added with the planners

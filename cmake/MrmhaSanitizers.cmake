@@ -1,0 +1,12 @@
+# MRMHA_SANITIZER applies one sanitizer set to every target of the build.
+if(MRMHA_SANITIZER)
+  set(_allowed "address" "undefined" "address,undefined" "thread")
+  if(NOT MRMHA_SANITIZER IN_LIST _allowed)
+    message(FATAL_ERROR "MRMHA_SANITIZER='${MRMHA_SANITIZER}' is not one of: address, undefined, address,undefined, thread")
+  endif()
+  add_compile_options(-fsanitize=${MRMHA_SANITIZER} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${MRMHA_SANITIZER})
+  if(MRMHA_SANITIZER MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()

@@ -1,0 +1,77 @@
+#pragma once
+// Graph: the state space a planner searches.
+//
+// Separation of concerns (OMPL style): the graph generates successors and
+// checks their validity; heuristics estimate cost-to-go; a Problem names start
+// and goal; a planner searches. Capabilities are data, not exceptions.
+//
+// Contract:
+//  * Edge costs are finite and >= min_edge_cost() > 0 (section 2.2: the bound
+//    proofs need costs bounded below by a positive delta).
+//  * successors() is const and must be safe to call from several threads at
+//    once, each thread passing its own GraphContext (made by make_context()).
+//    All mutable scratch (collision request objects, IK workspaces, buffers)
+//    lives in that context, never in members of the graph. Graphs whose states
+//    are discovered lazily (a StateRegistry filled during successor
+//    generation) document their own locking for registration.
+//  * StateIds are dense: every id handed out is < state_capacity().
+//  * representation_of() names the representation a state belongs to (0 for
+//    single-representation graphs); MR-MHA* inserts a successor only into the
+//    queues of its own representation.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrmha/engine/state_id.h"
+
+namespace mrmha {
+
+struct Edge {
+  StateId to;
+  double cost = 0.0;
+};
+
+/// Per-thread mutable scratch a graph needs for successor generation.
+/// Graphs that need none use the base class as is.
+class GraphContext {
+ public:
+  GraphContext() = default;
+  GraphContext(const GraphContext&) = delete;
+  GraphContext& operator=(const GraphContext&) = delete;
+  virtual ~GraphContext() = default;
+};
+
+class Graph {
+ public:
+  Graph() = default;
+  Graph(const Graph&) = delete;
+  Graph& operator=(const Graph&) = delete;
+  virtual ~Graph() = default;
+
+  /// Appends the valid successors of `s` to `out` (which the caller cleared).
+  virtual void successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const = 0;
+
+  /// A fresh per-thread context. One per worker thread; never shared.
+  [[nodiscard]] virtual std::unique_ptr<GraphContext> make_context() const { return std::make_unique<GraphContext>(); }
+
+  /// One more than the largest StateId handed out so far (side-table size).
+  [[nodiscard]] virtual std::size_t state_capacity() const = 0;
+
+  /// Whether `s` names a state of this graph that a robot may occupy
+  /// (in bounds, not in collision). Planners report InvalidStart otherwise.
+  [[nodiscard]] virtual bool is_valid_state(StateId s) const = 0;
+
+  /// A positive lower bound on every edge cost.
+  [[nodiscard]] virtual double min_edge_cost() const = 0;
+
+  [[nodiscard]] virtual RepresentationId representation_of(StateId /*s*/) const { return 0; }
+  [[nodiscard]] virtual std::size_t representation_count() const { return 1; }
+  [[nodiscard]] virtual std::string representation_name(RepresentationId r) const { return "rep" + std::to_string(r); }
+
+  /// Human-readable description of a state, for messages and debugging.
+  [[nodiscard]] virtual std::string describe(StateId s) const { return "state " + std::to_string(s.value()); }
+};
+
+}  // namespace mrmha

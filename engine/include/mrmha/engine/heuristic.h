@@ -1,0 +1,43 @@
+#pragma once
+// Heuristic: an estimate of the cost from a state to the goal.
+//
+// evaluate() is const and must be thread-safe (no mutable state; tables are
+// built in the constructor). A value of +infinity means "the goal cannot be
+// reached from here": planners do not insert such states into that queue (the
+// anchor prunes them, which is sound only when the heuristic says so
+// truthfully, i.e. is admissible).
+//
+// The flags are promises the planners and tests rely on:
+//  * admissible(): h(s) <= h*(s) for every s.
+//  * consistent(): h(s) <= c(s, s') + h(s') on every edge and h(goal) = 0.
+// MHA* needs a consistent anchor and throws when given one that is not.
+
+#include <string>
+
+#include "mrmha/engine/state_id.h"
+
+namespace mrmha {
+
+class Heuristic {
+ public:
+  Heuristic() = default;
+  Heuristic(const Heuristic&) = delete;
+  Heuristic& operator=(const Heuristic&) = delete;
+  virtual ~Heuristic() = default;
+
+  [[nodiscard]] virtual double evaluate(StateId s) const = 0;
+  [[nodiscard]] virtual bool admissible() const = 0;
+  [[nodiscard]] virtual bool consistent() const = 0;
+  [[nodiscard]] virtual std::string name() const = 0;
+};
+
+/// h = 0 everywhere: consistent, turns A* into Dijkstra's algorithm.
+class ZeroHeuristic final : public Heuristic {
+ public:
+  [[nodiscard]] double evaluate(StateId /*s*/) const override { return 0.0; }
+  [[nodiscard]] bool admissible() const override { return true; }
+  [[nodiscard]] bool consistent() const override { return true; }
+  [[nodiscard]] std::string name() const override { return "zero"; }
+};
+
+}  // namespace mrmha
