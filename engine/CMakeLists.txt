@@ -1,6 +1,12 @@
 # mrmha::engine: generic search machinery. Links no FCL, urdfdom or robot code.
 add_library(mrmha_engine
   src/search_result.cpp
+  src/search_common.cpp
+  src/path_builder.cpp
+  src/sharing.cpp
+  src/weighted_astar.cpp
+  src/mr_mha_star.cpp
+  src/imha_star.cpp
 )
 add_library(mrmha::engine ALIAS mrmha_engine)
 set_target_properties(mrmha_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME mrmha_engine)

@@ -45,7 +45,7 @@ class IndexedHeap {
   /// (up or down: this is decrease-key and increase-key in one).
   void push_or_update(StateId id, const SearchKey& key) {
     const auto i = id.value();
-    if (i >= pos_.size()) pos_.resize(std::max<std::size_t>(i + 1, pos_.size() * 2), kAbsent);
+    if (i >= pos_.size()) pos_.resize(std::max<std::size_t>({i + 1, pos_.size() * 2, 1024}), kAbsent);
     std::uint32_t p = pos_[i];
     if (p == kAbsent) {
       p = static_cast<std::uint32_t>(heap_.size());
