@@ -7,6 +7,8 @@ add_library(mrmha_engine
   src/weighted_astar.cpp
   src/mr_mha_star.cpp
   src/imha_star.cpp
+  src/parallel_search.cpp
+  src/cpu_burning_graph.cpp
 )
 add_library(mrmha::engine ALIAS mrmha_engine)
 set_target_properties(mrmha_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME mrmha_engine)

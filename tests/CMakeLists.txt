@@ -9,3 +9,20 @@ add_executable(test_engine
 target_include_directories(test_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_engine PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_engine PROPERTIES LABELS "unit")
+
+# --- test_grid: Moving AI parsing, GridGraph, grid heuristics, path validation ---
+add_executable(test_grid
+  grid/test_movingai.cpp
+  grid/test_grid_graph.cpp
+  grid/test_heuristics.cpp
+  grid/test_path_validation.cpp
+)
+target_link_libraries(test_grid PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+target_compile_definitions(test_grid PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
+gtest_discover_tests(test_grid PROPERTIES LABELS "unit")
+
+# Threaded engine tests: also built and run under ThreadSanitizer in CI.
+add_executable(test_parallel engine/test_parallel.cpp)
+target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_parallel PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
+gtest_discover_tests(test_parallel PROPERTIES LABELS "threaded")

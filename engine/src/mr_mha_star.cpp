@@ -73,6 +73,9 @@ MrMhaStar::MrMhaStar(const Graph& graph, HeuristicLists lists, MrMhaOptions opti
     }
   }
   heaps_.resize(queues_.size());
+  detail::require_threads("MR-MHA*", options_.parallel.threads);
+  use_parallel_ = options_.parallel.threads > 1 &&
+                  (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
 }
 
 std::string MrMhaStar::name() const {
@@ -83,10 +86,12 @@ std::string MrMhaStar::name() const {
 }
 
 std::uint32_t MrMhaStar::anchor_expansions_of(StateId s) const {
+  if (use_parallel_) return parallel_ ? parallel_->anchor_expansions_of(s) : 0;
   const detail::NodeRecord* r = nodes_.find(s);
   return r == nullptr ? 0 : r->expansions_anchor;
 }
 std::uint32_t MrMhaStar::inadmissible_expansions_of(StateId s) const {
+  if (use_parallel_) return parallel_ ? parallel_->inadmissible_expansions_of(s) : 0;
   const detail::NodeRecord* r = nodes_.find(s);
   return r == nullptr ? 0 : r->expansions_inad;
 }
@@ -196,13 +201,36 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
   const auto t0 = std::chrono::steady_clock::now();
   if (auto bad = detail::check_problem(graph_, problem)) return *bad;
   const Goal& goal = *problem.goal;
+  if (use_parallel_) {
+    if (!parallel_) {
+      detail::ParallelSpec spec;
+      spec.graph = &graph_;
+      spec.anchor = lists_.anchor;
+      spec.lists = lists_.inadmissible;
+      for (std::size_t q = 0; q < queues_.size(); ++q) {
+        spec.queues.push_back(detail::ParallelQueueSpec{queues_[q].rep, queues_[q].slot, queues_[q].h, queue_name(q)});
+      }
+      spec.rep_queues = rep_queues_;
+      spec.w1 = options_.w1;
+      spec.w2 = options_.w2;
+      spec.policy = policy_.get();
+      spec.thompson_scheduler = options_.scheduler == QueueScheduler::Thompson;
+      spec.dts = options_.dts;
+      spec.seed = options_.seed;
+      spec.belief_trace_stride = options_.belief_trace_stride;
+      spec.threads = options_.parallel.threads;
+      spec.edge_parallel = options_.parallel.edge_parallel;
+      spec.bound = suboptimality_bound();
+      parallel_ = std::make_unique<detail::ParallelSearch>(std::move(spec));
+    }
+    return parallel_->solve(problem, termination);
+  }
 
   SearchResult result;
   result.bound = suboptimality_bound();
   result.queues.resize(queues_.size());
   for (std::size_t q = 0; q < queues_.size(); ++q) {
-    result.queues[q].name = q == 0 ? "anchor:" + queues_[q].h->name()
-                                   : graph_.representation_name(queues_[q].rep) + "/" + queues_[q].h->name();
+    result.queues[q].name = queue_name(q);
     result.queues[q].representation = queues_[q].rep;
   }
   result.representations.resize(graph_.representation_count());
@@ -277,11 +305,18 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
     if (result.queues[q].expansions > 0) result.queues[q].belief_trace.emplace_back(expansions_, beliefs_[q].mean());
   }
   result.seconds = detail::seconds_since(t0);
+  result.thread_stats.push_back(ThreadStats{expansions_, result.seconds});
   return result;
 }
 
+std::string MrMhaStar::queue_name(std::size_t q) const {
+  return q == 0 ? "anchor:" + queues_[q].h->name()
+                : graph_.representation_name(queues_[q].rep) + "/" + queues_[q].h->name();
+}
+
 std::unique_ptr<MrMhaStar> make_smha_star(const Graph& graph, const Heuristic& anchor,
-                                          std::vector<const Heuristic*> inadmissible, double w1, double w2) {
+                                          std::vector<const Heuristic*> inadmissible, double w1, double w2,
+                                          unsigned threads) {
   if (graph.representation_count() != 1) {
     throw std::invalid_argument("SMHA*: the graph has " + std::to_string(graph.representation_count()) +
                                 " representations; SMHA* needs exactly one (use MrMhaStar)");
@@ -291,6 +326,7 @@ std::unique_ptr<MrMhaStar> make_smha_star(const Graph& graph, const Heuristic& a
   o.w2 = w2;
   o.sharing = SharingMode::Always;
   o.scheduler = QueueScheduler::RoundRobin;
+  o.parallel.threads = threads;
   return std::make_unique<MrMhaStar>(graph, HeuristicLists::single(anchor, std::move(inadmissible)), o);
 }
 

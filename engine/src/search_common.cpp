@@ -14,6 +14,12 @@ void require_weight(std::string_view planner, std::string_view name, double w) {
   }
 }
 
+void require_threads(std::string_view planner, unsigned threads) {
+  if (threads < 1 || threads > 256) {
+    throw std::invalid_argument(std::string(planner) + ": threads must lie in [1, 256], got " + std::to_string(threads));
+  }
+}
+
 std::optional<SearchResult> check_problem(const Graph& graph, const Problem& problem) {
   SearchResult r;
   if (!problem.start.valid() || problem.start.value() >= graph.state_capacity() || !graph.is_valid_state(problem.start)) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "mrmha/engine/planners/path_builder.h"
 #include "mrmha/engine/planners/search_common.h"
@@ -12,6 +13,13 @@ namespace mrmha {
 WeightedAStar::WeightedAStar(const Graph& graph, const Heuristic& h, WeightedAStarOptions options)
     : graph_(graph), h_(h), options_(options), reopen_(h.admissible() && !h.consistent()), ctx_(graph.make_context()) {
   detail::require_weight("weighted A*", "w", options_.w);
+  detail::require_threads("weighted A*", options_.parallel.threads);
+  use_parallel_ = options_.parallel.threads > 1 &&
+                  (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
+  if (use_parallel_ && reopen_) {
+    throw std::invalid_argument("weighted A*: threads > 1 needs a consistent heuristic (the parallel engine never "
+                                "reopens states), but '" + h_.name() + "' is admissible and inconsistent");
+  }
 }
 
 std::string WeightedAStar::name() const {
@@ -27,6 +35,7 @@ std::string WeightedAStar::name() const {
 double WeightedAStar::suboptimality_bound() const { return h_.admissible() ? options_.w : detail::kInfinity; }
 
 std::uint32_t WeightedAStar::expansions_of(StateId s) const {
+  if (use_parallel_) return parallel_ ? parallel_->anchor_expansions_of(s) : 0;
   const detail::NodeRecord* r = nodes_.find(s);
   return r == nullptr ? 0 : r->expansions_anchor;
 }
@@ -34,6 +43,23 @@ std::uint32_t WeightedAStar::expansions_of(StateId s) const {
 SearchResult WeightedAStar::solve(const Problem& problem, const Termination& termination) {
   const auto t0 = std::chrono::steady_clock::now();
   if (auto bad = detail::check_problem(graph_, problem)) return *bad;
+  if (use_parallel_) {
+    if (!parallel_) {
+      detail::ParallelSpec spec;
+      spec.graph = &graph_;
+      spec.anchor = &h_;
+      spec.lists.assign(graph_.representation_count(), {});
+      spec.queues.push_back(detail::ParallelQueueSpec{0, 0, &h_, h_.name()});
+      spec.rep_queues.assign(graph_.representation_count(), {});
+      spec.w1 = options_.w;
+      spec.w2 = 1.0;
+      spec.threads = options_.parallel.threads;
+      spec.edge_parallel = options_.parallel.edge_parallel;
+      spec.bound = suboptimality_bound();
+      parallel_ = std::make_unique<detail::ParallelSearch>(std::move(spec));
+    }
+    return parallel_->solve(problem, termination);
+  }
 
   const double w = options_.w;
   const Goal& goal = *problem.goal;
@@ -111,6 +137,7 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
   result.seconds = detail::seconds_since(t0);
   stats.seconds = result.seconds;
   result.queues.push_back(std::move(stats));
+  result.thread_stats.push_back(ThreadStats{expansions, result.seconds});
   return result;
 }
 

@@ -19,6 +19,13 @@ using test::ExplicitGraph;
 using test::LatticeGraph;
 using test::TableHeuristic;
 
+WeightedAStarOptions wopt(double w, unsigned threads = 1) {
+  WeightedAStarOptions o;
+  o.w = w;
+  o.parallel.threads = threads;
+  return o;
+}
+
 std::string what_of(const std::function<void()>& f) {
   try {
     f();
@@ -42,10 +49,10 @@ struct Diamond : ExplicitGraph {
 TEST(WeightedAStar, RejectsBadWeights) {
   Diamond g;
   ZeroHeuristic h;
-  EXPECT_EQ(what_of([&] { WeightedAStar p(g, h, {0.5}); }), "weighted A*: weight w must be a finite number >= 1, got 0.5");
-  EXPECT_NE(what_of([&] { WeightedAStar p(g, h, {std::nan("")}); }).find("weight w must be a finite number >= 1, got nan"),
+  EXPECT_EQ(what_of([&] { WeightedAStar p(g, h, wopt(0.5)); }), "weighted A*: weight w must be a finite number >= 1, got 0.5");
+  EXPECT_NE(what_of([&] { WeightedAStar p(g, h, wopt(std::nan(""))); }).find("weight w must be a finite number >= 1, got nan"),
             std::string::npos);
-  EXPECT_NE(what_of([&] { WeightedAStar p(g, h, {std::numeric_limits<double>::infinity()}); }).find("got inf"),
+  EXPECT_NE(what_of([&] { WeightedAStar p(g, h, wopt(std::numeric_limits<double>::infinity())); }).find("got inf"),
             std::string::npos);
 }
 
@@ -200,7 +207,7 @@ TEST(MhaConfig, RejectsBadConfigurations) {
   EXPECT_EQ(what_of([&] { MrMhaStar p(g, two); }),
             "MR-MHA*: heuristic lists name 2 representations but the graph has 1");
   EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {}); }), "IMHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
-  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {&inconsistent}, {1.0, 0.0}); }),
+  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {&inconsistent}, ImhaOptions{1.0, 0.0}); }),
             "IMHA*: weight w2 must be a finite number >= 1, got 0");
   MrMhaOptions o;
   o.on_demand_threshold = 1.5;

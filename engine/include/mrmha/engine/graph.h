@@ -66,6 +66,21 @@ class Graph {
   /// A positive lower bound on every edge cost.
   [[nodiscard]] virtual double min_edge_cost() const = 0;
 
+  // Edge-level parallelism (optional). A graph whose validity checks are
+  // costly (collision checks, IK) says so with costly_edges() and enumerates
+  // the candidate edges of a state: candidate_count(s) candidates k = 0, 1, ...,
+  // each checked on its own by evaluate_candidate(), which writes the edge and
+  // returns true when candidate k is valid. successors(s) must yield exactly
+  // the valid candidates in the order of k. The parallel planners then check
+  // the candidates of one expansion concurrently, each thread with its own
+  // context. Graphs with cheap edges keep the defaults.
+  [[nodiscard]] virtual bool costly_edges() const { return false; }
+  [[nodiscard]] virtual std::size_t candidate_count(StateId /*s*/) const { return 0; }
+  [[nodiscard]] virtual bool evaluate_candidate(StateId /*s*/, std::size_t /*k*/, GraphContext& /*ctx*/,
+                                                Edge& /*out*/) const {
+    return false;
+  }
+
   [[nodiscard]] virtual RepresentationId representation_of(StateId /*s*/) const { return 0; }
   [[nodiscard]] virtual std::size_t representation_count() const { return 1; }
   [[nodiscard]] virtual std::string representation_name(RepresentationId r) const { return "rep" + std::to_string(r); }

@@ -48,6 +48,12 @@ struct RepresentationStats {
   std::uint64_t generated = 0;   // successors of this representation generated
 };
 
+/// Statistics of one worker thread (arena slot) of a parallel search.
+struct ThreadStats {
+  std::uint64_t expansions = 0;
+  double busy_seconds = 0.0;  // time spent expanding
+};
+
 struct SearchResult {
   SearchStatus status = SearchStatus::NoSolution;
   std::string message;  // why, in words, for anything but Solved
@@ -63,6 +69,12 @@ struct SearchResult {
   double seconds = 0.0;          // wall-clock time of solve()
   std::vector<QueueStats> queues;
   std::vector<RepresentationStats> representations;
+
+  // Parallel search (all planners report these; threads = 1 gives one entry).
+  unsigned threads_used = 1;          // worker threads the search ran with
+  unsigned peak_concurrency = 1;      // most expansions in progress at one time
+  bool edge_parallel = false;         // candidate edges checked concurrently inside expansions
+  std::vector<ThreadStats> thread_stats;
 
   [[nodiscard]] bool solved() const noexcept { return status == SearchStatus::Solved; }
 };

@@ -39,6 +39,14 @@
 //  * complete: NoSolution means no path exists;
 //  * deterministic: the same inputs and seed give the same expansions.
 //
+// Threads (options.parallel): with threads > 1 on a graph with costly edges
+// (or ParallelMode::Always) the search runs on the lock-aware parallel engine
+// (parallel/parallel_search.h, docs/threading.md): workers expand from
+// different queues at once with shared g-values, the goal and w2 tests count
+// the anchor keys of states in flight, and the same bound and per-state
+// expansion limits hold. The schedule then depends on timing, so expansions
+// differ from run to run; threads = 1 is deterministic.
+//
 // Throws std::invalid_argument for w1 < 1, w2 < 1, NaN weights, a missing or
 // inconsistent anchor, no inadmissible heuristic at all, or heuristic lists
 // that do not match the graph's representations.
@@ -54,6 +62,8 @@
 #include "mrmha/engine/graph.h"
 #include "mrmha/engine/heuristic_lists.h"
 #include "mrmha/engine/open_lists/indexed_heap.h"
+#include "mrmha/engine/parallel/parallel_options.h"
+#include "mrmha/engine/parallel/parallel_search.h"
 #include "mrmha/engine/planner.h"
 #include "mrmha/engine/planners/node_table.h"
 #include "mrmha/engine/sharing/dynamic_thompson.h"
@@ -80,6 +90,7 @@ struct MrMhaOptions {
   double on_demand_threshold = 0.5;
   std::uint64_t seed = 1;                  // Thompson scheduler's RNG
   std::uint32_t belief_trace_stride = 64;  // record a belief sample every this many expansions of a queue
+  ParallelOptions parallel;                // threads = 1: the serial algorithm above, bit for bit
 };
 
 /// What the planner reports to an observer (tests inspect queue membership).
@@ -107,7 +118,8 @@ class MrMhaStar final : public Planner {
   /// Expansions of `s` from the anchor / from the inadmissible queues in the last solve().
   [[nodiscard]] std::uint32_t anchor_expansions_of(StateId s) const;
   [[nodiscard]] std::uint32_t inadmissible_expansions_of(StateId s) const;
-  /// Called on every queue insertion or key update (nullptr: none).
+  /// Called on every queue insertion or key update (nullptr: none). Serial
+  /// search only: the parallel engine does not call it.
   void set_insert_observer(std::function<void(const QueueInsertEvent&)> observer) { observer_ = std::move(observer); }
 
  private:
@@ -118,6 +130,7 @@ class MrMhaStar final : public Planner {
   };
 
   [[nodiscard]] std::size_t pick_queue();
+  [[nodiscard]] std::string queue_name(std::size_t q) const;
   void expand(StateId s, std::size_t q, const class Goal& goal, SearchResult& result);
 
   const Graph& graph_;
@@ -138,12 +151,14 @@ class MrMhaStar final : public Planner {
   StateId best_goal_;
   std::uint64_t expansions_ = 0;
   std::function<void(const QueueInsertEvent&)> observer_;
+  bool use_parallel_ = false;
+  std::unique_ptr<detail::ParallelSearch> parallel_;
 };
 
 /// SMHA* (Aine et al.): MR-MHA* over a single representation, sharing always,
 /// round robin.
 [[nodiscard]] std::unique_ptr<MrMhaStar> make_smha_star(const Graph& graph, const Heuristic& anchor,
                                                         std::vector<const Heuristic*> inadmissible, double w1,
-                                                        double w2);
+                                                        double w2, unsigned threads = 1);
 
 }  // namespace mrmha

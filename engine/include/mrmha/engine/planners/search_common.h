@@ -18,6 +18,9 @@ namespace mrmha::detail {
 /// Throws std::invalid_argument unless `w` is a finite number >= 1.
 void require_weight(std::string_view planner, std::string_view name, double w);
 
+/// Throws std::invalid_argument unless 1 <= threads <= 256.
+void require_threads(std::string_view planner, unsigned threads);
+
 /// InvalidStart / InvalidGoal results for a problem that cannot be searched,
 /// or nullopt when the problem is well-formed.
 [[nodiscard]] std::optional<SearchResult> check_problem(const Graph& graph, const Problem& problem);

@@ -13,6 +13,13 @@
 // h the result carries bound = infinity (no guarantee). Complete on finite
 // graphs: NoSolution means no path exists (or none avoids h = infinity states
 // when h is inadmissible).
+//
+// Threads (options.parallel): with threads > 1 on a graph with costly edges
+// (or ParallelMode::Always) the search runs on the lock-aware parallel engine
+// (parallel/parallel_search.h, docs/threading.md): one queue, so one expansion
+// at a time, with the candidate edges of each expansion checked concurrently.
+// The same bound holds; the parallel engine never reopens, so it needs a
+// consistent (or a plainly inadmissible) heuristic and throws otherwise.
 
 #include <cstdint>
 #include <memory>
@@ -22,13 +29,16 @@
 #include "mrmha/engine/graph.h"
 #include "mrmha/engine/heuristic.h"
 #include "mrmha/engine/open_lists/indexed_heap.h"
+#include "mrmha/engine/parallel/parallel_options.h"
+#include "mrmha/engine/parallel/parallel_search.h"
 #include "mrmha/engine/planner.h"
 #include "mrmha/engine/planners/node_table.h"
 
 namespace mrmha {
 
 struct WeightedAStarOptions {
-  double w = 1.0;  // heuristic weight, >= 1
+  double w = 1.0;             // heuristic weight, >= 1
+  ParallelOptions parallel;   // threads = 1: the serial algorithm
 };
 
 class WeightedAStar final : public Planner {
@@ -53,6 +63,8 @@ class WeightedAStar final : public Planner {
   IndexedHeap open_;
   std::unique_ptr<GraphContext> ctx_;
   std::vector<Edge> succ_;
+  bool use_parallel_ = false;
+  std::unique_ptr<detail::ParallelSearch> parallel_;
 };
 
 }  // namespace mrmha

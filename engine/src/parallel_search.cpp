@@ -1,0 +1,565 @@
+#include "mrmha/engine/parallel/parallel_search.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+
+#include "mrmha/engine/parallel/parallel_options.h"
+#include "mrmha/engine/planners/node_table.h"
+#include "mrmha/engine/planners/path_builder.h"
+#include "mrmha/engine/planners/search_common.h"
+
+namespace mrmha {
+
+std::string_view to_string(ParallelMode m) noexcept {
+  switch (m) {
+    case ParallelMode::Auto: return "auto";
+    case ParallelMode::Always: return "always";
+  }
+  return "unknown";
+}
+
+}  // namespace mrmha
+
+namespace mrmha::detail {
+namespace {
+
+constexpr unsigned kBlockBits = 12;
+constexpr std::size_t kBlockSize = std::size_t{1} << kBlockBits;
+constexpr std::size_t kMaxBlocks = (std::size_t{1} << 32) >> kBlockBits;
+constexpr std::size_t kStripes = 4096;
+
+/// Per-state data shared by all workers. g and flags are atomics because the
+/// search lock reads them while a stripe holder may write; everything else is
+/// written under the state's stripe lock before the state enters any queue.
+struct PNode {
+  std::atomic<double> g{kInfinity};
+  StateId bp;
+  std::uint32_t stamp = 0;
+  std::atomic<std::uint8_t> flags{0};
+  std::uint16_t expansions_anchor = 0;  // written under the search lock
+  std::uint16_t expansions_inad = 0;    // written under the search lock
+};
+
+/// Two-level table of PNodes that grows without moving anything: blocks of
+/// 4096 states are allocated on first touch and published with a CAS.
+class ConcurrentNodeTable {
+ public:
+  explicit ConcurrentNodeTable(std::size_t stride)
+      : stride_(stride), blocks_(std::make_unique<std::atomic<Block*>[]>(kMaxBlocks)) {}
+  ~ConcurrentNodeTable() {
+    for (std::size_t i = 0; i < kMaxBlocks; ++i) delete blocks_[i].load(std::memory_order_relaxed);
+  }
+  ConcurrentNodeTable(const ConcurrentNodeTable&) = delete;
+  ConcurrentNodeTable& operator=(const ConcurrentNodeTable&) = delete;
+
+  PNode& node(StateId s) { return block(s.value() >> kBlockBits).nodes[s.value() & (kBlockSize - 1)]; }
+  double* h(StateId s) { return &block(s.value() >> kBlockBits).h[(s.value() & (kBlockSize - 1)) * stride_]; }
+  [[nodiscard]] const PNode* find(StateId s, std::uint32_t stamp) const {
+    if (!s.valid()) return nullptr;
+    const Block* b = blocks_[s.value() >> kBlockBits].load(std::memory_order_acquire);
+    if (b == nullptr) return nullptr;
+    const PNode& n = b->nodes[s.value() & (kBlockSize - 1)];
+    return n.stamp == stamp ? &n : nullptr;
+  }
+
+ private:
+  struct Block {
+    explicit Block(std::size_t stride)
+        : nodes(std::make_unique<PNode[]>(kBlockSize)), h(std::make_unique<double[]>(kBlockSize * stride)) {}
+    std::unique_ptr<PNode[]> nodes;
+    std::unique_ptr<double[]> h;
+  };
+
+  Block& block(std::size_t bi) {
+    Block* b = blocks_[bi].load(std::memory_order_acquire);
+    if (b != nullptr) return *b;
+    auto fresh = std::make_unique<Block>(stride_);
+    Block* expected = nullptr;
+    if (blocks_[bi].compare_exchange_strong(expected, fresh.get(), std::memory_order_acq_rel)) return *fresh.release();
+    return *expected;
+  }
+
+  std::size_t stride_;
+  std::unique_ptr<std::atomic<Block*>[]> blocks_;
+};
+
+struct alignas(64) Stripe {
+  std::mutex m;
+};
+
+struct InFlight {
+  StateId s;
+  double key0;
+  std::size_t queue;
+};
+
+struct Work {
+  StateId s;
+  std::size_t queue = 0;
+  RepresentationId rep = 0;
+};
+
+struct Improved {
+  StateId s;
+  double g;
+  RepresentationId rep;
+};
+
+/// The process-wide arena for a given concurrency (capped at the machine's).
+/// Arenas are shared and never destroyed: a TBB worker that served a
+/// destroyed arena is measured here to take a few hundred milliseconds to
+/// join a new one, which would make every fresh planner single-threaded for
+/// its first searches. Searches in one arena are isolated from each other.
+tbb::task_arena& shared_arena(unsigned threads) {
+  static std::mutex mutex;
+  static auto* arenas = new std::vector<std::pair<int, std::unique_ptr<tbb::task_arena>>>();  // never freed
+  const int n = std::min(static_cast<int>(threads), tbb::info::default_concurrency());
+  std::lock_guard<std::mutex> lk(mutex);
+  for (auto& [c, a] : *arenas) {
+    if (c == n) return *a;
+  }
+  arenas->emplace_back(n, std::make_unique<tbb::task_arena>(n));
+  return *arenas->back().second;
+}
+
+std::size_t max_list(const ParallelSpec& spec) {
+  std::size_t m = 0;
+  for (const auto& l : spec.lists) m = std::max(m, l.size());
+  return m;
+}
+
+}  // namespace
+
+struct ParallelSearch::Impl {
+  explicit Impl(ParallelSpec s)
+      : spec(std::move(s)),
+        nodes(1 + max_list(spec)),
+        arena(shared_arena(spec.threads)),
+        contexts([g = spec.graph] { return g->make_context(); }) {}
+
+  ParallelSpec spec;
+  ConcurrentNodeTable nodes;
+  std::array<Stripe, kStripes> stripes;
+  std::uint32_t stamp = 0;  // written before the workers start
+
+  // Everything below is guarded by `open_mutex` (the search lock).
+  std::mutex open_mutex;
+  std::vector<IndexedHeap> heaps;
+  std::vector<char> busy;
+  std::vector<InFlight> in_flight;
+  std::vector<DtsBelief> beliefs;
+  std::vector<double> best_h;
+  std::size_t rr_next = 1;
+  std::mt19937_64 rng;
+  double best_goal_g = kInfinity;
+  StateId best_goal;
+  std::uint64_t expansions = 0;
+  std::uint64_t clock_calls = 0;
+  unsigned active_workers = 0;
+  unsigned expanding_now = 0;
+  unsigned peak = 0;
+  bool done = false;
+  SearchStatus status = SearchStatus::NoSolution;
+  std::exception_ptr error;
+  SearchResult* result = nullptr;
+  const Goal* goal = nullptr;
+  const Termination* term = nullptr;
+  tbb::task_group* group = nullptr;
+
+  std::atomic<bool> stop_flag{false};  // mirror of `done` for lock-free checks
+  tbb::task_arena& arena;
+  tbb::enumerable_thread_specific<std::unique_ptr<GraphContext>> contexts;
+
+  std::mutex& stripe(StateId s) { return stripes[s.value() % kStripes].m; }
+
+  void finish_locked(SearchStatus st) {
+    if (done) return;
+    done = true;
+    status = st;
+    stop_flag.store(true, std::memory_order_release);
+  }
+
+  [[nodiscard]] std::size_t pick_inadmissible_locked() {
+    const std::size_t n = heaps.size() - 1;
+    if (n == 0) return 0;
+    if (!spec.thompson_scheduler) {
+      for (std::size_t t = 0; t < n; ++t) {
+        const std::size_t q = 1 + (rr_next - 1 + t) % n;
+        if (!heaps[q].empty() && busy[q] == 0) {
+          rr_next = 1 + q % n;
+          return q;
+        }
+      }
+      return 0;
+    }
+    std::size_t best = 0;
+    double best_draw = -1.0;
+    for (std::size_t q = 1; q <= n; ++q) {
+      if (heaps[q].empty() || busy[q] != 0) continue;
+      const double d = beliefs[q].sample(rng);
+      if (d > best_draw) {
+        best_draw = d;
+        best = q;
+      }
+    }
+    return best;
+  }
+
+  [[nodiscard]] double in_flight_min_locked() const {
+    double m = kInfinity;
+    for (const InFlight& f : in_flight) m = std::min(m, f.key0);
+    return m;
+  }
+
+  void take_locked(std::size_t q, Work& w) {
+    const StateId s = heaps[q].top().id;
+    PNode& n = nodes.node(s);
+    const double* hv = nodes.h(s);
+    const RepresentationId rep = spec.graph->representation_of(s);
+    heaps[0].erase(s);
+    for (const std::size_t j : spec.rep_queues[rep]) heaps[j].erase(s);
+    QueueStats& qs = result->queues[q];
+    if (q == 0) {
+      n.flags.fetch_or(kClosedAnchor);
+      count_expansion(n.expansions_anchor);
+    } else {
+      n.flags.fetch_or(kClosedInad);
+      count_expansion(n.expansions_inad);
+      const double hq = hv[spec.queues[q].slot];
+      const double reward = hq < best_h[q] ? 1.0 : 0.0;
+      if (hq < best_h[q]) best_h[q] = hq;
+      beliefs[q].update(reward, spec.dts.window);
+    }
+    ++qs.expansions;
+    ++expansions;
+    if (q != 0 && (qs.expansions % spec.belief_trace_stride == 1 || spec.belief_trace_stride == 1)) {
+      qs.belief_trace.emplace_back(expansions, beliefs[q].mean());
+    }
+    ++result->representations[rep].expansions;
+    in_flight.push_back(InFlight{s, n.g.load() + spec.w1 * hv[0], q});
+    busy[q] = 1;
+    ++expanding_now;
+    peak = std::max(peak, expanding_now);
+    w = Work{s, q, rep};
+  }
+
+  /// Reserves the next expansion for the calling worker, or returns false
+  /// (nothing this worker may expand now, or the search is over).
+  bool acquire_locked(Work& w) {
+    if (done) return false;
+    if (term->cancel_requested()) {
+      finish_locked(SearchStatus::Cancelled);
+      return false;
+    }
+    if (expansions >= term->expansion_budget()) {
+      finish_locked(SearchStatus::ExpansionLimit);
+      return false;
+    }
+    if (term->has_deadline() && clock_calls++ % Termination::kClockStride == 0 &&
+        Termination::Clock::now() >= term->deadline()) {
+      finish_locked(SearchStatus::Timeout);
+      return false;
+    }
+    if (heaps[0].empty() && in_flight.empty()) {
+      finish_locked(best_goal.valid() ? SearchStatus::Solved : SearchStatus::NoSolution);
+      return false;
+    }
+    const double flight_min = in_flight_min_locked();
+    const double m0 = std::min(heaps[0].empty() ? kInfinity : heaps[0].top().key.primary, flight_min);
+    const std::size_t q = pick_inadmissible_locked();
+    if (q != 0) {
+      const double mk = heaps[q].top().key.primary;
+      if (mk <= spec.w2 * m0) {
+        if (best_goal_g <= mk) {
+          finish_locked(SearchStatus::Solved);
+          return false;
+        }
+        take_locked(q, w);
+        return true;
+      }
+    }
+    if (best_goal_g <= m0) {
+      finish_locked(SearchStatus::Solved);
+      return false;
+    }
+    if (busy[0] == 0 && !heaps[0].empty() && heaps[0].top().key.primary <= flight_min) {
+      take_locked(0, w);
+      return true;
+    }
+    return false;
+  }
+
+  [[nodiscard]] bool spare_work_locked() const {
+    for (std::size_t q = 0; q < heaps.size(); ++q) {
+      if (busy[q] == 0 && !heaps[q].empty()) return true;
+    }
+    return false;
+  }
+
+  /// Starts one more worker when a slot is free, every active worker is busy
+  /// expanding, and some queue has work nobody is taking.
+  void spawn_locked() {
+    if (done || active_workers >= spec.threads || active_workers > expanding_now || !spare_work_locked()) return;
+    ++active_workers;
+    group->run([this] { worker(); });
+  }
+
+  GraphContext& local_context() {
+    auto& c = contexts.local();
+    return *c;
+  }
+
+  void init_node_locked_stripe(PNode& r, double* hv, StateId s, RepresentationId rep) {
+    r.g.store(kInfinity, std::memory_order_relaxed);
+    r.bp = StateId::invalid();
+    r.stamp = stamp;
+    r.expansions_anchor = 0;
+    r.expansions_inad = 0;
+    std::uint8_t f = 0;
+    hv[0] = spec.anchor->evaluate(s);
+    const auto& list = spec.lists[rep];
+    for (std::size_t k = 0; k < list.size(); ++k) hv[1 + k] = list[k]->evaluate(s);
+    if (hv[0] == kInfinity) f |= kDeadEnd;
+    if (goal->contains(s)) f |= kGoal;
+    r.flags.store(f, std::memory_order_relaxed);
+  }
+
+  void expand(const Work& w, std::vector<Edge>& succ, std::vector<Edge>& cand, std::vector<char>& valid,
+              std::vector<Improved>& improved) {
+    const auto t0 = std::chrono::steady_clock::now();
+    double gs = kInfinity;
+    {
+      std::lock_guard<std::mutex> lk(stripe(w.s));
+      gs = nodes.node(w.s).g.load();
+    }
+    succ.clear();
+    const Graph& graph = *spec.graph;
+    const std::size_t k = spec.edge_parallel ? graph.candidate_count(w.s) : 0;
+    if (k > 0) {
+      cand.assign(k, Edge{});
+      valid.assign(k, 0);
+      tbb::this_task_arena::isolate([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+          GraphContext& ctx = local_context();
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            if (stop_flag.load(std::memory_order_acquire)) return;
+            valid[i] = graph.evaluate_candidate(w.s, i, ctx, cand[i]) ? 1 : 0;
+          }
+        });
+      });
+      for (std::size_t i = 0; i < k; ++i) {
+        if (valid[i] != 0) succ.push_back(cand[i]);
+      }
+    } else {
+      graph.successors(w.s, local_context(), succ);
+    }
+
+    improved.clear();
+    for (const Edge& e : succ) {
+      const RepresentationId rep2 = graph.representation_of(e.to);
+      std::lock_guard<std::mutex> lk(stripe(e.to));
+      PNode& r = nodes.node(e.to);
+      double* hv = nodes.h(e.to);
+      if (r.stamp != stamp) init_node_locked_stripe(r, hv, e.to, rep2);
+      if ((r.flags.load(std::memory_order_relaxed) & kDeadEnd) != 0) continue;
+      const double g_new = gs + e.cost;
+      if (g_new >= r.g.load(std::memory_order_relaxed)) continue;
+      r.g.store(g_new, std::memory_order_release);
+      r.bp = w.s;
+      improved.push_back(Improved{e.to, g_new, rep2});
+    }
+    const double dt = seconds_since(t0);
+
+    std::lock_guard<std::mutex> lk(open_mutex);
+    SearchResult& res = *result;
+    res.generated += succ.size();
+    for (const Edge& e : succ) ++res.representations[graph.representation_of(e.to)].generated;
+    for (const Improved& imp : improved) {
+      PNode& r = nodes.node(imp.s);
+      if (r.g.load(std::memory_order_acquire) != imp.g) continue;  // a better g was found; its finder inserts it
+      const std::uint8_t flags = r.flags.load(std::memory_order_acquire);
+      if ((flags & kGoal) != 0 && imp.g < best_goal_g) {
+        best_goal_g = imp.g;
+        best_goal = imp.s;
+      }
+      const double* hv = nodes.h(imp.s);
+      const double k0 = imp.g + spec.w1 * hv[0];
+      if ((flags & kClosedAnchor) == 0) {
+        heaps[0].push_or_update(imp.s, SearchKey{k0, hv[0]});
+        ++res.queues[0].insertions;
+      }
+      if ((flags & kClosedInad) != 0) continue;
+      for (const std::size_t j : spec.rep_queues[imp.rep]) {
+        const double hj = hv[spec.queues[j].slot];
+        if (hj == kInfinity) continue;
+        const double kj = imp.g + spec.w1 * hj;
+        if (kj > spec.w2 * k0) continue;
+        if (spec.policy != nullptr && !spec.policy->accepts(j, w.queue, beliefs)) {
+          ++res.queues[j].skipped_by_sharing;
+          continue;
+        }
+        heaps[j].push_or_update(imp.s, SearchKey{kj, hj});
+        ++res.queues[j].insertions;
+      }
+    }
+    for (std::size_t i = 0; i < in_flight.size(); ++i) {
+      if (in_flight[i].s == w.s && in_flight[i].queue == w.queue) {
+        in_flight[i] = in_flight.back();
+        in_flight.pop_back();
+        break;
+      }
+    }
+    busy[w.queue] = 0;
+    --expanding_now;
+    res.queues[w.queue].seconds += dt;
+    const int slot = tbb::this_task_arena::current_thread_index();
+    if (slot >= 0 && static_cast<std::size_t>(slot) < res.thread_stats.size()) {
+      ++res.thread_stats[static_cast<std::size_t>(slot)].expansions;
+      res.thread_stats[static_cast<std::size_t>(slot)].busy_seconds += dt;
+    }
+    spawn_locked();
+  }
+
+  void worker() {
+    std::vector<Edge> succ;
+    std::vector<Edge> cand;
+    std::vector<char> valid;
+    std::vector<Improved> improved;
+    try {
+      while (true) {
+        Work w;
+        {
+          std::lock_guard<std::mutex> lk(open_mutex);
+          if (!acquire_locked(w)) {
+            --active_workers;
+            return;
+          }
+          spawn_locked();
+        }
+        expand(w, succ, cand, valid, improved);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(open_mutex);
+      if (!error) error = std::current_exception();
+      finish_locked(SearchStatus::Cancelled);
+      --active_workers;
+    }
+  }
+};
+
+ParallelSearch::ParallelSearch(ParallelSpec spec) : impl_(std::make_unique<Impl>(std::move(spec))) {}
+ParallelSearch::~ParallelSearch() = default;
+
+std::uint32_t ParallelSearch::anchor_expansions_of(StateId s) const {
+  const PNode* n = impl_->nodes.find(s, impl_->stamp);
+  return n == nullptr ? 0 : n->expansions_anchor;
+}
+std::uint32_t ParallelSearch::inadmissible_expansions_of(StateId s) const {
+  const PNode* n = impl_->nodes.find(s, impl_->stamp);
+  return n == nullptr ? 0 : n->expansions_inad;
+}
+
+SearchResult ParallelSearch::solve(const Problem& problem, const Termination& termination) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  const ParallelSpec& spec = m.spec;
+  const Graph& graph = *spec.graph;
+
+  SearchResult result;
+  result.bound = spec.bound;
+  result.queues.resize(spec.queues.size());
+  for (std::size_t q = 0; q < spec.queues.size(); ++q) {
+    result.queues[q].name = spec.queues[q].name;
+    result.queues[q].representation = spec.queues[q].rep;
+  }
+  result.representations.resize(graph.representation_count());
+  for (std::size_t r = 0; r < result.representations.size(); ++r) {
+    result.representations[r].name = graph.representation_name(static_cast<RepresentationId>(r));
+  }
+  result.threads_used = spec.threads;
+  result.thread_stats.assign(spec.threads, ThreadStats{});
+  result.edge_parallel = spec.edge_parallel && graph.costly_edges();
+
+  ++m.stamp;
+  if (m.heaps.size() != spec.queues.size()) m.heaps.assign(spec.queues.size(), IndexedHeap{});
+  for (IndexedHeap& h : m.heaps) h.clear();
+  m.busy.assign(spec.queues.size(), 0);
+  m.in_flight.clear();
+  m.beliefs.assign(spec.queues.size(), DtsBelief(spec.dts.alpha0, spec.dts.beta0));
+  m.best_h.assign(spec.queues.size(), kInfinity);
+  m.rr_next = 1;
+  m.rng.seed(spec.seed);
+  m.best_goal_g = kInfinity;
+  m.best_goal = StateId::invalid();
+  m.expansions = 0;
+  m.clock_calls = 0;
+  m.active_workers = 0;
+  m.expanding_now = 0;
+  m.peak = 0;
+  m.done = false;
+  m.status = SearchStatus::NoSolution;
+  m.error = nullptr;
+  m.result = &result;
+  m.goal = problem.goal;
+  m.term = &termination;
+  m.stop_flag.store(false);
+
+  // The start state (no workers yet).
+  const RepresentationId srep = graph.representation_of(problem.start);
+  PNode& sn = m.nodes.node(problem.start);
+  double* hs = m.nodes.h(problem.start);
+  m.init_node_locked_stripe(sn, hs, problem.start, srep);
+  sn.g.store(0.0);
+  if ((sn.flags.load() & kGoal) != 0) {
+    m.best_goal_g = 0.0;
+    m.best_goal = problem.start;
+  }
+  if (hs[0] != kInfinity) {
+    m.heaps[0].push_or_update(problem.start, SearchKey{spec.w1 * hs[0], hs[0]});
+    for (const std::size_t j : spec.rep_queues[srep]) {
+      const double hj = hs[spec.queues[j].slot];
+      if (hj != kInfinity) m.heaps[j].push_or_update(problem.start, SearchKey{spec.w1 * hj, hj});
+    }
+  }
+
+  tbb::task_group group;
+  m.group = &group;
+  m.arena.execute([&] {
+    tbb::this_task_arena::isolate([&] {
+      {
+        std::lock_guard<std::mutex> lk(m.open_mutex);
+        m.active_workers = 1;
+        group.run([&m] { m.worker(); });
+      }
+      group.wait();
+    });
+  });
+  m.group = nullptr;
+  if (m.error) std::rethrow_exception(m.error);
+
+  result.status = m.status;
+  result.expansions = m.expansions;
+  result.peak_concurrency = m.peak;
+  if (m.status == SearchStatus::Solved) {
+    GraphContext& ctx = m.local_context();
+    build_path(graph, ctx, problem.start, m.best_goal, [&m](StateId s) { return m.nodes.node(s).bp; }, result);
+  } else {
+    result.message = stop_message(m.status, m.expansions);
+  }
+  for (std::size_t q = 1; q < spec.queues.size(); ++q) {
+    if (result.queues[q].expansions > 0) result.queues[q].belief_trace.emplace_back(m.expansions, m.beliefs[q].mean());
+  }
+  m.result = nullptr;
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace mrmha::detail
