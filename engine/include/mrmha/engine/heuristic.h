@@ -40,4 +40,21 @@ class ZeroHeuristic final : public Heuristic {
   [[nodiscard]] std::string name() const override { return "zero"; }
 };
 
+/// Forwards to another heuristic that the owner may swap between solve()
+/// calls (never during one), so that one planner object, with its memory, can
+/// serve many problems whose goal-dependent heuristics differ. The flags are
+/// the current target's; swap only to targets with the same flags.
+class HeuristicSlot final : public Heuristic {
+ public:
+  explicit HeuristicSlot(const Heuristic& target) : target_(&target) {}
+  void set(const Heuristic& target) noexcept { target_ = &target; }
+  [[nodiscard]] double evaluate(StateId s) const override { return target_->evaluate(s); }
+  [[nodiscard]] bool admissible() const override { return target_->admissible(); }
+  [[nodiscard]] bool consistent() const override { return target_->consistent(); }
+  [[nodiscard]] std::string name() const override { return target_->name(); }
+
+ private:
+  const Heuristic* target_;
+};
+
 }  // namespace mrmha

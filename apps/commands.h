@@ -1,0 +1,9 @@
+#pragma once
+// The subcommands of the mrmha tool. Each returns the process exit code and
+// throws UsageError (exit 2) or other exceptions (exit 1, message printed).
+
+namespace mrmha::cli {
+
+int grid_command(int argc, char** argv);
+
+}  // namespace mrmha::cli

@@ -1,0 +1,39 @@
+// mrmha: command-line front end of the library.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "cli_args.h"
+#include "commands.h"
+
+namespace {
+
+void usage(std::FILE* f) {
+  std::fprintf(f,
+               "usage: mrmha COMMAND [options]   (mrmha COMMAND --help for the options)\n"
+               "commands:\n"
+               "  grid    plan on a Moving AI map over its scenario; check paths and costs\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "grid") return mrmha::cli::grid_command(argc, argv);
+    std::fprintf(stderr, "mrmha: unknown command '%s'\n", cmd.c_str());
+    usage(stderr);
+    return 2;
+  } catch (const mrmha::cli::UsageError& e) {
+    std::fprintf(stderr, "mrmha %s: %s\n", cmd.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mrmha %s: %s\n", cmd.c_str(), e.what());
+    return 1;
+  }
+}
