@@ -1,5 +1,13 @@
 # mrmha::representations: concrete state spaces. Depends on engine and heuristics.
-add_library(mrmha_representations INTERFACE)
+add_library(mrmha_representations
+  grid/src/movingai.cpp
+  grid/src/grid_graph.cpp
+  grid/src/path_validation.cpp
+)
 add_library(mrmha::representations ALIAS mrmha_representations)
-set_target_properties(mrmha_representations PROPERTIES EXPORT_NAME representations)
-target_link_libraries(mrmha_representations INTERFACE mrmha::engine mrmha::heuristics)
+set_target_properties(mrmha_representations PROPERTIES EXPORT_NAME representations OUTPUT_NAME mrmha_representations)
+target_include_directories(mrmha_representations PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/grid/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(mrmha_representations PUBLIC cxx_std_20)
+target_link_libraries(mrmha_representations PUBLIC mrmha::engine mrmha::heuristics PRIVATE mrmha_warnings)

@@ -26,3 +26,13 @@ add_executable(test_parallel engine/test_parallel.cpp)
 target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_parallel PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_parallel PROPERTIES LABELS "threaded")
+
+# Planners on the Moving AI benchmarks (ground truth from the data files).
+add_executable(test_planners
+  planners/test_movingai_optimal.cpp
+  planners/test_movingai_bounds.cpp
+  planners/test_conformance.cpp)
+target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_planners PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
+target_link_libraries(test_planners PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+gtest_discover_tests(test_planners PROPERTIES LABELS "planners" DISCOVERY_TIMEOUT 60)
