@@ -8,9 +8,6 @@
 #include <memory>
 #include <sstream>
 
-#include "cli_args.h"
-#include "commands.h"
-#include "json_writer.h"
 #include "mrmha/engine/planners/imha_star.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
@@ -19,6 +16,10 @@
 #include "mrmha/grid/path_validation.h"
 #include "mrmha/heuristics/distance.h"
 #include "mrmha/heuristics/misleading.h"
+
+#include "cli_args.h"
+#include "commands.h"
+#include "json_writer.h"
 
 namespace mrmha::cli {
 namespace {
@@ -35,17 +36,20 @@ struct Row {
   std::string error;  // path invalid or bound broken
 };
 
-/// The heuristics of one problem (they depend on the goal).
+/// The heuristics of one problem (they depend on the goal). The misleading
+/// heuristic tabulates the whole map, so it is built only for the MHA* planners.
 struct ProblemHeuristics {
-  ProblemHeuristics(const grid::GridGraph& g, heuristics::Cell2 goal, std::uint64_t seed)
-      : octile(g, goal), manhattan(g, goal, g.connectivity()), misleading(g, g.grid(), goal, [seed] {
-          heuristics::MisleadingOptions o;
-          o.seed = seed;
-          return o;
-        }()) {}
+  ProblemHeuristics(const grid::GridGraph& g, heuristics::Cell2 goal, std::uint64_t seed, bool multi)
+      : octile(g, goal), manhattan(g, goal, g.connectivity()) {
+    if (multi) {
+      heuristics::MisleadingOptions o;
+      o.seed = seed;
+      misleading = std::make_unique<heuristics::MisleadingHeuristic>(g, g.grid(), goal, o);
+    }
+  }
   heuristics::OctileDistance octile;
   heuristics::ManhattanDistance manhattan;
-  heuristics::MisleadingHeuristic misleading;
+  std::unique_ptr<heuristics::MisleadingHeuristic> misleading;
 };
 
 }  // namespace
@@ -90,10 +94,11 @@ int grid_command(int argc, char** argv) {
 
   // One planner object for all problems; its heuristics are swapped per goal.
   const auto g0 = problems.empty() ? heuristics::Cell2{0, 0} : problems[0].goal;
-  auto hs = std::make_unique<ProblemHeuristics>(graph, g0, args.integer("seed"));
+  const bool multi = planner_name == "imha" || planner_name == "smha";
+  auto hs = std::make_unique<ProblemHeuristics>(graph, g0, args.integer("seed"), multi);
   HeuristicSlot anchor(hs->octile);
   HeuristicSlot inad1(hs->manhattan);
-  HeuristicSlot inad2(hs->misleading);
+  HeuristicSlot inad2(multi ? static_cast<const Heuristic&>(*hs->misleading) : hs->manhattan);
   std::unique_ptr<Planner> planner;
   if (planner_name == "astar" || planner_name == "wastar") {
     WeightedAStarOptions o;
@@ -123,10 +128,10 @@ int grid_command(int argc, char** argv) {
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const grid::ScenarioProblem& p = problems[i];
     if (i > 0) {
-      hs = std::make_unique<ProblemHeuristics>(graph, p.goal, args.integer("seed"));
+      hs = std::make_unique<ProblemHeuristics>(graph, p.goal, args.integer("seed"), multi);
       anchor.set(hs->octile);
       inad1.set(hs->manhattan);
-      inad2.set(hs->misleading);
+      if (multi) inad2.set(*hs->misleading);
     }
     const StateId start = graph.state_of(p.start);
     const StateId goal_id = graph.state_of(p.goal);

@@ -13,7 +13,8 @@ void usage(std::FILE* f) {
   std::fprintf(f,
                "usage: mrmha COMMAND [options]   (mrmha COMMAND --help for the options)\n"
                "commands:\n"
-               "  grid    plan on a Moving AI map over its scenario; check paths and costs\n");
+               "  grid    plan on a Moving AI map over its scenario; check paths and costs\n"
+               "  multi   random starts on a multi-level scene (stairs, ladders): wA*, SMHA*, MR-MHA*\n");
 }
 
 }  // namespace
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   try {
     if (cmd == "grid") return mrmha::cli::grid_command(argc, argv);
+    if (cmd == "multi") return mrmha::cli::multi_command(argc, argv);
     std::fprintf(stderr, "mrmha: unknown command '%s'\n", cmd.c_str());
     usage(stderr);
     return 2;

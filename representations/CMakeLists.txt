@@ -11,3 +11,12 @@ target_include_directories(mrmha_representations PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(mrmha_representations PUBLIC cxx_std_20)
 target_link_libraries(mrmha_representations PUBLIC mrmha::engine mrmha::heuristics PRIVATE mrmha_warnings)
+
+# --- multilevel: multi-level grid worlds with staircases and ladders (thesis Fig. 2.4) ---
+target_sources(mrmha_representations PRIVATE
+  multilevel/src/scene.cpp
+  multilevel/src/multilevel_graph.cpp
+  multilevel/src/heuristics.cpp
+  multilevel/src/experiment.cpp)
+target_include_directories(mrmha_representations PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/multilevel/include>)

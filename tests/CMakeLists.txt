@@ -27,6 +27,16 @@ target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_parallel PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_parallel PROPERTIES LABELS "threaded")
 
+# --- test_multilevel: multi-level scenes (stairs, ladders), MR-MHA* bounds and sharing ---
+add_executable(test_multilevel
+  multilevel/test_scene_parser.cpp
+  multilevel/test_multilevel_graph.cpp
+  multilevel/test_multilevel_search.cpp)
+target_include_directories(test_multilevel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_multilevel PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+target_compile_definitions(test_multilevel PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+gtest_discover_tests(test_multilevel PROPERTIES LABELS "unit")
+
 # Planners on the Moving AI benchmarks (ground truth from the data files).
 add_executable(test_planners
   planners/test_movingai_optimal.cpp
@@ -36,3 +46,6 @@ target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_planners PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
 target_link_libraries(test_planners PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_planners PROPERTIES LABELS "planners" DISCOVERY_TIMEOUT 60)
+
+# The threaded tests, as one target the ThreadSanitizer build of scripts/test.sh builds.
+add_custom_target(mrmha_threaded_tests DEPENDS test_parallel)

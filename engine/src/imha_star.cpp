@@ -19,7 +19,8 @@ ImhaStar::ImhaStar(const Graph& graph, const Heuristic& anchor, std::vector<cons
     throw std::invalid_argument("IMHA*: the anchor heuristic '" + anchor.name() +
                                 "' is not consistent; the w1*w2 bound needs a consistent anchor");
   }
-  if (inadmissible.empty()) throw std::invalid_argument("IMHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
+  if (inadmissible.empty())
+    throw std::invalid_argument("IMHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
   searches_.resize(1 + inadmissible.size());
   searches_[0].h = &anchor;
   for (std::size_t i = 0; i < inadmissible.size(); ++i) {
@@ -135,7 +136,8 @@ SearchResult ImhaStar::solve(const Problem& problem, const Termination& terminat
   result.status = status;
   if (status == SearchStatus::Solved) {
     Search& w = searches_[winner];
-    detail::build_path(graph_, *ctx_, problem.start, w.goal, [&w](StateId s) { return w.nodes.at(s).bp; }, result);
+    detail::build_path(
+        graph_, *ctx_, problem.start, w.goal, [&w](StateId s) { return w.nodes.at(s).bp; }, result);
   } else {
     result.message = detail::stop_message(status, result.expansions);
   }

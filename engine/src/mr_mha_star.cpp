@@ -54,8 +54,7 @@ MrMhaStar::MrMhaStar(const Graph& graph, HeuristicLists lists, MrMhaOptions opti
   }
   if (lists_.inadmissible.size() != graph_.representation_count()) {
     throw std::invalid_argument("MR-MHA*: heuristic lists name " + std::to_string(lists_.inadmissible.size()) +
-                                " representations but the graph has " +
-                                std::to_string(graph_.representation_count()));
+                                " representations but the graph has " + std::to_string(graph_.representation_count()));
   }
   if (lists_.inadmissible_count() == 0) {
     throw std::invalid_argument("MR-MHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
@@ -67,15 +66,16 @@ MrMhaStar::MrMhaStar(const Graph& graph, HeuristicLists lists, MrMhaOptions opti
   for (std::size_t r = 0; r < lists_.inadmissible.size(); ++r) {
     for (std::size_t k = 0; k < lists_.inadmissible[r].size(); ++k) {
       const Heuristic* h = lists_.inadmissible[r][k];
-      if (h == nullptr) throw std::invalid_argument("MR-MHA*: null heuristic in the list of representation " + std::to_string(r));
+      if (h == nullptr)
+        throw std::invalid_argument("MR-MHA*: null heuristic in the list of representation " + std::to_string(r));
       rep_queues_[r].push_back(queues_.size());
       queues_.push_back(QueueInfo{static_cast<RepresentationId>(r), 1 + k, h});
     }
   }
   heaps_.resize(queues_.size());
   detail::require_threads("MR-MHA*", options_.parallel.threads);
-  use_parallel_ = options_.parallel.threads > 1 &&
-                  (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
+  use_parallel_ =
+      options_.parallel.threads > 1 && (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
 }
 
 std::string MrMhaStar::name() const {
@@ -186,7 +186,7 @@ void MrMhaStar::expand(StateId s, std::size_t q, const Goal& goal, SearchResult&
       if (hj == detail::kInfinity) continue;
       const double kj = g_new + w1 * hj;
       if (kj > w2 * k0) continue;
-      if (!policy_->accepts(j, q, beliefs_)) {
+      if (!policy_->accepts(j, q, beliefs_, rep2 != rep)) {
         ++result.queues[j].skipped_by_sharing;
         continue;
       }
@@ -255,7 +255,8 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
   const RepresentationId srep = graph_.representation_of(problem.start);
   double* hs = nodes_.h(problem.start);
   hs[0] = lists_.anchor->evaluate(problem.start);
-  for (std::size_t k = 0; k < lists_.inadmissible[srep].size(); ++k) hs[1 + k] = lists_.inadmissible[srep][k]->evaluate(problem.start);
+  for (std::size_t k = 0; k < lists_.inadmissible[srep].size(); ++k)
+    hs[1 + k] = lists_.inadmissible[srep][k]->evaluate(problem.start);
   if (goal.contains(problem.start)) {
     start.flags |= detail::kGoal;
     best_goal_g_ = 0.0;
@@ -297,7 +298,8 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
   result.expansions = expansions_;
   result.status = status;
   if (status == SearchStatus::Solved) {
-    detail::build_path(graph_, *ctx_, problem.start, best_goal_, [this](StateId s) { return nodes_.at(s).bp; }, result);
+    detail::build_path(
+        graph_, *ctx_, problem.start, best_goal_, [this](StateId s) { return nodes_.at(s).bp; }, result);
   } else {
     result.message = detail::stop_message(status, expansions_);
   }

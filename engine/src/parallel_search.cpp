@@ -1,15 +1,15 @@
 #include "mrmha/engine/parallel/parallel_search.h"
 
+#include <algorithm>
+#include <array>
+#include <chrono>
+
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
-
-#include <algorithm>
-#include <array>
-#include <chrono>
 
 #include "mrmha/engine/parallel/parallel_options.h"
 #include "mrmha/engine/planners/node_table.h"
@@ -402,7 +402,7 @@ struct ParallelSearch::Impl {
         if (hj == kInfinity) continue;
         const double kj = imp.g + spec.w1 * hj;
         if (kj > spec.w2 * k0) continue;
-        if (spec.policy != nullptr && !spec.policy->accepts(j, w.queue, beliefs)) {
+        if (spec.policy != nullptr && !spec.policy->accepts(j, w.queue, beliefs, imp.rep != w.rep)) {
           ++res.queues[j].skipped_by_sharing;
           continue;
         }
@@ -550,7 +550,8 @@ SearchResult ParallelSearch::solve(const Problem& problem, const Termination& te
   result.peak_concurrency = m.peak;
   if (m.status == SearchStatus::Solved) {
     GraphContext& ctx = m.local_context();
-    build_path(graph, ctx, problem.start, m.best_goal, [&m](StateId s) { return m.nodes.node(s).bp; }, result);
+    build_path(
+        graph, ctx, problem.start, m.best_goal, [&m](StateId s) { return m.nodes.node(s).bp; }, result);
   } else {
     result.message = stop_message(m.status, m.expansions);
   }

@@ -16,13 +16,15 @@ void require_weight(std::string_view planner, std::string_view name, double w) {
 
 void require_threads(std::string_view planner, unsigned threads) {
   if (threads < 1 || threads > 256) {
-    throw std::invalid_argument(std::string(planner) + ": threads must lie in [1, 256], got " + std::to_string(threads));
+    throw std::invalid_argument(std::string(planner) + ": threads must lie in [1, 256], got " +
+                                std::to_string(threads));
   }
 }
 
 std::optional<SearchResult> check_problem(const Graph& graph, const Problem& problem) {
   SearchResult r;
-  if (!problem.start.valid() || problem.start.value() >= graph.state_capacity() || !graph.is_valid_state(problem.start)) {
+  if (!problem.start.valid() || problem.start.value() >= graph.state_capacity() ||
+      !graph.is_valid_state(problem.start)) {
     r.status = SearchStatus::InvalidStart;
     r.message = problem.start.valid() ? "start " + graph.describe(problem.start) + " is not a valid state"
                                       : std::string("start is not set");
@@ -30,8 +32,8 @@ std::optional<SearchResult> check_problem(const Graph& graph, const Problem& pro
   }
   if (problem.goal == nullptr || !problem.goal->valid()) {
     r.status = SearchStatus::InvalidGoal;
-    r.message = problem.goal == nullptr ? std::string("goal is not set")
-                                        : "goal " + problem.goal->describe() + " is not valid";
+    r.message =
+        problem.goal == nullptr ? std::string("goal is not set") : "goal " + problem.goal->describe() + " is not valid";
     return r;
   }
   return std::nullopt;

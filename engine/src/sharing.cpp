@@ -9,8 +9,10 @@ namespace mrmha {
 
 void validate(const DtsParameters& p) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(p.window)) throw std::invalid_argument("DTS: window C must be a finite number > 0, got " + std::to_string(p.window));
-  if (!positive(p.alpha0) || !positive(p.beta0)) throw std::invalid_argument("DTS: prior alpha0 and beta0 must be finite and > 0");
+  if (!positive(p.window))
+    throw std::invalid_argument("DTS: window C must be a finite number > 0, got " + std::to_string(p.window));
+  if (!positive(p.alpha0) || !positive(p.beta0))
+    throw std::invalid_argument("DTS: prior alpha0 and beta0 must be finite and > 0");
 }
 
 std::string_view to_string(SharingMode m) noexcept {

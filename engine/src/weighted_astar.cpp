@@ -14,11 +14,13 @@ WeightedAStar::WeightedAStar(const Graph& graph, const Heuristic& h, WeightedASt
     : graph_(graph), h_(h), options_(options), reopen_(h.admissible() && !h.consistent()), ctx_(graph.make_context()) {
   detail::require_weight("weighted A*", "w", options_.w);
   detail::require_threads("weighted A*", options_.parallel.threads);
-  use_parallel_ = options_.parallel.threads > 1 &&
-                  (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
+  use_parallel_ =
+      options_.parallel.threads > 1 && (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
   if (use_parallel_ && reopen_) {
-    throw std::invalid_argument("weighted A*: threads > 1 needs a consistent heuristic (the parallel engine never "
-                                "reopens states), but '" + h_.name() + "' is admissible and inconsistent");
+    throw std::invalid_argument(
+        "weighted A*: threads > 1 needs a consistent heuristic (the parallel engine never "
+        "reopens states), but '" +
+        h_.name() + "' is admissible and inconsistent");
   }
 }
 
@@ -130,7 +132,8 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
   result.generated = generated;
   result.status = status;
   if (status == SearchStatus::Solved) {
-    detail::build_path(graph_, *ctx_, problem.start, found, [this](StateId s) { return nodes_.at(s).bp; }, result);
+    detail::build_path(
+        graph_, *ctx_, problem.start, found, [this](StateId s) { return nodes_.at(s).bp; }, result);
   } else {
     result.message = detail::stop_message(status, expansions);
   }

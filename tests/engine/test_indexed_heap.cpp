@@ -1,10 +1,10 @@
 // Conformance of IndexedHeap against a reference multiset under random operations.
-#include <gtest/gtest.h>
-
 #include <map>
 #include <random>
 #include <set>
 #include <tuple>
+
+#include <gtest/gtest.h>
 
 #include "mrmha/engine/open_lists/indexed_heap.h"
 

@@ -1,15 +1,16 @@
 // The lock-aware parallel engine: bounds for every thread count, per-state
 // expansion limits, real concurrency, cancel, exceptions, deadlines, stress.
 // Labelled "threaded": CI also runs these under ThreadSanitizer.
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <chrono>
 #include <thread>
 
+#include <gtest/gtest.h>
+
 #include "mrmha/engine/graphs/cpu_burning_graph.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
+
 #include "support/explicit_graph.h"
 #include "support/path_check.h"
 
@@ -87,7 +88,8 @@ TEST(Parallel, BoundsForEveryThreadCountOnRandomLattices) {
       WeightedAStar serial(g, h);
       const SearchResult opt = serial.solve(prob);
       for (const unsigned t : {2U, 4U, 8U}) {
-        SCOPED_TRACE("seed " + std::to_string(seed) + " pair " + std::to_string(pair) + " threads " + std::to_string(t));
+        SCOPED_TRACE("seed " + std::to_string(seed) + " pair " + std::to_string(pair) + " threads " +
+                     std::to_string(t));
         WeightedAStar astar(g, h, wa(1.0, t));
         const SearchResult r1 = astar.solve(prob);
         ASSERT_EQ(r1.status, opt.status);
@@ -150,7 +152,8 @@ TEST(Parallel, TwoWorkersReallyExpandAtOnce) {
   ManhattanTo h(base.width(), goal_id);
   ManhattanTo h2(base.width(), goal_id, 2.0, "m2");
   ManhattanTo h4(base.width(), goal_id, 4.0, "m4");
-  MrMhaStar mha(g, HeuristicLists::single(h, {&h2, &h4}), mo(SharingMode::Always, QueueScheduler::RoundRobin, 2, 1.0, 10.0));
+  MrMhaStar mha(g, HeuristicLists::single(h, {&h2, &h4}),
+                mo(SharingMode::Always, QueueScheduler::RoundRobin, 2, 1.0, 10.0));
   unsigned peak = 0;
   for (int i = 0; i < 10 && peak < 2; ++i) peak = std::max(peak, mha.solve({start, &goal}).peak_concurrency);
   EXPECT_GE(peak, 2U);

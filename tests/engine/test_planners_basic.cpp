@@ -1,15 +1,16 @@
 // Planner behaviour on small explicit graphs: configuration errors, statuses,
 // optimality on hand-made graphs, the sharing and DTS components.
-#include <gtest/gtest.h>
-
 #include <future>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "mrmha/engine/planners/imha_star.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
 #include "mrmha/engine/sharing/dynamic_thompson.h"
 #include "mrmha/engine/sharing/sharing_policy.h"
+
 #include "support/explicit_graph.h"
 
 namespace mrmha {
@@ -49,8 +50,11 @@ struct Diamond : ExplicitGraph {
 TEST(WeightedAStar, RejectsBadWeights) {
   Diamond g;
   ZeroHeuristic h;
-  EXPECT_EQ(what_of([&] { WeightedAStar p(g, h, wopt(0.5)); }), "weighted A*: weight w must be a finite number >= 1, got 0.5");
-  EXPECT_NE(what_of([&] { WeightedAStar p(g, h, wopt(std::nan(""))); }).find("weight w must be a finite number >= 1, got nan"),
+  EXPECT_EQ(what_of([&] { WeightedAStar p(g, h, wopt(0.5)); }),
+            "weighted A*: weight w must be a finite number >= 1, got 0.5");
+  EXPECT_NE(what_of([&] {
+              WeightedAStar p(g, h, wopt(std::nan("")));
+            }).find("weight w must be a finite number >= 1, got nan"),
             std::string::npos);
   EXPECT_NE(what_of([&] { WeightedAStar p(g, h, wopt(std::numeric_limits<double>::infinity())); }).find("got inf"),
             std::string::npos);
@@ -130,8 +134,8 @@ TEST(Termination, DeadlineInThePast) {
   ZeroHeuristic h;
   WeightedAStar astar(g, h);
   StateGoal goal(g.at(299, 299), true);
-  const SearchResult r =
-      astar.solve({g.at(0, 0), &goal}, Termination().with_deadline(Termination::Clock::now() - std::chrono::seconds(1)));
+  const SearchResult r = astar.solve({g.at(0, 0), &goal},
+                                     Termination().with_deadline(Termination::Clock::now() - std::chrono::seconds(1)));
   EXPECT_EQ(r.status, SearchStatus::Timeout);
   EXPECT_EQ(r.expansions, 0U);
 }
@@ -206,8 +210,11 @@ TEST(MhaConfig, RejectsBadConfigurations) {
   two.inadmissible = {{&inconsistent}, {&inconsistent}};
   EXPECT_EQ(what_of([&] { MrMhaStar p(g, two); }),
             "MR-MHA*: heuristic lists name 2 representations but the graph has 1");
-  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {}); }), "IMHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
-  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {&inconsistent}, ImhaOptions{1.0, 0.0}); }),
+  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {}); }),
+            "IMHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
+  EXPECT_EQ(what_of([&] {
+              ImhaStar p(g, h0, {&inconsistent}, ImhaOptions{1.0, 0.0});
+            }),
             "IMHA*: weight w2 must be a finite number >= 1, got 0");
   MrMhaOptions o;
   o.on_demand_threshold = 1.5;
@@ -232,7 +239,7 @@ TEST(DynamicThompson, UpdateMatchesHandComputedValues) {
   b.update(0.0, C);  // 3 < 4: add
   EXPECT_DOUBLE_EQ(b.alpha(), 2.0);
   EXPECT_DOUBLE_EQ(b.beta(), 2.0);
-  b.update(1.0, C);  // 4 >= 4: scale by 4/5 after adding
+  b.update(1.0, C);                        // 4 >= 4: scale by 4/5 after adding
   EXPECT_DOUBLE_EQ(b.alpha(), 3.0 * 0.8);  // 2.4
   EXPECT_DOUBLE_EQ(b.beta(), 2.0 * 0.8);   // 1.6
   b.update(0.0, C);                        // 4.0 >= 4: scale
@@ -263,13 +270,15 @@ TEST(SharingPolicy, AcceptanceRules) {
   AlwaysShare always;
   NeverShare never;
   ShareOnDemand sod(0.5);
-  EXPECT_TRUE(always.accepts(1, 2, beliefs));
-  EXPECT_FALSE(never.accepts(1, 2, beliefs));
-  EXPECT_TRUE(never.accepts(1, 1, beliefs));
-  EXPECT_FALSE(never.accepts(1, 0, beliefs));    // anchor expansions are "another queue" too
-  EXPECT_FALSE(sod.accepts(1, 2, beliefs));      // queue 1 progresses (mean 0.9): refuses
-  EXPECT_TRUE(sod.accepts(2, 1, beliefs));       // queue 2 stalls (mean 0.1): accepts
-  EXPECT_TRUE(sod.accepts(1, 1, beliefs));       // its own successors always
+  EXPECT_TRUE(always.accepts(1, 2, beliefs, false));
+  EXPECT_FALSE(never.accepts(1, 2, beliefs, false));
+  EXPECT_TRUE(never.accepts(1, 1, beliefs, false));
+  EXPECT_FALSE(never.accepts(1, 0, beliefs, false));  // anchor expansions are "another queue" too
+  EXPECT_TRUE(never.accepts(1, 2, beliefs, true));    // hand-offs between representations are not sharing
+  EXPECT_FALSE(sod.accepts(1, 2, beliefs, false));    // queue 1 progresses (mean 0.9): refuses
+  EXPECT_FALSE(sod.accepts(1, 2, beliefs, true));     // ... hand-offs too, as in Fig. 2.8
+  EXPECT_TRUE(sod.accepts(2, 1, beliefs, false));     // queue 2 stalls (mean 0.1): accepts
+  EXPECT_TRUE(sod.accepts(1, 1, beliefs, false));     // its own successors always
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
-
 #include <array>
 #include <map>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "mrmha/engine/state_registry.h"
 

@@ -2,9 +2,9 @@
 // configuration must solve, solve again on the same object with the same
 // answer, stop on tiny budgets with ExpansionLimit, report bad starts and
 // goals, and handle start == goal.
-#include <gtest/gtest.h>
-
 #include <functional>
+
+#include <gtest/gtest.h>
 
 #include "mrmha/engine/planners/imha_star.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
@@ -12,6 +12,7 @@
 #include "mrmha/grid/path_validation.h"
 #include "mrmha/heuristics/distance.h"
 #include "mrmha/heuristics/misleading.h"
+
 #include "support/movingai_fixture.h"
 
 namespace mrmha {
@@ -55,7 +56,8 @@ std::vector<Config> configs() {
                  o.w = 3.0;
                  return std::make_unique<WeightedAStar>(g, h.octile, o);
                }});
-  c.push_back({"wastar2_threads2", [](const grid::GridGraph& g, const Heuristics& h) {
+  c.push_back({"wastar2_threads2",
+               [](const grid::GridGraph& g, const Heuristics& h) {
                  WeightedAStarOptions o;
                  o.w = 2.0;
                  o.parallel.threads = 2;
@@ -64,8 +66,8 @@ std::vector<Config> configs() {
                },
                true});  // one queue: one expansion at a time, deterministic
   c.push_back({"imha", [](const grid::GridGraph& g, const Heuristics& h) {
-                 return std::make_unique<ImhaStar>(g, h.octile, std::vector<const Heuristic*>{&h.manhattan, &h.misleading},
-                                                   ImhaOptions{2.0, 1.5});
+                 return std::make_unique<ImhaStar>(
+                     g, h.octile, std::vector<const Heuristic*>{&h.manhattan, &h.misleading}, ImhaOptions{2.0, 1.5});
                }});
   c.push_back({"smha", [](const grid::GridGraph& g, const Heuristics& h) {
                  return make_smha_star(g, h.octile, {&h.manhattan, &h.misleading}, 2.0, 1.5);

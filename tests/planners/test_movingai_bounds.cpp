@@ -10,6 +10,7 @@
 #include "mrmha/grid/path_validation.h"
 #include "mrmha/heuristics/distance.h"
 #include "mrmha/heuristics/misleading.h"
+
 #include "support/movingai_fixture.h"
 
 namespace mrmha {

@@ -6,6 +6,7 @@
 #include "mrmha/engine/planners/weighted_astar.h"
 #include "mrmha/grid/path_validation.h"
 #include "mrmha/heuristics/distance.h"
+
 #include "support/movingai_fixture.h"
 
 namespace mrmha {
@@ -15,7 +16,9 @@ struct Shard {
   std::size_t set;
   std::size_t shards;
   std::size_t index;
-  friend void PrintTo(const Shard& s, std::ostream* os) { *os << "set " << s.set << " shard " << s.index << "/" << s.shards; }
+  friend void PrintTo(const Shard& s, std::ostream* os) {
+    *os << "set " << s.set << " shard " << s.index << "/" << s.shards;
+  }
 };
 
 class AStarOptimal : public ::testing::TestWithParam<Shard> {};
@@ -47,7 +50,8 @@ TEST_P(AStarOptimal, EveryProblemOptimalAndPathValid) {
 std::vector<Shard> shards() {
   std::vector<Shard> v;
   for (std::size_t s = 0; s < test::movingai_sets().size(); ++s) {
-    const std::size_t n = test::movingai_sets()[s].map == "maze512-1-0.map" ? 8 : (test::movingai_sets()[s].map == "brc202d.map" ? 2 : 1);
+    const std::size_t n =
+        test::movingai_sets()[s].map == "maze512-1-0.map" ? 8 : (test::movingai_sets()[s].map == "brc202d.map" ? 2 : 1);
     for (std::size_t i = 0; i < n; ++i) v.push_back(Shard{s, n, i});
   }
   return v;

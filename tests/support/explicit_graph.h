@@ -3,9 +3,9 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 #include <stdexcept>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -114,7 +114,9 @@ class RandomLattice final : public Graph {
     if (y + 1 < h_) add(s.value() + w_);
   }
   [[nodiscard]] std::size_t state_capacity() const override { return free_.size(); }
-  [[nodiscard]] bool is_valid_state(StateId s) const override { return s.value() < free_.size() && free_[s.value()] != 0; }
+  [[nodiscard]] bool is_valid_state(StateId s) const override {
+    return s.value() < free_.size() && free_[s.value()] != 0;
+  }
   [[nodiscard]] double min_edge_cost() const override { return 1.0; }
   [[nodiscard]] std::string describe(StateId s) const override {
     return "(" + std::to_string(s.value() % w_) + ", " + std::to_string(s.value() / w_) + ")";

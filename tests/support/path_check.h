@@ -28,10 +28,13 @@ inline std::optional<std::string> check_path(const Graph& g, const Problem& p, c
     for (const Edge& e : succ) {
       if (e.to == r.path[i + 1] && std::abs(e.cost - r.edge_costs[i]) <= 1e-12) found = true;
     }
-    if (!found) return "no edge " + g.describe(r.path[i]) + " -> " + g.describe(r.path[i + 1]) + " with cost " + std::to_string(r.edge_costs[i]);
+    if (!found)
+      return "no edge " + g.describe(r.path[i]) + " -> " + g.describe(r.path[i + 1]) + " with cost " +
+             std::to_string(r.edge_costs[i]);
     total += r.edge_costs[i];
   }
-  if (std::abs(total - r.cost) > 1e-9 * std::max(1.0, total)) return "costs add up to " + std::to_string(total) + ", not " + std::to_string(r.cost);
+  if (std::abs(total - r.cost) > 1e-9 * std::max(1.0, total))
+    return "costs add up to " + std::to_string(total) + ", not " + std::to_string(r.cost);
   return std::nullopt;
 }
 

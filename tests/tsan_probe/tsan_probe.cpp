@@ -1,14 +1,6 @@
 // TSan probe for the instrumented libtbb: race-free use of task_arena + task_group + parallel_for
 // (+ parallel_reduce, an atomic and a mutex). Built with TSAN_PROBE_PLANT_RACE=1 it adds one
 // unsynchronised shared counter, which TSan must report. Prints which libtbb is mapped at run time.
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/global_control.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/parallel_reduce.h>
-#include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_group.h>
-#include <oneapi/tbb/version.h>
-
 #include <dlfcn.h>
 
 #include <atomic>
@@ -19,6 +11,14 @@
 #include <functional>
 #include <mutex>
 #include <vector>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_reduce.h>
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
+#include <oneapi/tbb/version.h>
 
 #ifndef TSAN_PROBE_PLANT_RACE
 #define TSAN_PROBE_PLANT_RACE 0
@@ -90,8 +90,8 @@ unsigned run_round(tbb::task_arena& arena, int round) {
   long expected = 0;
   for (std::size_t i = 0; i < kN; ++i) expected += mix(i + 1 + static_cast<std::uint64_t>(round) * kN);
   if (reduced != expected || atomic_sum.load() != 499500 || locked_sum != 499500) {
-    std::fprintf(stderr, "round %d: wrong result %ld (expected %ld), %ld, %ld\n", round, reduced,
-                 expected, atomic_sum.load(), locked_sum);
+    std::fprintf(stderr, "round %d: wrong result %ld (expected %ld), %ld, %ld\n", round, reduced, expected,
+                 atomic_sum.load(), locked_sum);
     std::exit(2);
   }
   return fill_threads.load();
@@ -109,8 +109,7 @@ int main() {
   const bool found = dladdr(reinterpret_cast<void*>(&TBB_runtime_version), &info) != 0;
   std::printf("tsan_probe: TBB %s, interface %d, plant_race=%d\n", TBB_runtime_version(),
               TBB_runtime_interface_version(), TSAN_PROBE_PLANT_RACE);
-  std::printf("tsan_probe: libtbb loaded from %s\n",
-              found && info.dli_fname != nullptr ? info.dli_fname : "?");
+  std::printf("tsan_probe: libtbb loaded from %s\n", found && info.dli_fname != nullptr ? info.dli_fname : "?");
 
   int max_threads = 0;
   int multi_thread_rounds = 0;
@@ -121,7 +120,7 @@ int main() {
     max_threads = used > max_threads ? used : max_threads;
     multi_thread_rounds += used > 1 ? 1 : 0;
   }
-  std::printf("tsan_probe: ok; fill ran on up to %d threads, on >1 thread in %d of %d rounds\n",
-              max_threads, multi_thread_rounds, kRounds);
+  std::printf("tsan_probe: ok; fill ran on up to %d threads, on >1 thread in %d of %d rounds\n", max_threads,
+              multi_thread_rounds, kRounds);
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "mrmha/grid/grid_graph.h"
 
+#include <array>
 #include <bit>
 #include <stdexcept>
 #include <utility>
@@ -38,7 +39,13 @@ void GridGraph::successors(StateId s, GraphContext& /*ctx*/, std::vector<Edge>& 
   unsigned m = masks_[s.value()];
   // One size change instead of a capacity check per edge.
   const std::size_t first = out.size();
-  out.resize(first + static_cast<std::size_t>(std::popcount(m)));
+  // Bit count from a table: std::popcount compiles to a libgcc call without -mpopcnt.
+  static constexpr auto kBits = [] {
+    std::array<std::uint8_t, 256> t{};
+    for (unsigned i = 0; i < 256; ++i) t[i] = static_cast<std::uint8_t>(std::popcount(i));
+    return t;
+  }();
+  out.resize(first + kBits[m]);
   Edge* e = out.data() + first;
   while (m != 0) {
     const auto k = static_cast<unsigned>(std::countr_zero(m));

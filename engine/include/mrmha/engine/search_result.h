@@ -30,12 +30,12 @@ enum class SearchStatus {
 
 /// Statistics of one queue (or of the single queue of weighted A*).
 struct QueueStats {
-  std::string name;                   // e.g. "anchor", "rep1/h2:stairs"
+  std::string name;  // e.g. "anchor", "rep1/h2:stairs"
   RepresentationId representation = 0;
-  std::uint64_t expansions = 0;       // states expanded from this queue
-  std::uint64_t insertions = 0;       // push-or-update operations on this queue
+  std::uint64_t expansions = 0;          // states expanded from this queue
+  std::uint64_t insertions = 0;          // push-or-update operations on this queue
   std::uint64_t skipped_by_sharing = 0;  // insertions a sharing policy refused
-  double seconds = 0.0;               // time spent expanding from this queue
+  double seconds = 0.0;                  // time spent expanding from this queue
   /// (expansion number of the whole search, belief mean) samples of a
   /// Thompson-sampling belief; empty for queues without one.
   std::vector<std::pair<std::uint64_t, double>> belief_trace;
@@ -58,8 +58,8 @@ struct SearchResult {
   SearchStatus status = SearchStatus::NoSolution;
   std::string message;  // why, in words, for anything but Solved
 
-  std::vector<StateId> path;        // start ... goal (empty unless Solved)
-  std::vector<double> edge_costs;   // edge_costs[i] = cost of path[i] -> path[i+1]
+  std::vector<StateId> path;       // start ... goal (empty unless Solved)
+  std::vector<double> edge_costs;  // edge_costs[i] = cost of path[i] -> path[i+1]
   double cost = std::numeric_limits<double>::infinity();
   /// The suboptimality factor this result is proven within: cost <= bound * optimal.
   double bound = std::numeric_limits<double>::infinity();
@@ -71,9 +71,9 @@ struct SearchResult {
   std::vector<RepresentationStats> representations;
 
   // Parallel search (all planners report these; threads = 1 gives one entry).
-  unsigned threads_used = 1;          // worker threads the search ran with
-  unsigned peak_concurrency = 1;      // most expansions in progress at one time
-  bool edge_parallel = false;         // candidate edges checked concurrently inside expansions
+  unsigned threads_used = 1;      // worker threads the search ran with
+  unsigned peak_concurrency = 1;  // most expansions in progress at one time
+  bool edge_parallel = false;     // candidate edges checked concurrently inside expansions
   std::vector<ThreadStats> thread_stats;
 
   [[nodiscard]] bool solved() const noexcept { return status == SearchStatus::Solved; }

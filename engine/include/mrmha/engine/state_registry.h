@@ -44,7 +44,8 @@ class StateRegistry {
     while (true) {
       const std::uint32_t slot = slots_[i];
       if (slot == kEmpty) {
-        if (states_.size() >= static_cast<std::size_t>(kEmpty)) throw std::length_error("StateRegistry: more than 2^32-1 states");
+        if (states_.size() >= static_cast<std::size_t>(kEmpty))
+          throw std::length_error("StateRegistry: more than 2^32-1 states");
         const auto id = static_cast<std::uint32_t>(states_.size());
         states_.push_back(s);
         slots_[i] = id;

@@ -134,7 +134,8 @@ class IndexedHeap {
     while (true) {
       std::uint32_t child = 2 * p + 1;
       if (child >= n) break;
-      if (child + 1 < n && key_less(heap_[child + 1].key, heap_[child + 1].id, heap_[child].key, heap_[child].id)) ++child;
+      if (child + 1 < n && key_less(heap_[child + 1].key, heap_[child + 1].id, heap_[child].key, heap_[child].id))
+        ++child;
       if (!key_less(heap_[child].key, heap_[child].id, e.key, e.id)) break;
       heap_[p] = heap_[child];
       pos_[heap_[p].id.value()] = p;

@@ -27,8 +27,10 @@
 //    or in the inadmissible searches (otherwise), and relaxes each successor
 //    s'. If g(s') improved: s' enters OPEN_0 unless closed in the anchor, and
 //    unless closed in the inadmissible searches, each queue i of s' 's own
-//    representation (line 16) that the sharing policy lets accept it and with
-//    key_i(s') <= w2 * key_0(s') (line 17).
+//    representation (line 16) with key_i(s') <= w2 * key_0(s') (line 17) and
+//    that the sharing policy lets accept it (Fig. 2.8, lines 12-13; the policy
+//    is asked only when s and s' share a representation: a transition hands
+//    s' to its own representation's queues, see sharing_policy.h).
 //  * The expansion reward of queue i (1 when the expanded state's h_i beats
 //    the best h_i expanded from queue i so far) updates queue i's DTS belief.
 //
@@ -95,8 +97,8 @@ struct MrMhaOptions {
 
 /// What the planner reports to an observer (tests inspect queue membership).
 struct QueueInsertEvent {
-  std::size_t queue;          // 0 = anchor
-  RepresentationId queue_rep; // representation the queue belongs to (anchor: the state's)
+  std::size_t queue;           // 0 = anchor
+  RepresentationId queue_rep;  // representation the queue belongs to (anchor: the state's)
   StateId state;
 };
 
@@ -137,8 +139,8 @@ class MrMhaStar final : public Planner {
   HeuristicLists lists_;
   MrMhaOptions options_;
   std::unique_ptr<SharingPolicy> policy_;
-  std::vector<QueueInfo> queues_;                       // [0] = anchor
-  std::vector<std::vector<std::size_t>> rep_queues_;   // queues of each representation
+  std::vector<QueueInfo> queues_;                     // [0] = anchor
+  std::vector<std::vector<std::size_t>> rep_queues_;  // queues of each representation
   std::vector<IndexedHeap> heaps_;
   detail::NodeTable nodes_;
   std::vector<DtsBelief> beliefs_;

@@ -37,8 +37,8 @@
 namespace mrmha {
 
 struct WeightedAStarOptions {
-  double w = 1.0;             // heuristic weight, >= 1
-  ParallelOptions parallel;   // threads = 1: the serial algorithm
+  double w = 1.0;            // heuristic weight, >= 1
+  ParallelOptions parallel;  // threads = 1: the serial algorithm
 };
 
 class WeightedAStar final : public Planner {

@@ -12,6 +12,15 @@
 //                above `threshold` (the queue is making progress on its own);
 //                a queue that stalls (mean <= threshold) accepts them again.
 //
+// A hand-off is a successor of another representation than the expanded
+// state (a transition, e.g. bipedal -> ladder): the queues of that
+// representation can receive states in no other way. `never` accepts
+// hand-offs (without them every representation but the start's would be left
+// to the anchor, and "independent searches" would mean "no searches");
+// `on_demand` treats them like any state from another queue, as Fig. 2.8 does:
+// a queue that is progressing refuses them, a stalled or fresh one (mean at
+// or below the threshold; the prior's mean is 0.5) accepts them.
+//
 // A policy only decides which queues receive states; the anchor test and the
 // w2 test are untouched, so no policy can change the w1 * w2 bound.
 
@@ -37,28 +46,33 @@ class SharingPolicy {
   SharingPolicy& operator=(const SharingPolicy&) = delete;
   virtual ~SharingPolicy() = default;
   /// Queue indices: 0 is the anchor, 1..n the inadmissible queues;
-  /// beliefs[i] is the DTS belief of queue i (beliefs[0] unused).
-  [[nodiscard]] virtual bool accepts(std::size_t target, std::size_t source,
-                                     const std::vector<DtsBelief>& beliefs) const = 0;
+  /// beliefs[i] is the DTS belief of queue i (beliefs[0] unused); `handoff`:
+  /// the successor's representation differs from the expanded state's.
+  [[nodiscard]] virtual bool accepts(std::size_t target, std::size_t source, const std::vector<DtsBelief>& beliefs,
+                                     bool handoff) const = 0;
 };
 
 class AlwaysShare final : public SharingPolicy {
  public:
-  [[nodiscard]] bool accepts(std::size_t, std::size_t, const std::vector<DtsBelief>&) const override { return true; }
+  [[nodiscard]] bool accepts(std::size_t /*target*/, std::size_t /*source*/, const std::vector<DtsBelief>& /*beliefs*/,
+                             bool /*handoff*/) const override {
+    return true;
+  }
 };
 
 class NeverShare final : public SharingPolicy {
  public:
-  [[nodiscard]] bool accepts(std::size_t target, std::size_t source, const std::vector<DtsBelief>&) const override {
-    return target == source;
+  [[nodiscard]] bool accepts(std::size_t target, std::size_t source, const std::vector<DtsBelief>& /*beliefs*/,
+                             bool handoff) const override {
+    return target == source || handoff;
   }
 };
 
 class ShareOnDemand final : public SharingPolicy {
  public:
   explicit ShareOnDemand(double threshold) : threshold_(threshold) {}
-  [[nodiscard]] bool accepts(std::size_t target, std::size_t source,
-                             const std::vector<DtsBelief>& beliefs) const override {
+  [[nodiscard]] bool accepts(std::size_t target, std::size_t source, const std::vector<DtsBelief>& beliefs,
+                             bool /*handoff*/) const override {
     return target == source || beliefs[target].mean() <= threshold_;
   }
 
