@@ -47,5 +47,13 @@ target_compile_definitions(test_planners PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DI
 target_link_libraries(test_planners PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_planners PROPERTIES LABELS "planners" DISCOVERY_TIMEOUT 60)
 
+# The parallel engine on the Moving AI sets and the multi-level scenes.
+add_executable(test_parallel_bounds planners/test_parallel_bounds.cpp)
+target_include_directories(test_parallel_bounds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_parallel_bounds PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}"
+                                                        MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_link_libraries(test_parallel_bounds PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+gtest_discover_tests(test_parallel_bounds PROPERTIES LABELS "threaded" DISCOVERY_TIMEOUT 60)
+
 # The threaded tests, as one target the ThreadSanitizer build of scripts/test.sh builds.
-add_custom_target(mrmha_threaded_tests DEPENDS test_parallel)
+add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bounds)
