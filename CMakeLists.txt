@@ -23,6 +23,11 @@ include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# FCL and libccd are found now so a missing package fails at configure time;
+# the world/robot layer of representations (collision checking) links them.
+# The engine never does.
+find_package(fcl REQUIRED)
+find_package(ccd REQUIRED)
 
 # Where the Moving AI data shipped with the project lives (tests, apps, bench).
 set(MRMHA_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

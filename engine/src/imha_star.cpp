@@ -51,6 +51,7 @@ void ImhaStar::expand(Search& search, StateId s, const Goal& goal, SearchResult&
   succ_.clear();
   graph_.successors(s, *ctx_, succ_);
   result.generated += succ_.size();
+  stats.generated += succ_.size();
   bool fresh = false;
   for (const Edge& e : succ_) {
     detail::NodeRecord& r = search.nodes.touch(e.to, fresh);

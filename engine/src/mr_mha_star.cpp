@@ -152,6 +152,7 @@ void MrMhaStar::expand(StateId s, std::size_t q, const Goal& goal, SearchResult&
   succ_.clear();
   graph_.successors(s, *ctx_, succ_);
   result.generated += succ_.size();
+  qs.generated += succ_.size();
   bool fresh = false;
   for (const Edge& e : succ_) {
     detail::NodeRecord& r = nodes_.touch(e.to, fresh);

@@ -381,6 +381,7 @@ struct ParallelSearch::Impl {
     std::lock_guard<std::mutex> lk(open_mutex);
     SearchResult& res = *result;
     res.generated += succ.size();
+    res.queues[w.queue].generated += succ.size();
     for (const Edge& e : succ) ++res.representations[graph.representation_of(e.to)].generated;
     for (const Improved& imp : improved) {
       PNode& r = nodes.node(imp.s);

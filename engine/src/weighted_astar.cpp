@@ -128,6 +128,7 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
   }
 
   stats.expansions = expansions;
+  stats.generated = generated;
   result.expansions = expansions;
   result.generated = generated;
   result.status = status;
