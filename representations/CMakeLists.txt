@@ -20,3 +20,7 @@ target_sources(mrmha_representations PRIVATE
   multilevel/src/experiment.cpp)
 target_include_directories(mrmha_representations PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/multilevel/include>)
+
+# --- world (scenes, FCL collision world) and humanoid (URDF robot): see their .cmake files ---
+include(${CMAKE_CURRENT_SOURCE_DIR}/world/world.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid.cmake OPTIONAL)

@@ -26,6 +26,10 @@ PACKAGES=(
   clang-tidy          # scripts/lint.sh --tidy
   dpkg-dev            # dpkg-source, for the TSan-instrumented libtbb recipe
   python3             # helper scripts
+  libyaml-cpp-dev     # yaml-cpp: scene files and robot descriptions (representations/world, humanoid)
+  liburdfdom-dev      # urdfdom: URDF robot models (representations/humanoid)
+  libassimp-dev       # assimp: collision meshes of the robot (STL/DAE)
+  dart-doc            # ships the Atlas v3 URDF and meshes (BSD-2), the default robot
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

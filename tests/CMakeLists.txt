@@ -57,3 +57,7 @@ gtest_discover_tests(test_parallel_bounds PROPERTIES LABELS "threaded" DISCOVERY
 
 # The threaded tests, as one target the ThreadSanitizer build of scripts/test.sh builds.
 add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bounds)
+
+# World and robot tests: see their .cmake files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/world/world_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid_tests.cmake OPTIONAL)
