@@ -103,7 +103,7 @@ SearchResult ImhaStar::solve(const Problem& problem, const Termination& terminat
     if (h != detail::kInfinity) sr.open.push_or_update(problem.start, SearchKey{options_.w1 * h, h});
   }
 
-  detail::TerminationCheck stop(termination);
+  detail::TerminationCheck stop(termination, graph_);
   SearchStatus status = SearchStatus::NoSolution;
   std::size_t winner = 0;
   const std::size_t n = searches_.size() - 1;

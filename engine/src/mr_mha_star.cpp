@@ -271,7 +271,7 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
     }
   }
 
-  detail::TerminationCheck stop(termination);
+  detail::TerminationCheck stop(termination, graph_);
   SearchStatus status = SearchStatus::NoSolution;
   while (true) {
     if (heaps_[0].empty()) {

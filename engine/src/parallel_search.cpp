@@ -163,6 +163,7 @@ struct ParallelSearch::Impl {
   StateId best_goal;
   std::uint64_t expansions = 0;
   std::uint64_t clock_calls = 0;
+  std::uint64_t clock_stride = Termination::kClockStride;
   unsigned active_workers = 0;
   unsigned expanding_now = 0;
   unsigned peak = 0;
@@ -263,8 +264,7 @@ struct ParallelSearch::Impl {
       finish_locked(SearchStatus::ExpansionLimit);
       return false;
     }
-    if (term->has_deadline() && clock_calls++ % Termination::kClockStride == 0 &&
-        Termination::Clock::now() >= term->deadline()) {
+    if (term->has_deadline() && clock_calls++ % clock_stride == 0 && Termination::Clock::now() >= term->deadline()) {
       finish_locked(SearchStatus::Timeout);
       return false;
     }
@@ -502,6 +502,7 @@ SearchResult ParallelSearch::solve(const Problem& problem, const Termination& te
   m.best_goal = StateId::invalid();
   m.expansions = 0;
   m.clock_calls = 0;
+  m.clock_stride = graph.costly_edges() ? 1 : Termination::kClockStride;
   m.active_workers = 0;
   m.expanding_now = 0;
   m.peak = 0;

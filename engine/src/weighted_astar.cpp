@@ -83,7 +83,7 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
     ++stats.insertions;
   }
 
-  detail::TerminationCheck stop(termination);
+  detail::TerminationCheck stop(termination, graph_);
   std::uint64_t expansions = 0;
   std::uint64_t generated = 0;
   StateId found = StateId::invalid();

@@ -246,8 +246,9 @@ TEST(Parallel, DeadlineHonouredWithTwoWorkers) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, SearchStatus::Timeout);
   EXPECT_GT(r.expansions, 0U);
-  // 32 picks of at most ~4 edges x 20 us each past the deadline, plus noise (sanitizers are slow).
-  EXPECT_LT(s, 0.2 + 1.5);
+  // Costly edges: the clock is read before every expansion, so the overshoot is
+  // one expansion per worker (~4 edges x 20 us) plus scheduling noise.
+  EXPECT_LT(s, 0.2 + 0.8);
 }
 
 TEST(Parallel, ExpansionBudgetIsExact) {

@@ -9,8 +9,9 @@
 //    the Termination object or on any copy of it (copies share the flag).
 //
 // Planners check the cancel flag on every expansion and the clock every few
-// dozen expansions (kClockStride), so a deadline is honoured to within the
-// time of that many expansions.
+// dozen expansions (kClockStride; every expansion on graphs with costly
+// edges), so a deadline is honoured to within the time of that many
+// expansions (of one expansion on costly graphs).
 
 #include <atomic>
 #include <chrono>

@@ -26,16 +26,17 @@ void require_threads(std::string_view planner, unsigned threads);
 [[nodiscard]] std::optional<SearchResult> check_problem(const Graph& graph, const Problem& problem);
 
 /// Checks cancel and budget on every call and the clock every
-/// Termination::kClockStride calls.
+/// Termination::kClockStride calls, or on every call for graphs with costly
+/// edges (where one expansion can take milliseconds).
 class TerminationCheck {
  public:
-  explicit TerminationCheck(const Termination& t) : t_(t) {}
+  TerminationCheck(const Termination& t, const Graph& g)
+      : t_(t), stride_(g.costly_edges() ? 1 : Termination::kClockStride) {}
   /// A status to stop with before expansion number `expansions` + 1, or nullopt.
   [[nodiscard]] std::optional<SearchStatus> should_stop(std::uint64_t expansions) {
     if (t_.cancel_requested()) return SearchStatus::Cancelled;
     if (expansions >= t_.expansion_budget()) return SearchStatus::ExpansionLimit;
-    if (t_.has_deadline() && (calls_++ % Termination::kClockStride == 0) &&
-        Termination::Clock::now() >= t_.deadline()) {
+    if (t_.has_deadline() && (calls_++ % stride_ == 0) && Termination::Clock::now() >= t_.deadline()) {
       return SearchStatus::Timeout;
     }
     return std::nullopt;
@@ -43,6 +44,7 @@ class TerminationCheck {
 
  private:
   const Termination& t_;
+  std::uint64_t stride_;
   std::uint64_t calls_ = 0;
 };
 
