@@ -31,10 +31,11 @@ std::string_view to_string(ParallelMode m) noexcept {
 namespace mrmha::detail {
 namespace {
 
-constexpr unsigned kBlockBits = 12;
+constexpr unsigned kBlockBits = 12;  // 4096 states per block
+constexpr unsigned kDirBits = 10;    // 1024 blocks per directory, 1024 directories: 2^32 states
 constexpr std::size_t kBlockSize = std::size_t{1} << kBlockBits;
-constexpr std::size_t kMaxBlocks = (std::size_t{1} << 32) >> kBlockBits;
-constexpr std::size_t kStripes = 4096;
+constexpr std::size_t kDirSize = std::size_t{1} << kDirBits;
+constexpr std::size_t kStripes = 1024;
 
 /// Per-state data shared by all workers. g and flags are atomics because the
 /// search lock reads them while a stripe holder may write; everything else is
@@ -48,14 +49,21 @@ struct PNode {
   std::uint16_t expansions_inad = 0;    // written under the search lock
 };
 
-/// Two-level table of PNodes that grows without moving anything: blocks of
-/// 4096 states are allocated on first touch and published with a CAS.
+/// Three-level table of PNodes that grows without moving anything:
+/// directories of 1024 blocks and blocks of 4096 states are allocated on first
+/// touch and published with a CAS, so readers never lock and nothing is ever
+/// reallocated under them. A planner costs 8 KiB until it touches states.
 class ConcurrentNodeTable {
  public:
   explicit ConcurrentNodeTable(std::size_t stride)
-      : stride_(stride), blocks_(std::make_unique<std::atomic<Block*>[]>(kMaxBlocks)) {}
+      : stride_(stride), dirs_(std::make_unique<std::atomic<Dir*>[]>(kDirSize)) {}
   ~ConcurrentNodeTable() {
-    for (std::size_t i = 0; i < kMaxBlocks; ++i) delete blocks_[i].load(std::memory_order_relaxed);
+    for (std::size_t d = 0; d < kDirSize; ++d) {
+      Dir* dir = dirs_[d].load(std::memory_order_relaxed);
+      if (dir == nullptr) continue;
+      for (std::size_t b = 0; b < kDirSize; ++b) delete dir->blocks[b].load(std::memory_order_relaxed);
+      delete dir;
+    }
   }
   ConcurrentNodeTable(const ConcurrentNodeTable&) = delete;
   ConcurrentNodeTable& operator=(const ConcurrentNodeTable&) = delete;
@@ -64,7 +72,10 @@ class ConcurrentNodeTable {
   double* h(StateId s) { return &block(s.value() >> kBlockBits).h[(s.value() & (kBlockSize - 1)) * stride_]; }
   [[nodiscard]] const PNode* find(StateId s, std::uint32_t stamp) const {
     if (!s.valid()) return nullptr;
-    const Block* b = blocks_[s.value() >> kBlockBits].load(std::memory_order_acquire);
+    const std::size_t bi = s.value() >> kBlockBits;
+    const Dir* dir = dirs_[bi >> kDirBits].load(std::memory_order_acquire);
+    if (dir == nullptr) return nullptr;
+    const Block* b = dir->blocks[bi & (kDirSize - 1)].load(std::memory_order_acquire);
     if (b == nullptr) return nullptr;
     const PNode& n = b->nodes[s.value() & (kBlockSize - 1)];
     return n.stamp == stamp ? &n : nullptr;
@@ -78,17 +89,29 @@ class ConcurrentNodeTable {
     std::unique_ptr<double[]> h;
   };
 
-  Block& block(std::size_t bi) {
-    Block* b = blocks_[bi].load(std::memory_order_acquire);
-    if (b != nullptr) return *b;
-    auto fresh = std::make_unique<Block>(stride_);
-    Block* expected = nullptr;
-    if (blocks_[bi].compare_exchange_strong(expected, fresh.get(), std::memory_order_acq_rel)) return *fresh.release();
+  struct Dir {
+    std::atomic<Block*> blocks[kDirSize] = {};
+  };
+
+  /// The entry `slot` of an array of atomic pointers, allocating it with
+  /// `make` when empty; a thread that loses the CAS deletes its copy.
+  template <class T, class Make>
+  static T& publish(std::atomic<T*>& slot, Make make) {
+    T* p = slot.load(std::memory_order_acquire);
+    if (p != nullptr) return *p;
+    std::unique_ptr<T> fresh = make();
+    T* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, fresh.get(), std::memory_order_acq_rel)) return *fresh.release();
     return *expected;
   }
 
+  Block& block(std::size_t bi) {
+    Dir& dir = publish(dirs_[bi >> kDirBits], [] { return std::make_unique<Dir>(); });
+    return publish(dir.blocks[bi & (kDirSize - 1)], [this] { return std::make_unique<Block>(stride_); });
+  }
+
   std::size_t stride_;
-  std::unique_ptr<std::atomic<Block*>[]> blocks_;
+  std::unique_ptr<std::atomic<Dir*>[]> dirs_;
 };
 
 struct alignas(64) Stripe {

@@ -3,6 +3,7 @@
 // Labelled "threaded": CI also runs these under ThreadSanitizer.
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -77,7 +78,9 @@ TEST(Parallel, BoundsForEveryThreadCountOnRandomLattices) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     RandomLattice g(48, 48, 0.25, seed);
     std::mt19937_64 rng(100 + seed);
-    for (int pair = 0; pair < 12; ++pair) {
+    const char* stride_env = std::getenv("MRMHA_SCEN_STRIDE");
+    const int stride = stride_env != nullptr ? std::max(1, std::atoi(stride_env)) : 1;
+    for (int pair = 0; pair < std::max(2, 12 / stride); ++pair) {
       const StateId start = g.random_free(rng);
       const StateId goal_id = g.random_free(rng);
       StateGoal goal(goal_id, true);
@@ -281,20 +284,31 @@ TEST(Parallel, NoSolutionWhenExhausted) {
 }
 
 TEST(Parallel, StressThousandsOfShortPlans) {
+  // 2000 plans back to back with threads = 2: one planner reused (its
+  // heuristics swapped per goal) and a fresh planner every 50th plan.
   RandomLattice g(16, 16, 0.2, 21);
   std::mt19937_64 rng(77);
-  WeightedAStar serial_ref(g, ManhattanTo(16, StateId{0}));  // dummy to check construction is cheap
-  (void)serial_ref;
+  ManhattanTo h_init(16, StateId{0});
+  ManhattanTo h3_init(16, StateId{0}, 3.0);
+  HeuristicSlot h(h_init);
+  HeuristicSlot h3(h3_init);
+  auto make = [&](int i) {
+    return std::make_unique<MrMhaStar>(
+        g, HeuristicLists::single(h, {&h3}),
+        mo(i % 2 == 0 ? SharingMode::Always : SharingMode::OnDemand, QueueScheduler::RoundRobin, 2));
+  };
+  auto mha = make(0);
   int solved = 0;
   for (int i = 0; i < 2000; ++i) {
     const StateId start = g.random_free(rng);
     const StateId goal_id = g.random_free(rng);
     StateGoal goal(goal_id, true);
-    ManhattanTo h(16, goal_id);
-    ManhattanTo h3(16, goal_id, 3.0);
-    MrMhaStar mha(g, HeuristicLists::single(h, {&h3}),
-                  mo(i % 2 == 0 ? SharingMode::Always : SharingMode::OnDemand, QueueScheduler::RoundRobin, 2));
-    const SearchResult r = mha.solve({start, &goal});
+    ManhattanTo hg(16, goal_id);
+    ManhattanTo hg3(16, goal_id, 3.0);
+    h.set(hg);
+    h3.set(hg3);
+    if (i % 50 == 49) mha = make(i);
+    const SearchResult r = mha->solve({start, &goal});
     ASSERT_TRUE(r.status == SearchStatus::Solved || r.status == SearchStatus::NoSolution);
     if (r.solved()) {
       ++solved;
