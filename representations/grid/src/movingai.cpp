@@ -16,10 +16,6 @@ namespace {
 
 constexpr std::int64_t kMaxSide = 1 << 20;  // generous: Moving AI maps are at most a few thousand wide
 
-std::string format_what(const std::string& file, std::size_t line, const std::string& message) {
-  return detail::cat(file, ':', line, ": ", message);
-}
-
 /// For messages: non-printable bytes as \xNN, cut after `limit` characters.
 std::string quote_text(std::string_view s, std::size_t limit = 40) {
   std::string out = "'";
@@ -132,9 +128,6 @@ CellKind classify(char c) noexcept {
 std::string cell_text(Cell2 c) { return detail::cat('(', c.x, ", ", c.y, ')'); }
 
 }  // namespace
-
-ParseError::ParseError(std::string file, std::size_t line, const std::string& message)
-    : std::runtime_error(format_what(file, line, message)), file_(std::move(file)), line_(line), message_(message) {}
 
 std::string_view base_name(std::string_view path) noexcept {
   const std::size_t slash = path.find_last_of("/\\");

@@ -13,12 +13,6 @@
 
 namespace mrmha::multilevel {
 
-ParseError::ParseError(std::string file, std::size_t line, const std::string& message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + message),
-      file_(std::move(file)),
-      line_(line),
-      message_(message) {}
-
 std::ptrdiff_t Scene::level_index(std::string_view level_name) const noexcept {
   for (std::size_t i = 0; i < levels.size(); ++i) {
     if (levels[i].name == level_name) return static_cast<std::ptrdiff_t>(i);

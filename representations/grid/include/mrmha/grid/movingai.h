@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mrmha/engine/input_error.h"
 #include "mrmha/heuristics/occupancy_grid.h"
 
 namespace mrmha::grid {
@@ -32,20 +33,8 @@ namespace mrmha::grid {
 using heuristics::Cell2;
 using heuristics::OccupancyGrid2D;
 
-class ParseError : public std::runtime_error {
- public:
-  ParseError(std::string file, std::size_t line, const std::string& message);
-
-  [[nodiscard]] const std::string& file() const noexcept { return file_; }
-  [[nodiscard]] std::size_t line() const noexcept { return line_; }
-  /// The "what is wrong" part, without "FILE:LINE: ".
-  [[nodiscard]] const std::string& message() const noexcept { return message_; }
-
- private:
-  std::string file_;
-  std::size_t line_;
-  std::string message_;
-};
+/// Malformed input: what() reads "FILE:LINE: what is wrong" (see engine/input_error.h).
+using ParseError = InputError;
 
 struct MovingAiMap {
   std::string name;  // base name of the file, e.g. "arena.map"
