@@ -188,12 +188,8 @@ int grid_command(int argc, char** argv) {
     std::printf("failures     %zu%s\n", failures, failures == 0 ? "" : " (invalid path, bound broken or unsolved)");
   }
   if (json) {
-    std::ofstream file;
-    if (json_file) {
-      file.open(*json_file);
-      if (!file) throw std::runtime_error(*json_file + ": cannot open for writing");
-    }
-    std::ostream& os = json_file ? static_cast<std::ostream&>(file) : std::cout;
+    OutputStream out(json_file);
+    std::ostream& os = out.stream();
     JsonWriter w(os);
     w.begin_object();
     w.field("planner", planner->name()).field("map", map.name).field("scenario", args.str("scen"));

@@ -4,12 +4,31 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace mrmha::cli {
+
+/// A file named on the command line, or standard output when there is none.
+class OutputStream {
+ public:
+  explicit OutputStream(const std::optional<std::string>& path) {
+    if (path) {
+      file_.open(*path);
+      if (!file_) throw std::runtime_error(*path + ": cannot open for writing");
+    }
+  }
+  [[nodiscard]] std::ostream& stream() { return file_.is_open() ? static_cast<std::ostream&>(file_) : std::cout; }
+
+ private:
+  std::ofstream file_;
+};
 
 class JsonWriter {
  public:

@@ -142,12 +142,8 @@ int multi_command(int argc, char** argv) {
     }
   }
   if (args.has("json")) {
-    std::ofstream file;
-    if (json_file) {
-      file.open(*json_file);
-      if (!file) throw std::runtime_error(*json_file + ": cannot open for writing");
-    }
-    std::ostream& os = json_file ? static_cast<std::ostream&>(file) : std::cout;
+    OutputStream out(json_file);
+    std::ostream& os = out.stream();
     JsonWriter w(os);
     w.begin_object().field("scene", scene.file).field("starts", static_cast<std::uint64_t>(base.starts));
     w.field("seed", base.seed).field("w1", base.w1).field("w2", base.w2);
