@@ -61,3 +61,25 @@ add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bound
 # World and robot tests: see their .cmake files.
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/world_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid_tests.cmake OPTIONAL)
+
+# The command-line tool: exit codes and messages users see.
+if(TARGET mrmha_cli)
+  set(_maps ${MRMHA_DATA_DIR}/movingai)
+  add_test(NAME cli.grid_arena_astar COMMAND mrmha_cli grid --map ${_maps}/arena.map --scen ${_maps}/arena.map.scen --quiet)
+  set_tests_properties(cli.grid_arena_astar PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "solved       160/160")
+  add_test(NAME cli.grid_smha_json COMMAND mrmha_cli grid --map ${_maps}/arena.map --scen ${_maps}/arena.map.scen
+                                           --planner smha --json)
+  set_tests_properties(cli.grid_smha_json PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "\"failures\":0")
+  add_test(NAME cli.grid_bad_map COMMAND mrmha_cli grid --map ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_char.map
+                                         --scen ${_maps}/arena.map.scen)
+  set_tests_properties(cli.grid_bad_map PROPERTIES LABELS "cli" WILL_FAIL FALSE
+                       PASS_REGULAR_EXPRESSION "bad_char.map:6: unknown map character 'x' at column 2")
+  add_test(NAME cli.grid_unknown_option COMMAND mrmha_cli grid --mapp x)
+  set_tests_properties(cli.grid_unknown_option PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "unknown option --mapp")
+  add_test(NAME cli.multi_local_minimum COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/local_minimum.txt
+                                                --starts 20 --planner wastar,smha,mrmha:on_demand)
+  set_tests_properties(cli.multi_local_minimum PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "mrmha:on_demand:round_robin +100.0%")
+  add_test(NAME cli.multi_bad_planner COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --planner astar)
+  set_tests_properties(cli.multi_bad_planner PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "unknown planner 'astar' \\(expected wastar, smha or mrmha\\)")
+endif()
