@@ -28,6 +28,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The engine never does.
 find_package(fcl REQUIRED)
 find_package(ccd REQUIRED)
+# The world and robot layers (representations/world, representations/humanoid).
+# Found here so that their imported targets are visible to the install rules.
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(urdfdom_headers REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(assimp REQUIRED)
 
 # Where the Moving AI data shipped with the project lives (tests, apps, bench).
 set(MRMHA_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

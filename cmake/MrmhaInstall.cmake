@@ -146,9 +146,18 @@ endif()
 # found and whose targets the exported libraries may reference. Extend here
 # (yaml-cpp, urdfdom, ...) when a library starts to link them PUBLIC.
 set(MRMHA_CONFIG_EXTRA_DEPENDENCIES "")
-if(TARGET fcl)
-  string(APPEND MRMHA_CONFIG_EXTRA_DEPENDENCIES "find_dependency(fcl)\n")
-endif()
+# Static libraries export their PRIVATE dependencies as $<LINK_ONLY:...>, so
+# every package the representations link must be found by consumers too.
+foreach(_dep_pair "fcl|fcl" "ccd|ccd" "yaml-cpp|yaml-cpp" "urdfdom::urdfdom_model|urdfdom"
+                  "urdfdom_headers::urdfdom_headers|urdfdom_headers" "console_bridge::console_bridge|console_bridge"
+                  "assimp::assimp|assimp")
+  string(REPLACE "|" ";" _dep "${_dep_pair}")
+  list(GET _dep 0 _dep_target)
+  list(GET _dep 1 _dep_package)
+  if(TARGET ${_dep_target})
+    string(APPEND MRMHA_CONFIG_EXTRA_DEPENDENCIES "find_dependency(${_dep_package})\n")
+  endif()
+endforeach()
 
 install(EXPORT mrmhaTargets
   NAMESPACE mrmha::

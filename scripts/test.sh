@@ -43,7 +43,8 @@ cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMHA_SANITIZER=thr
   -DTBB_DIR="$TBB_TSAN_DIR" -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF >/dev/null
 cmake --build build/tsan -j"$JOBS" --target mrmha_threaded_tests
 # The tests must load the instrumented libtbb, not Debian's.
-for exe in build/tsan/tests/test_parallel build/tsan/tests/test_parallel_bounds; do
+for exe in build/tsan/tests/test_*; do
+  [[ -x $exe ]] || continue
   if ! ldd "$exe" | grep -q "$ROOT/build/tsan/tbb-tsan"; then
     echo "test.sh: $exe does not load the TSan-instrumented libtbb:" >&2
     ldd "$exe" | grep tbb >&2 || true
