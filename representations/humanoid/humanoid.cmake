@@ -24,11 +24,7 @@ target_sources(mrmha_representations PRIVATE
 target_include_directories(mrmha_representations PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/humanoid/include>)
 target_include_directories(mrmha_representations SYSTEM PRIVATE ${MRMHA_TINYXML_INCLUDE_DIR})
-# The robot-vs-world checks need the collision world (representations/world).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world/world.cmake)
-  set_source_files_properties(${_mrmha_humanoid}/src/robot.cpp ${_mrmha_humanoid}/src/inverse_kinematics.cpp
-    PROPERTIES COMPILE_DEFINITIONS MRMHA_HUMANOID_WITH_WORLD=1)
-endif()
+# The robot-vs-world checks use representations/world (CollisionWorld), part of the same library.
 target_link_libraries(mrmha_representations
   PUBLIC Eigen3::Eigen fcl
   PRIVATE urdfdom::urdfdom_model urdfdom_headers::urdfdom_headers console_bridge::console_bridge

@@ -37,15 +37,10 @@ RobotContext::RobotContext(const Robot& robot, const world::CollisionWorld* worl
   const RobotCollisionModel& cm = robot.collision_model();
   const std::size_t links = robot.model().links().size();
   s.world = world;
-#if MRMHA_HUMANOID_WITH_WORLD
   if (world != nullptr) s.world_ctx = world->make_context();
-#else
-  if (world != nullptr) throw std::invalid_argument("this build of mrmha has no collision world");
-#endif
   s.poses.assign(links, Eigen::Isometry3d::Identity());
   s.capsules.resize(cm.capsules().size());
   s.capsule_boxes.resize(cm.capsules().size());
-  s.link_boxes.resize(links);
   s.exempt.assign(links, 0);
   s.exact_stamp.assign(cm.exact_shapes().size(), 0);
   s.request.num_max_contacts = 1;
@@ -208,7 +203,6 @@ bool Robot::collide(const Configuration& q, RobotContext& ctx, const CollisionQu
     }
   }
 
-#if MRMHA_HUMANOID_WITH_WORLD
   if (query.world && s.world != nullptr) {
     const world::CollisionWorld& w = *s.world;
     world::WorldQueryContext& wctx = *s.world_ctx;
@@ -246,7 +240,6 @@ bool Robot::collide(const Configuration& q, RobotContext& ctx, const CollisionQu
       }
     }
   }
-#endif
   return any;
 }
 
@@ -258,7 +251,6 @@ double Robot::world_distance(const Configuration& q, RobotContext& ctx, Collisio
   if (s.world == nullptr) return best;
   model_.forward_kinematics(q, s.poses);
   ++s.stamp;
-#if MRMHA_HUMANOID_WITH_WORLD
   std::fill(s.exempt.begin(), s.exempt.end(), 0);
   for (const std::size_t l : exempt_links) s.exempt.at(l) = 1;
   const world::CollisionWorld& w = *s.world;
@@ -285,10 +277,6 @@ double Robot::world_distance(const Configuration& q, RobotContext& ctx, Collisio
       }
     }
   }
-#else
-  (void)mode;
-  (void)exempt_links;
-#endif
   return best;
 }
 

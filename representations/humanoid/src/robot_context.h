@@ -16,10 +16,7 @@
 
 #include "mrmha/humanoid/capsule.h"
 #include "mrmha/humanoid/robot.h"
-
-#if MRMHA_HUMANOID_WITH_WORLD
 #include "mrmha/world/collision_world.h"
-#endif
 
 namespace mrmha::humanoid {
 
@@ -38,15 +35,12 @@ struct IkScratch {
 struct RobotContext::Scratch {
   std::uint64_t robot_id = 0;
   const world::CollisionWorld* world = nullptr;
-#if MRMHA_HUMANOID_WITH_WORLD
   std::unique_ptr<world::WorldQueryContext> world_ctx;
-#endif
   std::vector<Eigen::Isometry3d> poses;  // link poses of the last forward kinematics
 
   // Fast geometry in the world.
   std::vector<Capsule> capsules;
   std::vector<Eigen::AlignedBox3d> capsule_boxes;
-  std::vector<Eigen::AlignedBox3d> link_boxes;  // union of the link's capsule boxes (empty: no geometry)
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> capsule_objects;
 
   // Exact geometry: objects over the shared FCL geometries, transforms set lazily.
