@@ -1,12 +1,19 @@
 // `mrmha scene`: load and check a humanoid scene (scenes/*.yaml, docs/scenes.md),
 // print what it holds (which staircase or ladder leads where, goals, start
 // region), optionally voxelise it, and draw it as SVG (top and side views).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
+#include "mrmha/engine/input_error.h"
+#include "mrmha/humanoid/robot.h"
+#include "mrmha/humanoid/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
@@ -23,6 +30,52 @@ std::string surface_name(const world::SupportSurfaces& s, const std::optional<wo
   return hit ? s.surfaces()[hit->surface].name : std::string("nothing (ends in the air)");
 }
 
+/// A robot pose file: `base X Y Z YAW` (metres, radians; Z is added to the
+/// height at which the nominal pose stands on z = 0) and any number of
+/// `joint NAME VALUE` lines (radians) over the nominal joint values; '#'
+/// starts a comment. Errors name the file and line.
+humanoid::Configuration read_pose(const std::string& path, const humanoid::Robot& robot) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the pose file");
+  humanoid::Configuration q = robot.nominal_configuration();
+  const Eigen::Isometry3d nominal = q.base;
+  const std::vector<std::string> names = robot.model().dof_names();
+  std::string line;
+  std::size_t n = 0;
+  bool have_base = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
+    std::istringstream is(line);
+    std::string key;
+    if (!(is >> key)) continue;
+    if (key == "base") {
+      double x = 0, y = 0, z = 0, yaw = 0;
+      if (!(is >> x >> y >> z >> yaw) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
+          !std::isfinite(yaw)) {
+        throw InputError(path, n, "expected 'base X Y Z YAW' with four finite numbers");
+      }
+      q.base = Eigen::Isometry3d::Identity();
+      q.base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * nominal.linear();
+      q.base.translation() = Eigen::Vector3d(x, y, nominal.translation().z() + z);
+      have_base = true;
+    } else if (key == "joint") {
+      std::string name;
+      double v = 0;
+      if (!(is >> name >> v) || !std::isfinite(v)) throw InputError(path, n, "expected 'joint NAME VALUE'");
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) throw InputError(path, n, "the robot has no joint '" + name + "'");
+      q.joints[static_cast<Eigen::Index>(it - names.begin())] = v;
+    } else {
+      throw InputError(path, n, "unknown keyword '" + key + "' (expected base or joint)");
+    }
+    std::string extra;
+    if (is >> extra) throw InputError(path, n, "unexpected '" + extra + "' at the end of the line");
+  }
+  if (!have_base) throw InputError(path, 0, "no 'base X Y Z YAW' line");
+  return q;
+}
+
 std::string count_text(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
@@ -33,7 +86,8 @@ int scene_command(int argc, char** argv) {
   Args args;
   args.option("scene", "FILE", "humanoid scene (scenes/*.yaml, format in docs/scenes.md)", "scenes/industrial.yaml");
   args.option("svg", "FILE", "write the top and side views as SVG to FILE");
-  args.option("pose", "FILE", "robot pose to draw over the scene (needs the robot model)");
+  args.option("pose", "FILE", "robot pose to draw over the scene: 'base X Y Z YAW' and 'joint NAME VALUE' lines");
+  args.option("robot", "FILE", "robot description (YAML naming its URDF)", "robots/atlas_v3.yaml");
   args.option("voxels", "RES", "also voxelise the scene at RES metres and report the counts");
   args.option("ppm", "N", "SVG scale in pixels per metre", "50");
   args.flag("no-labels", "SVG without element names");
@@ -42,11 +96,6 @@ int scene_command(int argc, char** argv) {
   if (args.has("help")) {
     std::cout << "usage: mrmha scene [--scene F] [--svg OUT] [--voxels RES] [options]\n" << args.help();
     return 0;
-  }
-  if (args.has("pose")) {
-    throw UsageError(
-        "option --pose: robot poses are drawn once the robot model is wired in (representations/humanoid); "
-        "run without --pose to draw the scene");
   }
   const double ppm = args.number("ppm");
   if (ppm < 1.0 || ppm > 1000.0) throw UsageError("option --ppm: must be in [1, 1000]");
@@ -105,11 +154,42 @@ int scene_command(int argc, char** argv) {
     std::printf("voxels       %.3f m: %d x %d x %d = %zu, %zu occupied, %zu standable, built in %.3f s\n", resolution,
                 grid.nx(), grid.ny(), grid.nz(), grid.size(), grid.occupied_count(), grid.standable_count(), seconds);
   }
+  // The robot at --pose: its fast-mode capsules in the world, collision and stability.
+  world::SvgOverlay overlay;
+  if (args.has("pose")) {
+    const humanoid::Robot robot = humanoid::load_robot(args.str("robot"));
+    const humanoid::Configuration q = read_pose(args.str("pose"), robot);
+    auto ctx = robot.make_context(&collision);
+    const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, *ctx);
+    for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+      world::OverlayCapsule oc;
+      oc.a = poses[c.link] * c.capsule.a;
+      oc.b = poses[c.link] * c.capsule.b;
+      oc.radius = c.capsule.radius;
+      overlay.capsules.push_back(oc);
+    }
+    humanoid::CollisionQuery check;
+    const auto& d = robot.description();
+    check.world_exempt_links = {d.end_effector(humanoid::Limb::LeftLeg).link,
+                                d.end_effector(humanoid::Limb::RightLeg).link};
+    const bool fast_hit = robot.in_collision(q, *ctx, check);
+    check.mode = humanoid::CollisionMode::Exact;
+    const bool exact_hit = robot.in_collision(q, *ctx, check);
+    const std::vector<std::size_t> feet = {d.limb(humanoid::Limb::LeftLeg).end_effector,
+                                           d.limb(humanoid::Limb::RightLeg).end_effector};
+    const humanoid::StabilityReport st = humanoid::static_stability(robot, q, feet, 0.02, *ctx);
+    std::printf("robot        %s, %zu DOF, base (%.3f, %.3f, %.3f)\n", args.str("robot").c_str(), robot.dof_count() + 6,
+                q.base.translation().x(), q.base.translation().y(), q.base.translation().z());
+    std::printf("collision    fast: %s, exact: %s (feet may touch the world)\n", fast_hit ? "yes" : "no",
+                exact_hit ? "yes" : "no");
+    std::printf("stability    %s on both feet (2 cm margin)\n", st.stable ? "stable" : "not stable");
+  }
+
   if (args.has("svg")) {
     world::SvgOptions o;
     o.pixels_per_metre = ppm;
     o.labels = !args.has("no-labels");
-    world::write_svg(args.str("svg"), scene, {}, o);
+    world::write_svg(args.str("svg"), scene, overlay, o);
     std::printf("svg          %s\n", args.str("svg").c_str());
   }
   return 0;

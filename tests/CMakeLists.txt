@@ -83,3 +83,17 @@ if(TARGET mrmha_cli)
   set_tests_properties(cli.multi_bad_planner PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "unknown planner 'astar' \\(expected wastar, smha or mrmha\\)")
 endif()
+
+if(TARGET mrmha_cli)
+  add_test(NAME cli.scene_pose_svg COMMAND mrmha_cli scene --scene ${CMAKE_SOURCE_DIR}/scenes/industrial.yaml
+                                           --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
+                                           --pose ${CMAKE_SOURCE_DIR}/scenes/atlas_start.pose
+                                           --svg ${CMAKE_CURRENT_BINARY_DIR}/scene_pose.svg)
+  set_tests_properties(cli.scene_pose_svg PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "collision    fast: no, exact: no.*stability    stable")
+  add_test(NAME cli.scene_bad_pose COMMAND mrmha_cli scene --scene ${CMAKE_SOURCE_DIR}/scenes/industrial.yaml
+                                           --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
+                                           --pose ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad.pose)
+  set_tests_properties(cli.scene_bad_pose PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "bad.pose:1: expected 'base X Y Z YAW' with four finite numbers")
+endif()
