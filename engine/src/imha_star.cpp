@@ -64,6 +64,7 @@ void ImhaStar::expand(Search& search, StateId s, const Goal& goal, SearchResult&
     if (g_new >= r.g || *hv == detail::kInfinity) continue;
     r.g = g_new;
     r.bp = s;
+    r.bp_cost = e.cost;
     if ((r.flags & detail::kGoal) != 0 && g_new < search.goal_g) {
       search.goal_g = g_new;
       search.goal = e.to;
@@ -137,8 +138,10 @@ SearchResult ImhaStar::solve(const Problem& problem, const Termination& terminat
   result.status = status;
   if (status == SearchStatus::Solved) {
     Search& w = searches_[winner];
-    detail::build_path(
-        graph_, *ctx_, problem.start, w.goal, [&w](StateId s) { return w.nodes.at(s).bp; }, result);
+    detail::build_path(problem.start, w.goal, graph_.state_capacity(), [&w](StateId s) {
+      const detail::NodeRecord& r = w.nodes.at(s);
+      return detail::PathLink{r.bp, r.bp_cost};
+    }, result);
   } else {
     result.message = detail::stop_message(status, result.expansions);
   }

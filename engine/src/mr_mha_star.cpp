@@ -171,6 +171,7 @@ void MrMhaStar::expand(StateId s, std::size_t q, const Goal& goal, SearchResult&
     if (g_new >= r.g) continue;
     r.g = g_new;
     r.bp = s;
+    r.bp_cost = e.cost;
     if ((r.flags & detail::kGoal) != 0 && g_new < best_goal_g_) {
       best_goal_g_ = g_new;
       best_goal_ = e.to;
@@ -299,8 +300,10 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
   result.expansions = expansions_;
   result.status = status;
   if (status == SearchStatus::Solved) {
-    detail::build_path(
-        graph_, *ctx_, problem.start, best_goal_, [this](StateId s) { return nodes_.at(s).bp; }, result);
+    detail::build_path(problem.start, best_goal_, graph_.state_capacity(), [this](StateId s) {
+      const detail::NodeRecord& r = nodes_.at(s);
+      return detail::PathLink{r.bp, r.bp_cost};
+    }, result);
   } else {
     result.message = detail::stop_message(status, expansions_);
   }

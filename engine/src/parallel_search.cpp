@@ -42,6 +42,7 @@ constexpr std::size_t kStripes = 1024;
 /// written under the state's stripe lock before the state enters any queue.
 struct PNode {
   std::atomic<double> g{kInfinity};
+  double bp_cost = 0.0;  // cost of the edge bp -> this state, under the stripe lock
   StateId bp;
   std::uint32_t stamp = 0;
   std::atomic<std::uint8_t> flags{0};
@@ -397,6 +398,7 @@ struct ParallelSearch::Impl {
       if (g_new >= r.g.load(std::memory_order_relaxed)) continue;
       r.g.store(g_new, std::memory_order_release);
       r.bp = w.s;
+      r.bp_cost = e.cost;
       improved.push_back(Improved{e.to, g_new, rep2});
     }
     const double dt = seconds_since(t0);
@@ -574,9 +576,10 @@ SearchResult ParallelSearch::solve(const Problem& problem, const Termination& te
   result.expansions = m.expansions;
   result.peak_concurrency = m.peak;
   if (m.status == SearchStatus::Solved) {
-    GraphContext& ctx = m.local_context();
-    build_path(
-        graph, ctx, problem.start, m.best_goal, [&m](StateId s) { return m.nodes.node(s).bp; }, result);
+    build_path(problem.start, m.best_goal, graph.state_capacity(), [&m](StateId s) {
+      const PNode& r = m.nodes.node(s);
+      return PathLink{r.bp, r.bp_cost};
+    }, result);
   } else {
     result.message = stop_message(m.status, m.expansions);
   }

@@ -3,38 +3,26 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "mrmha/engine/planners/node_table.h"
-
 namespace mrmha::detail {
 
-void build_path(const Graph& graph, GraphContext& ctx, StateId start, StateId goal,
-                const std::function<StateId(StateId)>& parent, SearchResult& result) {
+void build_path(StateId start, StateId goal, std::size_t state_bound,
+                const std::function<PathLink(StateId)>& link, SearchResult& result) {
   result.path.clear();
   result.edge_costs.clear();
-  for (StateId s = goal; s.valid(); s = parent(s)) {
+  StateId s = goal;
+  while (s.valid()) {
     result.path.push_back(s);
-    if (result.path.size() > graph.state_capacity() + 1)
-      throw std::logic_error("build_path: back pointers form a cycle");
+    if (result.path.size() > state_bound + 1) throw std::logic_error("build_path: back pointers form a cycle");
+    const PathLink l = link(s);
+    if (l.parent.valid()) result.edge_costs.push_back(l.cost);
+    s = l.parent;
   }
   std::reverse(result.path.begin(), result.path.end());
+  std::reverse(result.edge_costs.begin(), result.edge_costs.end());
   if (result.path.empty() || result.path.front() != start)
     throw std::logic_error("build_path: back pointers do not lead to the start");
-  std::vector<Edge> succ;
   double total = 0.0;
-  for (std::size_t i = 0; i + 1 < result.path.size(); ++i) {
-    succ.clear();
-    graph.successors(result.path[i], ctx, succ);
-    double best = kInfinity;
-    for (const Edge& e : succ) {
-      if (e.to == result.path[i + 1]) best = std::min(best, e.cost);
-    }
-    if (best == kInfinity) {
-      throw std::logic_error("build_path: no edge " + graph.describe(result.path[i]) + " -> " +
-                             graph.describe(result.path[i + 1]));
-    }
-    result.edge_costs.push_back(best);
-    total += best;
-  }
+  for (const double c : result.edge_costs) total += c;
   result.cost = total;
 }
 

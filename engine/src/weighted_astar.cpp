@@ -122,6 +122,7 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
       if (*hv == detail::kInfinity) continue;
       r.g = g_new;
       r.bp = s;
+      r.bp_cost = e.cost;
       open_.push_or_update(e.to, SearchKey{g_new + w * *hv, *hv});
       ++stats.insertions;
     }
@@ -133,8 +134,10 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
   result.generated = generated;
   result.status = status;
   if (status == SearchStatus::Solved) {
-    detail::build_path(
-        graph_, *ctx_, problem.start, found, [this](StateId s) { return nodes_.at(s).bp; }, result);
+    detail::build_path(problem.start, found, graph_.state_capacity(), [this](StateId s) {
+      const detail::NodeRecord& r = nodes_.at(s);
+      return detail::PathLink{r.bp, r.bp_cost};
+    }, result);
   } else {
     result.message = detail::stop_message(status, expansions);
   }

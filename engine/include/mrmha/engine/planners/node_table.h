@@ -27,6 +27,7 @@ enum NodeFlags : std::uint8_t {
 
 struct NodeRecord {
   double g = kInfinity;
+  double bp_cost = 0.0;  // cost of the edge bp -> this state
   StateId bp;
   std::uint32_t stamp = 0;
   std::uint8_t flags = 0;
@@ -61,7 +62,7 @@ class NodeTable {
     if (i >= nodes_.size()) grow(std::max<std::size_t>({i + 1, nodes_.size() * 2, 1024}));
     NodeRecord& r = nodes_[i];
     fresh = r.stamp != stamp_;
-    if (fresh) r = NodeRecord{kInfinity, StateId::invalid(), stamp_, 0, 0, 0};
+    if (fresh) r = NodeRecord{kInfinity, 0.0, StateId::invalid(), stamp_, 0, 0, 0};
     return r;
   }
 
