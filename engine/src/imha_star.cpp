@@ -138,10 +138,13 @@ SearchResult ImhaStar::solve(const Problem& problem, const Termination& terminat
   result.status = status;
   if (status == SearchStatus::Solved) {
     Search& w = searches_[winner];
-    detail::build_path(problem.start, w.goal, graph_.state_capacity(), [&w](StateId s) {
-      const detail::NodeRecord& r = w.nodes.at(s);
-      return detail::PathLink{r.bp, r.bp_cost};
-    }, result);
+    detail::build_path(
+        problem.start, w.goal, graph_.state_capacity(),
+        [&w](StateId s) {
+          const detail::NodeRecord& r = w.nodes.at(s);
+          return detail::PathLink{r.bp, r.bp_cost};
+        },
+        result);
   } else {
     result.message = detail::stop_message(status, result.expansions);
   }

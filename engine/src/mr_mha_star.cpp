@@ -300,10 +300,13 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
   result.expansions = expansions_;
   result.status = status;
   if (status == SearchStatus::Solved) {
-    detail::build_path(problem.start, best_goal_, graph_.state_capacity(), [this](StateId s) {
-      const detail::NodeRecord& r = nodes_.at(s);
-      return detail::PathLink{r.bp, r.bp_cost};
-    }, result);
+    detail::build_path(
+        problem.start, best_goal_, graph_.state_capacity(),
+        [this](StateId s) {
+          const detail::NodeRecord& r = nodes_.at(s);
+          return detail::PathLink{r.bp, r.bp_cost};
+        },
+        result);
   } else {
     result.message = detail::stop_message(status, expansions_);
   }

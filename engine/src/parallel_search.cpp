@@ -576,10 +576,13 @@ SearchResult ParallelSearch::solve(const Problem& problem, const Termination& te
   result.expansions = m.expansions;
   result.peak_concurrency = m.peak;
   if (m.status == SearchStatus::Solved) {
-    build_path(problem.start, m.best_goal, graph.state_capacity(), [&m](StateId s) {
-      const PNode& r = m.nodes.node(s);
-      return PathLink{r.bp, r.bp_cost};
-    }, result);
+    build_path(
+        problem.start, m.best_goal, graph.state_capacity(),
+        [&m](StateId s) {
+          const PNode& r = m.nodes.node(s);
+          return PathLink{r.bp, r.bp_cost};
+        },
+        result);
   } else {
     result.message = stop_message(m.status, m.expansions);
   }

@@ -5,8 +5,8 @@
 
 namespace mrmha::detail {
 
-void build_path(StateId start, StateId goal, std::size_t state_bound,
-                const std::function<PathLink(StateId)>& link, SearchResult& result) {
+void build_path(StateId start, StateId goal, std::size_t state_bound, const std::function<PathLink(StateId)>& link,
+                SearchResult& result) {
   result.path.clear();
   result.edge_costs.clear();
   StateId s = goal;

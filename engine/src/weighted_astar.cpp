@@ -134,10 +134,13 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
   result.generated = generated;
   result.status = status;
   if (status == SearchStatus::Solved) {
-    detail::build_path(problem.start, found, graph_.state_capacity(), [this](StateId s) {
-      const detail::NodeRecord& r = nodes_.at(s);
-      return detail::PathLink{r.bp, r.bp_cost};
-    }, result);
+    detail::build_path(
+        problem.start, found, graph_.state_capacity(),
+        [this](StateId s) {
+          const detail::NodeRecord& r = nodes_.at(s);
+          return detail::PathLink{r.bp, r.bp_cost};
+        },
+        result);
   } else {
     result.message = detail::stop_message(status, expansions);
   }

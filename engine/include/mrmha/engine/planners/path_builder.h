@@ -25,7 +25,7 @@ struct PathLink {
 /// `state_bound` bounds the path length (cycle guard). Throws
 /// std::logic_error when the back pointers do not lead from the goal to the
 /// start (a planner bug, never user input).
-void build_path(StateId start, StateId goal, std::size_t state_bound,
-                const std::function<PathLink(StateId)>& link, SearchResult& result);
+void build_path(StateId start, StateId goal, std::size_t state_bound, const std::function<PathLink(StateId)>& link,
+                SearchResult& result);
 
 }  // namespace mrmha::detail
