@@ -188,7 +188,7 @@ void MrMhaStar::expand(StateId s, std::size_t q, const Goal& goal, SearchResult&
       if (hj == detail::kInfinity) continue;
       const double kj = g_new + w1 * hj;
       if (kj > w2 * k0) continue;
-      if (!policy_->accepts(j, q, beliefs_, rep2 != rep)) {
+      if (!policy_->accepts(j, q, beliefs_, rep2 != rep, heaps_[j].empty())) {
         ++result.queues[j].skipped_by_sharing;
         continue;
       }
@@ -283,6 +283,11 @@ SearchResult MrMhaStar::solve(const Problem& problem, const Termination& termina
     const double anchor_min = heaps_[0].top().key.primary;
     std::size_t q = 0;
     if (picked != 0 && heaps_[picked].top().key.primary <= options_.w2 * anchor_min) q = picked;
+    // A picked queue whose best key fails the w2 test made no progress this
+    // turn: a failure for its belief (otherwise a queue stuck above the bound
+    // keeps a high belief forever and, with Sharing-on-Demand, refuses the
+    // anchor's states that would free it).
+    if (picked != 0 && q == 0) beliefs_[picked].update(0.0, options_.dts.window);
     if (best_goal_g_ <= heaps_[q].top().key.primary) {
       status = SearchStatus::Solved;
       break;

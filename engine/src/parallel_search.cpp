@@ -309,6 +309,7 @@ struct ParallelSearch::Impl {
         take_locked(q, w);
         return true;
       }
+      beliefs[q].update(0.0, spec.dts.window);  // failed the w2 test: no progress (as in the serial planner)
     }
     if (best_goal_g <= m0) {
       finish_locked(SearchStatus::Solved);
@@ -428,7 +429,7 @@ struct ParallelSearch::Impl {
         if (hj == kInfinity) continue;
         const double kj = imp.g + spec.w1 * hj;
         if (kj > spec.w2 * k0) continue;
-        if (spec.policy != nullptr && !spec.policy->accepts(j, w.queue, beliefs, imp.rep != w.rep)) {
+        if (spec.policy != nullptr && !spec.policy->accepts(j, w.queue, beliefs, imp.rep != w.rep, heaps[j].empty())) {
           ++res.queues[j].skipped_by_sharing;
           continue;
         }

@@ -270,15 +270,17 @@ TEST(SharingPolicy, AcceptanceRules) {
   AlwaysShare always;
   NeverShare never;
   ShareOnDemand sod(0.5);
-  EXPECT_TRUE(always.accepts(1, 2, beliefs, false));
-  EXPECT_FALSE(never.accepts(1, 2, beliefs, false));
-  EXPECT_TRUE(never.accepts(1, 1, beliefs, false));
-  EXPECT_FALSE(never.accepts(1, 0, beliefs, false));  // anchor expansions are "another queue" too
-  EXPECT_TRUE(never.accepts(1, 2, beliefs, true));    // hand-offs between representations are not sharing
-  EXPECT_FALSE(sod.accepts(1, 2, beliefs, false));    // queue 1 progresses (mean 0.9): refuses
-  EXPECT_FALSE(sod.accepts(1, 2, beliefs, true));     // ... hand-offs too, as in Fig. 2.8
-  EXPECT_TRUE(sod.accepts(2, 1, beliefs, false));     // queue 2 stalls (mean 0.1): accepts
-  EXPECT_TRUE(sod.accepts(1, 1, beliefs, false));     // its own successors always
+  EXPECT_TRUE(always.accepts(1, 2, beliefs, false, false));
+  EXPECT_FALSE(never.accepts(1, 2, beliefs, false, false));
+  EXPECT_TRUE(never.accepts(1, 1, beliefs, false, false));
+  EXPECT_FALSE(never.accepts(1, 0, beliefs, false, false));  // anchor expansions are "another queue" too
+  EXPECT_TRUE(never.accepts(1, 2, beliefs, true, false));    // hand-offs between representations are not sharing
+  EXPECT_FALSE(sod.accepts(1, 2, beliefs, false, false));    // queue 1 progresses (mean 0.9): refuses
+  EXPECT_FALSE(sod.accepts(1, 2, beliefs, true, false));     // ... hand-offs too, as in Fig. 2.8
+  EXPECT_TRUE(sod.accepts(2, 1, beliefs, false, false));     // queue 2 stalls (mean 0.1): accepts
+  EXPECT_TRUE(sod.accepts(1, 1, beliefs, false, false));     // its own successors always
+  EXPECT_TRUE(sod.accepts(1, 2, beliefs, false, true));      // an empty queue accepts: it cannot progress alone
+  EXPECT_FALSE(never.accepts(1, 2, beliefs, false, true));   // never means never
 }
 
 }  // namespace

@@ -32,7 +32,9 @@
 //    is asked only when s and s' share a representation: a transition hands
 //    s' to its own representation's queues, see sharing_policy.h).
 //  * The expansion reward of queue i (1 when the expanded state's h_i beats
-//    the best h_i expanded from queue i so far) updates queue i's DTS belief.
+//    the best h_i expanded from queue i so far) updates queue i's DTS belief;
+//    a turn of queue i whose best key fails the w2 test (the anchor expands
+//    instead) counts as reward 0 for queue i.
 //
 // Guarantees (anchor consistent, costs >= delta > 0, finite graph):
 //  * cost <= w1 * w2 * optimal, for every sharing policy and scheduler;
