@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mrmha/humanoid/robot_error.h"
+#include "mrmha/humanoid/yaml_reader.h"
 
 namespace mrmha::humanoid {
 
@@ -33,90 +34,14 @@ std::optional<std::size_t> RobotDescription::find_end_effector(std::string_view 
 
 namespace {
 
-/// Reading helpers that turn every problem into "FILE:LINE: what".
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
-    const YAML::Mark m = at.Mark();
-    throw RobotError(file_, m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0, what);
-  }
-
-  void expect_map(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsMap()) fail(n, what + " must be a mapping");
-  }
-
-  /// Refuses keys not in `allowed` (typos must not pass silently).
-  void only_keys(const YAML::Node& n, std::initializer_list<std::string_view> allowed, const std::string& what) const {
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = scalar(it->first, what + " key");
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string list;
-        for (const std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(it->first, what + ": unknown key '" + key + "' (allowed: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const char* key, const std::string& what) const {
-    const YAML::Node n = map[key];
-    if (!n) fail(map, what + ": '" + key + "' is missing");
-    return n;
-  }
-
-  std::string scalar(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + " must be a single value");
-    return n.Scalar();
-  }
-
-  double number(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, what + " must be a number");
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, what + " must be finite");
-      return v;
-    } catch (const YAML::BadConversion&) {
-      fail(n, what + " must be a number, not '" + n.Scalar() + "'");
-    }
-  }
-
-  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, what + " must be a list of 3 numbers");
-    return {number(n[0], what), number(n[1], what), number(n[2], what)};
-  }
-
-  std::vector<std::string> names(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence()) fail(n, what + " must be a list");
-    std::vector<std::string> out;
-    for (const YAML::Node& e : n) out.push_back(scalar(e, what + " entry"));
-    return out;
-  }
-
-  [[nodiscard]] const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
+using Reader = detail::YamlReader<RobotError>;
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw RobotError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, "invalid YAML: " + e.msg);
-  }
+  return detail::parse_yaml<RobotError>(text, file);
 }
 
 std::string read_file(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw RobotError(file, 0, std::filesystem::exists(file, ec) ? "not a regular file" : "robot description not found");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw RobotError(file, 0, "cannot open robot description");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return detail::read_text_file<RobotError>(file, "robot description");
 }
 
 std::filesystem::path urdf_of(const YAML::Node& root, const Reader& r, const std::filesystem::path& file) {
