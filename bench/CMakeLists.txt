@@ -16,3 +16,11 @@ add_executable(bench_parallel parallel_bench.cpp)
 target_link_libraries(bench_parallel PRIVATE mrmha::mrmha benchmark::benchmark mrmha_warnings)
 target_compile_definitions(bench_parallel PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
 include(${CMAKE_CURRENT_SOURCE_DIR}/robot_bench.cmake OPTIONAL)
+
+# The footstep experiment (thesis Fig. 2.11): a plain program, not Google
+# Benchmark (a scenario harness: seeded random starts, every planner, a table).
+# It shares the command-line parser and JSON writer of the mrmha tool.
+add_executable(bench_footsteps footstep_experiment.cpp ${PROJECT_SOURCE_DIR}/apps/cli_args.cpp)
+target_include_directories(bench_footsteps PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(bench_footsteps PRIVATE mrmha::mrmha mrmha_warnings)
+target_compile_definitions(bench_footsteps PRIVATE MRMHA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -24,3 +24,4 @@ target_include_directories(mrmha_representations PUBLIC
 # --- world (scenes, FCL collision world) and humanoid (URDF robot): see their .cmake files ---
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/world.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/footstep/footstep.cmake)

@@ -49,7 +49,7 @@ end_effectors:
 
 # Standing: knees bent a little, each hip rolled out by 0.1 rad (the thigh
 # meshes overlap by 4 mm when the legs are parallel, and their capsules need
-# about 0.1 rad to part), feet flat, arms down beside the body.
+# about 0.1 rad to part), feet flat, arms in the walking posture below.
 nominal_joints:
   l_leg_hpx: 0.1
   l_leg_akx: -0.1
@@ -61,8 +61,17 @@ nominal_joints:
   r_leg_hpy: -0.3
   r_leg_kny: 0.6
   r_leg_aky: -0.3
-  l_arm_shx: -1.3
-  r_arm_shx: 1.3
+  # Arms close to the body, elbows bent and forearms forward (the walking
+  # posture): the widest point is the shoulders (0.77 m across the capsules),
+  # so the robot fits between the handrails of 1 m stairs.
+  l_arm_shx: -1.5
+  r_arm_shx: 1.5
+  l_arm_shy: -0.3
+  r_arm_shy: -0.3
+  l_arm_ely: 1.57
+  r_arm_ely: 1.57
+  l_arm_elx: 0.5
+  r_arm_elx: -0.5
 
 collision:
   max_capsules_per_mesh: 3

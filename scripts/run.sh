@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build the mrmha tool (Release) and run
-# the grid benchmark on the Moving AI map brc202d over all 2519 problems of its
-# scenario with A*, printing the summary (solved, worst cost ratio against the
-# benchmark's optimal lengths, proven bound, expansions per second).
+# The main job: install what is missing, build the mrmha tool (Release) and plan
+# footsteps on the default scene, scenes/industrial.yaml, for the default robot
+# (Atlas v3): from the start (10, 4) on the ground to goal1 on platform_a (up
+# stairs_a) and to goal2 on platform_b (up stairs_b), with MR-MHA* on 2 threads.
+# Prints each plan (steps, cost, proven bound, statistics) and writes
+# build/plan_goal1.svg / .json and build/plan_goal2.svg / .json.
 #
-# Usage: bash scripts/run.sh [extra options of `mrmha grid`]
+# Usage: bash scripts/run.sh [extra options of `mrmha plan`]
+#        bash scripts/run.sh grid [extra options of `mrmha grid`]   the Moving AI benchmark:
+#            A* over all 2519 problems of brc202d, checked against the optimal lengths
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
@@ -12,4 +16,15 @@ JOBS=${JOBS:-$(nproc)}
 bash scripts/setup.sh
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/release -j"$JOBS" --target mrmha_cli >/dev/null
-exec build/release/apps/mrmha grid --map data/movingai/brc202d.map --scen data/movingai/brc202d.map.scen --quiet "$@"
+if [[ ${1:-} == grid ]]; then
+  shift
+  exec build/release/apps/mrmha grid --map data/movingai/brc202d.map --scen data/movingai/brc202d.map.scen --quiet "$@"
+fi
+status=0
+for goal in goal1 goal2; do
+  echo "== footsteps to $goal =="
+  build/release/apps/mrmha plan --scene scenes/industrial.yaml --goal "$goal" --start 10,4,0 --threads 2 \
+    --svg "build/plan_$goal.svg" --json "build/plan_$goal.json" "$@" || status=$?
+  echo
+done
+exit "$status"

@@ -61,6 +61,7 @@ add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bound
 # World and robot tests: see their .cmake files.
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/world_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/footstep/footstep_tests.cmake)
 
 # The command-line tool: exit codes and messages users see.
 if(TARGET mrmha_cli)
@@ -82,6 +83,24 @@ if(TARGET mrmha_cli)
   add_test(NAME cli.multi_bad_planner COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --planner astar)
   set_tests_properties(cli.multi_bad_planner PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "unknown planner 'astar' \\(expected wastar, smha or mrmha\\)")
+  set(_stairs ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml)
+  set(_atlas --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml)
+  add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
+                                        --quiet)
+  set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "status       solved\n")
+  add_test(NAME cli.plan_unknown_goal COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal roof --start 1.5,2.5,0)
+  set_tests_properties(cli.plan_unknown_goal PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "has no goal 'roof' \\(goals: upstairs, floor\\)")
+  # Facing the crate (x 1.6..2.4, y 0.8..1.6) from 15 cm away: the feet stand on the ground, the body hits the
+  # crate. (Feet inside the crate stand on no surface: start_unsupported.)
+  add_test(NAME cli.plan_start_in_collision COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs
+                                                    --start 1.45,1.2,0)
+  set_tests_properties(cli.plan_start_in_collision PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "status       start_in_collision\n")
+  add_test(NAME cli.plan_start_unsupported COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs
+                                                   --start -5,2.5,0)
+  set_tests_properties(cli.plan_start_unsupported PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "status       start_unsupported\n")
 endif()
 
 if(TARGET mrmha_cli)

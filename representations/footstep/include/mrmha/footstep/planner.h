@@ -1,0 +1,115 @@
+#pragma once
+// FootstepPlanner: footstep planning on a scene for a robot with weighted A*
+// or MR-MHA* (the bipedal representation alone; thesis Fig. 2.11), the entry
+// point of `mrmha plan` and of the footstep experiment.
+//
+// A goal is a named goal of the scene (world::Goal): reached when the point
+// midway between the soles is within tolerance_xy of the goal's position, both
+// feet stand within kGoalHeightTolerance of its height, and both headings are
+// within tolerance_yaw of its yaw. The goal's fields (heuristics.h) are built
+// on the first plan to it and kept for later plans.
+//
+// Each plan starts from an empty state registry (FootstepGraph::clear_states):
+// ids of an earlier plan's states are invalid after the next plan.
+//
+// Threads: one FootstepPlanner per thread of the caller; inside a plan the
+// search uses `threads` workers (edge-level and queue-level parallelism).
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrmha/engine/planners/mr_mha_star.h"
+#include "mrmha/engine/search_result.h"
+#include "mrmha/footstep/footstep_graph.h"
+#include "mrmha/footstep/heuristics.h"
+
+namespace mrmha::footstep {
+
+inline constexpr double kGoalHeightTolerance = 0.05;
+
+enum class PlannerKind { WeightedAStar, MrMha };
+[[nodiscard]] const char* to_string(PlannerKind k) noexcept;
+/// "wastar" or "mrmha"; throws std::invalid_argument otherwise.
+[[nodiscard]] PlannerKind parse_planner_kind(const std::string& s);
+
+struct PlanRequest {
+  std::string goal;         // name of a goal of the scene
+  double x = 0.0, y = 0.0;  // where the robot stands (midway between its feet), facing yaw
+  double z = 0.0;           // height hint: the feet go onto the highest surface within +-0.3 of it
+  double yaw = 0.0;
+  PlannerKind planner = PlannerKind::MrMha;
+  SharingMode sharing = SharingMode::Always;
+  QueueScheduler scheduler = QueueScheduler::RoundRobin;
+  double w = 2.0;   // weighted A*
+  double w1 = 2.0;  // MR-MHA*
+  double w2 = 2.0;
+  int threads = 1;
+  /// Inadmissible heuristics of MR-MHA*, in queue order (default: walk,
+  /// stairs, and ladder when the scene has a ladder).
+  std::vector<FootHeuristicKind> inadmissible;
+  std::uint64_t max_expansions = 200000;
+  double time_limit = 60.0;        // seconds
+  bool record_expansions = false;  // keep the expanded states (for drawings)
+};
+
+enum class PlanStatus {
+  Solved,
+  NoSolution,        // the goal cannot be reached from the start (search exhausted, or no route in the anchor field)
+  StartUnsupported,  // a start sole is not fully on one horizontal surface
+  StartInCollision,  // the start stance hits the world
+  Timeout,
+  ExpansionLimit,
+  Cancelled,
+};
+[[nodiscard]] const char* to_string(PlanStatus s) noexcept;
+
+struct PlannedStep {
+  Foot foot = Foot::Left;  // the foot that moved onto `pose`
+  FootPose pose;
+  FootPose from;
+  std::string surface;     // SupportSurface::name of `pose`
+  double cost = 0.0;       // of this step
+  bool executable = true;  // by the walking controller: flat (no height change, off stairs); else tracking is needed
+};
+
+struct PlanReport {
+  PlanStatus status = PlanStatus::NoSolution;
+  std::string message;
+  std::string planner;  // "wastar" / "mrmha (sharing on_demand)"
+  FootstepState start;
+  std::vector<PlannedStep> steps;
+  std::vector<FootstepState> states;  // start ... goal
+  double cost = 0.0;
+  double bound = 0.0;                   // proven suboptimality factor
+  double start_h = 0.0;                 // anchor heuristic at the start
+  double field_seconds = 0.0;           // building the goal's fields (0 when cached)
+  double plan_seconds = 0.0;            // the search
+  SearchResult search;                  // statistics
+  std::vector<FootPose> expanded_feet;  // moving foot of each expanded state (record_expansions)
+};
+
+class FootstepPlanner {
+ public:
+  FootstepPlanner(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
+                  FootstepParams params = {}, FieldOptions fields = {});
+  /// Plans; throws std::invalid_argument for an unknown goal name or bad options.
+  [[nodiscard]] PlanReport plan(const PlanRequest& request);
+
+  [[nodiscard]] FootstepGraph& graph() noexcept { return *graph_; }
+  [[nodiscard]] const FootstepGraph& graph() const noexcept { return *graph_; }
+  /// The fields of a goal (built on first use).
+  [[nodiscard]] const GoalFields& fields(const std::string& goal);
+  /// Whether a state satisfies the goal.
+  [[nodiscard]] bool at_goal(const FootstepState& st, const world::Goal& goal) const;
+
+ private:
+  std::unique_ptr<FootstepGraph> graph_;
+  FieldOptions field_options_;
+  std::map<std::string, GoalFields> fields_;
+};
+
+}  // namespace mrmha::footstep

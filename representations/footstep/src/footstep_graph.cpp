@@ -1,0 +1,547 @@
+#include "mrmha/footstep/footstep_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "mrmha/humanoid/robot.h"
+#include "mrmha/humanoid/stability.h"
+
+namespace mrmha::footstep {
+
+const char* to_string(StepCheck c) noexcept {
+  switch (c) {
+    case StepCheck::Ok: return "ok";
+    case StepCheck::Unsupported: return "sole not fully on one horizontal surface";
+    case StepCheck::TooLong: return "step longer than max_length";
+    case StepCheck::TooNarrow: return "step narrower than min_width";
+    case StepCheck::TooWide: return "step wider than max_width";
+    case StepCheck::TooMuchRotation: return "step turns more than max_rotation";
+    case StepCheck::TooMuchToeIn: return "feet turned towards each other more than max_toe_in";
+    case StepCheck::TooHigh: return "step up higher than max_step_up";
+    case StepCheck::TooLow: return "step down deeper than max_step_down";
+    case StepCheck::FeetOverlap: return "soles closer than foot_gap";
+    case StepCheck::LegCollision: return "leg in collision";
+    case StepCheck::BodyCollision: return "body in collision";
+    case StepCheck::SwingCollision: return "swing foot in collision";
+  }
+  return "?";
+}
+
+namespace {
+
+class FootstepContext final : public GraphContext {
+ public:
+  explicit FootstepContext(std::unique_ptr<world::WorldQueryContext> w) : world(std::move(w)) {}
+  std::unique_ptr<world::WorldQueryContext> world;
+};
+
+/// Signed area test helpers for convex polygons (counter-clockwise).
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+bool inside_convex(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    if (cross(poly[(i + 1) % poly.size()] - poly[i], p - poly[i]) < 0.0) return false;
+  }
+  return true;
+}
+
+bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    const Eigen::Vector2d& d) {
+  const double d1 = cross(b - a, c - a);
+  const double d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c);
+  const double d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+}  // namespace
+
+namespace {
+
+/// Distance between two convex polygons (0 when they intersect).
+double polygon_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  for (const auto& p : a)
+    if (inside_convex(b, p)) return 0.0;
+  for (const auto& p : b)
+    if (inside_convex(a, p)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Eigen::Vector2d& a0 = a[i];
+    const Eigen::Vector2d& a1 = a[(i + 1) % a.size()];
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Eigen::Vector2d& b0 = b[j];
+      const Eigen::Vector2d& b1 = b[(j + 1) % b.size()];
+      if (segments_cross(a0, a1, b0, b1)) return 0.0;
+      best = std::min({best, point_segment_distance(a0, b0, b1), point_segment_distance(b0, a0, a1)});
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::size_t FootstepGraph::PackedHash::operator()(const Packed& p) const noexcept {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](std::uint64_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6U) + (h >> 2U); };
+  mix(static_cast<std::uint32_t>(p.lx));
+  mix(static_cast<std::uint32_t>(p.ly));
+  mix(static_cast<std::uint32_t>(p.rx));
+  mix(static_cast<std::uint32_t>(p.ry));
+  mix((static_cast<std::uint64_t>(static_cast<std::uint16_t>(p.lth)) << 16U) | static_cast<std::uint16_t>(p.rth));
+  mix((static_cast<std::uint64_t>(p.ls) << 24U) | (static_cast<std::uint64_t>(p.rs) << 8U) | p.next);
+  return static_cast<std::size_t>(h);
+}
+
+namespace {
+
+BodyVolumes measure_volumes(const humanoid::Robot& robot) {
+  using humanoid::Limb;
+  const humanoid::RobotDescription& d = robot.description();
+  auto ctx = robot.make_context();
+  const humanoid::Configuration q = robot.nominal_configuration();
+  const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(q, *ctx);
+  const Eigen::Isometry3d left = robot.end_effector_pose(poses, d.limb(Limb::LeftLeg).end_effector);
+  const Eigen::Isometry3d right = robot.end_effector_pose(poses, d.limb(Limb::RightLeg).end_effector);
+  BodyVolumes v;
+  v.sole = d.end_effector(Limb::LeftLeg).contact_polygon;
+  v.sole_min = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  v.sole_max = -v.sole_min;
+  for (const Eigen::Vector2d& c : v.sole) {
+    v.sole_min = v.sole_min.cwiseMin(c);
+    v.sole_max = v.sole_max.cwiseMax(c);
+  }
+  v.nominal_width = std::abs((right.inverse() * left).translation().y());
+  const double sole_z = std::min(left.translation().z(), right.translation().z());
+  // Lower legs: the knee joint's child link and everything below it, on both legs.
+  const auto& model = robot.model();
+  std::vector<bool> lower(model.links().size(), false);
+  double knee_z = sole_z + 0.5;
+  for (const Limb leg : {Limb::LeftLeg, Limb::RightLeg}) {
+    const auto& joints = d.limb(leg).joints;
+    if (joints.size() < 4) continue;
+    const std::size_t knee_link = model.joints()[joints[3]].child_link;
+    knee_z = std::min(knee_z, poses[knee_link].translation().z());
+    std::vector<std::size_t> todo{knee_link};
+    while (!todo.empty()) {
+      const std::size_t l = todo.back();
+      todo.pop_back();
+      lower[l] = true;
+      for (const std::size_t c : model.links()[l].child_links) todo.push_back(c);
+    }
+  }
+  v.knee_height = knee_z - sole_z;
+  // Body box: every capsule of the other links, in the mid-sole frame (yaw of the base).
+  const Eigen::Vector3d mid(0.5 * (left.translation().x() + right.translation().x()),
+                            0.5 * (left.translation().y() + right.translation().y()), sole_z);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+    if (lower[c.link]) continue;
+    for (const Eigen::Vector3d& p : {c.capsule.a, c.capsule.b}) {
+      const Eigen::Vector3d w = poses[c.link] * p - mid;
+      lo = lo.cwiseMin(w - Eigen::Vector3d::Constant(c.capsule.radius));
+      hi = hi.cwiseMax(w + Eigen::Vector3d::Constant(c.capsule.radius));
+    }
+  }
+  constexpr double kMargin = 0.03;  // the body sways between stances; the lifted poses are checked exactly
+  v.body_min = lo - Eigen::Vector3d::Constant(kMargin);
+  v.body_max = hi + Eigen::Vector3d::Constant(kMargin);
+  v.body_min.z() = std::max(v.body_min.z(), v.knee_height);
+  return v;
+}
+
+}  // namespace
+
+FootstepGraph::FootstepGraph(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
+                             FootstepParams params)
+    : scene_(scene),
+      world_(std::make_unique<world::CollisionWorld>(scene)),
+      surfaces_(scene),
+      robot_(robot),
+      steps_(std::move(steps)),
+      params_(params),
+      volumes_(measure_volumes(robot)) {
+  steps_.validate();
+  if (!std::isfinite(params_.resolution) || params_.resolution <= 0.0 || params_.resolution > 0.2)
+    throw std::invalid_argument("FootstepParams: resolution must be in (0, 0.2] m");
+  if (params_.headings < 4 || params_.headings > 360 || params_.headings % 4 != 0)
+    throw std::invalid_argument("FootstepParams: headings must be a multiple of 4 in [4, 360]");
+  if (surfaces_.surfaces().size() > UINT16_MAX) throw std::invalid_argument("FootstepGraph: too many support surfaces");
+  for (const auto& s : surfaces_.surfaces()) surface_heights_.push_back(s.height);
+}
+
+FootstepGraph::~FootstepGraph() = default;
+
+world::WorldQueryContext& FootstepGraph::world_context(GraphContext& ctx) {
+  return *static_cast<FootstepContext&>(ctx).world;
+}
+
+std::unique_ptr<GraphContext> FootstepGraph::make_context() const {
+  return std::make_unique<FootstepContext>(world_->make_context());
+}
+
+FootPose FootstepGraph::unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const {
+  FootPose p;
+  p.x = ix * params_.resolution;
+  p.y = iy * params_.resolution;
+  p.yaw = wrap_angle(th * 2.0 * std::numbers::pi / params_.headings);
+  p.z = surface_heights_.at(surface);
+  return p;
+}
+
+FootstepState FootstepGraph::state(StateId s) const {
+  Packed p;
+  {
+    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
+    if (!s.valid() || s.value() >= states_.size()) throw std::out_of_range("FootstepGraph::state: unknown state");
+    p = states_[s.value()];
+  }
+  FootstepState st;
+  st.left = unpack(p.lx, p.ly, p.lth, p.ls);
+  st.right = unpack(p.rx, p.ry, p.rth, p.rs);
+  st.left_surface = p.ls;
+  st.right_surface = p.rs;
+  st.next = p.next == 0 ? Foot::Left : Foot::Right;
+  return st;
+}
+
+void FootstepGraph::clear_states() {
+  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
+  states_.clear();
+  index_.clear();
+}
+
+std::size_t FootstepGraph::state_count() const {
+  std::shared_lock<std::shared_mutex> lk(registry_mutex_);
+  return states_.size();
+}
+
+std::size_t FootstepGraph::state_capacity() const { return state_count(); }
+
+StateId FootstepGraph::intern_shared(const Packed& p) const {
+  {
+    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
+    const auto it = index_.find(p);
+    if (it != index_.end()) return StateId{it->second};
+  }
+  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
+  const auto [it, inserted] = index_.try_emplace(p, static_cast<std::uint32_t>(states_.size()));
+  if (inserted) {
+    if (states_.size() >= UINT32_MAX - 1) throw std::length_error("FootstepGraph: too many states");
+    states_.push_back(p);
+  }
+  return StateId{it->second};
+}
+
+StateId FootstepGraph::intern(const Packed& p) { return intern_shared(p); }
+
+bool FootstepGraph::is_valid_state(StateId s) const { return s.valid() && s.value() < state_count(); }
+
+std::string FootstepGraph::representation_name(RepresentationId /*r*/) const { return "bipedal"; }
+
+std::string FootstepGraph::describe(StateId s) const {
+  const FootstepState st = state(s);
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(3);
+  o << "L(" << st.left.x << ", " << st.left.y << ", " << st.left.z << ", " << st.left.yaw << ") R(" << st.right.x
+    << ", " << st.right.y << ", " << st.right.z << ", " << st.right.yaw << ") next " << to_string(st.next);
+  return o.str();
+}
+
+std::optional<world::SupportHit> FootstepGraph::support_of(const FootPose& at, double z_min, double z_max) const {
+  const std::vector<Eigen::Vector2d> poly = sole_in_world(at, volumes_.sole);
+  return surfaces_.support(poly, z_min, z_max);
+}
+
+double FootstepGraph::step_cost(const FootPose& from, const FootPose& to) const {
+  const double dz = to.z - from.z;
+  return steps_.costs.step + (to.position() - from.position()).norm() + steps_.costs.up * std::max(0.0, dz) +
+         steps_.costs.down * std::max(0.0, -dz);
+}
+
+namespace {
+
+Eigen::Isometry3d planar_frame(const Eigen::Vector2d& xy, double z, double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(xy.x(), xy.y(), z));
+  t.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return t;
+}
+
+/// A box given by its corners in a frame.
+bool box_hits(const world::CollisionWorld& w, const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo,
+              const Eigen::Vector3d& hi, world::WorldQueryContext& ctx) {
+  const Eigen::Vector3d size = hi - lo;
+  if (size.minCoeff() <= 0.0) return false;
+  Eigen::Isometry3d pose = frame;
+  pose.translate(0.5 * (lo + hi));
+  return w.box_collides(size, pose, ctx);
+}
+
+}  // namespace
+
+bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
+                                  StepCheck& why) const {
+  const BodyVolumes& v = volumes_;
+  const double cc = v.column_clearance;
+  for (const FootPose* f : {&a, &b}) {
+    const Eigen::Vector3d lo(v.sole_min.x() + cc, v.sole_min.y() + cc, cc);
+    const Eigen::Vector3d hi(v.sole_max.x() - cc, v.sole_max.y() - cc, v.knee_height);
+    if (box_hits(*world_, f->transform(), lo, hi, ctx)) {
+      why = StepCheck::LegCollision;
+      return false;
+    }
+  }
+  const Eigen::Vector2d mid = 0.5 * (a.planar() + b.planar());
+  const double yaw = std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw));
+  if (box_hits(*world_, planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
+    why = StepCheck::BodyCollision;
+    return false;
+  }
+  return true;
+}
+
+StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
+                                    world::WorldQueryContext& ctx) const {
+  const StepLimits& lim = steps_.limits;
+  const double c = std::cos(stance.yaw);
+  const double s = std::sin(stance.yaw);
+  const Eigen::Vector2d d = to.planar() - stance.planar();
+  const double dx = c * d.x() + s * d.y();
+  const double dy_left = -s * d.x() + c * d.y();
+  const double side = moving == Foot::Left ? 1.0 : -1.0;
+  const double dy = side * dy_left;
+  const double dth = side * wrap_angle(to.yaw - stance.yaw);
+  constexpr double kEps = 1e-9;
+  if (std::abs(dx) > lim.max_length + kEps) return StepCheck::TooLong;
+  if (dy < lim.min_width - kEps) return StepCheck::TooNarrow;
+  if (dy > lim.max_width + kEps) return StepCheck::TooWide;
+  if (std::abs(dth) > lim.max_rotation + kEps) return StepCheck::TooMuchRotation;
+  if (-dth > lim.max_toe_in + kEps) return StepCheck::TooMuchToeIn;
+  if (to.z - stance.z > lim.max_step_up + kEps) return StepCheck::TooHigh;
+  if (stance.z - to.z > lim.max_step_down + kEps) return StepCheck::TooLow;
+  const auto hit = support_of(to, to.z - 1e-6, to.z + 1e-6);
+  if (!hit || std::abs(hit->height - to.z) > 1e-6) return StepCheck::Unsupported;
+  if (polygon_distance(sole_in_world(to, volumes_.sole), sole_in_world(stance, volumes_.sole)) < lim.foot_gap - kEps)
+    return StepCheck::FeetOverlap;
+  StepCheck why = StepCheck::Ok;
+  if (!volumes_clear(stance, to, ctx, why)) return why;
+  // Swing volume: the rectangle (in the stance heading) around both soles of
+  // the moving foot, from the higher surface + clearance up by the swing height.
+  {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (const FootPose* f : {&from, &to}) {
+      for (const Eigen::Vector2d& p : sole_in_world(*f, volumes_.sole)) {
+        const Eigen::Vector2d q = p - stance.planar();
+        const Eigen::Vector2d local(c * q.x() + s * q.y(), -s * q.x() + c * q.y());
+        lo = lo.cwiseMin(local);
+        hi = hi.cwiseMax(local);
+      }
+    }
+    const double top = std::max(from.z, to.z);
+    const double cc = volumes_.column_clearance;
+    const Eigen::Vector3d blo(lo.x() + cc, lo.y() + cc, top - stance.z + cc);
+    const Eigen::Vector3d bhi(hi.x() - cc, hi.y() - cc, top - stance.z + steps_.swing_height);
+    if (box_hits(*world_, planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx))
+      return StepCheck::SwingCollision;
+  }
+  return StepCheck::Ok;
+}
+
+StepCheck FootstepGraph::check_stance(const FootPose& left, const FootPose& right,
+                                      world::WorldQueryContext& ctx) const {
+  for (const FootPose* f : {&left, &right}) {
+    const auto hit = support_of(*f, f->z - 1e-6, f->z + 1e-6);
+    if (!hit || std::abs(hit->height - f->z) > 1e-6) return StepCheck::Unsupported;
+  }
+  // Widths and turn as if the left foot had just stepped next to the right one.
+  const StepLimits& lim = steps_.limits;
+  const double c = std::cos(right.yaw);
+  const double s = std::sin(right.yaw);
+  const Eigen::Vector2d d = left.planar() - right.planar();
+  const double dx = c * d.x() + s * d.y();
+  const double dy = -s * d.x() + c * d.y();
+  constexpr double kEps = 1e-9;
+  if (std::abs(dx) > lim.max_length + kEps) return StepCheck::TooLong;
+  if (dy < lim.min_width - kEps) return StepCheck::TooNarrow;
+  if (dy > lim.max_width + kEps) return StepCheck::TooWide;
+  if (std::abs(wrap_angle(left.yaw - right.yaw)) > lim.max_rotation + kEps) return StepCheck::TooMuchRotation;
+  if (-wrap_angle(left.yaw - right.yaw) > lim.max_toe_in + kEps) return StepCheck::TooMuchToeIn;
+  if (std::abs(left.z - right.z) > std::max(lim.max_step_up, lim.max_step_down) + kEps) return StepCheck::TooHigh;
+  if (polygon_distance(sole_in_world(left, volumes_.sole), sole_in_world(right, volumes_.sole)) < lim.foot_gap - kEps)
+    return StepCheck::FeetOverlap;
+  StepCheck why = StepCheck::Ok;
+  if (!volumes_clear(left, right, ctx, why)) return why;
+  return StepCheck::Ok;
+}
+
+StartResult FootstepGraph::add_stance(const FootPose& left_in, const FootPose& right_in, Foot next) {
+  StartResult r;
+  const double res = params_.resolution;
+  const double hstep = 2.0 * std::numbers::pi / params_.headings;
+  const auto snap = [&](const FootPose& f, std::int32_t& ix, std::int32_t& iy, std::int16_t& th) {
+    ix = static_cast<std::int32_t>(std::lround(f.x / res));
+    iy = static_cast<std::int32_t>(std::lround(f.y / res));
+    long t = std::lround(wrap_angle(f.yaw) / hstep) % params_.headings;
+    if (t < 0) t += params_.headings;
+    th = static_cast<std::int16_t>(t);
+  };
+  Packed p;
+  snap(left_in, p.lx, p.ly, p.lth);
+  snap(right_in, p.rx, p.ry, p.rth);
+  p.next = next == Foot::Left ? 0 : 1;
+  FootPose l = unpack(p.lx, p.ly, p.lth, 0);
+  FootPose rr = unpack(p.rx, p.ry, p.rth, 0);
+  const auto hl = support_of(l, left_in.z - 0.3, left_in.z + 0.3);
+  const auto hr = support_of(rr, right_in.z - 0.3, right_in.z + 0.3);
+  l.z = hl ? hl->height : left_in.z;
+  rr.z = hr ? hr->height : right_in.z;
+  r.state.left = l;
+  r.state.right = rr;
+  r.state.next = next;
+  if (!hl || !hr) {
+    // Nothing to stand on there: in collision when the robot's volumes at the
+    // asked height hit the world (a start inside a crate), else unsupported.
+    auto qctx = world_->make_context();
+    StepCheck why = StepCheck::Ok;
+    if (!volumes_clear(l, rr, *qctx, why)) {
+      r.status = StartStatus::InCollision;
+      r.message = std::string("the start stance is in collision: ") + to_string(why) + " (and the " +
+                  (!hl ? "left" : "right") + " sole has no free horizontal surface under it)";
+      return r;
+    }
+    r.status = StartStatus::Unsupported;
+    r.message = std::string("the ") + (!hl ? "left" : "right") + " sole is not fully on one horizontal surface";
+    return r;
+  }
+  p.ls = static_cast<std::uint16_t>(hl->surface);
+  p.rs = static_cast<std::uint16_t>(hr->surface);
+  r.state.left_surface = hl->surface;
+  r.state.right_surface = hr->surface;
+  auto ctx = world_->make_context();
+  const StepCheck c = check_stance(l, rr, *ctx);
+  if (c != StepCheck::Ok) {
+    r.status = (c == StepCheck::LegCollision || c == StepCheck::BodyCollision) ? StartStatus::InCollision
+                                                                               : StartStatus::Unsupported;
+    r.message = std::string("the start stance is invalid: ") + to_string(c);
+    return r;
+  }
+  r.id = intern(p);
+  return r;
+}
+
+StartResult FootstepGraph::add_start(double x, double y, double z, double yaw, Foot first) {
+  const double half = 0.5 * volumes_.nominal_width;
+  const Eigen::Vector2d lateral(-std::sin(yaw), std::cos(yaw));
+  FootPose l;
+  l.x = x + half * lateral.x();
+  l.y = y + half * lateral.y();
+  l.z = z;
+  l.yaw = yaw;
+  FootPose r = l;
+  r.x = x - half * lateral.x();
+  r.y = y - half * lateral.y();
+  return add_stance(l, r, first);
+}
+
+std::size_t FootstepGraph::candidate_count(StateId /*s*/) const { return steps_.steps.size(); }
+
+void FootstepGraph::set_expansion_recording(bool on) { record_.store(on, std::memory_order_relaxed); }
+
+std::vector<StateId> FootstepGraph::take_expanded() {
+  std::lock_guard<std::mutex> lk(expanded_mutex_);
+  std::vector<StateId> out;
+  out.swap(expanded_);
+  return out;
+}
+
+bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& gctx, Edge& out) const {
+  if (k == 0 && record_.load(std::memory_order_relaxed)) {
+    std::lock_guard<std::mutex> lk(expanded_mutex_);
+    expanded_.push_back(s);
+  }
+  const FootstepState st = state(s);
+  const Foot moving = st.next;
+  const FootPose& stance = st.foot(other(moving));
+  const FootPose& from = st.foot(moving);
+  const StepPrimitive& prim = steps_.steps.at(k);
+  const double side = moving == Foot::Left ? 1.0 : -1.0;
+  const double c = std::cos(stance.yaw);
+  const double sn = std::sin(stance.yaw);
+  const double res = params_.resolution;
+  const double hstep = 2.0 * std::numbers::pi / params_.headings;
+  const double tx = stance.x + c * prim.dx - sn * side * prim.dy;
+  const double ty = stance.y + sn * prim.dx + c * side * prim.dy;
+  long t = std::lround(wrap_angle(stance.yaw + side * prim.dtheta) / hstep) % params_.headings;
+  if (t < 0) t += params_.headings;
+  const auto th = static_cast<std::int16_t>(t);
+  const int window = static_cast<int>(std::floor(steps_.snap_window / res + 1e-9));
+  const double z_min = stance.z - steps_.limits.max_step_down;
+  const double z_max = stance.z + steps_.limits.max_step_up;
+  for (int i = 0; i <= 2 * window; ++i) {
+    const int o = (i % 2 == 1) ? (i + 1) / 2 : -(i / 2);  // 0, +1, -1, +2, -2, ...
+    const auto ix = static_cast<std::int32_t>(std::lround((tx + o * res * c) / res));
+    const auto iy = static_cast<std::int32_t>(std::lround((ty + o * res * sn) / res));
+    FootPose to = unpack(ix, iy, th, 0);
+    const auto hit = support_of(to, z_min, z_max);
+    if (!hit) continue;
+    to.z = hit->height;
+    if (check_step(stance, moving, from, to, world_context(gctx)) != StepCheck::Ok) return false;
+    Packed p;
+    const auto put = [&](Foot f, std::int32_t x, std::int32_t y, std::int16_t h, std::size_t surf) {
+      if (f == Foot::Left) {
+        p.lx = x;
+        p.ly = y;
+        p.lth = h;
+        p.ls = static_cast<std::uint16_t>(surf);
+      } else {
+        p.rx = x;
+        p.ry = y;
+        p.rth = h;
+        p.rs = static_cast<std::uint16_t>(surf);
+      }
+    };
+    const FootPose& sp = stance;
+    const Foot sf = other(moving);
+    put(sf, static_cast<std::int32_t>(std::lround(sp.x / res)), static_cast<std::int32_t>(std::lround(sp.y / res)), 0,
+        sf == Foot::Left ? st.left_surface : st.right_surface);
+    // The stance heading index: recover from the stored state exactly.
+    {
+      long h = std::lround(wrap_angle(sp.yaw) / hstep) % params_.headings;
+      if (h < 0) h += params_.headings;
+      if (sf == Foot::Left)
+        p.lth = static_cast<std::int16_t>(h);
+      else
+        p.rth = static_cast<std::int16_t>(h);
+    }
+    put(moving, ix, iy, th, hit->surface);
+    p.next = moving == Foot::Left ? 1 : 0;
+    out.to = intern_shared(p);
+    out.cost = step_cost(from, to);
+    return true;
+  }
+  return false;
+}
+
+void FootstepGraph::successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const {
+  Edge e;
+  for (std::size_t k = 0; k < steps_.steps.size(); ++k) {
+    if (evaluate_candidate(s, k, ctx, e)) out.push_back(e);
+  }
+}
+
+}  // namespace mrmha::footstep

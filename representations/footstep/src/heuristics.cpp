@@ -1,0 +1,65 @@
+#include "mrmha/footstep/heuristics.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace mrmha::footstep {
+
+GoalFields make_goal_fields(const FootstepGraph& graph, const Eigen::Vector3d& goal, double goal_radius,
+                            const FieldOptions& options) {
+  const FootstepSet& set = graph.footsteps();
+  GoalFields f;
+  f.goal = goal;
+  f.goal_radius = goal_radius;
+  AnchorFieldOptions ao = options.anchor;
+  ao.max_hop = std::max(set.max_foot_travel(), goal_radius);
+  ao.max_rise = set.limits.max_step_up + set.limits.max_step_down;
+  f.anchor = std::make_unique<AnchorField>(graph.scene(), graph.surfaces(), goal, ao);
+  if (set.costs.step < f.anchor->quantization()) {
+    throw std::invalid_argument("footstep set '" + set.name + "': costs.step " + std::to_string(set.costs.step) +
+                                " is below the anchor field's quantisation " +
+                                std::to_string(f.anchor->quantization()) +
+                                " (sqrt(3) x its resolution): the anchor heuristic would not be consistent");
+  }
+  WalkFieldOptions wo = options.walk;
+  wo.max_rise = std::min(wo.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
+  f.walk = std::make_unique<WalkField>(graph.scene(), graph.surfaces(), goal, wo);
+  f.stairs = std::make_unique<StairInflation>(graph.scene(), options.stair_gain);
+  f.ladder = std::make_unique<LadderPlatformInflation>(graph.scene(), options.ladder_gain);
+  return f;
+}
+
+FootHeuristic::FootHeuristic(const FootstepGraph& graph, const GoalFields& fields, FootHeuristicKind kind)
+    : graph_(graph), fields_(fields), kind_(kind) {
+  if (!fields.anchor || !fields.walk || !fields.stairs || !fields.ladder)
+    throw std::invalid_argument("FootHeuristic: incomplete GoalFields");
+  offset_ = fields.goal_radius + fields.anchor->quantization();
+}
+
+std::string FootHeuristic::name() const {
+  switch (kind_) {
+    case FootHeuristicKind::Anchor: return "bipedal_anchor";
+    case FootHeuristicKind::Walk: return "bipedal_dijkstra";
+    case FootHeuristicKind::Stairs: return "bipedal_stairs";
+    case FootHeuristicKind::Ladder: return "bipedal_ladder";
+  }
+  return "?";
+}
+
+double FootHeuristic::foot_term(const FootPose& p) const {
+  const Eigen::Vector3d x = p.position();
+  switch (kind_) {
+    case FootHeuristicKind::Anchor: return std::max(0.0, fields_.anchor->at(x) - offset_);
+    case FootHeuristicKind::Walk: return fields_.walk->at(x);
+    case FootHeuristicKind::Stairs: return fields_.stairs->factor(x) * fields_.walk->at(x);
+    case FootHeuristicKind::Ladder: return fields_.ladder->factor(x) * fields_.walk->at(x);
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double FootHeuristic::evaluate(const FootstepState& st) const { return foot_term(st.left) + foot_term(st.right); }
+
+double FootHeuristic::evaluate(StateId s) const { return evaluate(graph_.state(s)); }
+
+}  // namespace mrmha::footstep

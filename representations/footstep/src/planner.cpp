@@ -1,0 +1,190 @@
+#include "mrmha/footstep/planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "mrmha/engine/planners/weighted_astar.h"
+#include "mrmha/engine/problem.h"
+#include "mrmha/engine/termination.h"
+
+namespace mrmha::footstep {
+
+const char* to_string(PlannerKind k) noexcept { return k == PlannerKind::WeightedAStar ? "wastar" : "mrmha"; }
+
+PlannerKind parse_planner_kind(const std::string& s) {
+  if (s == "wastar") return PlannerKind::WeightedAStar;
+  if (s == "mrmha") return PlannerKind::MrMha;
+  throw std::invalid_argument("unknown planner '" + s + "' (expected wastar or mrmha)");
+}
+
+const char* to_string(PlanStatus s) noexcept {
+  switch (s) {
+    case PlanStatus::Solved: return "solved";
+    case PlanStatus::NoSolution: return "no_solution";
+    case PlanStatus::StartUnsupported: return "start_unsupported";
+    case PlanStatus::StartInCollision: return "start_in_collision";
+    case PlanStatus::Timeout: return "timeout";
+    case PlanStatus::ExpansionLimit: return "expansion_limit";
+    case PlanStatus::Cancelled: return "cancelled";
+  }
+  return "?";
+}
+
+FootstepPlanner::FootstepPlanner(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
+                                 FootstepParams params, FieldOptions fields)
+    : graph_(std::make_unique<FootstepGraph>(scene, robot, std::move(steps), params)), field_options_(fields) {}
+
+namespace {
+
+const world::Goal& find_goal(const world::Scene& scene, const std::string& name) {
+  const world::Goal* g = scene.find_goal(name);
+  if (g == nullptr) {
+    std::string names;
+    for (const world::Goal& x : scene.goals) names += (names.empty() ? "" : ", ") + x.name;
+    throw std::invalid_argument("scene '" + scene.name + "' has no goal '" + name +
+                                "' (goals: " + (names.empty() ? "none" : names) + ")");
+  }
+  return *g;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+const GoalFields& FootstepPlanner::fields(const std::string& goal) {
+  const auto it = fields_.find(goal);
+  if (it != fields_.end()) return it->second;
+  const world::Goal& g = find_goal(graph_->scene(), goal);
+  const StepLimits& lim = graph_->footsteps().limits;
+  const double radius = g.tolerance_xy + 0.5 * std::hypot(lim.max_length, lim.max_width) + kGoalHeightTolerance;
+  return fields_.emplace(goal, make_goal_fields(*graph_, g.pose.position(), radius, field_options_)).first->second;
+}
+
+bool FootstepPlanner::at_goal(const FootstepState& st, const world::Goal& goal) const {
+  const Eigen::Vector2d mid = 0.5 * (st.left.planar() + st.right.planar());
+  if ((mid - Eigen::Vector2d(goal.pose.x, goal.pose.y)).norm() > goal.tolerance_xy) return false;
+  for (const FootPose* f : {&st.left, &st.right}) {
+    if (std::abs(f->z - goal.pose.z) > kGoalHeightTolerance) return false;
+    if (std::abs(wrap_angle(f->yaw - goal.pose.yaw)) > goal.tolerance_yaw) return false;
+  }
+  return true;
+}
+
+PlanReport FootstepPlanner::plan(const PlanRequest& req) {
+  PlanReport rep;
+  const world::Goal& goal = find_goal(graph_->scene(), req.goal);
+  if (!(req.w >= 1.0) || !(req.w1 >= 1.0) || !(req.w2 >= 1.0)) throw std::invalid_argument("weights must be >= 1");
+  if (req.threads < 1) throw std::invalid_argument("threads must be >= 1");
+  const auto tf = std::chrono::steady_clock::now();
+  const bool cached = fields_.count(req.goal) != 0;
+  const GoalFields& f = fields(req.goal);
+  rep.field_seconds = cached ? 0.0 : seconds_since(tf);
+
+  graph_->clear_states();  // earlier plans' states would only grow every planner's side tables
+  const StartResult start = graph_->add_start(req.x, req.y, req.z, req.yaw, Foot::Left);
+  rep.start = start.state;
+  if (start.status != StartStatus::Ok) {
+    rep.status = start.status == StartStatus::InCollision ? PlanStatus::StartInCollision : PlanStatus::StartUnsupported;
+    rep.message = start.message;
+    return rep;
+  }
+
+  FootHeuristic anchor(*graph_, f, FootHeuristicKind::Anchor);
+  std::vector<FootHeuristicKind> kinds = req.inadmissible;
+  if (kinds.empty()) {
+    kinds = {FootHeuristicKind::Walk, FootHeuristicKind::Stairs};
+    if (!graph_->scene().ladders.empty()) kinds.push_back(FootHeuristicKind::Ladder);
+  }
+  std::vector<std::unique_ptr<FootHeuristic>> inad;
+  for (const FootHeuristicKind k : kinds) inad.push_back(std::make_unique<FootHeuristic>(*graph_, f, k));
+
+  rep.start_h = anchor.evaluate(start.id);
+  if (rep.start_h == std::numeric_limits<double>::infinity()) {
+    rep.status = PlanStatus::NoSolution;
+    rep.message = "goal '" + req.goal +
+                  "' cannot be reached from the start: no sequence of steps within the step "
+                  "limits leads from the start's surface onto the goal's (anchor field)";
+    return rep;
+  }
+
+  PredicateGoal pg([this, &goal](StateId s) { return at_goal(graph_->state(s), goal); }, "goal '" + req.goal + "'");
+  const Problem problem{start.id, &pg};
+  Termination term;
+  term.with_expansion_budget(req.max_expansions);
+  term.with_timeout(std::chrono::duration<double>(req.time_limit));
+
+  graph_->set_expansion_recording(req.record_expansions);
+  (void)graph_->take_expanded();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (req.planner == PlannerKind::WeightedAStar) {
+    WeightedAStarOptions o;
+    o.w = req.w;
+    o.parallel.threads = static_cast<unsigned>(req.threads);
+    WeightedAStar p(*graph_, anchor, o);
+    rep.search = p.solve(problem, term);
+    rep.planner = "wastar";
+  } else {
+    std::vector<const Heuristic*> list;
+    for (const auto& h : inad) list.push_back(h.get());
+    MrMhaOptions o;
+    o.w1 = req.w1;
+    o.w2 = req.w2;
+    o.sharing = req.sharing;
+    o.scheduler = req.scheduler;
+    o.parallel.threads = static_cast<unsigned>(req.threads);
+    MrMhaStar p(*graph_, HeuristicLists::single(anchor, list), o);
+    rep.search = p.solve(problem, term);
+    rep.planner = std::string("mrmha (sharing ") + std::string(mrmha::to_string(req.sharing)) + ")";
+  }
+  rep.plan_seconds = seconds_since(t0);
+  graph_->set_expansion_recording(false);
+  if (req.record_expansions) {
+    for (const StateId s : graph_->take_expanded()) {
+      const FootstepState st = graph_->state(s);
+      rep.expanded_feet.push_back(st.foot(other(st.next)));
+    }
+  }
+  rep.bound = rep.search.bound;
+  switch (rep.search.status) {
+    case SearchStatus::Solved: rep.status = PlanStatus::Solved; break;
+    case SearchStatus::NoSolution: rep.status = PlanStatus::NoSolution; break;
+    case SearchStatus::Timeout: rep.status = PlanStatus::Timeout; break;
+    case SearchStatus::ExpansionLimit: rep.status = PlanStatus::ExpansionLimit; break;
+    case SearchStatus::Cancelled: rep.status = PlanStatus::Cancelled; break;
+    case SearchStatus::InvalidStart: rep.status = PlanStatus::StartUnsupported; break;
+    case SearchStatus::InvalidGoal: rep.status = PlanStatus::NoSolution; break;
+  }
+  if (rep.status != PlanStatus::Solved) {
+    rep.message = rep.search.message;
+    if (rep.status == PlanStatus::NoSolution)
+      rep.message = "goal '" + req.goal + "' cannot be reached from the start: " + rep.search.message;
+    return rep;
+  }
+  rep.cost = rep.search.cost;
+  for (std::size_t i = 0; i < rep.search.path.size(); ++i) {
+    rep.states.push_back(graph_->state(rep.search.path[i]));
+    if (i == 0) continue;
+    const FootstepState& a = rep.states[i - 1];
+    const FootstepState& b = rep.states[i];
+    PlannedStep st;
+    st.foot = a.next;
+    st.from = a.foot(a.next);
+    st.pose = b.foot(a.next);
+    const std::size_t surf = a.next == Foot::Left ? b.left_surface : b.right_surface;
+    const std::size_t from_surf = a.next == Foot::Left ? a.left_surface : a.right_surface;
+    const auto& ss = graph_->surfaces().surfaces();
+    st.surface = ss.at(surf).name;
+    st.cost = rep.search.edge_costs[i - 1];
+    st.executable = std::abs(st.pose.z - st.from.z) < 1e-9 &&
+                    ss.at(surf).element.kind != world::ElementKind::Staircase &&
+                    ss.at(from_surf).element.kind != world::ElementKind::Staircase;
+    rep.steps.push_back(st);
+  }
+  return rep;
+}
+
+}  // namespace mrmha::footstep

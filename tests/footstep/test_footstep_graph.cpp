@@ -1,0 +1,176 @@
+// The footstep set format, the footstep graph's constraints Q, and the
+// consistency of the bipedal anchor heuristic on sampled edges.
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "mrmha/engine/input_error.h"
+#include "mrmha/footstep/footstep_graph.h"
+#include "mrmha/footstep/footstep_set.h"
+#include "mrmha/footstep/heuristics.h"
+#include "mrmha/footstep/planner.h"
+#include "mrmha/humanoid/robot.h"
+#include "mrmha/world/scene.h"
+
+namespace mrmha::footstep {
+namespace {
+
+const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
+const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
+
+const humanoid::Robot& atlas() {
+  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
+  return robot;
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    (void)parse_footstep_set(yaml, "f.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FootstepSet, DefaultSetIsDerivedFromTheLegAndRoundTrips) {
+  const FootstepSet set = default_footstep_set(atlas());
+  EXPECT_GE(set.steps.size(), 10U);
+  EXPECT_GT(set.limits.max_length, 0.25);
+  EXPECT_LT(set.limits.max_length, 0.6);
+  EXPECT_GT(set.limits.max_step_up, 0.15);  // the default scenes' risers are 0.15-0.18 m
+  EXPECT_GE(set.limits.min_width, 0.13);    // wider than the sole: the feet never overlap
+  const FootstepSet back = parse_footstep_set(to_yaml(set), "x.yaml");
+  ASSERT_EQ(back.steps.size(), set.steps.size());
+  for (std::size_t i = 0; i < set.steps.size(); ++i) {
+    EXPECT_EQ(back.steps[i].dx, set.steps[i].dx);
+    EXPECT_EQ(back.steps[i].dy, set.steps[i].dy);
+    EXPECT_EQ(back.steps[i].dtheta, set.steps[i].dtheta);
+  }
+  EXPECT_EQ(back.limits.max_width, set.limits.max_width);
+  EXPECT_EQ(back.costs.step, set.costs.step);
+}
+
+TEST(FootstepSet, ShippedFileEqualsTheDerivedDefault) {
+  const FootstepSet file = load_footstep_set(kRobots / "atlas_v3_footsteps.yaml");
+  const FootstepSet derived = default_footstep_set(atlas());
+  EXPECT_EQ(to_yaml(file), to_yaml(derived)) << "regenerate robots/atlas_v3_footsteps.yaml (docs/footsteps.md)";
+}
+
+TEST(FootstepSet, ErrorsNameFileAndLine) {
+  EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\nlimit: {}\n"),
+            "f.yaml:2: footstep set: unknown key 'limit' (allowed: name, steps, limits, costs, snap, swing)");
+  EXPECT_EQ(error_of("steps:\n  - [0.1, 0.2, 0]\n  - [0.9, 0.2, 0]\n"),
+            "f.yaml:3: steps[1] [0.9, 0.2, 0]: |dx| exceeds limits.max_length 0.4");
+  EXPECT_EQ(error_of("steps:\n  - [0.1, x, 0]\n"), "f.yaml:2: step [dx, dy, dtheta] must be a number, not 'x'");
+  EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\ncosts: {step: 0}\n"),
+            "f.yaml:1: costs.step must be > 0 (the search needs a positive lower bound on step costs)");
+  EXPECT_EQ(error_of("name: x\n"), "f.yaml:1: footstep set: 'steps' is missing");
+  EXPECT_EQ(error_of(""), "f.yaml:0: empty footstep set file");
+  try {
+    (void)load_footstep_set("/nonexistent/steps.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/steps.yaml:0: footstep set not found");
+  }
+}
+
+struct World {
+  world::Scene scene;
+  std::unique_ptr<FootstepPlanner> planner;
+};
+
+World make(const std::string& file) {
+  World w;
+  w.scene = world::load_scene(kScenes / file);
+  w.planner = std::make_unique<FootstepPlanner>(w.scene, atlas(), default_footstep_set(atlas()));
+  return w;
+}
+
+TEST(FootstepGraph, StartsAreClassified) {
+  World w = make("stairs.yaml");
+  FootstepGraph& g = w.planner->graph();
+  const StartResult ok = g.add_start(1.0, 2.5, 0.0, 0.0);
+  EXPECT_EQ(ok.status, StartStatus::Ok) << ok.message;
+  EXPECT_NEAR(ok.state.left.y - ok.state.right.y, g.volumes().nominal_width, 0.02);
+  const StartResult crate = g.add_start(2.0, 1.2, 0.0, 0.0);  // inside the crate
+  EXPECT_EQ(crate.status, StartStatus::InCollision) << crate.message;
+  const StartResult off = g.add_start(-3.0, 2.5, 0.0, 0.0);
+  EXPECT_EQ(off.status, StartStatus::Unsupported) << off.message;
+}
+
+/// States reached by seeded random walks from valid starts in the start region.
+std::vector<StateId> sample_states(FootstepGraph& g, const world::Scene& scene, std::size_t starts, std::size_t walk,
+                                   std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(scene.start->min.x(), scene.start->max.x());
+  std::uniform_real_distribution<double> uy(scene.start->min.y(), scene.start->max.y());
+  std::uniform_real_distribution<double> uyaw(-3.14159, 3.14159);
+  auto ctx = g.make_context();
+  std::vector<StateId> out;
+  std::vector<Edge> succ;
+  for (std::size_t i = 0; i < starts; ++i) {
+    const StartResult r = g.add_start(ux(rng), uy(rng), scene.start->z, uyaw(rng));
+    if (r.status != StartStatus::Ok) continue;
+    StateId s = r.id;
+    for (std::size_t k = 0; k < walk; ++k) {
+      out.push_back(s);
+      succ.clear();
+      g.successors(s, *ctx, succ);
+      if (succ.empty()) break;
+      s = succ[std::uniform_int_distribution<std::size_t>(0, succ.size() - 1)(rng)].to;
+    }
+  }
+  return out;
+}
+
+void expect_anchor_consistent(const std::string& scene_file, const std::string& goal, std::size_t starts,
+                              std::size_t walk) {
+  World w = make(scene_file);
+  FootstepGraph& g = w.planner->graph();
+  const GoalFields& f = w.planner->fields(goal);
+  const FootHeuristic h(g, f, FootHeuristicKind::Anchor);
+  ASSERT_TRUE(h.consistent());
+  const std::vector<StateId> states = sample_states(g, w.scene, starts, walk, 7);
+  ASSERT_GT(states.size(), starts * walk / 4);
+  auto ctx = g.make_context();
+  std::vector<Edge> succ;
+  std::size_t edges = 0;
+  std::size_t finite = 0;
+  for (const StateId s : states) {
+    succ.clear();
+    g.successors(s, *ctx, succ);
+    const double hs = h.evaluate(s);
+    if (std::isfinite(hs)) ++finite;
+    for (const Edge& e : succ) {
+      const double ht = h.evaluate(e.to);
+      ASSERT_LE(hs, e.cost + ht + 1e-9) << g.describe(s) << " -> " << g.describe(e.to) << " cost " << e.cost;
+      ASSERT_GE(e.cost, g.min_edge_cost());
+      ++edges;
+    }
+  }
+  EXPECT_GT(edges, states.size());
+  EXPECT_EQ(finite, states.size()) << "every sampled ground state can reach the goal";
+  // h(goal) = 0: at the goal pose itself.
+  const world::Goal& gg = *w.scene.find_goal(goal);
+  const StartResult at = g.add_start(gg.pose.x, gg.pose.y, gg.pose.z, gg.pose.yaw);
+  ASSERT_EQ(at.status, StartStatus::Ok) << at.message;
+  EXPECT_TRUE(w.planner->at_goal(at.state, gg));
+  EXPECT_EQ(h.evaluate(at.id), 0.0);
+}
+
+TEST(FootstepHeuristics, AnchorIsConsistentOnSampledEdgesOfTheStairsScene) {
+  expect_anchor_consistent("stairs.yaml", "upstairs", 30, 60);
+}
+
+TEST(FootstepHeuristics, AnchorIsConsistentOnSampledEdgesOfTheIndustrialScene) {
+  expect_anchor_consistent("industrial.yaml", "goal1", 20, 40);
+}
+
+}  // namespace
+}  // namespace mrmha::footstep
