@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "mrmha/footstep/footstep_set.h"
+#include "mrmha/footstep/lift.h"
 #include "mrmha/footstep/planner.h"
 #include "mrmha/humanoid/robot.h"
 #include "mrmha/world/scene.h"
@@ -147,9 +148,55 @@ world::OverlayPolyline sole_outline(const footstep::FootPose& pose, const std::v
 /// The plan over the scene (top and side views): expanded states red, left
 /// soles blue, right soles green, steps that need tracking orange, the start
 /// stance black, a grey line through the step centres.
+/// The robot's capsules at a configuration, drawn thin in `colour`.
+void draw_robot(world::SvgOverlay& overlay, const humanoid::Robot& robot, const humanoid::Configuration& q,
+                humanoid::RobotContext& ctx, const std::string& colour) {
+  const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, ctx);
+  for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+    world::OverlayCapsule oc;
+    oc.a = poses[c.link] * c.capsule.a;
+    oc.b = poses[c.link] * c.capsule.b;
+    oc.radius = c.capsule.radius;
+    oc.style.stroke = colour;
+    oc.style.stroke_width = 0.6;
+    oc.style.opacity = 0.7;
+    overlay.capsules.push_back(oc);
+  }
+}
+
+/// Lifts every stance of a solved plan to the full body (exact mode): how
+/// many are collision-free and stable, the first failure, and the lifted
+/// configurations of the stances to draw (start, every 10th, goal).
+struct LiftSummary {
+  std::size_t ok = 0;
+  std::size_t total = 0;
+  std::string first_failure;
+  std::vector<humanoid::Configuration> drawn;
+};
+
+LiftSummary lift_plan(const humanoid::Robot& robot, const world::CollisionWorld& world, const footstep::PlanReport& r) {
+  LiftSummary out;
+  auto ctx = robot.make_context(&world);
+  for (std::size_t i = 0; i < r.states.size(); ++i) {
+    const footstep::LiftResult l = footstep::lift_stance(robot, r.states[i].left, r.states[i].right, *ctx);
+    ++out.total;
+    if (l.ok()) {
+      ++out.ok;
+      if (i == 0 || i + 1 == r.states.size() || i % 10 == 0) out.drawn.push_back(l.q);
+    } else if (out.first_failure.empty()) {
+      out.first_failure = "stance " + std::to_string(i) + ": " + l.message;
+    }
+  }
+  return out;
+}
+
 std::size_t write_plan_svg(const std::string& path, const world::Scene& scene, const footstep::FootstepGraph& graph,
-                           const footstep::PlanReport& r, double ppm) {
+                           const footstep::PlanReport& r, double ppm, const LiftSummary& lifted) {
   world::SvgOverlay overlay;
+  {
+    auto ctx = graph.robot().make_context();
+    for (const humanoid::Configuration& q : lifted.drawn) draw_robot(overlay, graph.robot(), q, *ctx, "#555555");
+  }
   const std::size_t stride = r.expanded_feet.size() / kMaxDrawnExpansions + 1;
   std::size_t drawn = 0;
   for (std::size_t i = 0; i < r.expanded_feet.size(); i += stride) {
@@ -403,6 +450,15 @@ int plan_command(int argc, char** argv) {
     std::printf("threads      %u used, peak concurrency %u%s\n", p.search.threads_used, p.search.peak_concurrency,
                 p.search.edge_parallel ? ", edges checked in parallel" : "");
   }
+  // A single solved plan: every stance lifted to the full body (exact mode).
+  LiftSummary lifted;
+  if (runs.size() == 1 && runs.front().report.status == footstep::PlanStatus::Solved) {
+    lifted = lift_plan(robot, planner.graph().world(), runs.front().report);
+    if (text) {
+      std::printf("full body    %zu/%zu stances lift collision-free and stable (exact mode)%s%s\n", lifted.ok,
+                  lifted.total, lifted.first_failure.empty() ? "" : "; first failure: ", lifted.first_failure.c_str());
+    }
+  }
 
   std::size_t solved = 0;
   std::map<std::string, std::size_t> by_status;
@@ -429,7 +485,7 @@ int plan_command(int argc, char** argv) {
   }
 
   if (args.has("svg")) {
-    const std::size_t drawn = write_plan_svg(args.str("svg"), scene, planner.graph(), runs.front().report, ppm);
+    const std::size_t drawn = write_plan_svg(args.str("svg"), scene, planner.graph(), runs.front().report, ppm, lifted);
     if (text) {
       std::printf("svg          %s (%s; %zu of %zu expanded states drawn)\n", args.str("svg").c_str(),
                   runs.size() > 1 ? "the first start" : "the plan", drawn, runs.front().report.expanded_feet.size());
