@@ -45,9 +45,12 @@ cmake --build build/tsan -j"$JOBS" --target mrmha_threaded_tests
 # The tests must load the instrumented libtbb, not Debian's.
 for exe in build/tsan/tests/test_*; do
   [[ -x $exe ]] || continue
-  if ! ldd "$exe" | grep -q "$ROOT/build/tsan/tbb-tsan"; then
+  # ldd's output is captured first: `ldd | grep -q` under pipefail fails at random (grep -q exits at
+  # the first match and ldd dies of SIGPIPE).
+  libs=$(ldd "$exe")
+  if ! grep -q "$ROOT/build/tsan/tbb-tsan" <<<"$libs"; then
     echo "test.sh: $exe does not load the TSan-instrumented libtbb:" >&2
-    ldd "$exe" | grep tbb >&2 || true
+    grep tbb <<<"$libs" >&2 || true
     exit 1
   fi
 done

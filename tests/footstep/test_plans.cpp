@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 #include <random>
@@ -130,6 +131,18 @@ void expect_valid_plan(const PlanReport& p, const PlanValidator& validator, Foot
 const std::vector<Start> kGroundStarts = {
     {1.0, 2.5, 0.0}, {1.5, 3.5, -0.5}, {2.8, 2.5, std::numbers::pi / 2}, {3.2, 2.2, -0.3}, {1.0, 4.0, -1.0}};
 
+/// The sanitizer runs of CI set MRMHA_SCEN_STRIDE (> 1) to thin the big sweeps:
+/// there the plan sweeps use the first two starts and two configurations.
+bool thinned() {
+  const char* s = std::getenv("MRMHA_SCEN_STRIDE");
+  return s != nullptr && std::strtol(s, nullptr, 10) > 1;
+}
+
+std::vector<Start> sweep_starts() {
+  if (!thinned()) return kGroundStarts;
+  return {kGroundStarts[0], kGroundStarts[3]};
+}
+
 TEST(Plans, TheHandPlacedStartsAreValid) {
   const PlanValidator validator(stairs(), atlas(), steps());
   FootstepPlanner planner(stairs(), atlas(), steps());
@@ -149,12 +162,13 @@ TEST(Plans, TheHandPlacedStartsAreValid) {
 TEST(Plans, StairsFromTheGroundAreValidWithMrMhaStar) {
   const world::Goal& goal = *stairs().find_goal("upstairs");
   const PlanValidator validator(stairs(), atlas(), steps());
-  const std::vector<Config> configs = {{PlannerKind::MrMha, SharingMode::Always, 2.0, 1},
-                                       {PlannerKind::MrMha, SharingMode::OnDemand, 2.0, 1},
-                                       {PlannerKind::MrMha, SharingMode::Always, 2.0, 2},
-                                       {PlannerKind::MrMha, SharingMode::OnDemand, 2.0, 2}};
-  for (const Start& s : kGroundStarts) {
-    // A planner per start: the graph's registry grows with every plan.
+  std::vector<Config> configs = {{PlannerKind::MrMha, SharingMode::Always, 2.0, 1},
+                                 {PlannerKind::MrMha, SharingMode::OnDemand, 2.0, 1},
+                                 {PlannerKind::MrMha, SharingMode::Always, 2.0, 2},
+                                 {PlannerKind::MrMha, SharingMode::OnDemand, 2.0, 2}};
+  if (thinned()) configs = {configs[0], configs[3]};
+  for (const Start& s : sweep_starts()) {
+    // A planner per start: independent runs.
     FootstepPlanner planner(stairs(), atlas(), steps());
     for (const Config& c : configs) {
       SCOPED_TRACE(::testing::Message() << "start (" << s.x << ", " << s.y << ", " << s.yaw << ") " << describe(c));

@@ -1,0 +1,112 @@
+#pragma once
+// Goals and heuristics of the crawl representation (thesis 2.5.3: "3D grid
+// search (Dijkstra) from goal to the COM of the humanoid robot") over a
+// CrawlGraph.
+//
+// A goal is a point (the COM frame's origin: x, y and the surface height z),
+// a heading and tolerances; a state is at the goal when its COM is within
+// tolerance_xy of the point in x-y and tolerance_z in height and its heading
+// within tolerance_yaw.
+//
+//  anchor   (consistent, admissible): h(s) = max(0, |p_s - g| - r), p_s the
+//           COM frame's origin of s (3D), g the goal point, r =
+//           sqrt(tolerance_xy^2 + tolerance_z^2).
+//           Proof. Every move's cost is costs.move + |p_s' - p_s| +
+//           costs.turn |dtheta| >= |p_s' - p_s| (crawl_graph.h; costs.move > 0,
+//           costs.turn >= 0). The distance to g is 1-Lipschitz (triangle
+//           inequality: |p_s - g| <= |p_s - p_s'| + |p_s' - g|), and so is
+//           x -> max(0, x - r); hence h(s) - h(s') <= |p_s - p_s'| <= c(s, s'):
+//           consistent on every edge. A goal state has |p_s - g| <=
+//           sqrt(tolerance_xy^2 + tolerance_z^2) = r, so h = 0 there; with
+//           consistency, h(s) <= c(path) + h(goal) = c(path) for every path to
+//           a goal: admissible. h is never infinite (no state is pruned).
+//  dijkstra (inadmissible): W(p_s), W a footstep::WalkField (a 3D grid
+//           Dijkstra from the goal over the voxel grid: docs/footsteps.md) whose
+//           nodes are floor voxels with the free height of the crawling
+//           posture above them (headroom = the posture's height), kept
+//           `clearance` away horizontally from obstacles up to that height
+//           (default: half the body box's width minus two voxels, so a low
+//           passage as wide as the box stays open), moves rising at most one
+//           voxel. +inf where the goal cannot be reached through such cells.
+//
+// All are immutable after construction; evaluate() is thread-safe (the
+// graph's state() takes its shared lock).
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "mrmha/crawl/crawl_graph.h"
+#include "mrmha/crawl/types.h"
+#include "mrmha/engine/heuristic.h"
+#include "mrmha/engine/problem.h"
+#include "mrmha/footstep/distance_field.h"
+#include "mrmha/world/scene.h"
+
+namespace mrmha::crawl {
+
+struct CrawlGoal {
+  Eigen::Vector3d point{0.0, 0.0, 0.0};  // the COM frame's origin (z = the surface height)
+  double yaw = 0.0;
+  double tolerance_xy = 0.25;
+  double tolerance_yaw = 0.5;  // >= pi: any heading
+  double tolerance_z = 0.05;
+};
+
+/// The goal of a scene goal (its pose and tolerances; tolerance_z 0.05).
+[[nodiscard]] CrawlGoal crawl_goal(const world::Goal& goal);
+[[nodiscard]] bool at_goal(const CrawlPose& pose, const CrawlGoal& goal);
+
+/// The goal condition for the planners (mrmha::Goal).
+class CrawlGoalTest final : public Goal {
+ public:
+  /// Borrows the graph.
+  CrawlGoalTest(const CrawlGraph& graph, const CrawlGoal& goal) : graph_(graph), goal_(goal) {}
+  [[nodiscard]] bool contains(StateId s) const override { return at_goal(graph_.state(s).pose, goal_); }
+  [[nodiscard]] bool valid() const override;
+  [[nodiscard]] std::string describe() const override;
+  [[nodiscard]] const CrawlGoal& goal() const noexcept { return goal_; }
+
+ private:
+  const CrawlGraph& graph_;
+  CrawlGoal goal_;
+};
+
+struct CrawlFieldOptions {
+  double resolution = 0.05;  // voxel edge of the walk field, metres
+  double headroom = -1.0;    // free height above a cell; < 0: the posture's height
+  double clearance = -1.0;   // horizontal distance from obstacles; < 0: half the body box's width - 2 voxels
+};
+
+/// The field of one goal, computed once and shared by every heuristic and thread.
+struct CrawlGoalFields {
+  CrawlGoal goal;
+  std::unique_ptr<footstep::WalkField> walk;
+};
+
+/// Builds the walk field for `goal` (throws std::invalid_argument when the goal is on no node of it).
+[[nodiscard]] CrawlGoalFields make_crawl_goal_fields(const CrawlGraph& graph, const CrawlGoal& goal,
+                                                     const CrawlFieldOptions& options = {});
+
+enum class CrawlHeuristicKind { Anchor, Dijkstra };
+
+class CrawlHeuristic final : public Heuristic {
+ public:
+  /// Borrows both; `fields.walk` is needed for Dijkstra only.
+  CrawlHeuristic(const CrawlGraph& graph, const CrawlGoalFields& fields, CrawlHeuristicKind kind);
+  [[nodiscard]] double evaluate(StateId s) const override;
+  [[nodiscard]] double evaluate(const CrawlPose& pose) const;
+  [[nodiscard]] bool admissible() const override { return kind_ == CrawlHeuristicKind::Anchor; }
+  [[nodiscard]] bool consistent() const override { return kind_ == CrawlHeuristicKind::Anchor; }
+  /// "crawl_anchor", "crawl_dijkstra".
+  [[nodiscard]] std::string name() const override;
+
+ private:
+  const CrawlGraph& graph_;
+  const CrawlGoalFields& fields_;
+  CrawlHeuristicKind kind_;
+  double radius_ = 0.0;  // r of the anchor
+};
+
+}  // namespace mrmha::crawl

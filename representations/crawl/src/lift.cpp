@@ -1,0 +1,172 @@
+#include "mrmha/crawl/lift.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fcl/narrowphase/collision_object.h>
+
+#include "mrmha/humanoid/stability.h"
+#include "mrmha/world/collision_world.h"
+#include "mrmha/world/geometry.h"
+
+namespace mrmha::crawl {
+
+namespace {
+
+using humanoid::CollisionMode;
+using humanoid::CollisionQuery;
+using humanoid::CollisionReport;
+using humanoid::Configuration;
+using humanoid::Robot;
+using humanoid::RobotContext;
+
+std::string num(double v) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.3f", v);
+  return buf.data();
+}
+
+std::string link_name(const Robot& robot, std::size_t link) { return "'" + robot.model().links()[link].name + "'"; }
+
+/// Names of the world solids link `link` (at `poses`) intersects, "the world" when none can be named.
+std::string world_hit(const Robot& robot, const std::vector<Eigen::Isometry3d>& poses, std::size_t link,
+                      CollisionMode mode, const world::CollisionWorld& world) {
+  const humanoid::RobotCollisionModel& cm = robot.collision_model();
+  const auto wctx = world.make_context();
+  std::vector<std::size_t> solids;
+  auto query = [&](const fcl::CollisionObjectd& prototype, const Eigen::Isometry3d& pose) {
+    fcl::CollisionObjectd o(prototype);  // a copy shares the geometry and writes nothing of it
+    o.setTransform(pose);
+    o.computeAABB();
+    const std::vector<std::size_t> hit = world.colliding_solids(o, *wctx);
+    solids.insert(solids.end(), hit.begin(), hit.end());
+  };
+  if (mode == CollisionMode::Exact) {
+    const auto [first, last] = cm.exact_range(link);
+    for (std::size_t i = first; i < last; ++i)
+      query(*cm.exact_shapes()[i].prototype, poses[link] * cm.exact_shapes()[i].origin);
+  } else {
+    const auto [first, last] = cm.capsule_range(link);
+    for (std::size_t i = first; i < last; ++i) query(*cm.capsules()[i].prototype, poses[link] * cm.capsules()[i].frame);
+  }
+  std::sort(solids.begin(), solids.end());
+  solids.erase(std::unique(solids.begin(), solids.end()), solids.end());
+  std::vector<std::string> names;
+  for (const std::size_t s : solids) {
+    std::string n = world::describe(world.scene(), world.solids().at(s));
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(std::move(n));
+  }
+  if (names.empty()) return "the world";
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : ", ") + names[i];
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(CrawlLiftFailure f) noexcept {
+  switch (f) {
+    case CrawlLiftFailure::None: return "none";
+    case CrawlLiftFailure::SelfCollision: return "self collision";
+    case CrawlLiftFailure::WorldCollision: return "world collision";
+    case CrawlLiftFailure::ContactCollision: return "contact collision";
+    case CrawlLiftFailure::Unstable: return "unstable";
+  }
+  return "?";
+}
+
+CrawlLiftResult check_crawl_configuration(const Robot& robot, const Configuration& q,
+                                          std::span<const std::size_t> contact_links,
+                                          std::span<const Eigen::Vector3d> contact_points, RobotContext& ctx,
+                                          const CrawlLiftOptions& options) {
+  robot.check_context(ctx);
+  if (!(options.contact_clearance >= 0.0) || !std::isfinite(options.contact_clearance) ||
+      !std::isfinite(options.stability_margin))
+    throw std::invalid_argument("crawl lift: contact_clearance must be finite and >= 0, stability_margin finite");
+  CrawlLiftResult r;
+  r.q = q;
+  // 1 and 2: self and world, the contact links exempt from the world.
+  CollisionQuery body;
+  body.mode = options.mode;
+  body.world_exempt_links.assign(contact_links.begin(), contact_links.end());
+  const CollisionReport rep = robot.check_collision(q, ctx, body);
+  if (rep.collision) {
+    if (rep.pairs.empty()) {
+      r.failure = CrawlLiftFailure::SelfCollision;
+      r.message = "collision (no pair reported)";
+      return r;
+    }
+    const humanoid::CollisionPair& pair = rep.pairs.front();
+    if (pair.link_b != humanoid::kNone) {
+      r.failure = CrawlLiftFailure::SelfCollision;
+      r.message = "self-collision: link " + link_name(robot, pair.link_a) + " collides with link " +
+                  link_name(robot, pair.link_b);
+    } else {
+      r.failure = CrawlLiftFailure::WorldCollision;
+      const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(q, ctx);
+      r.message = "link " + link_name(robot, pair.link_a) + " collides with " +
+                  world_hit(robot, poses, pair.link_a, options.mode, *ctx.world());
+    }
+    return r;
+  }
+  // 3: the contact links alone, raised, exact.
+  if (const world::CollisionWorld* world = ctx.world(); world != nullptr && !contact_links.empty()) {
+    Configuration raised = q;
+    raised.base.translation().z() += options.contact_clearance;
+    CollisionQuery contacts;
+    contacts.mode = CollisionMode::Exact;
+    contacts.self = false;
+    const std::size_t links = robot.model().links().size();
+    for (std::size_t l = 0; l < links; ++l) {
+      if (std::find(contact_links.begin(), contact_links.end(), l) == contact_links.end())
+        contacts.world_exempt_links.push_back(l);
+    }
+    const CollisionReport crep = robot.check_collision(raised, ctx, contacts);
+    if (crep.collision) {
+      r.failure = CrawlLiftFailure::ContactCollision;
+      if (crep.pairs.empty()) {
+        r.message =
+            "a contact link intersects the world (checked " + num(options.contact_clearance) + " m above its surface)";
+      } else {
+        const std::size_t link = crep.pairs.front().link_a;
+        const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(raised, ctx);
+        r.message = "contact link " + link_name(robot, link) + " intersects " +
+                    world_hit(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
+                    num(options.contact_clearance) + " m above its surface)";
+      }
+      return r;
+    }
+  }
+  // 4: stability over the contact points.
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(contact_points.size());
+  for (const Eigen::Vector3d& p : contact_points) pts.emplace_back(p.head<2>());
+  const std::vector<Eigen::Vector2d> polygon = humanoid::convex_hull(std::move(pts));
+  r.com = robot.center_of_mass(q, ctx);
+  r.stability_margin = humanoid::signed_distance_to_polygon(polygon, r.com.head<2>());
+  if (!(r.stability_margin >= options.stability_margin)) {
+    r.failure = CrawlLiftFailure::Unstable;
+    r.message = "unstable: the centre of mass projects " + num(r.stability_margin) +
+                " m from the contacts' polygon boundary (positive inside), " + num(options.stability_margin) +
+                " m required";
+  }
+  return r;
+}
+
+CrawlLiftResult lift_crawl_state(const Robot& robot, const CrawlPosture& posture, const CrawlPose& pose,
+                                 RobotContext& ctx, const CrawlLiftOptions& options) {
+  if (!pose.position().allFinite() || !std::isfinite(pose.yaw))
+    throw std::invalid_argument("lift_crawl_state: non-finite pose");
+  const Configuration q = posture.placed(pose);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(posture.contacts.size());
+  for (std::size_t c = 0; c < posture.contacts.size(); ++c) points.push_back(posture.contact_at(c, pose));
+  return check_crawl_configuration(robot, q, posture.contact_links, points, ctx, options);
+}
+
+}  // namespace mrmha::crawl
