@@ -25,4 +25,5 @@ target_include_directories(mrmha_representations PUBLIC
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/world.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/footstep/footstep.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ladder/ladder.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/crawl/crawl.cmake)

@@ -1,0 +1,349 @@
+#include "mrmha/ladder/lift.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fcl/narrowphase/collision_object.h>
+
+#include "mrmha/humanoid/stability.h"
+#include "mrmha/ladder/posture.h"
+#include "mrmha/world/collision_world.h"
+#include "mrmha/world/geometry.h"
+
+namespace mrmha::ladder {
+
+namespace {
+
+using humanoid::CollisionMode;
+using humanoid::CollisionQuery;
+using humanoid::CollisionReport;
+using humanoid::Configuration;
+using humanoid::Robot;
+using humanoid::RobotContext;
+
+std::string num(double v) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.3f", v);
+  return buf.data();
+}
+
+std::string link_name(const Robot& robot, std::size_t link) { return "'" + robot.model().links()[link].name + "'"; }
+
+/// Names of the world solids among `solids` ("the world" when none).
+std::string solid_names(const world::CollisionWorld& world, std::vector<std::size_t> solids) {
+  std::sort(solids.begin(), solids.end());
+  solids.erase(std::unique(solids.begin(), solids.end()), solids.end());
+  std::string out;
+  for (const std::size_t s : solids)
+    out += (out.empty() ? "" : ", ") + world::describe(world.scene(), world.solids().at(s));
+  return out.empty() ? "the world" : out;
+}
+
+/// The solids the exact shapes (or capsules) of `link` at `pose` intersect.
+std::vector<std::size_t> link_hits(const Robot& robot, std::size_t link, const Eigen::Isometry3d& pose,
+                                   CollisionMode mode, const world::CollisionWorld& world,
+                                   world::WorldQueryContext& wctx) {
+  const humanoid::RobotCollisionModel& cm = robot.collision_model();
+  std::vector<std::size_t> out;
+  const auto query = [&](const fcl::CollisionObjectd& prototype, const Eigen::Isometry3d& at) {
+    fcl::CollisionObjectd o(prototype);  // a copy shares the geometry and writes nothing of it
+    o.setTransform(at);
+    o.computeAABB();
+    const std::vector<std::size_t> hit = world.colliding_solids(o, wctx);
+    out.insert(out.end(), hit.begin(), hit.end());
+  };
+  if (mode == CollisionMode::Exact) {
+    const auto [first, last] = cm.exact_range(link);
+    for (std::size_t i = first; i < last; ++i)
+      query(*cm.exact_shapes()[i].prototype, pose * cm.exact_shapes()[i].origin);
+  } else {
+    const auto [first, last] = cm.capsule_range(link);
+    for (std::size_t i = first; i < last; ++i) query(*cm.capsules()[i].prototype, pose * cm.capsules()[i].frame);
+  }
+  return out;
+}
+
+struct Limbs {
+  std::array<std::size_t, humanoid::kLimbCount> ee{};    // end effector indices
+  std::array<std::size_t, humanoid::kLimbCount> link{};  // their links
+};
+
+Limbs limbs_of(const Robot& robot) {
+  const humanoid::RobotDescription& d = robot.description();
+  Limbs out;
+  for (const Limb l : kAllLimbs) {
+    const humanoid::LimbChain& chain = d.limb(l);
+    if (chain.joints.empty() || chain.end_effector >= d.end_effectors.size())
+      throw std::invalid_argument(std::string("lift_ladder_state: robot '") + d.name + "' has no " +
+                                  humanoid::to_string(l) + " with an end effector");
+    const humanoid::EndEffector& ee = d.end_effectors[chain.end_effector];
+    if (is_leg(l) && (ee.kind != humanoid::EndEffectorKind::Foot || ee.contact_polygon.empty()))
+      throw std::invalid_argument(std::string("lift_ladder_state: robot '") + d.name + "' has no " +
+                                  humanoid::to_string(l) + " with a foot end effector");
+    out.ee[index(l)] = chain.end_effector;
+    out.link[index(l)] = ee.link;
+  }
+  return out;
+}
+
+}  // namespace
+
+void LadderLiftOptions::validate() const {
+  const LadderLiftOptions& o = *this;
+  bool good = std::isfinite(o.sole_clearance) && o.sole_clearance >= 0.0 && std::isfinite(o.stability_margin) &&
+              !o.distance_offsets.empty() && !o.along_offsets.empty() && !o.lean_offsets.empty();
+  for (const double v : o.distance_offsets) good = good && std::isfinite(v);
+  for (const double v : o.along_offsets) good = good && std::isfinite(v);
+  for (const double v : o.lean_offsets) good = good && std::isfinite(v);
+  if (!good)
+    throw std::invalid_argument(
+        "lift_ladder_state: invalid LadderLiftOptions (finite sole_clearance >= 0, finite stability_margin, at least "
+        "one finite lean, distance and along offset required)");
+  o.posture.validate();
+}
+
+namespace {
+
+int progress(LadderLiftFailure f) {
+  switch (f) {
+    case LadderLiftFailure::None: return 5;
+    case LadderLiftFailure::Unstable: return 4;
+    case LadderLiftFailure::SelfCollision:
+    case LadderLiftFailure::WorldCollision: return 3;
+    case LadderLiftFailure::Ik: return 2;
+    case LadderLiftFailure::Unreachable: return 1;
+  }
+  return 0;
+}
+
+bool better(const LadderLiftResult& a, const LadderLiftResult& b) {
+  const int pa = progress(a.failure);
+  const int pb = progress(b.failure);
+  if (pa != pb) return pa > pb;
+  if (a.failure == LadderLiftFailure::Ik) return a.contact_error < b.contact_error;
+  if (a.failure == LadderLiftFailure::Unstable) return a.stability_margin > b.stability_margin;
+  return false;
+}
+
+/// Collision checks of a configuration whose limbs reached their targets; fills failure and message.
+void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& limbs, RobotContext& ctx,
+                      const LadderLiftOptions& options, LadderLiftResult& r) {
+  CollisionQuery body;
+  body.mode = options.mode;
+  body.world_exempt_links.assign(limbs.link.begin(), limbs.link.end());
+  const CollisionReport rep = robot.check_collision(r.q, ctx, body);
+  const world::CollisionWorld* world = ctx.world();
+  if (rep.collision) {
+    if (rep.pairs.empty()) {
+      r.failure = LadderLiftFailure::SelfCollision;
+      r.message = "collision (no pair reported)";
+      return;
+    }
+    const humanoid::CollisionPair& pair = rep.pairs.front();
+    if (pair.link_b != humanoid::kNone) {
+      r.failure = LadderLiftFailure::SelfCollision;
+      r.message = "self-collision: link " + link_name(robot, pair.link_a) + " collides with link " +
+                  link_name(robot, pair.link_b);
+    } else {
+      r.failure = LadderLiftFailure::WorldCollision;
+      std::string what = "the world";
+      if (world != nullptr) {
+        const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
+        const auto wctx = world->make_context();
+        what = solid_names(*world, link_hits(robot, pair.link_a, poses[pair.link_a], options.mode, *world, *wctx));
+      }
+      r.message = "link " + link_name(robot, pair.link_a) + " collides with " + what;
+    }
+    return;
+  }
+  if (world == nullptr) return;
+  const auto wctx = world->make_context();
+  // The feet, raised by the clearance, exact geometry: free of everything.
+  Configuration raised = r.q;
+  raised.base.translation().z() += options.sole_clearance;
+  {
+    const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(raised, ctx);
+    for (const Limb l : {Limb::LeftLeg, Limb::RightLeg}) {
+      const std::size_t link = limbs.link[index(l)];
+      const std::vector<std::size_t> hits = link_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
+      if (!hits.empty()) {
+        r.failure = LadderLiftFailure::WorldCollision;
+        r.message = "foot link " + link_name(robot, link) + " intersects " + solid_names(*world, hits) + " (checked " +
+                    num(options.sole_clearance) + " m above its sole)";
+        return;
+      }
+    }
+  }
+  // The hands, exact geometry: only the rung each holds.
+  const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
+  for (const Limb l : {Limb::LeftArm, Limb::RightArm}) {
+    const std::size_t link = limbs.link[index(l)];
+    std::vector<std::size_t> hits = link_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
+    const std::size_t held = c.touching[index(l)];
+    hits.erase(std::remove(hits.begin(), hits.end(), held), hits.end());
+    if (!hits.empty()) {
+      r.failure = LadderLiftFailure::WorldCollision;
+      r.message = "hand link " + link_name(robot, link) + " collides with " + solid_names(*world, hits) +
+                  " (besides the rung it holds)";
+      return;
+    }
+  }
+}
+
+LadderLiftResult attempt(const Robot& robot, const LadderContacts& c, const Limbs& limbs, const ClimbFrame& frame,
+                         const Eigen::Isometry3d& base, RobotContext& ctx, const LadderLiftOptions& options) {
+  LadderLiftResult r;
+  r.q = robot.nominal_configuration();
+  r.q.base = base;
+  r.body_distance = -frame.depth(base.translation());
+  r.along = frame.along(base.translation());
+  {
+    // The lean: the angle of the base's z axis from the ladder's axis, about the ladder's left axis.
+    const Eigen::Vector3d z = base.linear().col(2);
+    r.lean = std::atan2(z.dot(frame.normal), z.dot(frame.axis));
+  }
+  const std::string where =
+      " (body " + num(r.body_distance) + " m behind the rungs, " + num(r.along) + " m along the ladder)";
+  // Legs first (they carry the body), then arms.
+  for (const Limb l : {Limb::LeftLeg, Limb::RightLeg, Limb::LeftArm, Limb::RightArm}) {
+    humanoid::IkOptions ik = is_arm(l) ? options.arm_ik : options.leg_ik;
+    ik.seed += static_cast<std::uint64_t>(index(l));
+    const humanoid::IkResult res = humanoid::solve_limb_ik(robot, l, c.targets[index(l)], r.q, ctx, ik);
+    r.contact_error = std::max(r.contact_error, res.position_error);
+    if (!res.success) {
+      r.failure = LadderLiftFailure::Ik;
+      r.message = std::string(humanoid::to_string(l)) + " IK: the " + (is_arm(l) ? "hand" : "sole") + " stays " +
+                  num(res.position_error) + " m and " + num(res.orientation_error) + " rad from its target" + where;
+      return r;
+    }
+  }
+  check_collisions(robot, c, limbs, ctx, options, r);
+  if (!r.ok()) {
+    r.message += where;
+    return r;
+  }
+  r.stability_margin = ladder_stability_margin(robot, r.q, c, ctx, &r.com);
+  if (options.require_stability && r.stability_margin < options.stability_margin) {
+    r.failure = LadderLiftFailure::Unstable;
+    r.message = "unstable: the centre of mass projects " + num(r.stability_margin) +
+                " m from the boundary of the contacts' hull on the rung plane (positive inside), " +
+                num(options.stability_margin) + " m required" + where;
+  }
+  return r;
+}
+
+}  // namespace
+
+const char* to_string(LadderLiftFailure f) noexcept {
+  switch (f) {
+    case LadderLiftFailure::None: return "none";
+    case LadderLiftFailure::Unreachable: return "unreachable";
+    case LadderLiftFailure::Ik: return "ik";
+    case LadderLiftFailure::SelfCollision: return "self collision";
+    case LadderLiftFailure::WorldCollision: return "world collision";
+    case LadderLiftFailure::Unstable: return "unstable";
+  }
+  return "?";
+}
+
+double ladder_stability_margin(const Robot& robot, const Configuration& q, const LadderContacts& contacts,
+                               RobotContext& ctx, Eigen::Vector3d* com) {
+  const Limbs limbs = limbs_of(robot);
+  const ClimbFrame frame = ClimbFrame::of(contacts.ladder);
+  std::vector<Eigen::Vector2d> pts;
+  for (const Limb l : kAllLimbs) {
+    const Eigen::Isometry3d& t = contacts.targets[index(l)];
+    if (is_leg(l)) {
+      for (const Eigen::Vector2d& v : robot.description().end_effectors[limbs.ee[index(l)]].contact_polygon) {
+        const Eigen::Vector3d p = t * Eigen::Vector3d(v.x(), v.y(), 0.0);
+        pts.emplace_back(frame.lateral(p), frame.along(p));
+      }
+    } else {
+      pts.emplace_back(frame.lateral(t.translation()), frame.along(t.translation()));
+    }
+  }
+  const std::vector<Eigen::Vector2d> hull = humanoid::convex_hull(std::move(pts));
+  const Eigen::Vector3d c = robot.center_of_mass(q, ctx);
+  if (com != nullptr) *com = c;
+  return humanoid::signed_distance_to_polygon(hull, Eigen::Vector2d(frame.lateral(c), frame.along(c)));
+}
+
+LadderLiftResult lift_ladder_state_at(const Robot& robot, const LadderContacts& contacts, const Eigen::Isometry3d& base,
+                                      RobotContext& ctx, const LadderLiftOptions& options) {
+  robot.check_context(ctx);
+  options.validate();
+  for (const Eigen::Isometry3d& t : contacts.targets) {
+    if (!t.matrix().allFinite()) throw std::invalid_argument("lift_ladder_state_at: non-finite contact target");
+  }
+  if (!base.matrix().allFinite()) throw std::invalid_argument("lift_ladder_state_at: non-finite base pose");
+  LadderLiftResult r = attempt(robot, contacts, limbs_of(robot), ClimbFrame::of(contacts.ladder), base, ctx, options);
+  r.attempts = 1;
+  return r;
+}
+
+LadderLiftResult lift_ladder_state(const Robot& robot, const LadderContacts& contacts, RobotContext& ctx,
+                                   const LadderLiftOptions& options) {
+  robot.check_context(ctx);
+  options.validate();
+  for (const Eigen::Isometry3d& t : contacts.targets) {
+    if (!t.matrix().allFinite()) throw std::invalid_argument("lift_ladder_state: non-finite contact target");
+  }
+  const Limbs limbs = limbs_of(robot);
+  const ClimbingBody body = measure_climbing_body(robot, ctx, options.posture);
+  const ClimbFrame frame = ClimbFrame::of(contacts.ladder);
+  std::array<Eigen::Vector3d, humanoid::kLimbCount> points{};
+  for (const Limb l : kAllLimbs) points[index(l)] = contacts.targets[index(l)].translation();
+  const double d0 = body_distance(frame, body, points);
+  LadderLiftResult best;
+  bool first = true;
+  int attempts = 0;
+  for (const double loff : options.lean_offsets) {
+    for (const double doff : options.distance_offsets) {
+      const BodyPlacement p = place_body(frame, body, points, d0 + doff, options.posture.lean + loff);
+      if (!p.reachable) {
+        if (first) {
+          best.q = robot.nominal_configuration();
+          best.q.base = p.base;
+          best.failure = LadderLiftFailure::Unreachable;
+          best.body_distance = p.distance;
+          best.along = p.along;
+          best.lean = p.lean;
+          best.message = std::string(humanoid::to_string(p.worst)) +
+                         " out of reach: no body position along the ladder at " + num(p.distance) +
+                         " m behind the rungs (lean " + num(p.lean) + " rad) lets every limb reach";
+          first = false;
+        }
+        continue;
+      }
+      for (const double aoff : options.along_offsets) {
+        const double along = p.along + aoff;
+        if (along < p.along_lo || along > p.along_hi) continue;  // outside the reach intervals
+        ++attempts;
+        LadderLiftResult r =
+            attempt(robot, contacts, limbs, frame, frame.body_pose(along, p.lateral, p.distance, p.lean), ctx, options);
+        if (r.ok()) {
+          r.attempts = attempts;
+          return r;
+        }
+        if (first || better(r, best)) best = std::move(r);
+        first = false;
+      }
+    }
+  }
+  if (first) {  // no placement at all (cannot happen: the middle of a reachable interval is inside it)
+    best.q = robot.nominal_configuration();
+    best.failure = LadderLiftFailure::Unreachable;
+    best.message = "no body placement to try";
+  }
+  best.attempts = attempts;
+  return best;
+}
+
+}  // namespace mrmha::ladder
