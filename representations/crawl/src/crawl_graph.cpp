@@ -72,8 +72,10 @@ CrawlGraph::CrawlGraph(const world::Scene& scene, const humanoid::Robot& robot, 
   const CrawlParams& p = params_;
   if (!(p.resolution > 0.0) || !std::isfinite(p.resolution) || p.headings < 1 || p.headings > 3600)
     throw std::invalid_argument("crawl graph: resolution must be finite and > 0, headings in 1..3600");
-  if (!(p.costs.move > 0.0) || !std::isfinite(p.costs.move) || !(p.costs.turn >= 0.0) || !std::isfinite(p.costs.turn))
-    throw std::invalid_argument("crawl graph: costs.move must be finite and > 0, costs.turn finite and >= 0");
+  if (!(p.costs.move > 0.0) || !std::isfinite(p.costs.move) || !(p.costs.turn >= 0.0) || !std::isfinite(p.costs.turn) ||
+      !(p.costs.distance >= 1.0) || !std::isfinite(p.costs.distance))
+    throw std::invalid_argument(
+        "crawl graph: costs.move must be finite and > 0, costs.turn finite and >= 0, costs.distance finite and >= 1");
   if (!(p.limits.max_step > 0.0) || !(p.limits.max_turn >= 0.0) || !(p.limits.max_rise >= 0.0) ||
       !std::isfinite(p.limits.max_step) || !std::isfinite(p.limits.max_turn) || !std::isfinite(p.limits.max_rise))
     throw std::invalid_argument("crawl graph: limits must be finite, max_step > 0, max_turn and max_rise >= 0");
@@ -230,7 +232,7 @@ std::optional<world::SupportHit> CrawlGraph::support(const CrawlPose& pose, doub
 }
 
 double CrawlGraph::move_cost(const CrawlPose& from, const CrawlPose& to) const {
-  return params_.costs.move + (to.position() - from.position()).norm() +
+  return params_.costs.move + params_.costs.distance * (to.position() - from.position()).norm() +
          params_.costs.turn * std::abs(wrap_angle(to.yaw - from.yaw));
 }
 

@@ -199,7 +199,7 @@ double crawl_plan_cost(const CrawlCosts& costs, const std::vector<CrawlState>& s
     const CrawlPose& a = states[i - 1].pose;
     const CrawlPose& b = states[i].pose;
     const double d = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
-    sum += costs.move + d + costs.turn * std::abs(turn(a.yaw, b.yaw));
+    sum += costs.move + costs.distance * d + costs.turn * std::abs(turn(a.yaw, b.yaw));
   }
   return sum;
 }

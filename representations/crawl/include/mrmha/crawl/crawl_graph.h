@@ -34,7 +34,7 @@
 //     |dtheta|) / sweep_samples, R = the box's largest corner radius about the
 //     COM: every point of the body travels at most delta between two samples,
 //     so each of its positions is within delta / 2 of one of them.
-// Cost: costs.move (> 0) + the 3D distance the COM frame's origin travels +
+// Cost: costs.move (> 0) + costs.distance (>= 1) x the 3D distance the COM frame's origin travels +
 // costs.turn * |dtheta|, so every cost is at least the distance travelled
 // (the anchor heuristic's consistency rests on that: heuristics.h).
 // Executable by the crawl controller: every move of this graph is (the crawl
@@ -86,6 +86,7 @@ struct CrawlPrimitive {
 struct CrawlCosts {
   double move = 0.1;  // per move (> 0: the planners' positive lower bound on edge costs)
   double turn = 0.3;  // per radian of heading change
+  double distance = 1.0;  // per metre the COM frame's origin travels (>= 1: the anchor's proof needs cost >= distance)
 };
 
 /// The crawl controller's limits on one move (checked by the graph and by the validator).

@@ -11,9 +11,9 @@
 //  anchor   (consistent, admissible): h(s) = max(0, |p_s - g| - r), p_s the
 //           COM frame's origin of s (3D), g the goal point, r =
 //           sqrt(tolerance_xy^2 + tolerance_z^2).
-//           Proof. Every move's cost is costs.move + |p_s' - p_s| +
-//           costs.turn |dtheta| >= |p_s' - p_s| (crawl_graph.h; costs.move > 0,
-//           costs.turn >= 0). The distance to g is 1-Lipschitz (triangle
+//           Proof. Every move's cost is costs.move + costs.distance |p_s' - p_s|
+//           + costs.turn |dtheta| >= |p_s' - p_s| (crawl_graph.h; costs.move > 0,
+//           costs.distance >= 1, costs.turn >= 0). The distance to g is 1-Lipschitz (triangle
 //           inequality: |p_s - g| <= |p_s - p_s'| + |p_s' - g|), and so is
 //           x -> max(0, x - r); hence h(s) - h(s') <= |p_s - p_s'| <= c(s, s'):
 //           consistent on every edge. A goal state has |p_s - g| <=
