@@ -1,6 +1,8 @@
-// `mrmha plan`: footstep planning on a humanoid scene (scenes/*.yaml) for a
-// robot (robots/*.yaml) with weighted A* or MR-MHA* over the bipedal
-// representation (FootstepPlanner, docs/plan.md): from one start or from
+// `mrmha plan`: planning on a humanoid scene (scenes/*.yaml) for a robot
+// (robots/*.yaml) with weighted A* or MR-MHA*, over all low-dimensional
+// representations with transitions (--representations all, the default:
+// plan_multi.cpp) or over the bipedal representation alone
+// (FootstepPlanner, docs/plan.md): from one start or from
 // seeded random starts in the scene's start region, to a named goal; prints
 // the steps (or one line per start and a summary), and writes JSON and an SVG
 // of the plan with the expanded states (thesis Fig. 2.10).
@@ -26,38 +28,16 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "json_writer.h"
+#include "plan_common.h"
+#include "plan_multi.h"
 
 namespace mrmha::cli {
 namespace {
-
-/// Invalid random starts are redrawn up to this many times each.
-constexpr int kMaxRedraws = 100;
-/// At most this many expanded states are drawn in the SVG (evenly thinned beyond).
-constexpr std::size_t kMaxDrawnExpansions = 20000;
-
-struct Start {
-  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
-  int redrawn = 0;  // invalid draws thrown away before this one
-};
 
 struct Run {
   Start start;
   footstep::PlanReport report;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double s = 0.0;
-  for (const double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
 
 /// "X,Y,THETA" or "X,Y,THETA,Z"; z is NaN when not given.
 Start parse_start(const std::string& text) {
@@ -87,12 +67,6 @@ QueueScheduler parse_scheduler(const std::string& s) {
   if (s == "rr" || s == "round_robin") return QueueScheduler::RoundRobin;
   if (s == "dts") return QueueScheduler::Thompson;
   throw UsageError("option --scheduler: unknown scheduler '" + s + "' (expected rr, round_robin or dts)");
-}
-
-std::string number_text(double d) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", d);
-  return buf;
 }
 
 bool unsolved(const Run& r) { return r.report.status != footstep::PlanStatus::Solved; }
@@ -247,9 +221,11 @@ int plan_command(int argc, char** argv) {
   args.option("sharing", "MODE", "always | never | on_demand (mrmha)", "always");
   args.option("scheduler", "NAME", "rr (round robin) | dts (dynamic Thompson sampling) (mrmha)", "rr");
   args.option("threads", "T", "worker threads of the search", "1");
-  args.option("w", "W", "weight of wastar", "5");
-  args.option("w1", "W1", "heuristic inflation of mrmha", "5");
-  args.option("w2", "W2", "anchor factor of mrmha (bound w1*w2)", "2");
+  args.option("representations", "SET", "all (bipedal, ladder and crawl with transitions) | bipedal (footsteps only)",
+              "all");
+  args.option("w", "W", "weight of wastar (default 100 with all representations, 5 bipedal)");
+  args.option("w1", "W1", "heuristic inflation of mrmha (default 10 all, 5 bipedal)");
+  args.option("w2", "W2", "anchor factor of mrmha, bound w1*w2 (default 100 all, 2 bipedal)");
   args.option("footsteps", "FILE", "footstep set (YAML; default: derived from the robot's legs)");
   args.option("robot", "FILE", "robot description (YAML naming its URDF)", "robots/atlas_v3.yaml");
   args.option("max-expansions", "N", "expansion budget of each plan", "200000");
@@ -286,11 +262,15 @@ int plan_command(int argc, char** argv) {
     throw UsageError(std::string("option --sharing: ") + e.what());
   }
   req.scheduler = parse_scheduler(args.str("scheduler"));
-  req.w = args.number("w");
-  req.w1 = args.number("w1");
-  req.w2 = args.number("w2");
+  const std::string reps = args.str("representations");
+  if (reps != "all" && reps != "bipedal")
+    throw UsageError("option --representations: expected all or bipedal, got '" + reps + "'");
+  const bool all = reps == "all";
+  req.w = args.has("w") ? args.number("w") : (all ? 100.0 : 5.0);
+  req.w1 = args.has("w1") ? args.number("w1") : (all ? 10.0 : 5.0);
+  req.w2 = args.has("w2") ? args.number("w2") : (all ? 100.0 : 2.0);
   for (const char* o : {"w", "w1", "w2"}) {
-    if (!(args.number(o) >= 1.0)) throw UsageError(std::string("option --") + o + ": must be >= 1");
+    if (args.has(o) && !(args.number(o) >= 1.0)) throw UsageError(std::string("option --") + o + ": must be >= 1");
   }
   const std::uint64_t threads = args.integer("threads");
   if (threads < 1 || threads > 256) throw UsageError("option --threads: must be in [1, 256]");
@@ -330,39 +310,21 @@ int plan_command(int argc, char** argv) {
   const std::string steps_name = (steps.name.empty() ? std::string("(unnamed)") : steps.name) + " (" +
                                  (steps.file.empty() ? std::string("derived from the robot") : steps.file) + ", " +
                                  std::to_string(steps.steps.size()) + " primitives)";
+  if (all) {
+    const MultiInputs in{args, req, scene, robot, steps_name, given, n_random, seed, ppm, quiet};
+    return plan_multi(in, std::move(steps));
+  }
   footstep::FootstepPlanner planner(scene, robot, std::move(steps));
 
   // The starts: one given, or N valid ones drawn from the start region.
-  std::vector<Start> starts;
   int redrawn_total = 0;
   std::size_t never_valid = 0;
-  if (given) {
-    starts.push_back(*given);
-    if (std::isnan(starts.back().z)) starts.back().z = scene.start ? scene.start->z : 0.0;
-  } else {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> ux(scene.start->min.x(), scene.start->max.x());
-    std::uniform_real_distribution<double> uy(scene.start->min.y(), scene.start->max.y());
-    std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
-    for (std::uint64_t i = 0; i < n_random; ++i) {
-      Start s;
-      for (int attempt = 0;; ++attempt) {
-        s.x = ux(rng);
-        s.y = uy(rng);
-        s.yaw = uyaw(rng);
-        s.z = scene.start->z;
-        const footstep::StartResult r = planner.graph().add_start(s.x, s.y, s.z, s.yaw);
-        if (r.status == footstep::StartStatus::Ok) break;
-        if (attempt == kMaxRedraws) {  // keep the last draw: it is planned and reported invalid
-          ++never_valid;
-          break;
-        }
-        ++s.redrawn;
-      }
-      redrawn_total += s.redrawn;
-      starts.push_back(s);
-    }
-  }
+  const std::vector<Start> starts = make_starts(
+      scene, given, n_random, seed,
+      [&](const Start& s) {
+        return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == footstep::StartStatus::Ok;
+      },
+      redrawn_total, never_valid);
 
   const std::string planner_text = req.planner == footstep::PlannerKind::WeightedAStar
                                        ? "wastar, w " + number_text(req.w) + ", threads " + std::to_string(req.threads)

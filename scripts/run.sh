@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build the mrmha tool (Release) and plan
-# footsteps on the default scene, scenes/industrial.yaml, for the default robot
-# (Atlas v3): from the start (10, 4) on the ground to goal1 on platform_a (up
-# stairs_a) and to goal2 on platform_b (up stairs_b), with MR-MHA* on 2 threads.
-# Prints each plan (steps, cost, proven bound, statistics) and writes
+# on the default scene, scenes/industrial.yaml, for the default robot (Atlas
+# v3), with MR-MHA* over the bipedal, ladder and crawl representations at once
+# (thesis Fig. 2.5; w1 10, w2 100, 2 threads): from the start (10, 4) on the
+# ground to goal1 on platform_a (by stairs_a or ladder_a, whichever the search
+# finds) and to goal2 on platform_b (up stairs_b). Prints each plan (route,
+# segments per representation, transitions, cost, proven bound, statistics) and writes
 # build/plan_goal1.svg / .json and build/plan_goal2.svg / .json.
 #
 # Usage: bash scripts/run.sh [extra options of `mrmha plan`]

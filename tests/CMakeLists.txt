@@ -61,11 +61,12 @@ add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bound
 # World and robot tests: see their .cmake files.
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/world_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid_tests.cmake OPTIONAL)
-# Representation packages (footstep, crawl, ladder): tests/representation_tests.cmake.
+# Representation packages (footstep, crawl, ladder, multirep): tests/representation_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/representation_tests.cmake)
 mrmha_representation_tests(footstep)
 mrmha_representation_tests(crawl)
 mrmha_representation_tests(ladder)
+mrmha_representation_tests(multirep)
 
 # The command-line tool: exit codes and messages users see.
 if(TARGET mrmha_cli)

@@ -36,8 +36,6 @@ FootstepPlanner::FootstepPlanner(const world::Scene& scene, const humanoid::Robo
                                  FootstepParams params, FieldOptions fields)
     : graph_(std::make_unique<FootstepGraph>(scene, robot, std::move(steps), params)), field_options_(fields) {}
 
-namespace {
-
 const world::Goal& find_goal(const world::Scene& scene, const std::string& name) {
   const world::Goal* g = scene.find_goal(name);
   if (g == nullptr) {
@@ -48,6 +46,8 @@ const world::Goal& find_goal(const world::Scene& scene, const std::string& name)
   }
   return *g;
 }
+
+namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -65,6 +65,10 @@ const GoalFields& FootstepPlanner::fields(const std::string& goal) {
 }
 
 bool FootstepPlanner::at_goal(const FootstepState& st, const world::Goal& goal) const {
+  return stance_at_goal(st, goal);
+}
+
+bool stance_at_goal(const FootstepState& st, const world::Goal& goal) {
   const Eigen::Vector2d mid = 0.5 * (st.left.planar() + st.right.planar());
   if ((mid - Eigen::Vector2d(goal.pose.x, goal.pose.y)).norm() > goal.tolerance_xy) return false;
   for (const FootPose* f : {&st.left, &st.right}) {

@@ -84,8 +84,8 @@ struct CrawlPrimitive {
 [[nodiscard]] std::vector<CrawlPrimitive> default_crawl_primitives();
 
 struct CrawlCosts {
-  double move = 0.1;  // per move (> 0: the planners' positive lower bound on edge costs)
-  double turn = 0.3;  // per radian of heading change
+  double move = 0.1;      // per move (> 0: the planners' positive lower bound on edge costs)
+  double turn = 0.3;      // per radian of heading change
   double distance = 1.0;  // per metre the COM frame's origin travels (>= 1: the anchor's proof needs cost >= distance)
 };
 

@@ -31,6 +31,11 @@ namespace mrmha::footstep {
 
 inline constexpr double kGoalHeightTolerance = 0.05;
 
+/// The goal of that name; throws std::invalid_argument naming the scene's goals otherwise.
+[[nodiscard]] const world::Goal& find_goal(const world::Scene& scene, const std::string& name);
+/// The goal rule of the header comment for a stance.
+[[nodiscard]] bool stance_at_goal(const FootstepState& st, const world::Goal& goal);
+
 enum class PlannerKind { WeightedAStar, MrMha };
 [[nodiscard]] const char* to_string(PlannerKind k) noexcept;
 /// "wastar" or "mrmha"; throws std::invalid_argument otherwise.

@@ -1,0 +1,418 @@
+// `mrmha plan --representations all`: see plan_multi.h and docs/plan.md.
+#include "plan_multi.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mrmha/crawl/lift.h"
+#include "mrmha/footstep/lift.h"
+#include "mrmha/ladder/lift.h"
+#include "mrmha/multirep/planner.h"
+#include "mrmha/world/svg.h"
+
+#include "commands.h"
+#include "json_writer.h"
+
+namespace mrmha::cli {
+namespace {
+
+using multirep::JointState;
+using multirep::MultiPlanReport;
+using multirep::Rep;
+
+struct MultiRun {
+  Start start;
+  MultiPlanReport report;
+};
+
+/// Colours of the drawing, per representation (docs/plan.md).
+constexpr const char* kLeft = "#1f77b4";      // bipedal, left sole, executable
+constexpr const char* kRight = "#2ca02c";     // bipedal, right sole, executable
+constexpr const char* kTracking = "#ff7f0e";  // bipedal, not executable (stairs): tracking needed
+constexpr const char* kLadder = "#9467bd";    // ladder contacts
+constexpr const char* kCrawl = "#8c564b";     // crawl body box
+constexpr const char* kTransition = "#e377c2";
+
+/// Lifts every state of a plan to the full body (exact mode).
+struct MultiLift {
+  std::size_t ok = 0;
+  std::size_t total = 0;
+  std::string first_failure;
+  std::vector<humanoid::Configuration> drawn;
+};
+
+MultiLift lift_all(const multirep::MultiGraph& g, const MultiPlanReport& r) {
+  MultiLift out;
+  auto ctx = g.robot().make_context(&g.bipedal().world());
+  for (std::size_t i = 0; i < r.states.size(); ++i) {
+    const JointState& s = r.states[i];
+    bool ok = false;
+    std::string why;
+    humanoid::Configuration q;
+    switch (s.rep) {
+      case Rep::Bipedal: {
+        const footstep::LiftResult l = footstep::lift_stance(g.robot(), s.bipedal.left, s.bipedal.right, *ctx);
+        ok = l.ok();
+        why = l.message;
+        q = l.q;
+        break;
+      }
+      case Rep::Ladder: {
+        const ladder::LadderSpace& sp = g.ladder(s.ladder).space();
+        auto lctx = g.robot().make_context(&sp.world());
+        const ladder::LadderLiftResult l = ladder::lift_ladder_state(g.robot(), sp.contacts(s.climb), *lctx);
+        ok = l.ok();
+        why = l.message;
+        q = l.q;
+        break;
+      }
+      case Rep::Crawl: {
+        const crawl::CrawlLiftResult l = crawl::lift_crawl_state(g.robot(), g.posture(), s.crawl.pose, *ctx);
+        ok = l.ok();
+        why = l.message;
+        q = l.q;
+        break;
+      }
+    }
+    ++out.total;
+    const bool at_transition =
+        (i > 0 && r.states[i - 1].rep != s.rep) || (i + 1 < r.states.size() && r.states[i + 1].rep != s.rep);
+    if (ok) {
+      ++out.ok;
+      if (i == 0 || i + 1 == r.states.size() || i % 10 == 0 || at_transition) out.drawn.push_back(q);
+    } else if (out.first_failure.empty()) {
+      out.first_failure = "state " + std::to_string(i) + " (" + to_string(s.rep) + "): " + why;
+    }
+  }
+  return out;
+}
+
+world::OverlayPolyline sole(const footstep::FootPose& pose, const std::vector<Eigen::Vector2d>& outline,
+                            const std::string& colour) {
+  world::OverlayPolyline p;
+  for (const Eigen::Vector2d& q : footstep::sole_in_world(pose, outline)) p.points.emplace_back(q.x(), q.y(), pose.z);
+  p.closed = true;
+  p.style.stroke = colour;
+  p.style.stroke_width = 1.2;
+  return p;
+}
+
+void draw_configuration(world::SvgOverlay& overlay, const humanoid::Robot& robot, const humanoid::Configuration& q,
+                        humanoid::RobotContext& ctx) {
+  const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, ctx);
+  for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+    world::OverlayCapsule oc;
+    oc.a = poses[c.link] * c.capsule.a;
+    oc.b = poses[c.link] * c.capsule.b;
+    oc.radius = c.capsule.radius;
+    oc.style.stroke = "#555555";
+    oc.style.stroke_width = 0.6;
+    oc.style.opacity = 0.7;
+    overlay.capsules.push_back(oc);
+  }
+}
+
+void write_svg(const std::string& path, const world::Scene& scene, const multirep::MultiGraph& g,
+               const MultiPlanReport& r, double ppm, const MultiLift& lifted) {
+  world::SvgOverlay overlay;
+  {
+    auto ctx = g.robot().make_context();
+    for (const humanoid::Configuration& q : lifted.drawn) draw_configuration(overlay, g.robot(), q, *ctx);
+  }
+  const std::size_t stride = r.expanded.size() / kMaxDrawnExpansions + 1;
+  for (std::size_t i = 0; i < r.expanded.size(); i += stride) {
+    world::OverlayPoint p;
+    p.position = r.expanded[i];
+    p.radius_px = 1.0;
+    p.style.stroke = "none";
+    p.style.fill = "#d62728";
+    p.style.opacity = 0.6;
+    overlay.points.push_back(p);
+  }
+  world::OverlayPolyline line;
+  for (const JointState& s : r.states) line.points.push_back(g.anchor_point(s));
+  line.style.stroke = "#7f7f7f";
+  line.style.stroke_width = 1.0;
+  if (line.points.size() > 1) overlay.polylines.push_back(line);
+  const std::vector<Eigen::Vector2d>& outline = g.bipedal().volumes().sole;
+  const auto executable_at = [&](std::size_t i) {
+    for (const multirep::Segment& s : r.segments)
+      if (s.first < i && i <= s.last) return s.executable;
+    return true;
+  };
+  for (std::size_t i = 0; i < r.states.size(); ++i) {
+    const JointState& s = r.states[i];
+    switch (s.rep) {
+      case Rep::Bipedal: {
+        const bool exec = executable_at(i);
+        overlay.polylines.push_back(sole(s.bipedal.left, outline, exec ? kLeft : kTracking));
+        overlay.polylines.push_back(sole(s.bipedal.right, outline, exec ? kRight : kTracking));
+        break;
+      }
+      case Rep::Ladder: {
+        const ladder::LadderSpace& sp = g.ladder(s.ladder).space();
+        for (const ladder::Limb l : ladder::kAllLimbs) {
+          world::OverlayPoint p;
+          p.position = sp.contact_point(l, s.climb[l]);
+          p.radius_px = ladder::is_arm(l) ? 3.0 : 4.0;
+          p.style.stroke = kLadder;
+          p.style.fill = ladder::is_arm(l) ? "none" : kLadder;
+          overlay.points.push_back(p);
+        }
+        break;
+      }
+      case Rep::Crawl: {
+        world::OverlayBox b;
+        const crawl::CrawlPosture& post = g.posture();
+        b.size = post.body_max - post.body_min;
+        b.pose = s.crawl.pose.transform();
+        b.pose.translate(0.5 * (post.body_max + post.body_min));
+        b.style.stroke = kCrawl;
+        b.style.stroke_width = 0.8;
+        overlay.boxes.push_back(b);
+        break;
+      }
+    }
+  }
+  for (const multirep::TransitionRecord& t : r.transitions) {
+    world::OverlayPoint p;
+    p.position = g.anchor_point(r.states[t.from + 1]);
+    p.radius_px = 5.0;
+    p.style.stroke = kTransition;
+    p.style.stroke_width = 2.0;
+    p.label = multirep::to_string(t.kind);
+    overlay.points.push_back(p);
+  }
+  world::SvgOptions o;
+  o.pixels_per_metre = ppm;
+  o.title = scene.name + ": " + r.planner + ", " + footstep::to_string(r.status) + ", route " +
+            (r.route.empty() ? "-" : r.route) + " (bipedal blue/green, stairs orange, ladder purple, crawl brown)";
+  world::write_svg(path, scene, overlay, o);
+}
+
+void write_state(JsonWriter& w, const multirep::MultiGraph& g, const JointState& s) {
+  w.begin_object().field("rep", multirep::to_string(s.rep));
+  const Eigen::Vector3d p = g.anchor_point(s);
+  w.key("point").begin_array().value(p.x()).value(p.y()).value(p.z()).end_array();
+  switch (s.rep) {
+    case Rep::Bipedal:
+      for (const footstep::Foot f : {footstep::Foot::Left, footstep::Foot::Right}) {
+        const footstep::FootPose& fp = s.bipedal.foot(f);
+        w.key(footstep::to_string(f)).begin_array().value(fp.x).value(fp.y).value(fp.z).value(fp.yaw).end_array();
+      }
+      break;
+    case Rep::Ladder:
+      w.field("ladder", g.scene().ladders.at(s.ladder).name).field("contacts", ladder::to_string(s.climb));
+      break;
+    case Rep::Crawl: {
+      const crawl::CrawlPose& c = s.crawl.pose;
+      w.key("com").begin_array().value(c.x).value(c.y).value(c.z).value(c.yaw).end_array();
+      break;
+    }
+  }
+  w.end_object();
+}
+
+void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, const MultiRun& run) {
+  const MultiPlanReport& r = run.report;
+  const bool solved = r.status == footstep::PlanStatus::Solved;
+  w.begin_object().field("run", static_cast<std::uint64_t>(index));
+  w.key("start").begin_object().field("x", run.start.x).field("y", run.start.y).field("z", run.start.z);
+  w.field("yaw", run.start.yaw).field("redrawn", run.start.redrawn).end_object();
+  w.field("status", footstep::to_string(r.status)).field("message", r.message);
+  w.field("cost", solved ? r.cost : std::nan("")).field("bound", r.bound).field("start_h", r.start_h);
+  w.field("route", r.route).field("expansions", r.search.expansions).field("generated", r.search.generated);
+  w.field("seconds", r.plan_seconds).field("field_seconds", r.field_seconds);
+  w.field("threads_used", r.search.threads_used).field("peak_concurrency", r.search.peak_concurrency);
+  w.key("segments").begin_array();
+  for (const multirep::Segment& s : r.segments) {
+    w.begin_object().field("rep", multirep::to_string(s.rep)).field("element", s.element);
+    w.field("first", static_cast<std::uint64_t>(s.first)).field("last", static_cast<std::uint64_t>(s.last));
+    w.field("cost", s.cost).field("executable", s.executable).end_object();
+  }
+  w.end_array().key("transitions").begin_array();
+  for (const multirep::TransitionRecord& t : r.transitions) {
+    w.begin_object().field("kind", multirep::to_string(t.kind)).field("portal", t.portal);
+    w.field("from", static_cast<std::uint64_t>(t.from)).field("cost", t.cost).end_object();
+  }
+  w.end_array().key("states").begin_array();
+  if (solved)
+    for (const JointState& s : r.states) write_state(w, g, s);
+  w.end_array().key("queues").begin_array();
+  for (const QueueStats& q : r.search.queues) {
+    w.begin_object().field("name", q.name).field("expansions", q.expansions).field("generated", q.generated);
+    w.field("insertions", q.insertions).field("skipped_by_sharing", q.skipped_by_sharing).end_object();
+  }
+  w.end_array().end_object();
+}
+
+}  // namespace
+
+int plan_multi(const MultiInputs& in, footstep::FootstepSet steps) {
+  const Args& args = in.args;
+  const footstep::PlanRequest& req = in.request;
+  const bool json_stdout = args.has("json") && args.str("json") == "-";
+  const bool text = !json_stdout;
+  multirep::MultiPlanner planner(in.scene, in.robot, std::move(steps));
+  int redrawn_total = 0;
+  std::size_t never_valid = 0;
+  const std::vector<Start> starts = make_starts(
+      in.scene, in.given, in.random_starts, in.seed,
+      [&](const Start& s) {
+        return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == footstep::StartStatus::Ok;
+      },
+      redrawn_total, never_valid);
+  const std::string planner_text =
+      req.planner == footstep::PlannerKind::WeightedAStar
+          ? "wastar (joint anchor), w " + number_text(req.w) + ", threads " + std::to_string(req.threads)
+          : "mrmha, sharing " + std::string(to_string(req.sharing)) + ", scheduler " +
+                std::string(to_string(req.scheduler)) + ", w1 " + number_text(req.w1) + ", w2 " + number_text(req.w2) +
+                " (bound " + number_text(req.w1 * req.w2) + "), threads " + std::to_string(req.threads);
+  const world::Goal& goal = footstep::find_goal(in.scene, req.goal);
+  if (text) {
+    std::printf("scene        %s (%s)\n", in.scene.name.c_str(), in.scene.file.c_str());
+    std::printf("robot        %s; footsteps %s\n", args.str("robot").c_str(), in.steps_name.c_str());
+    std::printf("representations bipedal, ladder (%zu), crawl (%s); route fields %.2f s\n",
+                planner.graph().ladder_count(), planner.graph().has_crawl() ? "yes" : "no scene passage",
+                planner.route_seconds());
+    for (const std::string& l : planner.graph().portal_log()) std::printf("portal       %s\n", l.c_str());
+    std::printf("planner      %s\n", planner_text.c_str());
+    std::printf("goal         '%s' at (%.3f, %.3f, %.3f), yaw %.3f\n", goal.name.c_str(), goal.pose.x, goal.pose.y,
+                goal.pose.z, goal.pose.yaw);
+    if (starts.size() > 1) {
+      std::printf("starts       %zu random, seed %llu; %d invalid draws redrawn, %zu never valid\n\n", starts.size(),
+                  static_cast<unsigned long long>(in.seed), redrawn_total, never_valid);
+      if (!in.quiet)
+        std::printf("%4s %8s %8s %7s %-16s %9s %10s %9s  %s\n", "run", "x", "y", "yaw", "status", "cost", "expansions",
+                    "plan ms", "route");
+    }
+    std::fflush(stdout);
+  }
+  std::vector<MultiRun> runs;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    multirep::MultiPlanRequest q;
+    q.goal = req.goal;
+    q.x = starts[i].x;
+    q.y = starts[i].y;
+    q.z = starts[i].z;
+    q.yaw = starts[i].yaw;
+    q.planner = req.planner;
+    q.sharing = req.sharing;
+    q.scheduler = req.scheduler;
+    q.w = req.w;
+    q.w1 = req.w1;
+    q.w2 = req.w2;
+    q.threads = req.threads;
+    q.max_expansions = req.max_expansions;
+    q.time_limit = req.time_limit;
+    q.record_expansions = i == 0 && args.has("svg");
+    MultiRun run{starts[i], planner.plan(q)};
+    const MultiPlanReport& p = run.report;
+    if (text && starts.size() > 1 && !in.quiet) {
+      std::printf("%4zu %8.3f %8.3f %7.3f %-16s %9.3f %10llu %9.1f  %s\n", i, run.start.x, run.start.y, run.start.yaw,
+                  footstep::to_string(p.status), p.status == footstep::PlanStatus::Solved ? p.cost : std::nan(""),
+                  static_cast<unsigned long long>(p.search.expansions), p.plan_seconds * 1e3,
+                  p.status == footstep::PlanStatus::Solved ? p.route.c_str() : "-");
+      std::fflush(stdout);
+    }
+    runs.push_back(std::move(run));
+  }
+  MultiLift lifted;
+  const bool single_solved = runs.size() == 1 && runs.front().report.status == footstep::PlanStatus::Solved;
+  if (single_solved) lifted = lift_all(planner.graph(), runs.front().report);
+  if (text && runs.size() == 1) {
+    const MultiPlanReport& p = runs.front().report;
+    std::printf("start        (%.3f, %.3f, %.3f), yaw %.3f\n", runs.front().start.x, runs.front().start.y,
+                runs.front().start.z, runs.front().start.yaw);
+    std::printf("status       %s\n", footstep::to_string(p.status));
+    if (!p.message.empty()) std::printf("message      %s\n", p.message.c_str());
+    if (single_solved) {
+      std::printf("route        %s\n", p.route.c_str());
+      std::printf("segments     %zu, transitions %zu, states %zu\n", p.segments.size(), p.transitions.size(),
+                  p.states.size());
+      if (!in.quiet) {
+        std::printf("  %-8s %-28s %6s %6s %9s %s\n", "rep", "element", "first", "last", "cost", "executable");
+        std::size_t t = 0;
+        for (const multirep::Segment& s : p.segments) {
+          while (t < p.transitions.size() && p.transitions[t].from < s.first + 1 && p.transitions[t].from <= s.first) {
+            const multirep::TransitionRecord& tr = p.transitions[t++];
+            std::printf("  %-8s %-28s %6zu %6zu %9.3f\n", "->",
+                        (std::string(multirep::to_string(tr.kind)) + " " + tr.portal).c_str(), tr.from, tr.from + 1,
+                        tr.cost);
+          }
+          std::printf("  %-8s %-28s %6zu %6zu %9.3f %s\n", multirep::to_string(s.rep), s.element.c_str(), s.first,
+                      s.last, s.cost, s.executable ? "yes" : "no (tracking)");
+        }
+        for (; t < p.transitions.size(); ++t) {
+          const multirep::TransitionRecord& tr = p.transitions[t];
+          std::printf("  %-8s %-28s %6zu %6zu %9.3f\n", "->",
+                      (std::string(multirep::to_string(tr.kind)) + " " + tr.portal).c_str(), tr.from, tr.from + 1,
+                      tr.cost);
+        }
+      }
+      std::printf("total cost   %.4f\n", p.cost);
+    }
+    if (std::isfinite(p.bound) && p.bound > 0.0)
+      std::printf("bound        %.6g (proven: cost <= bound x optimal)\n", p.bound);
+    std::printf("expansions   %llu\n", static_cast<unsigned long long>(p.search.expansions));
+    std::printf("plan time    %.3f s (goal fields %.3f s)\n", p.plan_seconds, p.field_seconds);
+    for (const QueueStats& q : p.search.queues)
+      std::printf("queue        %-24s %10llu expansions %10llu generated\n", q.name.c_str(),
+                  static_cast<unsigned long long>(q.expansions), static_cast<unsigned long long>(q.generated));
+    std::printf("threads      %u used, peak concurrency %u\n", p.search.threads_used, p.search.peak_concurrency);
+    if (single_solved)
+      std::printf("full body    %zu/%zu states lift collision-free and stable (exact mode)%s%s\n", lifted.ok,
+                  lifted.total, lifted.first_failure.empty() ? "" : "; first failure: ", lifted.first_failure.c_str());
+  }
+  std::size_t solved = 0;
+  std::map<std::string, std::size_t> routes;
+  std::vector<double> ms, exps;
+  for (const MultiRun& r : runs) {
+    if (r.report.status != footstep::PlanStatus::Solved) continue;
+    ++solved;
+    ++routes[r.report.route];
+    ms.push_back(r.report.plan_seconds * 1e3);
+    exps.push_back(static_cast<double>(r.report.search.expansions));
+  }
+  if (text && runs.size() > 1) {
+    std::printf("\nsolved       %zu/%zu\n", solved, runs.size());
+    if (solved > 0) {
+      std::printf("plan time    median %.1f ms, mean %.1f ms (solved runs)\n", median(ms), mean(ms));
+      std::printf("expansions   median %.0f, mean %.1f (solved runs)\n", median(exps), mean(exps));
+      for (const auto& [route, n] : routes) std::printf("route        %-24s %zu\n", route.c_str(), n);
+    }
+  }
+  if (args.has("svg")) {
+    write_svg(args.str("svg"), in.scene, planner.graph(), runs.front().report, in.ppm, lifted);
+    if (text) std::printf("svg          %s\n", args.str("svg").c_str());
+  }
+  if (args.has("json")) {
+    OutputStream out(json_stdout ? std::nullopt : std::optional(args.str("json")));
+    std::ostream& os = out.stream();
+    JsonWriter w(os);
+    w.begin_object().field("scene", in.scene.file).field("goal", req.goal).field("robot", args.str("robot"));
+    w.field("representations", "all").field("footsteps", in.steps_name);
+    w.field("planner", footstep::to_string(req.planner)).field("sharing", to_string(req.sharing));
+    w.field("scheduler", to_string(req.scheduler)).field("w", req.w).field("w1", req.w1).field("w2", req.w2);
+    w.field("threads", req.threads).field("max_expansions", req.max_expansions).field("time_limit", req.time_limit);
+    w.key("portals").begin_array();
+    for (const std::string& l : planner.graph().portal_log()) w.value(l);
+    w.end_array().key("runs").begin_array();
+    for (std::size_t i = 0; i < runs.size(); ++i) write_run(w, planner.graph(), i, runs[i]);
+    w.end_array().key("summary").begin_object();
+    w.field("runs", static_cast<std::uint64_t>(runs.size())).field("solved", static_cast<std::uint64_t>(solved));
+    w.field("median_ms", median(ms)).field("mean_ms", mean(ms));
+    w.field("median_expansions", median(exps)).field("mean_expansions", mean(exps));
+    w.key("routes").begin_object();
+    for (const auto& [route, n] : routes) w.field(route, static_cast<std::uint64_t>(n));
+    w.end_object().end_object().end_object();
+    os << "\n";
+  }
+  return solved == runs.size() ? 0 : 3;
+}
+
+}  // namespace mrmha::cli

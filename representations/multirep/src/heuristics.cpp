@@ -1,0 +1,220 @@
+#include "mrmha/multirep/heuristics.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "mrmha/footstep/planner.h"
+
+namespace mrmha::multirep {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The walk field options of footstep::make_goal_fields for this graph's footstep set.
+footstep::WalkFieldOptions walk_options(const MultiGraph& graph) {
+  const footstep::FootstepSet& set = graph.bipedal().footsteps();
+  footstep::WalkFieldOptions wo = footstep::FieldOptions{}.walk;
+  wo.max_rise = std::min(wo.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
+  return wo;
+}
+
+double feet_sum(const footstep::WalkField& w, const footstep::FootstepState& s) {
+  return w.at(s.left.position()) + w.at(s.right.position());
+}
+
+footstep::FootstepState stance(const footstep::FootPose& l, const footstep::FootPose& r) {
+  footstep::FootstepState s;
+  s.left = l;
+  s.right = r;
+  return s;
+}
+
+}  // namespace
+
+RouteFields make_route_fields(const MultiGraph& graph) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RouteFields f;
+  const footstep::WalkFieldOptions wo = walk_options(graph);
+  const world::Scene& scene = graph.scene();
+  for (const LadderPortal& p : graph.ladder_portals()) {
+    f.approach.push_back(
+        p.mount ? std::make_unique<footstep::WalkField>(scene, graph.bipedal().surfaces(), p.approach, wo) : nullptr);
+    std::unique_ptr<ladder::LadderGoalFields> top;
+    double climb = kInf;
+    if (p.dismount) {
+      top = std::make_unique<ladder::LadderGoalFields>(
+          ladder::make_ladder_goal_fields(graph.ladder(p.ladder), p.top_region));
+      if (p.mount && !p.mount_states.empty()) {
+        const ladder::LadderHeuristic h(graph.ladder(p.ladder), *top, ladder::LadderHeuristicKind::Dijkstra);
+        JointState a;
+        a.bipedal = stance(p.approach_left, p.approach_right);
+        JointState b;
+        b.rep = Rep::Ladder;
+        b.ladder = p.ladder;
+        b.climb = p.mount_states.front();
+        climb = graph.transition_cost(a, b, TransitionKind::MountLadder) + h.evaluate(p.mount_states.front());
+      }
+    }
+    f.ladder_top.push_back(std::move(top));
+    f.ladder_climb.push_back(climb);
+  }
+  for (const PassagePortal& p : graph.passage_portals()) {
+    f.stand.push_back(std::make_unique<footstep::WalkField>(scene, graph.bipedal().surfaces(), p.point, wo));
+    crawl::CrawlGoal g;
+    g.point = p.crawl_in.position();
+    g.yaw = p.crawl_in.yaw;
+    f.crawl_to.push_back(crawl::make_crawl_goal_fields(graph.crawl(), g));
+  }
+  f.build_seconds = seconds_since(t0);
+  return f;
+}
+
+JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes, const std::string& name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const world::Goal& g = footstep::find_goal(graph.scene(), name);
+  JointGoalFields f;
+  f.goal = name;
+  f.point = g.pose.position();
+  f.radius = std::hypot(g.tolerance_xy, footstep::kGoalHeightTolerance);
+  const footstep::StepLimits& lim = graph.bipedal().footsteps().limits;
+  const double foot_radius =
+      g.tolerance_xy + 0.5 * std::hypot(lim.max_length, lim.max_width) + footstep::kGoalHeightTolerance;
+  f.bipedal = footstep::make_goal_fields(graph.bipedal(), f.point, foot_radius);
+  const footstep::FootHeuristic walk(graph.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
+  const TransitionParams& tp = graph.params().transitions;
+  for (const LadderPortal& p : graph.ladder_portals())
+    f.after_ladder.push_back(p.dismount ? tp.dismount_cost + walk.evaluate(stance(p.top_left, p.top_right)) : kInf);
+  for (const PassagePortal& p : graph.passage_portals())
+    f.after_passage.push_back(tp.stand_cost + walk.evaluate(stance(p.out_left, p.out_right)));
+  const double per_metre = graph.params().crawl.costs.distance;
+  const auto& pp = graph.passage_portals();
+  for (std::size_t e = 0; e < pp.size(); ++e) {
+    double best = kInf;
+    for (std::size_t o = 0; o < pp.size(); ++o) {
+      if (o == e || pp[o].passage != pp[e].passage) continue;
+      const double crawl = routes.crawl_to[o].walk->at(pp[e].crawl_in.position());
+      best = std::min(best, tp.kneel_cost + per_metre * crawl + f.after_passage[o]);
+    }
+    f.via_passage.push_back(best);
+  }
+  f.build_seconds = seconds_since(t0);
+  return f;
+}
+
+double JointAnchor::evaluate(const JointState& s) const {
+  return 2.0 * std::max(0.0, (graph_.anchor_point(s) - goal_).norm() - radius_);
+}
+
+const char* to_string(JointHeuristicKind k) noexcept {
+  switch (k) {
+    case JointHeuristicKind::Walk: return "walk";
+    case JointHeuristicKind::WalkStairs: return "walk_stairs";
+    case JointHeuristicKind::ViaLadder: return "via_ladder";
+    case JointHeuristicKind::ViaPassage: return "via_passage";
+    case JointHeuristicKind::LadderDijkstra: return "ladder_dijkstra";
+    case JointHeuristicKind::CrawlDijkstra: return "crawl_dijkstra";
+  }
+  return "?";
+}
+
+Rep rep_of(JointHeuristicKind k) noexcept {
+  switch (k) {
+    case JointHeuristicKind::Walk:
+    case JointHeuristicKind::WalkStairs:
+    case JointHeuristicKind::ViaLadder:
+    case JointHeuristicKind::ViaPassage: return Rep::Bipedal;
+    case JointHeuristicKind::LadderDijkstra: return Rep::Ladder;
+    case JointHeuristicKind::CrawlDijkstra: return Rep::Crawl;
+  }
+  return Rep::Bipedal;
+}
+
+JointHeuristic::JointHeuristic(const MultiGraph& graph, const RouteFields& routes, const JointGoalFields& goal,
+                               JointHeuristicKind kind)
+    : graph_(graph), routes_(routes), goal_(goal), kind_(kind) {
+  if (routes.approach.size() != graph.ladder_portals().size() || routes.stand.size() != graph.passage_portals().size())
+    throw std::invalid_argument("JointHeuristic: route fields of another graph");
+  if (kind == JointHeuristicKind::Walk || kind == JointHeuristicKind::WalkStairs)
+    walk_ = std::make_unique<footstep::FootHeuristic>(
+        graph.bipedal(), goal.bipedal,
+        kind == JointHeuristicKind::Walk ? footstep::FootHeuristicKind::Walk : footstep::FootHeuristicKind::Stairs);
+  if (kind == JointHeuristicKind::LadderDijkstra) {
+    for (std::size_t i = 0; i < graph.ladder_portals().size(); ++i) {
+      const LadderPortal& p = graph.ladder_portals()[i];
+      ladder_.push_back(routes.ladder_top[i]
+                            ? std::make_unique<ladder::LadderHeuristic>(graph.ladder(p.ladder), *routes.ladder_top[i],
+                                                                        ladder::LadderHeuristicKind::Dijkstra)
+                            : nullptr);
+    }
+  }
+}
+
+double JointHeuristic::evaluate(const JointState& s) const {
+  if (s.rep != rep_of(kind_)) return kInf;
+  switch (kind_) {
+    case JointHeuristicKind::Walk:
+    case JointHeuristicKind::WalkStairs: return walk_->evaluate(s.bipedal);
+    case JointHeuristicKind::ViaLadder: {
+      double best = kInf;
+      for (std::size_t i = 0; i < routes_.approach.size(); ++i) {
+        if (!routes_.approach[i] || !std::isfinite(routes_.ladder_climb[i]) || !std::isfinite(goal_.after_ladder[i]))
+          continue;
+        best =
+            std::min(best, feet_sum(*routes_.approach[i], s.bipedal) + routes_.ladder_climb[i] + goal_.after_ladder[i]);
+      }
+      return best;
+    }
+    case JointHeuristicKind::ViaPassage: {
+      double best = kInf;
+      for (std::size_t e = 0; e < routes_.stand.size(); ++e) {
+        if (!std::isfinite(goal_.via_passage[e])) continue;
+        best = std::min(best, feet_sum(*routes_.stand[e], s.bipedal) + goal_.via_passage[e]);
+      }
+      return best;
+    }
+    case JointHeuristicKind::LadderDijkstra: {
+      double best = kInf;
+      for (std::size_t i = 0; i < ladder_.size(); ++i) {
+        if (!ladder_[i] || graph_.ladder_portals()[i].ladder != s.ladder) continue;
+        best = std::min(best, ladder_[i]->evaluate(s.climb) + goal_.after_ladder[i]);
+      }
+      return best;
+    }
+    case JointHeuristicKind::CrawlDijkstra: {
+      double best = kInf;
+      const double per_metre = graph_.params().crawl.costs.distance;
+      for (std::size_t e = 0; e < routes_.crawl_to.size(); ++e) {
+        if (!std::isfinite(goal_.after_passage[e])) continue;
+        best =
+            std::min(best, per_metre * routes_.crawl_to[e].walk->at(s.crawl.pose.position()) + goal_.after_passage[e]);
+      }
+      return best;
+    }
+  }
+  return kInf;
+}
+
+std::vector<std::vector<JointHeuristicKind>> default_heuristic_kinds(const MultiGraph& graph) {
+  std::vector<std::vector<JointHeuristicKind>> k(kRepCount);
+  const bool ladder = std::any_of(graph.ladder_portals().begin(), graph.ladder_portals().end(),
+                                  [](const LadderPortal& p) { return p.mount && p.dismount; });
+  const bool passage = !graph.passage_portals().empty();
+  auto& b = k[static_cast<std::size_t>(Rep::Bipedal)];
+  b.push_back(JointHeuristicKind::Walk);
+  b.push_back(JointHeuristicKind::WalkStairs);
+  if (ladder) b.push_back(JointHeuristicKind::ViaLadder);
+  if (passage) b.push_back(JointHeuristicKind::ViaPassage);
+  if (ladder) k[static_cast<std::size_t>(Rep::Ladder)].push_back(JointHeuristicKind::LadderDijkstra);
+  if (passage) k[static_cast<std::size_t>(Rep::Crawl)].push_back(JointHeuristicKind::CrawlDijkstra);
+  return k;
+}
+
+}  // namespace mrmha::multirep

@@ -1,0 +1,190 @@
+// Multi-representation plans (multirep/planner.h) on the default industrial
+// scene, and the joint anchor's consistency across representations:
+//  * goal1 from (10, 4) is reached through stairs_a or ladder_a, goal2 through
+//    stairs_b; a start inside the pump room leaves it through crawl_duct;
+//    every edge of a plan is in one representation or is a transition whose
+//    kind matches the representations it joins, and costs add up;
+//  * h(s) <= c(s, s') + h(s') for the joint anchor on every edge out of every
+//    state of those plans (their transitions included: mount, dismount, kneel,
+//    stand) and of states sampled by seeded random walks; h = 0 at the goal.
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "mrmha/footstep/footstep_set.h"
+#include "mrmha/humanoid/robot.h"
+#include "mrmha/multirep/planner.h"
+#include "mrmha/world/scene.h"
+
+namespace mrmha::multirep {
+namespace {
+
+const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
+const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
+
+const humanoid::Robot& atlas() {
+  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
+  return robot;
+}
+
+MultiPlanner& industrial() {
+  static const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
+  static MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));
+  return planner;
+}
+
+MultiPlanRequest request(const std::string& goal, double x, double y, double yaw) {
+  MultiPlanRequest q;
+  q.goal = goal;
+  q.x = x;
+  q.y = y;
+  q.yaw = yaw;
+  q.threads = 1;
+  q.max_expansions = 20000;
+  return q;
+}
+
+/// Structure of a solved report: edges, segments and transitions agree.
+void check_structure(const MultiPlanReport& r) {
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  ASSERT_EQ(r.edge_costs.size() + 1, r.states.size());
+  double sum = 0.0;
+  for (const double c : r.edge_costs) sum += c;
+  EXPECT_NEAR(sum, r.cost, 1e-6);
+  std::vector<int> covered(r.edge_costs.size(), 0);
+  for (const Segment& s : r.segments) {
+    ASSERT_LT(s.first, s.last);
+    for (std::size_t i = s.first; i < s.last; ++i) {
+      ++covered[i];
+      EXPECT_EQ(r.states[i].rep, s.rep);
+      EXPECT_EQ(r.states[i + 1].rep, s.rep);
+    }
+  }
+  for (const TransitionRecord& t : r.transitions) {
+    ++covered[t.from];
+    EXPECT_NE(r.states[t.from].rep, r.states[t.from + 1].rep);
+  }
+  for (std::size_t i = 0; i < covered.size(); ++i) EXPECT_EQ(covered[i], 1) << "edge " << i;
+}
+
+bool has_rep(const MultiPlanReport& r, Rep rep) {
+  for (const Segment& s : r.segments)
+    if (s.rep == rep) return true;
+  return false;
+}
+
+TEST(MultiPlan, IndustrialGoal1ByStairsOrLadder) {
+  const MultiPlanReport r = industrial().plan(request("goal1", 10.0, 4.0, 0.0));
+  check_structure(r);
+  std::printf("goal1: route %s, cost %.3f, %llu expansions\n", r.route.c_str(), r.cost,
+              static_cast<unsigned long long>(r.search.expansions));
+  EXPECT_TRUE(r.route == "ladder_a" || r.route == "stairs_a") << r.route;
+  if (r.route == "ladder_a") {
+    ASSERT_EQ(r.transitions.size(), 2U);
+    EXPECT_EQ(r.transitions[0].kind, TransitionKind::MountLadder);
+    EXPECT_EQ(r.transitions[1].kind, TransitionKind::DismountLadder);
+    EXPECT_TRUE(has_rep(r, Rep::Ladder));
+  }
+  EXPECT_LE(r.cost, r.bound * r.start_h + 1e-9 + r.bound * 1e6);  // bound is finite
+  EXPECT_DOUBLE_EQ(r.bound, 1000.0);
+}
+
+TEST(MultiPlan, IndustrialGoal2ByStairsB) {
+  const MultiPlanReport r = industrial().plan(request("goal2", 10.0, 4.0, 0.0));
+  check_structure(r);
+  EXPECT_EQ(r.route, "stairs_b");
+  bool tracking = false;
+  for (const Segment& s : r.segments) {
+    EXPECT_EQ(s.rep, Rep::Bipedal);
+    if (!s.executable) {
+      tracking = true;
+      EXPECT_EQ(s.element, "stairs_b");
+    }
+  }
+  EXPECT_TRUE(tracking) << "the stairs segment needs tracking";
+}
+
+TEST(MultiPlan, PumpRoomStartCrawlsOut) {
+  const MultiPlanReport r = industrial().plan(request("goal1", 3.5, 2.5, 1.5707963267948966));
+  check_structure(r);
+  EXPECT_EQ(r.route.rfind("crawl_duct", 0), 0U) << r.route;
+  ASSERT_GE(r.transitions.size(), 2U);
+  EXPECT_EQ(r.transitions[0].kind, TransitionKind::KneelDown);
+  EXPECT_EQ(r.transitions[1].kind, TransitionKind::StandUp);
+  EXPECT_TRUE(has_rep(r, Rep::Crawl));
+}
+
+TEST(MultiPlan, UnknownGoalAndBadListsAreErrors) {
+  EXPECT_THROW((void)industrial().plan(request("goal9", 10.0, 4.0, 0.0)), std::invalid_argument);
+  MultiPlanRequest q = request("goal1", 10.0, 4.0, 0.0);
+  q.inadmissible = {{JointHeuristicKind::LadderDijkstra}, {}, {}};
+  try {
+    (void)industrial().plan(q);
+    FAIL() << "a ladder heuristic in the bipedal list was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not a heuristic of the bipedal representation"), std::string::npos)
+        << e.what();
+  }
+}
+
+/// Checks the anchor on every edge out of `s`; counts edges per kind ("bipedal", "mount_ladder", ...).
+void check_edges_of(const MultiGraph& g, const JointAnchor& h, StateId s, GraphContext& ctx,
+                    std::map<std::string, int>& kinds, std::vector<Edge>* out = nullptr) {
+  std::vector<Edge> edges;
+  g.successors(s, ctx, edges);
+  const double hs = h.evaluate(s);
+  for (const Edge& e : edges) {
+    const double he = h.evaluate(e.to);
+    EXPECT_LE(hs, e.cost + he + 1e-9) << g.describe(s) << " -> " << g.describe(e.to);
+    const Rep a = g.rep(s);
+    const Rep b = g.rep(e.to);
+    std::string k = to_string(a);
+    if (a != b) {
+      if (a == Rep::Bipedal)
+        k = b == Rep::Ladder ? "mount_ladder" : "kneel_down";
+      else
+        k = a == Rep::Ladder ? "dismount_ladder" : "stand_up";
+    }
+    ++kinds[k];
+  }
+  if (out != nullptr) *out = std::move(edges);
+}
+
+TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {
+  MultiPlanner& p = industrial();
+  const MultiGraph& g = p.graph();
+  std::map<std::string, int> kinds;
+  auto ctx = g.make_context();
+  for (const auto& [x, y, yaw] :
+       std::vector<std::tuple<double, double, double>>{{10.0, 4.0, 0.0}, {3.5, 2.5, 1.5707963267948966}}) {
+    const MultiPlanReport r = p.plan(request("goal1", x, y, yaw));
+    ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+    const JointGoalFields& f = p.fields("goal1");
+    const JointAnchor h(g, f.point, f.radius);
+    EXPECT_EQ(h.evaluate(r.search.path.back()), 0.0);
+    for (const StateId s : r.search.path) check_edges_of(g, h, s, *ctx, kinds);
+    // Random walks from the plan's states (seeded): 40 steps from every 10th.
+    std::mt19937_64 rng(7);
+    for (std::size_t i = 0; i < r.search.path.size(); i += 10) {
+      StateId s = r.search.path[i];
+      for (int k = 0; k < 40; ++k) {
+        std::vector<Edge> edges;
+        check_edges_of(g, h, s, *ctx, kinds, &edges);
+        if (edges.empty()) break;
+        s = edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)].to;
+      }
+    }
+  }
+  for (const auto& [k, n] : kinds) std::printf("edges checked: %-16s %d\n", k.c_str(), n);
+  for (const char* k : {"bipedal", "ladder", "crawl", "mount_ladder", "dismount_ladder", "kneel_down", "stand_up"})
+    EXPECT_GT(kinds[k], 0) << "no " << k << " edge was checked";
+}
+
+}  // namespace
+}  // namespace mrmha::multirep
