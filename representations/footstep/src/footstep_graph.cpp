@@ -297,9 +297,10 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
                                   StepCheck& why) const {
   const BodyVolumes& v = volumes_;
   const double cc = v.column_clearance;
+  const double in = v.column_inset;
   for (const FootPose* f : {&a, &b}) {
-    const Eigen::Vector3d lo(v.sole_min.x() + cc, v.sole_min.y() + cc, cc);
-    const Eigen::Vector3d hi(v.sole_max.x() - cc, v.sole_max.y() - cc, v.knee_height);
+    const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
+    const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
     if (box_hits(*world_, f->transform(), lo, hi, ctx)) {
       why = StepCheck::LegCollision;
       return false;

@@ -76,7 +76,9 @@ struct BodyVolumes {
   Eigen::Vector2d sole_max{0.0, 0.0};
   double nominal_width = 0.2;      // lateral distance between the soles at the nominal pose
   double knee_height = 0.5;        // top of the leg columns above the sole
-  double column_clearance = 0.02;  // leg columns start this far above the sole and are this much narrower per side
+  double column_clearance = 0.02;  // leg columns start this far above the sole (and the swing box this much narrower)
+  double column_inset = 0.005;     // leg columns are this much narrower than the sole per side (measured: at 0.02 a
+                                   // foot whose toe overlaps a pipe by 1-2 cm passed, and its exact mesh hits it)
   Eigen::Vector3d body_min{0.0, 0.0, 0.0};  // body box (everything above the knees) in the stance frame:
   Eigen::Vector3d body_max{0.0, 0.0, 0.0};  // x forward, y left, origin midway between the soles on the higher surface
 };
