@@ -3,7 +3,8 @@
 //  * goal1 from (10, 4) is reached through stairs_a or ladder_a, goal2 through
 //    stairs_b; a start inside the pump room leaves it through crawl_duct;
 //    every edge of a plan is in one representation or is a transition whose
-//    kind matches the representations it joins, and costs add up;
+//    kind matches the representations it joins, costs add up, and the
+//    independent validator (validator.h) accepts every segment and transition;
 //  * h(s) <= c(s, s') + h(s') for the joint anchor on every edge out of every
 //    state of those plans (their transitions included: mount, dismount, kneel,
 //    stand) and of states sampled by seeded random walks; h = 0 at the goal.
@@ -20,6 +21,7 @@
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/humanoid/robot.h"
 #include "mrmha/multirep/planner.h"
+#include "mrmha/multirep/validator.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::multirep {
@@ -39,6 +41,16 @@ MultiPlanner& industrial() {
   return planner;
 }
 
+const MultiPlanValidator& validator() {
+  static const MultiPlanValidator v = [] {
+    MultiValidateOptions o;
+    o.params = industrial().graph().params();
+    o.posture = industrial().graph().posture();
+    return MultiPlanValidator(industrial().graph().scene(), atlas(), industrial().graph().bipedal().footsteps(), o);
+  }();
+  return v;
+}
+
 MultiPlanRequest request(const std::string& goal, double x, double y, double yaw) {
   MultiPlanRequest q;
   q.goal = goal;
@@ -50,9 +62,12 @@ MultiPlanRequest request(const std::string& goal, double x, double y, double yaw
   return q;
 }
 
-/// Structure of a solved report: edges, segments and transitions agree.
-void check_structure(const MultiPlanReport& r) {
+/// Structure of a solved report: edges, segments and transitions agree; and
+/// the independent validator accepts every segment and transition.
+void check_structure(const MultiPlanReport& r, const MultiPlanRequest& q) {
   ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  const MultiValidationReport v = validator().validate(r, q);
+  EXPECT_TRUE(v.ok) << v.summary();
   ASSERT_EQ(r.edge_costs.size() + 1, r.states.size());
   double sum = 0.0;
   for (const double c : r.edge_costs) sum += c;
@@ -80,8 +95,9 @@ bool has_rep(const MultiPlanReport& r, Rep rep) {
 }
 
 TEST(MultiPlan, IndustrialGoal1ByStairsOrLadder) {
-  const MultiPlanReport r = industrial().plan(request("goal1", 10.0, 4.0, 0.0));
-  check_structure(r);
+  const MultiPlanRequest q = request("goal1", 10.0, 4.0, 0.0);
+  const MultiPlanReport r = industrial().plan(q);
+  check_structure(r, q);
   std::printf("goal1: route %s, cost %.3f, %llu expansions\n", r.route.c_str(), r.cost,
               static_cast<unsigned long long>(r.search.expansions));
   EXPECT_TRUE(r.route == "ladder_a" || r.route == "stairs_a") << r.route;
@@ -91,13 +107,14 @@ TEST(MultiPlan, IndustrialGoal1ByStairsOrLadder) {
     EXPECT_EQ(r.transitions[1].kind, TransitionKind::DismountLadder);
     EXPECT_TRUE(has_rep(r, Rep::Ladder));
   }
-  EXPECT_LE(r.cost, r.bound * r.start_h + 1e-9 + r.bound * 1e6);  // bound is finite
-  EXPECT_DOUBLE_EQ(r.bound, 1000.0);
+  EXPECT_DOUBLE_EQ(r.bound, 1000.0);  // w1 x w2
+  EXPECT_GE(r.cost, r.start_h);       // the anchor is admissible
 }
 
 TEST(MultiPlan, IndustrialGoal2ByStairsB) {
-  const MultiPlanReport r = industrial().plan(request("goal2", 10.0, 4.0, 0.0));
-  check_structure(r);
+  const MultiPlanRequest q = request("goal2", 10.0, 4.0, 0.0);
+  const MultiPlanReport r = industrial().plan(q);
+  check_structure(r, q);
   EXPECT_EQ(r.route, "stairs_b");
   bool tracking = false;
   for (const Segment& s : r.segments) {
@@ -111,8 +128,9 @@ TEST(MultiPlan, IndustrialGoal2ByStairsB) {
 }
 
 TEST(MultiPlan, PumpRoomStartCrawlsOut) {
-  const MultiPlanReport r = industrial().plan(request("goal1", 3.5, 2.5, 1.5707963267948966));
-  check_structure(r);
+  const MultiPlanRequest q = request("goal1", 3.5, 2.5, 1.5707963267948966);
+  const MultiPlanReport r = industrial().plan(q);
+  check_structure(r, q);
   EXPECT_EQ(r.route.rfind("crawl_duct", 0), 0U) << r.route;
   ASSERT_GE(r.transitions.size(), 2U);
   EXPECT_EQ(r.transitions[0].kind, TransitionKind::KneelDown);
