@@ -26,18 +26,27 @@ struct Start {
   int redrawn = 0;  // invalid draws thrown away before this one
 };
 
+/// The median and mean of a sample; NaN when it is empty (nothing to summarise).
 inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
+  if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 inline double mean(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
+  if (v.empty()) return std::nan("");
   double s = 0.0;
   for (const double x : v) s += x;
   return s / static_cast<double>(v.size());
+}
+
+/// `v` with `digits` decimals, "n/a" when it is NaN (no runs to summarise).
+inline std::string fixed(double v, int digits) {
+  if (std::isnan(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
 }
 
 inline std::string number_text(double d) {

@@ -24,3 +24,12 @@ add_executable(bench_footsteps footstep_experiment.cpp ${PROJECT_SOURCE_DIR}/app
 target_include_directories(bench_footsteps PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(bench_footsteps PRIVATE mrmha::mrmha mrmha_warnings)
 target_compile_definitions(bench_footsteps PRIVATE MRMHA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The industrial experiment (thesis Tables 2.1-2.3, planning phase): seeded
+# random starts on the ground of scenes/industrial.yaml, MR-MHA* and wA* over
+# the bipedal, ladder and crawl representations (mrmha::multirep::MultiPlanner),
+# success rates, times, expansions and the routes taken. Same harness as bench_footsteps.
+add_executable(bench_industrial industrial_experiment.cpp ${PROJECT_SOURCE_DIR}/apps/cli_args.cpp)
+target_include_directories(bench_industrial PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(bench_industrial PRIVATE mrmha::mrmha mrmha_warnings)
+target_compile_definitions(bench_industrial PRIVATE MRMHA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -44,11 +44,15 @@
 
 #include "cli_args.h"
 #include "json_writer.h"
+#include "plan_common.h"
 
 namespace {
 
 using mrmha::cli::Args;
+using mrmha::cli::fixed;
 using mrmha::cli::JsonWriter;
+using mrmha::cli::mean;
+using mrmha::cli::median;
 using mrmha::cli::UsageError;
 namespace fs = mrmha::footstep;
 
@@ -88,28 +92,6 @@ struct Config {
   int threads = 1;
   std::vector<Record> runs;  // one per start
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return std::nan("");
-  double s = 0.0;
-  for (const double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-/// `v` with `digits` decimals, "n/a" when it is NaN (no runs to summarise).
-std::string fixed(double v, int digits) {
-  if (std::isnan(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 std::vector<int> parse_threads(const std::string& list) {
   std::vector<int> out;

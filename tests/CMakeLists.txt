@@ -93,6 +93,15 @@ if(TARGET mrmha_cli)
   add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
                                         --quiet)
   set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "status       solved\n")
+  # The default mode plans over all representations: the ladder-only scene is solved through its ladder.
+  add_test(NAME cli.plan_ladder_route COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml ${_atlas}
+                                             --goal deck_goal --start 1.5,2.0,0 --quiet)
+  set_tests_properties(cli.plan_ladder_route PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "route        ladder_v\n.*full body    [0-9]+/[0-9]+ states lift")
+  add_test(NAME cli.plan_bad_representations COMMAND mrmha_cli plan --scene ${_stairs} --goal upstairs --start 1.5,2.5,0
+                                                    --representations legs)
+  set_tests_properties(cli.plan_bad_representations PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "option --representations: expected all or bipedal, got 'legs'")
   add_test(NAME cli.plan_unknown_goal COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal roof --start 1.5,2.5,0)
   set_tests_properties(cli.plan_unknown_goal PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "has no goal 'roof' \\(goals: upstairs, floor\\)")
