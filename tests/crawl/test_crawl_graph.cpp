@@ -19,17 +19,15 @@
 #include "mrmha/humanoid/robot.h"
 #include "mrmha/world/scene.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::crawl {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 constexpr double kPi = std::numbers::pi;
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
 
 const CrawlPosture& posture() {
   static const CrawlPosture p = make_crawl_posture(atlas());

@@ -19,16 +19,14 @@
 #include "mrmha/humanoid/robot.h"
 #include "mrmha/world/scene.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::crawl {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 
 TEST(CrawlThreads, ConcurrentSuccessorGenerationMatchesSerial) {
   const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");

@@ -32,16 +32,14 @@
 #include "mrmha/ladder/ladder_graph.h"
 #include "mrmha/ladder/validator.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::ladder {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 const world::Scene& scene_of(const std::string& file) {
   static const world::Scene industrial = world::load_scene(kScenes / "industrial.yaml");
   static const world::Scene ladder_only = world::load_scene(kScenes / "ladder_only.yaml");

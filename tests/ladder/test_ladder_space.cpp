@@ -19,16 +19,14 @@
 #include "mrmha/ladder/ladder_space.h"
 #include "mrmha/world/geometry.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::ladder {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 const world::Scene& industrial() {
   static const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
   return scene;

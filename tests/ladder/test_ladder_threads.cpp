@@ -20,16 +20,14 @@
 #include "mrmha/ladder/heuristics.h"
 #include "mrmha/ladder/ladder_graph.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::ladder {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 
 LadderState bottom() {
   LadderState s;

@@ -20,16 +20,14 @@
 #include "mrmha/multirep/validator.h"
 #include "mrmha/world/scene.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::multirep {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 
 struct Case {
   const char* scene;

@@ -33,16 +33,14 @@
 #include "mrmha/multirep/validator.h"
 #include "mrmha/world/scene.h"
 
+#include "humanoid_test_support.h"
+
 namespace mrmha::multirep {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const humanoid::Robot& atlas() {
-  static const humanoid::Robot kRobot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
-  return kRobot;
-}
+using test::atlas;
+using test::kRobots;
+using test::kScenes;
 
 const footstep::FootstepSet& steps() {
   static const footstep::FootstepSet kSet = footstep::default_footstep_set(atlas());
