@@ -20,7 +20,8 @@ target_sources(mrmha_representations PRIVATE
   ${_mrmha_humanoid}/src/collision_model.cpp
   ${_mrmha_humanoid}/src/robot.cpp
   ${_mrmha_humanoid}/src/inverse_kinematics.cpp
-  ${_mrmha_humanoid}/src/stability.cpp)
+  ${_mrmha_humanoid}/src/stability.cpp
+  ${_mrmha_humanoid}/src/link_hits.cpp)
 target_include_directories(mrmha_representations PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/humanoid/include>)
 target_include_directories(mrmha_representations SYSTEM PRIVATE ${MRMHA_TINYXML_INCLUDE_DIR})

@@ -10,6 +10,7 @@
 
 #include <fcl/narrowphase/collision_object.h>
 
+#include "mrmha/humanoid/link_hits.h"
 #include "mrmha/humanoid/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/geometry.h"
@@ -29,42 +30,6 @@ std::string num(double v) {
   std::array<char, 32> buf{};
   std::snprintf(buf.data(), buf.size(), "%.3f", v);
   return buf.data();
-}
-
-std::string link_name(const Robot& robot, std::size_t link) { return "'" + robot.model().links()[link].name + "'"; }
-
-/// Names of the world solids link `link` (at `poses`) intersects, "the world" when none can be named.
-std::string world_hit(const Robot& robot, const std::vector<Eigen::Isometry3d>& poses, std::size_t link,
-                      CollisionMode mode, const world::CollisionWorld& world) {
-  const humanoid::RobotCollisionModel& cm = robot.collision_model();
-  const auto wctx = world.make_context();
-  std::vector<std::size_t> solids;
-  auto query = [&](const fcl::CollisionObjectd& prototype, const Eigen::Isometry3d& pose) {
-    fcl::CollisionObjectd o(prototype);  // a copy shares the geometry and writes nothing of it
-    o.setTransform(pose);
-    o.computeAABB();
-    const std::vector<std::size_t> hit = world.colliding_solids(o, *wctx);
-    solids.insert(solids.end(), hit.begin(), hit.end());
-  };
-  if (mode == CollisionMode::Exact) {
-    const auto [first, last] = cm.exact_range(link);
-    for (std::size_t i = first; i < last; ++i)
-      query(*cm.exact_shapes()[i].prototype, poses[link] * cm.exact_shapes()[i].origin);
-  } else {
-    const auto [first, last] = cm.capsule_range(link);
-    for (std::size_t i = first; i < last; ++i) query(*cm.capsules()[i].prototype, poses[link] * cm.capsules()[i].frame);
-  }
-  std::sort(solids.begin(), solids.end());
-  solids.erase(std::unique(solids.begin(), solids.end()), solids.end());
-  std::vector<std::string> names;
-  for (const std::size_t s : solids) {
-    std::string n = world::describe(world.scene(), world.solids().at(s));
-    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(std::move(n));
-  }
-  if (names.empty()) return "the world";
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : ", ") + names[i];
-  return out;
 }
 
 }  // namespace
@@ -104,13 +69,13 @@ CrawlLiftResult check_crawl_configuration(const Robot& robot, const Configuratio
     const humanoid::CollisionPair& pair = rep.pairs.front();
     if (pair.link_b != humanoid::kNone) {
       r.failure = CrawlLiftFailure::SelfCollision;
-      r.message = "self-collision: link " + link_name(robot, pair.link_a) + " collides with link " +
-                  link_name(robot, pair.link_b);
+      r.message = "self-collision: link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with link " +
+                  humanoid::quoted_link_name(robot, pair.link_b);
     } else {
       r.failure = CrawlLiftFailure::WorldCollision;
       const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(q, ctx);
-      r.message = "link " + link_name(robot, pair.link_a) + " collides with " +
-                  world_hit(robot, poses, pair.link_a, options.mode, *ctx.world());
+      r.message = "link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with " +
+                  humanoid::link_hit_names(robot, poses, pair.link_a, options.mode, *ctx.world());
     }
     return r;
   }
@@ -135,8 +100,8 @@ CrawlLiftResult check_crawl_configuration(const Robot& robot, const Configuratio
       } else {
         const std::size_t link = crep.pairs.front().link_a;
         const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(raised, ctx);
-        r.message = "contact link " + link_name(robot, link) + " intersects " +
-                    world_hit(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
+        r.message = "contact link " + humanoid::quoted_link_name(robot, link) + " intersects " +
+                    humanoid::link_hit_names(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
                     num(options.contact_clearance) + " m above its surface)";
       }
       return r;

@@ -12,6 +12,7 @@
 
 #include <fcl/narrowphase/collision_object.h>
 
+#include "mrmha/humanoid/link_hits.h"
 #include "mrmha/humanoid/stability.h"
 #include "mrmha/ladder/posture.h"
 #include "mrmha/world/collision_world.h"
@@ -32,42 +33,6 @@ std::string num(double v) {
   std::array<char, 32> buf{};
   std::snprintf(buf.data(), buf.size(), "%.3f", v);
   return buf.data();
-}
-
-std::string link_name(const Robot& robot, std::size_t link) { return "'" + robot.model().links()[link].name + "'"; }
-
-/// Names of the world solids among `solids` ("the world" when none).
-std::string solid_names(const world::CollisionWorld& world, std::vector<std::size_t> solids) {
-  std::sort(solids.begin(), solids.end());
-  solids.erase(std::unique(solids.begin(), solids.end()), solids.end());
-  std::string out;
-  for (const std::size_t s : solids)
-    out += (out.empty() ? "" : ", ") + world::describe(world.scene(), world.solids().at(s));
-  return out.empty() ? "the world" : out;
-}
-
-/// The solids the exact shapes (or capsules) of `link` at `pose` intersect.
-std::vector<std::size_t> link_hits(const Robot& robot, std::size_t link, const Eigen::Isometry3d& pose,
-                                   CollisionMode mode, const world::CollisionWorld& world,
-                                   world::WorldQueryContext& wctx) {
-  const humanoid::RobotCollisionModel& cm = robot.collision_model();
-  std::vector<std::size_t> out;
-  const auto query = [&](const fcl::CollisionObjectd& prototype, const Eigen::Isometry3d& at) {
-    fcl::CollisionObjectd o(prototype);  // a copy shares the geometry and writes nothing of it
-    o.setTransform(at);
-    o.computeAABB();
-    const std::vector<std::size_t> hit = world.colliding_solids(o, wctx);
-    out.insert(out.end(), hit.begin(), hit.end());
-  };
-  if (mode == CollisionMode::Exact) {
-    const auto [first, last] = cm.exact_range(link);
-    for (std::size_t i = first; i < last; ++i)
-      query(*cm.exact_shapes()[i].prototype, pose * cm.exact_shapes()[i].origin);
-  } else {
-    const auto [first, last] = cm.capsule_range(link);
-    for (std::size_t i = first; i < last; ++i) query(*cm.capsules()[i].prototype, pose * cm.capsules()[i].frame);
-  }
-  return out;
 }
 
 struct Limbs {
@@ -149,17 +114,18 @@ void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& 
     const humanoid::CollisionPair& pair = rep.pairs.front();
     if (pair.link_b != humanoid::kNone) {
       r.failure = LadderLiftFailure::SelfCollision;
-      r.message = "self-collision: link " + link_name(robot, pair.link_a) + " collides with link " +
-                  link_name(robot, pair.link_b);
+      r.message = "self-collision: link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with link " +
+                  humanoid::quoted_link_name(robot, pair.link_b);
     } else {
       r.failure = LadderLiftFailure::WorldCollision;
       std::string what = "the world";
       if (world != nullptr) {
         const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
         const auto wctx = world->make_context();
-        what = solid_names(*world, link_hits(robot, pair.link_a, poses[pair.link_a], options.mode, *world, *wctx));
+        what = humanoid::solid_names(
+            *world, humanoid::link_world_hits(robot, pair.link_a, poses[pair.link_a], options.mode, *world, *wctx));
       }
-      r.message = "link " + link_name(robot, pair.link_a) + " collides with " + what;
+      r.message = "link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with " + what;
     }
     return;
   }
@@ -172,11 +138,13 @@ void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& 
     const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(raised, ctx);
     for (const Limb l : {Limb::LeftLeg, Limb::RightLeg}) {
       const std::size_t link = limbs.link[index(l)];
-      const std::vector<std::size_t> hits = link_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
+      const std::vector<std::size_t> hits =
+          humanoid::link_world_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
       if (!hits.empty()) {
         r.failure = LadderLiftFailure::WorldCollision;
-        r.message = "foot link " + link_name(robot, link) + " intersects " + solid_names(*world, hits) + " (checked " +
-                    num(options.sole_clearance) + " m above its sole)";
+        r.message = "foot link " + humanoid::quoted_link_name(robot, link) + " intersects " +
+                    humanoid::solid_names(*world, hits) + " (checked " + num(options.sole_clearance) +
+                    " m above its sole)";
         return;
       }
     }
@@ -185,13 +153,14 @@ void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& 
   const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
   for (const Limb l : {Limb::LeftArm, Limb::RightArm}) {
     const std::size_t link = limbs.link[index(l)];
-    std::vector<std::size_t> hits = link_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
+    std::vector<std::size_t> hits =
+        humanoid::link_world_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
     const std::size_t held = c.touching[index(l)];
     hits.erase(std::remove(hits.begin(), hits.end(), held), hits.end());
     if (!hits.empty()) {
       r.failure = LadderLiftFailure::WorldCollision;
-      r.message = "hand link " + link_name(robot, link) + " collides with " + solid_names(*world, hits) +
-                  " (besides the rung it holds)";
+      r.message = "hand link " + humanoid::quoted_link_name(robot, link) + " collides with " +
+                  humanoid::solid_names(*world, hits) + " (besides the rung it holds)";
       return;
     }
   }
