@@ -56,12 +56,9 @@ using mrmha::cli::median;
 using mrmha::cli::UsageError;
 namespace fs = mrmha::footstep;
 
-constexpr int kMaxRedraws = 100;  // invalid random starts are redrawn up to this many times each
+using mrmha::cli::kMaxRedraws;
 
-struct Start {
-  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
-  int redrawn = 0;
-};
+using mrmha::cli::Start;
 
 struct Record {
   fs::PlanStatus status = fs::PlanStatus::NoSolution;
@@ -248,33 +245,13 @@ int run(int argc, char** argv) {
   const std::string set_name = set.name;
   fs::FootstepPlanner planner(scene, robot, set);  // checks the starts and makes every plan (fields cached)
 
-  // The starts (the same draws as `mrmha plan --random-starts`).
-  std::vector<Start> starts;
+  // The starts (the same draws as `mrmha plan --random-starts`: apps/plan_common.h).
   int redrawn = 0;
   std::size_t never_valid = 0;
-  {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> ux(scene.start->min.x(), scene.start->max.x());
-    std::uniform_real_distribution<double> uy(scene.start->min.y(), scene.start->max.y());
-    std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
-    for (std::uint64_t i = 0; i < n_starts; ++i) {
-      Start s;
-      for (int attempt = 0;; ++attempt) {
-        s.x = ux(rng);
-        s.y = uy(rng);
-        s.yaw = uyaw(rng);
-        s.z = scene.start->z;
-        if (planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == fs::StartStatus::Ok) break;
-        if (attempt == kMaxRedraws) {
-          ++never_valid;
-          break;
-        }
-        ++s.redrawn;
-      }
-      redrawn += s.redrawn;
-      starts.push_back(s);
-    }
-  }
+  const std::vector<Start> starts = mrmha::cli::make_starts(
+      scene, std::nullopt, n_starts, seed,
+      [&](const Start& s) { return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == fs::StartStatus::Ok; },
+      redrawn, never_valid);
 
   std::vector<Config> configs;
   for (const int t : threads) {

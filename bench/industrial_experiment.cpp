@@ -68,12 +68,8 @@ namespace fs = mrmha::footstep;
 namespace mr = mrmha::multirep;
 
 constexpr const char* kProgram = "bench_industrial";
-constexpr int kMaxAttempts = 10000;  // draws per start before giving up (the start region is mostly free floor)
 
-struct Start {
-  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
-  int redrawn = 0;  // invalid draws before this one
-};
+using mrmha::cli::Start;
 
 struct Record {
   fs::PlanStatus status = fs::PlanStatus::NoSolution;
@@ -408,32 +404,18 @@ int run(int argc, char** argv) {
   mr::MultiPlanner planner(scene, robot, std::move(set));  // the graph, its portals and the route fields
   const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
 
-  // The starts.
-  std::vector<Start> starts;
+  // The starts: the same draws as `mrmha plan --random-starts` (apps/plan_common.h).
   int redrawn = 0;
-  {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> ux(scene.start->min.x(), scene.start->max.x());
-    std::uniform_real_distribution<double> uy(scene.start->min.y(), scene.start->max.y());
-    std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
-    for (std::uint64_t i = 0; i < n_starts; ++i) {
-      Start s;
-      s.z = scene.start->z;
-      for (;;) {
-        s.x = ux(rng);
-        s.y = uy(rng);
-        s.yaw = uyaw(rng);
-        if (planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == fs::StartStatus::Ok) break;
-        if (++s.redrawn == kMaxAttempts) {
-          throw std::runtime_error(scene.file + ": no valid start in the start region after " +
-                                   std::to_string(kMaxAttempts) + " draws (start " + std::to_string(i) + ")");
-        }
-      }
-      redrawn += s.redrawn;
-      starts.push_back(s);
-    }
-    planner.graph().clear_states();  // the draws registered states; every plan starts afresh anyway
-  }
+  std::size_t never_valid = 0;
+  const std::vector<Start> starts = mrmha::cli::make_starts(
+      scene, std::nullopt, n_starts, seed,
+      [&](const Start& s) { return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == fs::StartStatus::Ok; },
+      redrawn, never_valid);
+  if (never_valid > 0)
+    throw std::runtime_error(scene.file + ": " + std::to_string(never_valid) +
+                             " of the starts found no valid draw in " + std::to_string(mrmha::cli::kMaxRedraws + 1) +
+                             " draws each");
+  planner.graph().clear_states();  // the draws registered states; every plan starts afresh anyway
 
   std::vector<Config> configs;  // goal by goal, planners in the given order
   for (const std::string& g : goals) {
