@@ -68,6 +68,40 @@ bool FootstepPlanner::at_goal(const FootstepState& st, const world::Goal& goal) 
   return stance_at_goal(st, goal);
 }
 
+SearchResult run_search(const Graph& graph, const HeuristicLists& lists, const SearchSettings& s,
+                        const Problem& problem, const Termination& termination, std::string& name) {
+  if (s.planner == PlannerKind::WeightedAStar) {
+    WeightedAStarOptions o;
+    o.w = s.w;
+    o.parallel.threads = static_cast<unsigned>(s.threads);
+    WeightedAStar p(graph, *lists.anchor, o);
+    name = "wastar";
+    return p.solve(problem, termination);
+  }
+  MrMhaOptions o;
+  o.w1 = s.w1;
+  o.w2 = s.w2;
+  o.sharing = s.sharing;
+  o.scheduler = s.scheduler;
+  o.parallel.threads = static_cast<unsigned>(s.threads);
+  MrMhaStar p(graph, lists, o);
+  name = std::string("mrmha (sharing ") + std::string(mrmha::to_string(s.sharing)) + ")";
+  return p.solve(problem, termination);
+}
+
+PlanStatus plan_status(SearchStatus s) noexcept {
+  switch (s) {
+    case SearchStatus::Solved: return PlanStatus::Solved;
+    case SearchStatus::NoSolution: return PlanStatus::NoSolution;
+    case SearchStatus::Timeout: return PlanStatus::Timeout;
+    case SearchStatus::ExpansionLimit: return PlanStatus::ExpansionLimit;
+    case SearchStatus::Cancelled: return PlanStatus::Cancelled;
+    case SearchStatus::InvalidStart: return PlanStatus::StartUnsupported;
+    case SearchStatus::InvalidGoal: return PlanStatus::NoSolution;
+  }
+  return PlanStatus::NoSolution;
+}
+
 bool stance_at_goal(const FootstepState& st, const world::Goal& goal) {
   const Eigen::Vector2d mid = 0.5 * (st.left.planar() + st.right.planar());
   if ((mid - Eigen::Vector2d(goal.pose.x, goal.pose.y)).norm() > goal.tolerance_xy) return false;
@@ -124,26 +158,10 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
   graph_->set_expansion_recording(req.record_expansions);
   (void)graph_->take_expanded();
   const auto t0 = std::chrono::steady_clock::now();
-  if (req.planner == PlannerKind::WeightedAStar) {
-    WeightedAStarOptions o;
-    o.w = req.w;
-    o.parallel.threads = static_cast<unsigned>(req.threads);
-    WeightedAStar p(*graph_, anchor, o);
-    rep.search = p.solve(problem, term);
-    rep.planner = "wastar";
-  } else {
-    std::vector<const Heuristic*> list;
-    for (const auto& h : inad) list.push_back(h.get());
-    MrMhaOptions o;
-    o.w1 = req.w1;
-    o.w2 = req.w2;
-    o.sharing = req.sharing;
-    o.scheduler = req.scheduler;
-    o.parallel.threads = static_cast<unsigned>(req.threads);
-    MrMhaStar p(*graph_, HeuristicLists::single(anchor, list), o);
-    rep.search = p.solve(problem, term);
-    rep.planner = std::string("mrmha (sharing ") + std::string(mrmha::to_string(req.sharing)) + ")";
-  }
+  std::vector<const Heuristic*> list;
+  for (const auto& h : inad) list.push_back(h.get());
+  const SearchSettings settings{req.planner, req.sharing, req.scheduler, req.w, req.w1, req.w2, req.threads};
+  rep.search = run_search(*graph_, HeuristicLists::single(anchor, list), settings, problem, term, rep.planner);
   rep.plan_seconds = seconds_since(t0);
   graph_->set_expansion_recording(false);
   if (req.record_expansions) {
@@ -153,15 +171,7 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
     }
   }
   rep.bound = rep.search.bound;
-  switch (rep.search.status) {
-    case SearchStatus::Solved: rep.status = PlanStatus::Solved; break;
-    case SearchStatus::NoSolution: rep.status = PlanStatus::NoSolution; break;
-    case SearchStatus::Timeout: rep.status = PlanStatus::Timeout; break;
-    case SearchStatus::ExpansionLimit: rep.status = PlanStatus::ExpansionLimit; break;
-    case SearchStatus::Cancelled: rep.status = PlanStatus::Cancelled; break;
-    case SearchStatus::InvalidStart: rep.status = PlanStatus::StartUnsupported; break;
-    case SearchStatus::InvalidGoal: rep.status = PlanStatus::NoSolution; break;
-  }
+  rep.status = plan_status(rep.search.status);
   if (rep.status != PlanStatus::Solved) {
     rep.message = rep.search.message;
     if (rep.status == PlanStatus::NoSolution)

@@ -101,6 +101,26 @@ MultiGraph::MultiGraph(const world::Scene& scene, const humanoid::Robot& robot, 
 
 MultiGraph::~MultiGraph() = default;
 
+std::optional<footstep::FootstepState> MultiGraph::level_stance(const Eigen::Vector3d& at, double yaw,
+                                                                humanoid::RobotContext& ctx, std::string& why,
+                                                                const std::string& what) {
+  const footstep::StartResult st = bipedal_->add_start(at.x(), at.y(), at.z(), yaw);
+  if (st.status != footstep::StartStatus::Ok) {
+    why = what + ": " + st.message;
+    return std::nullopt;
+  }
+  if (std::abs(st.state.left.z - at.z()) > kHeightTolerance || std::abs(st.state.right.z - at.z()) > kHeightTolerance) {
+    why = what + " is not on a surface at height " + fmt(at.z());
+    return std::nullopt;
+  }
+  const footstep::LiftResult lr = footstep::lift_stance(robot_, st.state.left, st.state.right, ctx);
+  if (!lr.ok()) {
+    why = what + " does not lift: " + lr.message;
+    return std::nullopt;
+  }
+  return st.state;
+}
+
 void MultiGraph::build_ladder_portal(std::size_t i) {
   const world::Ladder& l = scene().ladders[i];
   LadderPortal p;
@@ -114,19 +134,11 @@ void MultiGraph::build_ladder_portal(std::size_t i) {
   std::string why = "no standing point in front of the foot passes the footstep checks";
   for (const double d : params_.transitions.approach_distances) {
     const Eigen::Vector3d at = foot - d * u;
-    const footstep::StartResult st = bipedal_->add_start(at.x(), at.y(), foot.z(), l.pose.yaw);
-    if (st.status != footstep::StartStatus::Ok) {
-      why = "standing point " + fmt(d) + " m in front: " + st.message;
-      continue;
-    }
-    if (std::abs(st.state.left.z - foot.z()) > kHeightTolerance) continue;
-    const footstep::LiftResult lr = footstep::lift_stance(robot_, st.state.left, st.state.right, *rctx);
-    if (!lr.ok()) {
-      why = "standing point " + fmt(d) + " m in front does not lift: " + lr.message;
-      continue;
-    }
-    p.approach_left = st.state.left;
-    p.approach_right = st.state.right;
+    const std::optional<footstep::FootstepState> st =
+        level_stance(at, l.pose.yaw, *rctx, why, "standing point " + fmt(d) + " m in front");
+    if (!st) continue;
+    p.approach_left = st->left;
+    p.approach_right = st->right;
     p.approach = midpoint(p.approach_left, p.approach_right);
     p.mount = true;
     break;
@@ -187,23 +199,11 @@ void MultiGraph::build_ladder_portal(std::size_t i) {
   why = "no standing point beyond the top passes the footstep checks";
   for (const double d : params_.transitions.top_distances) {
     const Eigen::Vector3d at = foot + (h * std::tan(l.incline) + d) * u + Eigen::Vector3d(0.0, 0.0, h);
-    const footstep::StartResult st = bipedal_->add_start(at.x(), at.y(), at.z(), l.pose.yaw);
-    if (st.status != footstep::StartStatus::Ok) {
-      why = "standing point " + fmt(d) + " m beyond the top: " + st.message;
-      continue;
-    }
-    if (std::abs(st.state.left.z - at.z()) > kHeightTolerance ||
-        std::abs(st.state.right.z - at.z()) > kHeightTolerance) {
-      why = "standing point " + fmt(d) + " m beyond the top is not level with the top rung";
-      continue;
-    }
-    const footstep::LiftResult lr = footstep::lift_stance(robot_, st.state.left, st.state.right, *rctx);
-    if (!lr.ok()) {
-      why = "standing point " + fmt(d) + " m beyond the top does not lift: " + lr.message;
-      continue;
-    }
-    p.top_left = st.state.left;
-    p.top_right = st.state.right;
+    const std::optional<footstep::FootstepState> st =
+        level_stance(at, l.pose.yaw, *rctx, why, "standing point " + fmt(d) + " m beyond the top");
+    if (!st) continue;
+    p.top_left = st->left;
+    p.top_right = st->right;
     p.top = midpoint(p.top_left, p.top_right);
     p.dismount = true;
     break;
@@ -231,18 +231,12 @@ void MultiGraph::build_passage_portals(std::size_t i) {
     std::string why = "no point outside the end passes";
     for (const double d : params_.transitions.passage_distances) {
       const Eigen::Vector3d at = end_point + end * d * u;
-      const footstep::StartResult in = bipedal_->add_start(at.x(), at.y(), at.z(), p.inward_yaw);
-      const footstep::StartResult out = bipedal_->add_start(at.x(), at.y(), at.z(), out_yaw);
-      if (in.status != footstep::StartStatus::Ok || out.status != footstep::StartStatus::Ok) {
-        why = fmt(d) + " m outside: standing: " + (in.status != footstep::StartStatus::Ok ? in.message : out.message);
-        continue;
-      }
-      const footstep::LiftResult li = footstep::lift_stance(robot_, in.state.left, in.state.right, *rctx);
-      const footstep::LiftResult lo = footstep::lift_stance(robot_, out.state.left, out.state.right, *rctx);
-      if (!li.ok() || !lo.ok()) {
-        why = fmt(d) + " m outside: the stance does not lift: " + (li.ok() ? lo.message : li.message);
-        continue;
-      }
+      const std::optional<footstep::FootstepState> in =
+          level_stance(at, p.inward_yaw, *rctx, why, fmt(d) + " m outside, facing in");
+      if (!in) continue;
+      const std::optional<footstep::FootstepState> out =
+          level_stance(at, out_yaw, *rctx, why, fmt(d) + " m outside, facing out");
+      if (!out) continue;
       const crawl::CrawlStartResult ci = crawl_->add_start(at.x(), at.y(), at.z(), p.inward_yaw);
       const crawl::CrawlStartResult co = crawl_->add_start(at.x(), at.y(), at.z(), out_yaw);
       if (ci.status != crawl::CrawlStartStatus::Ok || co.status != crawl::CrawlStartStatus::Ok) {
@@ -255,10 +249,10 @@ void MultiGraph::build_passage_portals(std::size_t i) {
         why = fmt(d) + " m outside: the crawl posture does not lift: " + (cli.ok() ? clo.message : cli.message);
         continue;
       }
-      p.in_left = in.state.left;
-      p.in_right = in.state.right;
-      p.out_left = out.state.left;
-      p.out_right = out.state.right;
+      p.in_left = in->left;
+      p.in_right = in->right;
+      p.out_left = out->left;
+      p.out_right = out->right;
       p.crawl_in = ci.state.pose;
       p.crawl_out = co.state.pose;
       p.point = midpoint(p.in_left, p.in_right);

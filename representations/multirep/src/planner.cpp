@@ -40,19 +40,6 @@ std::size_t nearest_passage_portal(const MultiGraph& g, const crawl::CrawlPose& 
   return best;
 }
 
-PlanStatus status_of(SearchStatus s) {
-  switch (s) {
-    case SearchStatus::Solved: return PlanStatus::Solved;
-    case SearchStatus::NoSolution: return PlanStatus::NoSolution;
-    case SearchStatus::Timeout: return PlanStatus::Timeout;
-    case SearchStatus::ExpansionLimit: return PlanStatus::ExpansionLimit;
-    case SearchStatus::Cancelled: return PlanStatus::Cancelled;
-    case SearchStatus::InvalidStart: return PlanStatus::StartUnsupported;
-    case SearchStatus::InvalidGoal: return PlanStatus::NoSolution;
-  }
-  return PlanStatus::NoSolution;
-}
-
 }  // namespace
 
 MultiPlanner::MultiPlanner(const world::Scene& scene, const humanoid::Robot& robot, footstep::FootstepSet steps,
@@ -121,24 +108,8 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   graph_->bipedal().set_expansion_recording(req.record_expansions);
   (void)graph_->bipedal().take_expanded();
   const auto t0 = std::chrono::steady_clock::now();
-  if (req.planner == PlannerKind::WeightedAStar) {
-    WeightedAStarOptions o;
-    o.w = req.w;
-    o.parallel.threads = static_cast<unsigned>(req.threads);
-    WeightedAStar p(*graph_, anchor, o);
-    rep.search = p.solve(problem, term);
-    rep.planner = "wastar";
-  } else {
-    MrMhaOptions o;
-    o.w1 = req.w1;
-    o.w2 = req.w2;
-    o.sharing = req.sharing;
-    o.scheduler = req.scheduler;
-    o.parallel.threads = static_cast<unsigned>(req.threads);
-    MrMhaStar p(*graph_, lists, o);
-    rep.search = p.solve(problem, term);
-    rep.planner = std::string("mrmha (sharing ") + std::string(mrmha::to_string(req.sharing)) + ")";
-  }
+  const footstep::SearchSettings settings{req.planner, req.sharing, req.scheduler, req.w, req.w1, req.w2, req.threads};
+  rep.search = footstep::run_search(*graph_, lists, settings, problem, term, rep.planner);
   rep.plan_seconds = seconds_since(t0);
   graph_->bipedal().set_expansion_recording(false);
   if (req.record_expansions) {
@@ -150,7 +121,7 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
     }
   }
   rep.bound = rep.search.bound;
-  rep.status = status_of(rep.search.status);
+  rep.status = footstep::plan_status(rep.search.status);
   if (rep.status != PlanStatus::Solved) {
     rep.message = rep.search.message;
     if (rep.status == PlanStatus::NoSolution)

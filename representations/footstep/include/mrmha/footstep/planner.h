@@ -23,7 +23,9 @@
 #include <vector>
 
 #include "mrmha/engine/planners/mr_mha_star.h"
+#include "mrmha/engine/problem.h"
 #include "mrmha/engine/search_result.h"
+#include "mrmha/engine/termination.h"
 #include "mrmha/footstep/footstep_graph.h"
 #include "mrmha/footstep/heuristics.h"
 
@@ -71,6 +73,23 @@ enum class PlanStatus {
   Cancelled,
 };
 [[nodiscard]] const char* to_string(PlanStatus s) noexcept;
+/// How to search: the planner, its weights and threads (the fields of PlanRequest).
+struct SearchSettings {
+  PlannerKind planner = PlannerKind::MrMha;
+  SharingMode sharing = SharingMode::Always;
+  QueueScheduler scheduler = QueueScheduler::RoundRobin;
+  double w = 2.0;
+  double w1 = 2.0;
+  double w2 = 2.0;
+  int threads = 1;
+};
+/// Weighted A* on lists.anchor, or MR-MHA* on the lists, on `graph`; `name`
+/// gets "wastar" or "mrmha (sharing MODE)". Shared by FootstepPlanner and
+/// multirep::MultiPlanner.
+[[nodiscard]] SearchResult run_search(const Graph& graph, const HeuristicLists& lists, const SearchSettings& settings,
+                                      const Problem& problem, const Termination& termination, std::string& name);
+/// The plan status of a search's status (InvalidStart: StartUnsupported; InvalidGoal: NoSolution).
+[[nodiscard]] PlanStatus plan_status(SearchStatus s) noexcept;
 
 struct PlannedStep {
   Foot foot = Foot::Left;  // the foot that moved onto `pose`

@@ -69,7 +69,8 @@
 
 namespace mrmha::humanoid {
 class Robot;
-}
+class RobotContext;
+}  // namespace mrmha::humanoid
 
 namespace mrmha::multirep {
 
@@ -232,6 +233,11 @@ class MultiGraph final : public Graph {
  private:
   [[nodiscard]] StateId join(std::size_t slot, StateId local) const;
   [[nodiscard]] std::size_t slot_of(StateId s) const noexcept { return s.value() % slots(); }
+  /// A stance standing at `at` (its height: the surface's) facing yaw that
+  /// passes the footstep checks and lifts; nullopt with `why` otherwise.
+  [[nodiscard]] std::optional<footstep::FootstepState> level_stance(const Eigen::Vector3d& at, double yaw,
+                                                                    humanoid::RobotContext& ctx, std::string& why,
+                                                                    const std::string& what);
   void build_ladder_portal(std::size_t i);
   void build_passage_portals(std::size_t i);
   void register_targets();
