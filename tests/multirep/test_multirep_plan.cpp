@@ -8,9 +8,12 @@
 //  * h(s) <= c(s, s') + h(s') for the joint anchor on every edge out of every
 //    state of those plans (their transitions included: mount, dismount, kneel,
 //    stand) and of states sampled by seeded random walks; h = 0 at the goal.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 #include <string>
@@ -147,6 +150,40 @@ TEST(MultiPlan, UnknownGoalAndBadListsAreErrors) {
     EXPECT_NE(std::string(e.what()).find("not a heuristic of the bipedal representation"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(MultiHeuristics, WalkHeadingPricesTheTurn) {
+  MultiPlanner& p = industrial();
+  const JointGoalFields& f = p.fields("goal2");
+  const JointHeuristic walk(p.graph(), p.routes(), f, JointHeuristicKind::Walk);
+  const JointHeuristic heading(p.graph(), p.routes(), f, JointHeuristicKind::WalkHeading);
+  // In the open hall at (10, 6) the way to goal2 (stairs_b's foot at x 10.55, y 10) leads north: facing
+  // north costs (almost) no turn, facing south about pi x kTurnCostPerRadian more.
+  const auto stance = [](double yaw) {
+    JointState s;
+    const double c = std::cos(yaw);
+    const double n = std::sin(yaw);
+    s.bipedal.left = {10.0 - 0.17 * n, 6.0 + 0.17 * c, 0.0, yaw};
+    s.bipedal.right = {10.0 + 0.17 * n, 6.0 - 0.17 * c, 0.0, yaw};
+    return s;
+  };
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = 0.0;
+  for (int k = 0; k < 16; ++k) {
+    const JointState s = stance(k * std::numbers::pi / 8.0);
+    ASSERT_TRUE(std::isfinite(walk.evaluate(s)));
+    const double extra = heading.evaluate(s) - walk.evaluate(s);
+    EXPECT_GE(extra, 0.0);
+    EXPECT_LE(extra, kTurnCostPerRadian * std::numbers::pi + 1e-9);
+    lo = std::min(lo, extra);
+    hi = std::max(hi, extra);
+  }
+  EXPECT_LE(lo, kTurnCostPerRadian * 0.4);
+  EXPECT_GE(hi, kTurnCostPerRadian * (std::numbers::pi - 0.4));
+  // Not a heuristic of the other representations.
+  JointState crawl_state;
+  crawl_state.rep = Rep::Crawl;
+  EXPECT_EQ(heading.evaluate(crawl_state), std::numeric_limits<double>::infinity());
 }
 
 /// Checks the anchor on every edge out of `s`; counts edges per kind ("bipedal", "mount_ladder", ...).

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "mrmha/footstep/planner.h"
@@ -116,6 +117,7 @@ double JointAnchor::evaluate(const JointState& s) const {
 const char* to_string(JointHeuristicKind k) noexcept {
   switch (k) {
     case JointHeuristicKind::Walk: return "walk";
+    case JointHeuristicKind::WalkHeading: return "walk_heading";
     case JointHeuristicKind::WalkStairs: return "walk_stairs";
     case JointHeuristicKind::ViaLadder: return "via_ladder";
     case JointHeuristicKind::ViaPassage: return "via_passage";
@@ -128,6 +130,7 @@ const char* to_string(JointHeuristicKind k) noexcept {
 Rep rep_of(JointHeuristicKind k) noexcept {
   switch (k) {
     case JointHeuristicKind::Walk:
+    case JointHeuristicKind::WalkHeading:
     case JointHeuristicKind::WalkStairs:
     case JointHeuristicKind::ViaLadder:
     case JointHeuristicKind::ViaPassage: return Rep::Bipedal;
@@ -142,10 +145,12 @@ JointHeuristic::JointHeuristic(const MultiGraph& graph, const RouteFields& route
     : graph_(graph), routes_(routes), goal_(goal), kind_(kind) {
   if (routes.approach.size() != graph.ladder_portals().size() || routes.stand.size() != graph.passage_portals().size())
     throw std::invalid_argument("JointHeuristic: route fields of another graph");
-  if (kind == JointHeuristicKind::Walk || kind == JointHeuristicKind::WalkStairs)
-    walk_ = std::make_unique<footstep::FootHeuristic>(
-        graph.bipedal(), goal.bipedal,
-        kind == JointHeuristicKind::Walk ? footstep::FootHeuristicKind::Walk : footstep::FootHeuristicKind::Stairs);
+  if (kind == JointHeuristicKind::Walk || kind == JointHeuristicKind::WalkHeading ||
+      kind == JointHeuristicKind::WalkStairs)
+    walk_ = std::make_unique<footstep::FootHeuristic>(graph.bipedal(), goal.bipedal,
+                                                      kind == JointHeuristicKind::WalkStairs
+                                                          ? footstep::FootHeuristicKind::Stairs
+                                                          : footstep::FootHeuristicKind::Walk);
   if (kind == JointHeuristicKind::LadderDijkstra) {
     for (std::size_t i = 0; i < graph.ladder_portals().size(); ++i) {
       const LadderPortal& p = graph.ladder_portals()[i];
@@ -162,6 +167,29 @@ double JointHeuristic::evaluate(const JointState& s) const {
   switch (kind_) {
     case JointHeuristicKind::Walk:
     case JointHeuristicKind::WalkStairs: return walk_->evaluate(s.bipedal);
+    case JointHeuristicKind::WalkHeading: {
+      const double h = walk_->evaluate(s.bipedal);
+      if (!std::isfinite(h)) return h;
+      const footstep::WalkField& w = *goal_.bipedal.walk;
+      const Eigen::Vector3d mid = 0.5 * (s.bipedal.left.position() + s.bipedal.right.position());
+      const double here = w.at(mid);
+      double best = here;
+      double best_dir = 0.0;
+      constexpr int kDirections = 16;
+      constexpr double kReach = 0.3;
+      for (int k = 0; k < kDirections; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / kDirections;
+        const double v = w.at(mid + kReach * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+        if (v < best) {
+          best = v;
+          best_dir = a;
+        }
+      }
+      if (!(best < here)) return h;
+      const double heading = std::atan2(std::sin(s.bipedal.left.yaw) + std::sin(s.bipedal.right.yaw),
+                                        std::cos(s.bipedal.left.yaw) + std::cos(s.bipedal.right.yaw));
+      return h + kTurnCostPerRadian * std::abs(footstep::wrap_angle(best_dir - heading));
+    }
     case JointHeuristicKind::ViaLadder: {
       double best = kInf;
       for (std::size_t i = 0; i < routes_.approach.size(); ++i) {
@@ -208,7 +236,7 @@ std::vector<std::vector<JointHeuristicKind>> default_heuristic_kinds(const Multi
                                   [](const LadderPortal& p) { return p.mount && p.dismount; });
   const bool passage = !graph.passage_portals().empty();
   auto& b = k[static_cast<std::size_t>(Rep::Bipedal)];
-  b.push_back(JointHeuristicKind::Walk);
+  b.push_back(JointHeuristicKind::WalkHeading);
   b.push_back(JointHeuristicKind::WalkStairs);
   if (ladder) b.push_back(JointHeuristicKind::ViaLadder);
   if (passage) b.push_back(JointHeuristicKind::ViaPassage);

@@ -28,6 +28,11 @@
 //    bipedal:
 //      "walk": footstep FootHeuristic Walk (sum over the feet of the walk
 //          field to the goal: a 3D grid Dijkstra around obstacles);
+//      "walk_heading": walk + kTurnCostPerRadian x the angle between the
+//          stance's heading (the feet's mean yaw) and the direction in which
+//          the walk field falls fastest around the stance midpoint (the best of
+//          16 directions, 0.3 m out): a stance facing away from its way pays
+//          for the turn it has to make (no penalty where no direction falls);
 //      "walk_stairs": footstep FootHeuristic Stairs (sum over the feet of the
 //          walk field to the goal, inflated at the sides of stairs);
 //      "via_ladder" (scenes with a ladder): min over ladders of
@@ -92,6 +97,10 @@ struct JointGoalFields {
 [[nodiscard]] JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes,
                                                      const std::string& goal);
 
+/// The walk_heading heuristic's price of turning, per radian: turning in
+/// place takes two steps (about 0.3 each) per primitive turn of 0.39 rad.
+inline constexpr double kTurnCostPerRadian = 1.5;
+
 class JointAnchor final : public Heuristic {
  public:
   JointAnchor(const MultiGraph& graph, const Eigen::Vector3d& goal, double radius)
@@ -108,8 +117,8 @@ class JointAnchor final : public Heuristic {
   double radius_;
 };
 
-enum class JointHeuristicKind { Walk, WalkStairs, ViaLadder, ViaPassage, LadderDijkstra, CrawlDijkstra };
-/// "walk", "walk_stairs", "via_ladder", "via_passage", "ladder_dijkstra", "crawl_dijkstra".
+enum class JointHeuristicKind { Walk, WalkHeading, WalkStairs, ViaLadder, ViaPassage, LadderDijkstra, CrawlDijkstra };
+/// "walk", "walk_heading", "walk_stairs", "via_ladder", "via_passage", "ladder_dijkstra", "crawl_dijkstra".
 [[nodiscard]] const char* to_string(JointHeuristicKind k) noexcept;
 /// The representation a kind belongs to.
 [[nodiscard]] Rep rep_of(JointHeuristicKind k) noexcept;
