@@ -36,6 +36,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -50,6 +51,7 @@
 #include "mrmha/humanoid/robot.h"
 #include "mrmha/multirep/multi_graph.h"
 #include "mrmha/multirep/planner.h"
+#include "mrmha/multirep/validator.h"
 #include "mrmha/world/scene.h"
 
 #include "cli_args.h"
@@ -85,6 +87,8 @@ struct Record {
   std::size_t segments = 0;
   std::size_t transitions = 0;
   std::string transition_list;  // "mount_ladder ladder_a; dismount_ladder ladder_a"
+  int valid = -1;               // --validate: 1 / 0 whether MultiPlanValidator accepts the plan; -1 not checked
+  std::string violation;        // the first violation when not valid
   [[nodiscard]] bool solved() const { return status == fs::PlanStatus::Solved; }
 };
 
@@ -182,7 +186,7 @@ std::string join_counts(const std::vector<std::pair<std::string, std::size_t>>& 
 
 /// One line of the summary, as text.
 struct SummaryRow {
-  std::string planner, goal, solved, percent, mean_s, median_s, mean_exp, median_exp, routes, failures;
+  std::string planner, goal, solved, percent, mean_s, median_s, mean_exp, median_exp, routes, failures, valid;
 };
 
 SummaryRow summarise(const Config& c) {
@@ -205,6 +209,14 @@ SummaryRow summarise(const Config& c) {
   row.median_exp = fixed(median(exps), 0);
   row.routes = join_counts(route_counts(c));
   row.failures = join_counts(failure_counts(c));
+  std::size_t checked = 0;
+  std::size_t valid = 0;
+  for (const Record& r : c.runs) {
+    if (r.valid < 0) continue;
+    ++checked;
+    if (r.valid == 1) ++valid;
+  }
+  row.valid = checked == 0 ? "-" : std::to_string(valid) + "/" + std::to_string(checked);
   return row;
 }
 
@@ -265,7 +277,7 @@ void write_csv(const std::string& path, const std::vector<Start>& starts, const 
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   out << "start,x,y,yaw,goal,planner,status,cost,expansions,generated,plan_seconds,field_seconds,route,segments,"
-         "transitions,bound,start_h,transition_list,message\n";
+         "transitions,bound,start_h,transition_list,message,valid,violation\n";
   // Start by start (the order the plans ran in).
   for (std::size_t i = 0; i < starts.size(); ++i) {
     for (const Config& c : configs) {
@@ -278,32 +290,33 @@ void write_csv(const std::string& path, const std::vector<Start>& starts, const 
                     r.plan_seconds, r.field_seconds);
       out << buf << csv_field(r.route);
       std::snprintf(buf, sizeof buf, ",%zu,%zu,%g,%.6f,", r.segments, r.transitions, r.bound, r.start_h);
-      out << buf << csv_field(r.transition_list) << "," << csv_field(r.message) << "\n";  // NaN prints as nan
+      out << buf << csv_field(r.transition_list) << "," << csv_field(r.message) << ","  // NaN prints as nan
+          << (r.valid < 0 ? std::string() : std::to_string(r.valid)) << "," << csv_field(r.violation) << "\n";
     }
   }
 }
 
 void write_summary_text(std::ostream& os, const std::vector<SummaryRow>& rows) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%-7s %-6s %9s %6s %9s %9s %9s %9s  %s\n", "planner", "goal", "solved", "%", "mean s",
-                "median s", "mean exp", "med exp", "routes (solved runs)");
+  std::snprintf(buf, sizeof buf, "%-7s %-6s %9s %6s %9s %9s %9s %9s %9s  %s\n", "planner", "goal", "solved", "%",
+                "mean s", "median s", "mean exp", "med exp", "valid", "routes (solved runs)");
   os << buf;
   for (const SummaryRow& r : rows) {
-    std::snprintf(buf, sizeof buf, "%-7s %-6s %9s %6s %9s %9s %9s %9s  %s\n", r.planner.c_str(), r.goal.c_str(),
+    std::snprintf(buf, sizeof buf, "%-7s %-6s %9s %6s %9s %9s %9s %9s %9s  %s\n", r.planner.c_str(), r.goal.c_str(),
                   r.solved.c_str(), r.percent.c_str(), r.mean_s.c_str(), r.median_s.c_str(), r.mean_exp.c_str(),
-                  r.median_exp.c_str(), r.routes.c_str());
+                  r.median_exp.c_str(), r.valid.c_str(), r.routes.c_str());
     os << buf;
   }
 }
 
 void write_summary_markdown(std::ostream& os, const std::vector<SummaryRow>& rows) {
   os << "| planner | goal | solved | success | time mean (s) | time median (s) | expansions mean | expansions median "
-        "| routes (solved runs) | not solved |\n"
-     << "|---|---|---:|---:|---:|---:|---:|---:|---|---|\n";
+        "| valid | routes (solved runs) | not solved |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
   for (const SummaryRow& r : rows) {
     os << "| " << r.planner << " | " << r.goal << " | " << r.solved << " | " << r.percent << " | " << r.mean_s << " | "
-       << r.median_s << " | " << r.mean_exp << " | " << r.median_exp << " | " << r.routes << " | " << r.failures
-       << " |\n";
+       << r.median_s << " | " << r.mean_exp << " | " << r.median_exp << " | " << r.valid << " | " << r.routes << " | "
+       << r.failures << " |\n";
   }
 }
 
@@ -315,7 +328,9 @@ void write_record(JsonWriter& w, std::size_t start, const Start& s, const Config
   w.field("plan_seconds", r.plan_seconds).field("field_seconds", r.field_seconds);
   w.field("route", r.route).field("segments", static_cast<std::uint64_t>(r.segments));
   w.field("transitions", static_cast<std::uint64_t>(r.transitions)).field("transition_list", r.transition_list);
-  w.field("bound", r.bound).field("start_h", r.start_h).end_object();
+  w.field("bound", r.bound).field("start_h", r.start_h);
+  if (r.valid >= 0) w.field("valid", r.valid == 1).field("violation", r.violation);
+  w.end_object();
 }
 
 void declare(Args& args) {
@@ -337,6 +352,7 @@ void declare(Args& args) {
   args.option("csv", "FILE", "every run as CSV");
   args.option("json", "FILE", "every run and the summary as JSON");
   args.flag("markdown", "also print the summary as a Markdown table (--markdown=FILE: write it to FILE)");
+  args.flag("validate", "check every solved plan with the independent validator (multirep/validator.h)");
   args.flag("help", "this help");
 }
 
@@ -437,6 +453,13 @@ int run(int argc, char** argv) {
   const std::size_t total = starts.size() * configs.size();
   Progress progress(total);
   double field_seconds = 0.0;
+  std::unique_ptr<mr::MultiPlanValidator> validator;
+  if (args.has("validate")) {
+    mr::MultiValidateOptions vo;
+    vo.params = planner.graph().params();
+    if (planner.graph().has_crawl()) vo.posture = planner.graph().posture();
+    validator = std::make_unique<mr::MultiPlanValidator>(scene, robot, planner.graph().bipedal().footsteps(), vo);
+  }
   const auto t_all = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const Start& s = starts[i];
@@ -455,7 +478,13 @@ int run(int argc, char** argv) {
       r.threads = static_cast<int>(threads);
       r.max_expansions = max_exp;
       r.time_limit = time_limit;
-      c.runs.push_back(record_of(planner.plan(r)));
+      const mr::MultiPlanReport rep = planner.plan(r);
+      c.runs.push_back(record_of(rep));
+      if (validator && rep.status == fs::PlanStatus::Solved) {
+        const mr::MultiValidationReport v = validator->validate(rep, r);
+        c.runs.back().valid = v.ok ? 1 : 0;
+        if (!v.ok && !v.violations.empty()) c.runs.back().violation = v.violations.front().what;
+      }
       field_seconds += c.runs.back().field_seconds;
       progress.step(configs);
     }
