@@ -4,7 +4,9 @@ if(MRMHA_SANITIZER)
   if(NOT MRMHA_SANITIZER IN_LIST _allowed)
     message(FATAL_ERROR "MRMHA_SANITIZER='${MRMHA_SANITIZER}' is not one of: address, undefined, address,undefined, thread")
   endif()
-  add_compile_options(-fsanitize=${MRMHA_SANITIZER} -fno-omit-frame-pointer -g)
+  # -g1: line tables and function names, enough for the sanitizers' stack traces; full -g made the
+  # sanitizer builds a third slower to compile (measured on multi_graph.cpp: 28.6 s -g, 19.2 s -g1).
+  add_compile_options(-fsanitize=${MRMHA_SANITIZER} -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${MRMHA_SANITIZER})
   if(MRMHA_SANITIZER MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)

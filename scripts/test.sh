@@ -31,7 +31,10 @@ step "3/5 Installed package consumer"
 bash scripts/consumer_check.sh build/release
 
 step "4/5 AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
+# Sanitizer builds at -O1 -g1 (the sanitizers' recommended level; half the compile time of -O2 -g,
+# measured 28.6 s -> 12.7 s on representations/multirep/src/multi_graph.cpp).
+SAN_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+cmake -S . -B build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
   -DMRMHA_BUILD_BENCH=OFF >/dev/null
 cmake --build build/asan -j"$JOBS"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=10 \
@@ -39,7 +42,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 step "5/5 ThreadSanitizer (instrumented libtbb), threaded tests"
 TBB_TSAN_DIR=$(bash scripts/build_tbb_tsan.sh build/tsan | tail -n 1)
-cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMHA_SANITIZER=thread -DMRMHA_WERROR=ON \
+cmake -S . -B build/tsan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=thread -DMRMHA_WERROR=ON \
   -DTBB_DIR="$TBB_TSAN_DIR" -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF >/dev/null
 cmake --build build/tsan -j"$JOBS" --target mrmha_threaded_tests
 # The tests must load the instrumented libtbb, not Debian's.
