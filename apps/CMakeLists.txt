@@ -1,5 +1,6 @@
-# The mrmha command-line tool.
-add_executable(mrmha_cli main.cpp cli_args.cpp grid_command.cpp multi_command.cpp plan_command.cpp plan_multi.cpp
-                         scene_command.cpp)
+# The mrmha command-line tool, over the CLI support library (support/: also linked by bench/).
+add_subdirectory(support)
+add_executable(mrmha_cli main.cpp grid_command.cpp multi_command.cpp plan_command.cpp plan_bipedal.cpp plan_multi.cpp
+                         plan_draw.cpp scene_command.cpp)
 set_target_properties(mrmha_cli PROPERTIES OUTPUT_NAME mrmha)
-target_link_libraries(mrmha_cli PRIVATE mrmha::mrmha mrmha_warnings)
+target_link_libraries(mrmha_cli PRIVATE mrmha_cli_support mrmha::mrmha mrmha_warnings)

@@ -4,7 +4,8 @@
 #include <exception>
 #include <string>
 
-#include "cli_args.h"
+#include "mrmha/cli/args.h"
+
 #include "commands.h"
 
 namespace {
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];
-  try {
+  return mrmha::cli::run_guarded("mrmha " + cmd, [&] {
     if (cmd == "grid") return mrmha::cli::grid_command(argc, argv);
     if (cmd == "multi") return mrmha::cli::multi_command(argc, argv);
     if (cmd == "plan") return mrmha::cli::plan_command(argc, argv);
@@ -35,11 +36,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mrmha: unknown command '%s'\n", cmd.c_str());
     usage(stderr);
     return 2;
-  } catch (const mrmha::cli::UsageError& e) {
-    std::fprintf(stderr, "mrmha %s: %s\n", cmd.c_str(), e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mrmha %s: %s\n", cmd.c_str(), e.what());
-    return 1;
-  }
+  });
 }

@@ -1,6 +1,7 @@
-// `mrmha plan --representations all`: see plan_multi.h and docs/plan.md.
-#include "plan_multi.h"
-
+// `mrmha plan --representations all` (the default): any planner of make_planner
+// that runs on several representations (astar, wastar, mrmha) over the bipedal,
+// ladder and crawl representations with transitions (multirep::MultiPlanner,
+// docs/multirep.md, docs/plan.md).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -8,14 +9,13 @@
 #include <utility>
 #include <vector>
 
+#include "mrmha/cli/stats.h"
 #include "mrmha/crawl/lift.h"
 #include "mrmha/footstep/lift.h"
 #include "mrmha/ladder/lift.h"
 #include "mrmha/multirep/planner.h"
-#include "mrmha/world/svg.h"
 
-#include "commands.h"
-#include "json_writer.h"
+#include "plan.h"
 
 namespace mrmha::cli {
 namespace {
@@ -27,6 +27,7 @@ using multirep::Rep;
 struct MultiRun {
   Start start;
   MultiPlanReport report;
+  [[nodiscard]] bool solved() const { return report.status == footstep::PlanStatus::Solved; }
 };
 
 /// Colours of the drawing, per representation (docs/plan.md).
@@ -42,17 +43,17 @@ struct MultiLift {
   std::size_t ok = 0;
   std::size_t total = 0;
   std::string first_failure;
-  std::vector<humanoid::Configuration> drawn;
+  std::vector<robot::Configuration> drawn;
 };
 
 MultiLift lift_all(const multirep::MultiGraph& g, const MultiPlanReport& r) {
   MultiLift out;
-  auto ctx = g.robot().make_context(&g.bipedal().world());
+  auto ctx = g.robot().make_context(&g.world().collision());
   for (std::size_t i = 0; i < r.states.size(); ++i) {
     const JointState& s = r.states[i];
     bool ok = false;
     std::string why;
-    humanoid::Configuration q;
+    robot::Configuration q;
     switch (s.rep) {
       case Rep::Bipedal: {
         const footstep::LiftResult l = footstep::lift_stance(g.robot(), s.bipedal.left, s.bipedal.right, *ctx);
@@ -63,7 +64,7 @@ MultiLift lift_all(const multirep::MultiGraph& g, const MultiPlanReport& r) {
       }
       case Rep::Ladder: {
         const ladder::LadderSpace& sp = g.ladder(s.ladder).space();
-        auto lctx = g.robot().make_context(&sp.world());
+        auto lctx = g.robot().make_context(&sp.world().collision());
         const ladder::LadderLiftResult l = ladder::lift_ladder_state(g.robot(), sp.contacts(s.climb), *lctx);
         ok = l.ok();
         why = l.message;
@@ -91,48 +92,14 @@ MultiLift lift_all(const multirep::MultiGraph& g, const MultiPlanReport& r) {
   return out;
 }
 
-world::OverlayPolyline sole(const footstep::FootPose& pose, const std::vector<Eigen::Vector2d>& outline,
-                            const std::string& colour) {
-  world::OverlayPolyline p;
-  for (const Eigen::Vector2d& q : footstep::sole_in_world(pose, outline)) p.points.emplace_back(q.x(), q.y(), pose.z);
-  p.closed = true;
-  p.style.stroke = colour;
-  p.style.stroke_width = 1.2;
-  return p;
-}
-
-void draw_configuration(world::SvgOverlay& overlay, const humanoid::Robot& robot, const humanoid::Configuration& q,
-                        humanoid::RobotContext& ctx) {
-  const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, ctx);
-  for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
-    world::OverlayCapsule oc;
-    oc.a = poses[c.link] * c.capsule.a;
-    oc.b = poses[c.link] * c.capsule.b;
-    oc.radius = c.capsule.radius;
-    oc.style.stroke = "#555555";
-    oc.style.stroke_width = 0.6;
-    oc.style.opacity = 0.7;
-    overlay.capsules.push_back(oc);
-  }
-}
-
 void write_svg(const std::string& path, const world::Scene& scene, const multirep::MultiGraph& g,
                const MultiPlanReport& r, double ppm, const MultiLift& lifted) {
   world::SvgOverlay overlay;
   {
     auto ctx = g.robot().make_context();
-    for (const humanoid::Configuration& q : lifted.drawn) draw_configuration(overlay, g.robot(), q, *ctx);
+    for (const robot::Configuration& q : lifted.drawn) draw_robot(overlay, g.robot(), q, *ctx);
   }
-  const std::size_t stride = r.expanded.size() / kMaxDrawnExpansions + 1;
-  for (std::size_t i = 0; i < r.expanded.size(); i += stride) {
-    world::OverlayPoint p;
-    p.position = r.expanded[i];
-    p.radius_px = 1.0;
-    p.style.stroke = "none";
-    p.style.fill = "#d62728";
-    p.style.opacity = 0.6;
-    overlay.points.push_back(p);
-  }
+  (void)draw_expanded(overlay, r.expanded);
   world::OverlayPolyline line;
   for (const JointState& s : r.states) line.points.push_back(g.anchor_point(s));
   line.style.stroke = "#7f7f7f";
@@ -149,8 +116,8 @@ void write_svg(const std::string& path, const world::Scene& scene, const multire
     switch (s.rep) {
       case Rep::Bipedal: {
         const bool exec = executable_at(i);
-        overlay.polylines.push_back(sole(s.bipedal.left, outline, exec ? kLeft : kTracking));
-        overlay.polylines.push_back(sole(s.bipedal.right, outline, exec ? kRight : kTracking));
+        overlay.polylines.push_back(sole_outline(s.bipedal.left, outline, exec ? kLeft : kTracking));
+        overlay.polylines.push_back(sole_outline(s.bipedal.right, outline, exec ? kRight : kTracking));
         break;
       }
       case Rep::Ladder: {
@@ -242,177 +209,169 @@ void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, 
   w.end_array().key("states").begin_array();
   if (solved)
     for (const JointState& s : r.states) write_state(w, g, s);
-  w.end_array().key("queues").begin_array();
-  for (const QueueStats& q : r.search.queues) {
-    w.begin_object().field("name", q.name).field("expansions", q.expansions).field("generated", q.generated);
-    w.field("insertions", q.insertions).field("skipped_by_sharing", q.skipped_by_sharing).end_object();
-  }
-  w.end_array().end_object();
+  w.end_array();
+  write_queues(w, r.search, false);
+  w.end_object();
 }
 
-}  // namespace
+/// "wastar (joint anchor), w 100, threads 1" or "mrmha, sharing always, ...".
+std::string planner_text(const PlannerConfig& c) {
+  std::string text = c.describe();
+  if (c.kind == PlannerKind::AStar || c.kind == PlannerKind::WeightedAStar)
+    text.insert(to_string(c.kind).size(), " (joint anchor)");
+  return text;
+}
 
-int plan_multi(const MultiInputs& in, footstep::FootstepSet steps) {
-  const Args& args = in.args;
-  const footstep::PlanRequest& req = in.request;
-  const bool json_stdout = args.has("json") && args.str("json") == "-";
-  const bool text = !json_stdout;
-  multirep::MultiPlanner planner(in.scene, in.robot, std::move(steps));
-  int redrawn_total = 0;
-  std::size_t never_valid = 0;
-  const std::vector<Start> starts = make_starts(
-      in.scene, in.given, in.random_starts, in.seed,
-      [&](const Start& s) {
-        return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == footstep::StartStatus::Ok;
-      },
-      redrawn_total, never_valid);
-  const std::string planner_text =
-      req.planner == footstep::PlannerKind::WeightedAStar
-          ? "wastar (joint anchor), w " + number_text(req.w) + ", threads " + std::to_string(req.threads)
-          : "mrmha, sharing " + std::string(to_string(req.sharing)) + ", scheduler " +
-                std::string(to_string(req.scheduler)) + ", w1 " + number_text(req.w1) + ", w2 " + number_text(req.w2) +
-                " (bound " + number_text(req.w1 * req.w2) + "), threads " + std::to_string(req.threads);
-  const world::Goal& goal = footstep::find_goal(in.scene, req.goal);
-  if (text) {
-    std::printf("scene        %s (%s)\n", in.scene.name.c_str(), in.scene.file.c_str());
-    std::printf("robot        %s; footsteps %s\n", args.str("robot").c_str(), in.steps_name.c_str());
-    std::printf("representations bipedal, ladder (%zu), crawl (%s); route fields %.2f s\n",
-                planner.graph().ladder_count(), planner.graph().has_crawl() ? "yes" : "no scene passage",
-                planner.route_seconds());
-    for (const std::string& l : planner.graph().portal_log()) std::printf("portal       %s\n", l.c_str());
-    std::printf("planner      %s\n", planner_text.c_str());
-    std::printf("goal         '%s' at (%.3f, %.3f, %.3f), yaw %.3f\n", goal.name.c_str(), goal.pose.x, goal.pose.y,
-                goal.pose.z, goal.pose.yaw);
-    if (starts.size() > 1) {
-      std::printf("starts       %zu random, seed %llu; %d invalid draws redrawn, %zu never valid\n\n", starts.size(),
-                  static_cast<unsigned long long>(in.seed), redrawn_total, never_valid);
-      if (!in.quiet)
-        std::printf("%4s %8s %8s %7s %-16s %9s %10s %9s  %s\n", "run", "x", "y", "yaw", "status", "cost", "expansions",
-                    "plan ms", "route");
-    }
-    std::fflush(stdout);
+void print_header(const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiPlanner& planner,
+                  const Starts& starts) {
+  const world::Goal& goal = footstep::find_goal(in.scene, setup.goal);
+  print_scene_and_robot(in);
+  std::printf("representations bipedal, ladder (%zu), crawl (%s); route fields %.2f s\n",
+              planner.graph().ladder_count(), planner.graph().has_crawl() ? "yes" : "no scene passage",
+              planner.route_seconds());
+  for (const std::string& l : planner.graph().portal_log()) std::printf("portal       %s\n", l.c_str());
+  std::printf("planner      %s\n", planner_text(setup.search).c_str());
+  std::printf("goal         '%s' at (%.3f, %.3f, %.3f), yaw %.3f\n", goal.name.c_str(), goal.pose.x, goal.pose.y,
+              goal.pose.z, goal.pose.yaw);
+  if (starts.starts.size() > 1) {
+    std::printf("starts       %zu random, seed %llu; %d invalid draws redrawn, %zu never valid\n\n",
+                starts.starts.size(), static_cast<unsigned long long>(setup.seed), starts.redrawn, starts.never_valid);
+    if (!setup.quiet)
+      std::printf("%4s %8s %8s %7s %-16s %9s %10s %9s  %s\n", "run", "x", "y", "yaw", "status", "cost", "expansions",
+                  "plan ms", "route");
   }
+  std::fflush(stdout);
+}
+
+std::vector<MultiRun> run_plans(const PlanSetup& setup, multirep::MultiPlanner& planner,
+                                const std::vector<Start>& starts) {
   std::vector<MultiRun> runs;
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    multirep::MultiPlanRequest q;
-    q.goal = req.goal;
-    q.x = starts[i].x;
-    q.y = starts[i].y;
-    q.z = starts[i].z;
-    q.yaw = starts[i].yaw;
-    q.planner = req.planner;
-    q.sharing = req.sharing;
-    q.scheduler = req.scheduler;
-    q.w = req.w;
-    q.w1 = req.w1;
-    q.w2 = req.w2;
-    q.threads = req.threads;
-    q.max_expansions = req.max_expansions;
-    q.time_limit = req.time_limit;
-    q.record_expansions = i == 0 && args.has("svg");
+    auto q = make_request<multirep::MultiPlanRequest>(setup.goal, starts[i], setup.search, setup.budget);
+    q.record_expansions = i == 0 && setup.svg;
     MultiRun run{starts[i], planner.plan(q)};
     const MultiPlanReport& p = run.report;
-    if (text && starts.size() > 1 && !in.quiet) {
+    if (setup.text() && starts.size() > 1 && !setup.quiet) {
       std::printf("%4zu %8.3f %8.3f %7.3f %-16s %9.3f %10llu %9.1f  %s\n", i, run.start.x, run.start.y, run.start.yaw,
-                  footstep::to_string(p.status), p.status == footstep::PlanStatus::Solved ? p.cost : std::nan(""),
+                  footstep::to_string(p.status), run.solved() ? p.cost : std::nan(""),
                   static_cast<unsigned long long>(p.search.expansions), p.plan_seconds * 1e3,
-                  p.status == footstep::PlanStatus::Solved ? p.route.c_str() : "-");
+                  run.solved() ? p.route.c_str() : "-");
       std::fflush(stdout);
     }
     runs.push_back(std::move(run));
   }
-  MultiLift lifted;
-  const bool single_solved = runs.size() == 1 && runs.front().report.status == footstep::PlanStatus::Solved;
-  if (single_solved) lifted = lift_all(planner.graph(), runs.front().report);
-  if (text && runs.size() == 1) {
-    const MultiPlanReport& p = runs.front().report;
-    std::printf("start        (%.3f, %.3f, %.3f), yaw %.3f\n", runs.front().start.x, runs.front().start.y,
-                runs.front().start.z, runs.front().start.yaw);
-    std::printf("status       %s\n", footstep::to_string(p.status));
-    if (!p.message.empty()) std::printf("message      %s\n", p.message.c_str());
-    if (single_solved) {
-      std::printf("route        %s\n", p.route.c_str());
-      std::printf("segments     %zu, transitions %zu, states %zu\n", p.segments.size(), p.transitions.size(),
-                  p.states.size());
-      if (!in.quiet) {
-        std::printf("  %-8s %-28s %6s %6s %9s %s\n", "rep", "element", "first", "last", "cost", "executable");
-        std::size_t t = 0;
-        for (const multirep::Segment& s : p.segments) {
-          while (t < p.transitions.size() && p.transitions[t].from < s.first + 1 && p.transitions[t].from <= s.first) {
-            const multirep::TransitionRecord& tr = p.transitions[t++];
-            std::printf("  %-8s %-28s %6zu %6zu %9.3f\n", "->",
-                        (std::string(multirep::to_string(tr.kind)) + " " + tr.portal).c_str(), tr.from, tr.from + 1,
-                        tr.cost);
-          }
-          std::printf("  %-8s %-28s %6zu %6zu %9.3f %s\n", multirep::to_string(s.rep), s.element.c_str(), s.first,
-                      s.last, s.cost, s.executable ? "yes" : "no (tracking)");
-        }
-        for (; t < p.transitions.size(); ++t) {
-          const multirep::TransitionRecord& tr = p.transitions[t];
-          std::printf("  %-8s %-28s %6zu %6zu %9.3f\n", "->",
-                      (std::string(multirep::to_string(tr.kind)) + " " + tr.portal).c_str(), tr.from, tr.from + 1,
-                      tr.cost);
-        }
-      }
-      std::printf("total cost   %.4f\n", p.cost);
-    }
-    if (std::isfinite(p.bound) && p.bound > 0.0)
-      std::printf("bound        %.6g (proven: cost <= bound x optimal)\n", p.bound);
-    std::printf("expansions   %llu\n", static_cast<unsigned long long>(p.search.expansions));
-    std::printf("plan time    %.3f s (goal fields %.3f s)\n", p.plan_seconds, p.field_seconds);
-    for (const QueueStats& q : p.search.queues)
-      std::printf("queue        %-24s %10llu expansions %10llu generated\n", q.name.c_str(),
-                  static_cast<unsigned long long>(q.expansions), static_cast<unsigned long long>(q.generated));
-    std::printf("threads      %u used, peak concurrency %u\n", p.search.threads_used, p.search.peak_concurrency);
-    if (single_solved)
-      std::printf("full body    %zu/%zu states lift collision-free and stable (exact mode)%s%s\n", lifted.ok,
-                  lifted.total, lifted.first_failure.empty() ? "" : "; first failure: ", lifted.first_failure.c_str());
+  return runs;
+}
+
+void print_transition(const multirep::TransitionRecord& tr) {
+  std::printf("  %-8s %-28s %6zu %6zu %9.3f\n", "->",
+              (std::string(multirep::to_string(tr.kind)) + " " + tr.portal).c_str(), tr.from, tr.from + 1, tr.cost);
+}
+
+/// The segments of a solved plan with the transitions between them.
+void print_segments(const MultiPlanReport& p) {
+  std::printf("  %-8s %-28s %6s %6s %9s %s\n", "rep", "element", "first", "last", "cost", "executable");
+  std::size_t t = 0;
+  for (const multirep::Segment& s : p.segments) {
+    while (t < p.transitions.size() && p.transitions[t].from <= s.first) print_transition(p.transitions[t++]);
+    std::printf("  %-8s %-28s %6zu %6zu %9.3f %s\n", multirep::to_string(s.rep), s.element.c_str(), s.first, s.last,
+                s.cost, s.executable ? "yes" : "no (tracking)");
   }
+  for (; t < p.transitions.size(); ++t) print_transition(p.transitions[t]);
+}
+
+void print_single(const MultiRun& run, const MultiLift& lifted, bool quiet) {
+  const MultiPlanReport& p = run.report;
+  std::printf("start        (%.3f, %.3f, %.3f), yaw %.3f\n", run.start.x, run.start.y, run.start.z, run.start.yaw);
+  std::printf("status       %s\n", footstep::to_string(p.status));
+  if (!p.message.empty()) std::printf("message      %s\n", p.message.c_str());
+  if (run.solved()) {
+    std::printf("route        %s\n", p.route.c_str());
+    std::printf("segments     %zu, transitions %zu, states %zu\n", p.segments.size(), p.transitions.size(),
+                p.states.size());
+    if (!quiet) print_segments(p);
+    std::printf("total cost   %.4f\n", p.cost);
+  }
+  if (std::isfinite(p.bound) && p.bound > 0.0)
+    std::printf("bound        %.6g (proven: cost <= bound x optimal)\n", p.bound);
+  std::printf("expansions   %llu\n", static_cast<unsigned long long>(p.search.expansions));
+  std::printf("plan time    %.3f s (goal fields %.3f s)\n", p.plan_seconds, p.field_seconds);
+  print_queues(p.search);
+  std::printf("threads      %u used, peak concurrency %u\n", p.search.threads_used, p.search.peak_concurrency);
+  if (run.solved())
+    std::printf("full body    %zu/%zu states lift collision-free and stable (exact mode)%s%s\n", lifted.ok,
+                lifted.total, lifted.first_failure.empty() ? "" : "; first failure: ", lifted.first_failure.c_str());
+}
+
+/// The solved runs' numbers and the count of each route.
+struct MultiSummary {
   std::size_t solved = 0;
   std::map<std::string, std::size_t> routes;
   std::vector<double> ms, exps;
+};
+
+MultiSummary summarise(const std::vector<MultiRun>& runs) {
+  MultiSummary s;
   for (const MultiRun& r : runs) {
-    if (r.report.status != footstep::PlanStatus::Solved) continue;
-    ++solved;
-    ++routes[r.report.route];
-    ms.push_back(r.report.plan_seconds * 1e3);
-    exps.push_back(static_cast<double>(r.report.search.expansions));
+    if (!r.solved()) continue;
+    ++s.solved;
+    ++s.routes[r.report.route];
+    s.ms.push_back(r.report.plan_seconds * 1e3);
+    s.exps.push_back(static_cast<double>(r.report.search.expansions));
   }
-  if (text && runs.size() > 1) {
-    std::printf("\nsolved       %zu/%zu\n", solved, runs.size());
-    if (solved > 0) {
-      std::printf("plan time    median %.1f ms, mean %.1f ms (solved runs)\n", median(ms), mean(ms));
-      std::printf("expansions   median %.0f, mean %.1f (solved runs)\n", median(exps), mean(exps));
-      for (const auto& [route, n] : routes) std::printf("route        %-24s %zu\n", route.c_str(), n);
-    }
+  return s;
+}
+
+void print_summary(const std::vector<MultiRun>& runs, const MultiSummary& s) {
+  std::printf("\nsolved       %zu/%zu\n", s.solved, runs.size());
+  if (s.solved == 0) return;
+  std::printf("plan time    median %.1f ms, mean %.1f ms (solved runs)\n", median(s.ms), mean(s.ms));
+  std::printf("expansions   median %.0f, mean %.1f (solved runs)\n", median(s.exps), mean(s.exps));
+  for (const auto& [route, n] : s.routes) std::printf("route        %-24s %zu\n", route.c_str(), n);
+}
+
+void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiGraph& g,
+                const std::vector<MultiRun>& runs, const MultiSummary& s) {
+  OutputStream out(*setup.json == "-" ? std::nullopt : setup.json);
+  std::ostream& os = out.stream();
+  JsonWriter w(os);
+  w.begin_object().field("scene", in.scene.file).field("goal", setup.goal).field("robot", in.robot_file);
+  w.field("representations", "all").field("footsteps", in.steps_text());
+  write_planner_fields(w, setup);
+  w.key("portals").begin_array();
+  for (const std::string& l : g.portal_log()) w.value(l);
+  w.end_array().key("runs").begin_array();
+  for (std::size_t i = 0; i < runs.size(); ++i) write_run(w, g, i, runs[i]);
+  w.end_array().key("summary").begin_object();
+  w.field("runs", static_cast<std::uint64_t>(runs.size())).field("solved", static_cast<std::uint64_t>(s.solved));
+  w.field("median_ms", median(s.ms)).field("mean_ms", mean(s.ms));
+  w.field("median_expansions", median(s.exps)).field("mean_expansions", mean(s.exps));
+  w.key("routes").begin_object();
+  for (const auto& [route, n] : s.routes) w.field(route, static_cast<std::uint64_t>(n));
+  w.end_object().end_object().end_object();
+  os << "\n";
+}
+
+}  // namespace
+
+int plan_multi(const PlanSetup& setup, const HumanoidInputs& in) {
+  multirep::MultiPlanner planner(in.scene, in.robot, in.steps);
+  const Starts starts = plan_starts(setup, in.scene, [&](const Start& s) {
+    return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == footstep::StartStatus::Ok;
+  });
+  if (setup.text()) print_header(setup, in, planner, starts);
+  const std::vector<MultiRun> runs = run_plans(setup, planner, starts.starts);
+  MultiLift lifted;
+  if (runs.size() == 1 && runs.front().solved()) lifted = lift_all(planner.graph(), runs.front().report);
+  if (setup.text() && runs.size() == 1) print_single(runs.front(), lifted, setup.quiet);
+  const MultiSummary summary = summarise(runs);
+  if (setup.text() && runs.size() > 1) print_summary(runs, summary);
+  if (setup.svg) {
+    write_svg(*setup.svg, in.scene, planner.graph(), runs.front().report, setup.ppm, lifted);
+    if (setup.text()) std::printf("svg          %s\n", setup.svg->c_str());
   }
-  if (args.has("svg")) {
-    write_svg(args.str("svg"), in.scene, planner.graph(), runs.front().report, in.ppm, lifted);
-    if (text) std::printf("svg          %s\n", args.str("svg").c_str());
-  }
-  if (args.has("json")) {
-    OutputStream out(json_stdout ? std::nullopt : std::optional(args.str("json")));
-    std::ostream& os = out.stream();
-    JsonWriter w(os);
-    w.begin_object().field("scene", in.scene.file).field("goal", req.goal).field("robot", args.str("robot"));
-    w.field("representations", "all").field("footsteps", in.steps_name);
-    w.field("planner", footstep::to_string(req.planner)).field("sharing", to_string(req.sharing));
-    w.field("scheduler", to_string(req.scheduler)).field("w", req.w).field("w1", req.w1).field("w2", req.w2);
-    w.field("threads", req.threads).field("max_expansions", req.max_expansions).field("time_limit", req.time_limit);
-    w.key("portals").begin_array();
-    for (const std::string& l : planner.graph().portal_log()) w.value(l);
-    w.end_array().key("runs").begin_array();
-    for (std::size_t i = 0; i < runs.size(); ++i) write_run(w, planner.graph(), i, runs[i]);
-    w.end_array().key("summary").begin_object();
-    w.field("runs", static_cast<std::uint64_t>(runs.size())).field("solved", static_cast<std::uint64_t>(solved));
-    w.field("median_ms", median(ms)).field("mean_ms", mean(ms));
-    w.field("median_expansions", median(exps)).field("mean_expansions", mean(exps));
-    w.key("routes").begin_object();
-    for (const auto& [route, n] : routes) w.field(route, static_cast<std::uint64_t>(n));
-    w.end_object().end_object().end_object();
-    os << "\n";
-  }
-  return solved == runs.size() ? 0 : 3;
+  if (setup.json) write_json(setup, in, planner.graph(), runs, summary);
+  return summary.solved == runs.size() ? 0 : 3;
 }
 
 }  // namespace mrmha::cli

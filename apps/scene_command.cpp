@@ -11,16 +11,17 @@
 #include <sstream>
 #include <string>
 
+#include "mrmha/cli/args.h"
+#include "mrmha/cli/data_files.h"
 #include "mrmha/engine/input_error.h"
-#include "mrmha/humanoid/robot.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/pose_file.h"
+#include "mrmha/robot/robot.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
 #include "mrmha/world/svg.h"
 #include "mrmha/world/voxel_grid.h"
-
-#include "cli_args.h"
 
 namespace mrmha::cli {
 
@@ -28,52 +29,6 @@ namespace {
 
 std::string surface_name(const world::SupportSurfaces& s, const std::optional<world::SupportHit>& hit) {
   return hit ? s.surfaces()[hit->surface].name : std::string("nothing (ends in the air)");
-}
-
-/// A robot pose file: `base X Y Z YAW` (metres, radians; Z is added to the
-/// height at which the nominal pose stands on z = 0) and any number of
-/// `joint NAME VALUE` lines (radians) over the nominal joint values; '#'
-/// starts a comment. Errors name the file and line.
-humanoid::Configuration read_pose(const std::string& path, const humanoid::Robot& robot) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the pose file");
-  humanoid::Configuration q = robot.nominal_configuration();
-  const Eigen::Isometry3d nominal = q.base;
-  const std::vector<std::string> names = robot.model().dof_names();
-  std::string line;
-  std::size_t n = 0;
-  bool have_base = false;
-  while (std::getline(in, line)) {
-    ++n;
-    if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
-    std::istringstream is(line);
-    std::string key;
-    if (!(is >> key)) continue;
-    if (key == "base") {
-      double x = 0, y = 0, z = 0, yaw = 0;
-      if (!(is >> x >> y >> z >> yaw) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
-          !std::isfinite(yaw)) {
-        throw InputError(path, n, "expected 'base X Y Z YAW' with four finite numbers");
-      }
-      q.base = Eigen::Isometry3d::Identity();
-      q.base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * nominal.linear();
-      q.base.translation() = Eigen::Vector3d(x, y, nominal.translation().z() + z);
-      have_base = true;
-    } else if (key == "joint") {
-      std::string name;
-      double v = 0;
-      if (!(is >> name >> v) || !std::isfinite(v)) throw InputError(path, n, "expected 'joint NAME VALUE'");
-      const auto it = std::find(names.begin(), names.end(), name);
-      if (it == names.end()) throw InputError(path, n, "the robot has no joint '" + name + "'");
-      q.joints[static_cast<Eigen::Index>(it - names.begin())] = v;
-    } else {
-      throw InputError(path, n, "unknown keyword '" + key + "' (expected base or joint)");
-    }
-    std::string extra;
-    if (is >> extra) throw InputError(path, n, "unexpected '" + extra + "' at the end of the line");
-  }
-  if (!have_base) throw InputError(path, 0, "no 'base X Y Z YAW' line");
-  return q;
 }
 
 std::string count_text(std::size_t n, const char* one, const char* many) {
@@ -92,11 +47,7 @@ int scene_command(int argc, char** argv) {
   args.option("ppm", "N", "SVG scale in pixels per metre", "50");
   args.flag("no-labels", "SVG without element names");
   args.flag("help", "this help");
-  args.parse(argc, argv, 2);
-  if (args.has("help")) {
-    std::cout << "usage: mrmha scene [--scene F] [--svg OUT] [--voxels RES] [options]\n" << args.help();
-    return 0;
-  }
+  if (args.parse_help(argc, argv, 2, "usage: mrmha scene [--scene F] [--svg OUT] [--voxels RES] [options]")) return 0;
   const double ppm = args.number("ppm");
   if (ppm < 1.0 || ppm > 1000.0) throw UsageError("option --ppm: must be in [1, 1000]");
   double resolution = 0.0;
@@ -105,7 +56,7 @@ int scene_command(int argc, char** argv) {
     if (!(resolution > 0.0)) throw UsageError("option --voxels: the resolution must be > 0");
   }
 
-  const world::Scene scene = world::load_scene(args.str("scene"));
+  const world::Scene scene = world::load_scene(data_option(args, "scene"));
   const world::CollisionWorld collision(scene);
   const world::SupportSurfaces surfaces(scene);
   const Eigen::AlignedBox3d b = collision.bounds();
@@ -157,28 +108,28 @@ int scene_command(int argc, char** argv) {
   // The robot at --pose: its fast-mode capsules in the world, collision and stability.
   world::SvgOverlay overlay;
   if (args.has("pose")) {
-    const humanoid::Robot robot = humanoid::load_robot(args.str("robot"));
-    const humanoid::Configuration q = read_pose(args.str("pose"), robot);
+    const std::string robot_file = data_option(args, "robot");
+    const robot::Robot robot = robot::load_robot(robot_file);
+    const robot::Configuration q = robot::load_pose_file(args.str("pose"), robot);
     auto ctx = robot.make_context(&collision);
     const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, *ctx);
-    for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+    for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
       world::OverlayCapsule oc;
       oc.a = poses[c.link] * c.capsule.a;
       oc.b = poses[c.link] * c.capsule.b;
       oc.radius = c.capsule.radius;
       overlay.capsules.push_back(oc);
     }
-    humanoid::CollisionQuery check;
+    robot::CollisionQuery check;
     const auto& d = robot.description();
-    check.world_exempt_links = {d.end_effector(humanoid::Limb::LeftLeg).link,
-                                d.end_effector(humanoid::Limb::RightLeg).link};
+    check.world_exempt_links = {d.end_effector(robot::Limb::LeftLeg).link, d.end_effector(robot::Limb::RightLeg).link};
     const bool fast_hit = robot.in_collision(q, *ctx, check);
-    check.mode = humanoid::CollisionMode::Exact;
+    check.mode = robot::CollisionMode::Exact;
     const bool exact_hit = robot.in_collision(q, *ctx, check);
-    const std::vector<std::size_t> feet = {d.limb(humanoid::Limb::LeftLeg).end_effector,
-                                           d.limb(humanoid::Limb::RightLeg).end_effector};
-    const humanoid::StabilityReport st = humanoid::static_stability(robot, q, feet, 0.02, *ctx);
-    std::printf("robot        %s, %zu DOF, base (%.3f, %.3f, %.3f)\n", args.str("robot").c_str(), robot.dof_count() + 6,
+    const std::vector<std::size_t> feet = {d.limb(robot::Limb::LeftLeg).end_effector,
+                                           d.limb(robot::Limb::RightLeg).end_effector};
+    const robot::StabilityReport st = robot::static_stability(robot, q, feet, 0.02, *ctx);
+    std::printf("robot        %s, %zu DOF, base (%.3f, %.3f, %.3f)\n", robot_file.c_str(), robot.dof_count() + 6,
                 q.base.translation().x(), q.base.translation().y(), q.base.translation().z());
     std::printf("collision    fast: %s, exact: %s (feet may touch the world)\n", fast_hit ? "yes" : "no",
                 exact_hit ? "yes" : "no");

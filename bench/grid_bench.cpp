@@ -45,9 +45,9 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include "mrmha/cli/data_files.h"
 #include "mrmha/engine/heuristic.h"
-#include "mrmha/engine/parallel/parallel_options.h"
-#include "mrmha/engine/planners/weighted_astar.h"
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/grid/grid_graph.h"
 #include "mrmha/grid/movingai.h"
@@ -67,10 +67,10 @@ struct Workload {
 
 const Workload& workload() {
   static const Workload kWorkload = [] {
-    const std::string dir = std::string(MRMHA_DATA_DIR) + "/movingai/";
-    Workload l;
-    l.map = mrmha::grid::parse_map(dir + "brc202d.map");
-    std::vector<mrmha::grid::ScenarioProblem> all = mrmha::grid::parse_scenario(dir + "brc202d.map.scen");
+    Workload l;  // data/movingai/ (mrmha/cli/data_files.h: the working directory, $MRMHA_DATA_DIR, share/mrmha)
+    l.map = mrmha::grid::parse_map(mrmha::cli::find_data_file("data/movingai/brc202d.map"));
+    std::vector<mrmha::grid::ScenarioProblem> all =
+        mrmha::grid::parse_scenario(mrmha::cli::find_data_file("data/movingai/brc202d.map.scen"));
     mrmha::grid::validate_scenario_against_map(all, l.map, "brc202d.map.scen");
     // Longest first; equal lengths keep file order (stable), so the set is fixed.
     std::stable_sort(all.begin(), all.end(),
@@ -106,11 +106,11 @@ void run_mrmha(benchmark::State& state, unsigned threads, mrmha::ParallelMode mo
   const Workload& w = workload();
   const mrmha::grid::GridGraph& graph = *w.graph;
   mrmha::HeuristicSlot h(*w.octile.front());
-  mrmha::WeightedAStarOptions o;
-  o.w = 1.0;
+  mrmha::PlannerConfig o = mrmha::PlannerConfig::defaults(mrmha::PlannerKind::AStar);
   o.parallel.threads = threads;
   o.parallel.mode = mode;
-  mrmha::WeightedAStar planner(graph, h, o);  // one planner object for every problem and iteration
+  // One planner object for every problem and iteration.
+  const std::unique_ptr<mrmha::Planner> planner = mrmha::make_planner(graph, mrmha::HeuristicLists::single(h, {}), o);
 
   std::uint64_t expansions = 0;
   unsigned threads_used = 0;
@@ -122,7 +122,7 @@ void run_mrmha(benchmark::State& state, unsigned threads, mrmha::ParallelMode mo
       h.set(*w.octile[i]);
       const mrmha::StateId goal_id = graph.state_of(p.goal);
       const mrmha::StateGoal goal(goal_id, graph.is_valid_state(goal_id));
-      const mrmha::SearchResult r = planner.solve(mrmha::Problem{graph.state_of(p.start), &goal});
+      const mrmha::SearchResult r = planner->solve(mrmha::Problem{graph.state_of(p.start), &goal});
       benchmark::DoNotOptimize(r.cost);
       if (!r.solved() || !mrmha::grid::matches_optimal(p, r.cost)) {
         state.SkipWithError(("problem at scenario line " + std::to_string(p.line) + ": cost " + std::to_string(r.cost) +

@@ -8,10 +8,11 @@
 // an invalid draw is redrawn. The same starts serve every goal and planner.
 // Every start is then planned to every goal with every planner, one plan after
 // another, over the bipedal, ladder and crawl representations at once
-// (multirep::MultiPlanner):
-//   mrmha   MR-MHA*, w1 = 10, w2 = 100 (bound 1000), sharing --sharing, the
+// (multirep::MultiPlanner), with the preset "bench_industrial" of
+// mrmha/cli/planner_options.h and the options over it:
+//   mrmha   MR-MHA*, w1 10, w2 100 (bound 1000), sharing --sharing, the
 //           default inadmissible heuristics of each representation
-//   wastar  weighted A* on the joint anchor, w = 100
+//   wastar  weighted A* on the joint anchor, w 100
 // each with --threads workers and the budgets --max-expansions and
 // --time-limit per plan.
 //
@@ -19,90 +20,75 @@
 // expansions (mean, median; solved runs) and the routes the solutions took
 // (MultiPlanReport::route, with counts); --markdown prints the same table as
 // Markdown (--markdown=FILE writes it to FILE). stderr: progress. Every run
-// goes to --csv / --json.
+// goes to --csv / --json. The harness is mrmha/cli/experiment.h.
 //
 // One MultiPlanner serves the whole program: the route fields are built once,
 // each goal's fields on its first plan (field_seconds; planning times exclude
 // them).
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <numbers>
-#include <random>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "mrmha/engine/sharing/sharing_policy.h"
+#include "mrmha/cli/args.h"
+#include "mrmha/cli/data_files.h"
+#include "mrmha/cli/experiment.h"
+#include "mrmha/cli/humanoid.h"
+#include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/planner_options.h"
+#include "mrmha/cli/starts.h"
+#include "mrmha/cli/stats.h"
 #include "mrmha/footstep/footstep_set.h"
-#include "mrmha/footstep/planner.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/multirep/multi_graph.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/multirep/validator.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
-
-#include "cli_args.h"
-#include "json_writer.h"
-#include "plan_common.h"
 
 namespace {
 
-using mrmha::cli::Args;
-using mrmha::cli::fixed;
-using mrmha::cli::JsonWriter;
-using mrmha::cli::mean;
-using mrmha::cli::median;
-using mrmha::cli::UsageError;
+namespace cli = mrmha::cli;
 namespace fs = mrmha::footstep;
 namespace mr = mrmha::multirep;
+using cli::fixed;
+using cli::mean;
+using cli::median;
+using cli::Start;
+using mrmha::PlannerConfig;
+using mrmha::PlannerKind;
 
 constexpr const char* kProgram = "bench_industrial";
+constexpr const char* kUsage =
+    "usage: bench_industrial [options]   (planning phase of thesis Tables 2.1-2.3 on the industrial scene)";
+// A multi-representation graph: imha and smha need one representation.
+const cli::Kinds kKinds = {PlannerKind::AStar, PlannerKind::WeightedAStar, PlannerKind::MrMha};
 
-using mrmha::cli::Start;
-
-struct Record {
-  fs::PlanStatus status = fs::PlanStatus::NoSolution;
-  std::string message;
-  double cost = std::nan("");  // NaN unless solved
-  double bound = std::nan("");
+struct Record : cli::PlanRecord {
   double start_h = std::nan("");
-  std::uint64_t expansions = 0;
-  std::uint64_t generated = 0;
-  double plan_seconds = 0.0;
-  double field_seconds = 0.0;  // building the goal's fields (first plan of a goal only)
   std::string route;
   std::size_t segments = 0;
   std::size_t transitions = 0;
   std::string transition_list;  // "mount_ladder ladder_a; dismount_ladder ladder_a"
   int valid = -1;               // --validate: 1 / 0 whether MultiPlanValidator accepts the plan; -1 not checked
   std::string violation;        // the first violation when not valid
-  [[nodiscard]] bool solved() const { return status == fs::PlanStatus::Solved; }
 };
+using Trial = cli::Trial<Record>;
 
 Record record_of(const mr::MultiPlanReport& r) {
   Record rec;
-  rec.status = r.status;
-  rec.message = r.message;
-  if (r.status == fs::PlanStatus::Solved) rec.cost = r.cost;
-  rec.bound = r.bound;
+  cli::record_plan(rec, r, r.status == fs::PlanStatus::Solved);
   rec.start_h = r.start_h;
-  rec.expansions = r.search.expansions;
-  rec.generated = r.search.generated;
-  rec.plan_seconds = r.plan_seconds;
-  rec.field_seconds = r.field_seconds;
   rec.route = r.route;
   rec.segments = r.segments.size();
   rec.transitions = r.transitions.size();
@@ -113,217 +99,108 @@ Record record_of(const mr::MultiPlanReport& r) {
   return rec;
 }
 
-/// One planner on one goal: a run per start.
-struct Config {
-  std::string goal;
-  fs::PlannerKind planner = fs::PlannerKind::MrMha;
-  std::vector<Record> runs;
-  [[nodiscard]] std::string label() const { return std::string(fs::to_string(planner)) + "/" + goal; }
-  [[nodiscard]] std::size_t solved() const {
-    return static_cast<std::size_t>(
-        std::count_if(runs.begin(), runs.end(), [](const Record& r) { return r.solved(); }));
-  }
-};
+std::string planner_of(const Trial& t) { return std::string(mrmha::to_string(t.search.kind)); }
+std::string label(const Trial& t) { return planner_of(t) + "/" + t.problem; }
 
-/// "1:05:03", "4:07", "12s".
-std::string duration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0.0) return "?";
-  const auto s = static_cast<long long>(std::llround(seconds));
-  char buf[32];
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
-  } else if (s >= 60) {
-    std::snprintf(buf, sizeof buf, "%lld:%02lld", s / 60, s % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%llds", s);
-  }
-  return buf;
-}
+/// Counts, most frequent first: "stairs_a 150; ladder_a 60" (join_counts).
+using Counts = std::vector<std::pair<std::string, std::size_t>>;
 
-std::vector<std::string> split_list(const std::string& list, const std::string& option) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    item = b == std::string::npos ? "" : item.substr(b, e - b + 1);
-    if (item.empty()) throw UsageError("option --" + option + ": empty item in '" + list + "'");
-    if (std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
-  }
-  if (out.empty()) throw UsageError("option --" + option + ": no items in '" + list + "'");
+Counts sorted_counts(const std::map<std::string, std::size_t>& counts) {
+  Counts out(counts.begin(), counts.end());
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   return out;
 }
 
-/// The routes of the solved runs with their counts, most frequent first: "stairs_a 150, ladder_a 60".
-std::vector<std::pair<std::string, std::size_t>> route_counts(const Config& c) {
+/// The routes of the solved runs with their counts.
+Counts route_counts(const Trial& c) {
   std::map<std::string, std::size_t> counts;
-  for (const Record& r : c.runs) {
+  for (const Record& r : c.runs)
     if (r.solved()) ++counts[r.route.empty() ? "(none)" : r.route];
-  }
-  std::vector<std::pair<std::string, std::size_t>> out(counts.begin(), counts.end());
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  return out;
+  return sorted_counts(counts);
 }
 
-/// The statuses of the runs not solved with their counts: "expansion_limit 5, timeout 2".
-std::vector<std::pair<std::string, std::size_t>> failure_counts(const Config& c) {
+/// The statuses of the runs not solved with their counts.
+Counts failure_counts(const Trial& c) {
   std::map<std::string, std::size_t> counts;
-  for (const Record& r : c.runs) {
-    if (!r.solved()) ++counts[fs::to_string(r.status)];
-  }
-  std::vector<std::pair<std::string, std::size_t>> out(counts.begin(), counts.end());
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  return out;
+  for (const Record& r : c.runs)
+    if (!r.solved()) ++counts[r.status];
+  return sorted_counts(counts);
 }
 
-std::string join_counts(const std::vector<std::pair<std::string, std::size_t>>& counts) {
+std::string join_counts(const Counts& counts) {
   if (counts.empty()) return "-";
   std::string s;
   for (const auto& [name, n] : counts) s += (s.empty() ? "" : "; ") + name + " " + std::to_string(n);
   return s;
 }
 
-/// One line of the summary, as text.
-struct SummaryRow {
-  std::string planner, goal, solved, percent, mean_s, median_s, mean_exp, median_exp, routes, failures, valid;
-};
-
-SummaryRow summarise(const Config& c) {
-  std::vector<double> secs, exps;
+/// The planning seconds and expansions of the solved runs.
+void solved_values(const Trial& c, std::vector<double>& secs, std::vector<double>& exps) {
   for (const Record& r : c.runs) {
     if (!r.solved()) continue;
     secs.push_back(r.plan_seconds);
     exps.push_back(static_cast<double>(r.expansions));
   }
-  const std::size_t solved = c.solved();
-  SummaryRow row;
-  row.planner = fs::to_string(c.planner);
-  row.goal = c.goal;
-  row.solved = std::to_string(solved) + "/" + std::to_string(c.runs.size());
-  row.percent =
-      c.runs.empty() ? "n/a" : fixed(100.0 * static_cast<double>(solved) / static_cast<double>(c.runs.size()), 1) + "%";
-  row.mean_s = fixed(mean(secs), 3);
-  row.median_s = fixed(median(secs), 3);
-  row.mean_exp = fixed(mean(exps), 0);
-  row.median_exp = fixed(median(exps), 0);
-  row.routes = join_counts(route_counts(c));
-  row.failures = join_counts(failure_counts(c));
-  std::size_t checked = 0;
-  std::size_t valid = 0;
-  for (const Record& r : c.runs) {
-    if (r.valid < 0) continue;
-    ++checked;
-    if (r.valid == 1) ++valid;
-  }
-  row.valid = checked == 0 ? "-" : std::to_string(valid) + "/" + std::to_string(checked);
-  return row;
 }
 
-/// Progress on stderr: a bar redrawn in place on a terminal, else a line every 10 %.
-class Progress {
- public:
-  explicit Progress(std::size_t total)
-      : total_(total), tty_(isatty(STDERR_FILENO) != 0), t0_(std::chrono::steady_clock::now()) {}
-
-  void step(const std::vector<Config>& configs) {
-    ++done_;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    const double eta = elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_);
-    std::string counts;
-    for (const Config& c : configs) {
-      counts += (counts.empty() ? "" : " ") + c.label() + " " + std::to_string(c.solved()) + "/" +
-                std::to_string(c.runs.size());
+/// The summary table (text and Markdown): a row per planner and goal.
+cli::Table summary_table(const std::vector<Trial>& trials) {
+  cli::Table table({{"planner", 7, true, 1, "planner"},
+                    {"goal", 6, true, 1, "goal"},
+                    {"solved", 9, false, 1, "solved"},
+                    {"%", 6, false, 1, "success"},
+                    {"mean s", 9, false, 1, "time mean (s)"},
+                    {"median s", 9, false, 1, "time median (s)"},
+                    {"mean exp", 9, false, 1, "expansions mean"},
+                    {"med exp", 9, false, 1, "expansions median"},
+                    {"valid", 9, false, 1, "valid"},
+                    {"routes (solved runs)", 0, true, 2, "routes (solved runs)"},
+                    {"", 0, true, 1, "not solved"}});
+  for (const Trial& c : trials) {
+    std::vector<double> secs, exps;
+    solved_values(c, secs, exps);
+    const std::size_t solved = c.solved();
+    std::size_t checked = 0;
+    std::size_t valid = 0;
+    for (const Record& r : c.runs) {
+      if (r.valid < 0) continue;
+      ++checked;
+      if (r.valid == 1) ++valid;
     }
-    if (tty_) {
-      constexpr std::size_t kWidth = 24;
-      const std::size_t filled = total_ == 0 ? kWidth : done_ * kWidth / total_;
-      std::fprintf(stderr, "\r\033[K[%s%s] %zu/%zu %s elapsed, ETA %s | solved %s", std::string(filled, '#').c_str(),
-                   std::string(kWidth - filled, '.').c_str(), done_, total_, duration(elapsed).c_str(),
-                   duration(eta).c_str(), counts.c_str());
-      if (done_ == total_) std::fprintf(stderr, "\n");
-    } else {
-      // A line each time another tenth of the plans is done (and at the end).
-      const std::size_t tenth = done_ * 10 / std::max<std::size_t>(total_, 1);
-      if (tenth <= reported_ && done_ != total_) return;
-      reported_ = tenth;
-      std::fprintf(stderr, "%s: %3zu%% %zu/%zu plans, %s elapsed, ETA %s; solved %s\n", kProgram,
-                   done_ * 100 / std::max<std::size_t>(total_, 1), done_, total_, duration(elapsed).c_str(),
-                   duration(eta).c_str(), counts.c_str());
-    }
-    std::fflush(stderr);
+    table.add({planner_of(c), c.problem, std::to_string(solved) + "/" + std::to_string(c.runs.size()),
+               c.runs.empty()
+                   ? "n/a"
+                   : fixed(100.0 * static_cast<double>(solved) / static_cast<double>(c.runs.size()), 1) + "%",
+               fixed(mean(secs), 3), fixed(median(secs), 3), fixed(mean(exps), 0), fixed(median(exps), 0),
+               checked == 0 ? "-" : std::to_string(valid) + "/" + std::to_string(checked), join_counts(route_counts(c)),
+               join_counts(failure_counts(c))});
   }
-
- private:
-  std::size_t total_;
-  std::size_t done_ = 0;
-  std::size_t reported_ = 0;
-  bool tty_;
-  std::chrono::steady_clock::time_point t0_;
-};
-
-/// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char ch : s) {
-    if (ch == '"') out += '"';
-    out += ch;
-  }
-  return out + "\"";
+  return table;
 }
 
-void write_csv(const std::string& path, const std::vector<Start>& starts, const std::vector<Config>& configs) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << "start,x,y,yaw,goal,planner,status,cost,expansions,generated,plan_seconds,field_seconds,route,segments,"
-         "transitions,bound,start_h,transition_list,message,valid,violation\n";
+void write_csv(const std::string& path, const std::vector<Start>& starts, const std::vector<Trial>& trials) {
+  cli::CsvFile csv(path,
+                   "start,x,y,yaw,goal,planner,status,cost,expansions,generated,plan_seconds,field_seconds,route,"
+                   "segments,transitions,bound,start_h,transition_list,message,valid,violation");
   // Start by start (the order the plans ran in).
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    for (const Config& c : configs) {
+    for (const Trial& c : trials) {
       if (i >= c.runs.size()) continue;
       const Record& r = c.runs[i];
-      char buf[512];
-      std::snprintf(buf, sizeof buf, "%zu,%.6f,%.6f,%.6f,%s,%s,%s,%.6f,%llu,%llu,%.6f,%.6f,", i, starts[i].x,
-                    starts[i].y, starts[i].yaw, c.goal.c_str(), fs::to_string(c.planner), fs::to_string(r.status),
-                    r.cost, static_cast<unsigned long long>(r.expansions), static_cast<unsigned long long>(r.generated),
-                    r.plan_seconds, r.field_seconds);
-      out << buf << csv_field(r.route);
-      std::snprintf(buf, sizeof buf, ",%zu,%zu,%g,%.6f,", r.segments, r.transitions, r.bound, r.start_h);
-      out << buf << csv_field(r.transition_list) << "," << csv_field(r.message) << ","  // NaN prints as nan
-          << (r.valid < 0 ? std::string() : std::to_string(r.valid)) << "," << csv_field(r.violation) << "\n";
+      csv.integer(i).number(starts[i].x).number(starts[i].y).number(starts[i].yaw).text(c.problem);
+      csv.text(planner_of(c)).text(r.status).number(r.cost).integer(r.expansions);
+      csv.integer(r.generated).number(r.plan_seconds).number(r.field_seconds).text(r.route).integer(r.segments);
+      csv.integer(r.transitions).general(r.bound).number(r.start_h).text(r.transition_list).text(r.message);
+      csv.text(r.valid < 0 ? std::string() : std::to_string(r.valid)).text(r.violation);
+      csv.end_row();
     }
   }
 }
 
-void write_summary_text(std::ostream& os, const std::vector<SummaryRow>& rows) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%-7s %-6s %9s %6s %9s %9s %9s %9s %9s  %s\n", "planner", "goal", "solved", "%",
-                "mean s", "median s", "mean exp", "med exp", "valid", "routes (solved runs)");
-  os << buf;
-  for (const SummaryRow& r : rows) {
-    std::snprintf(buf, sizeof buf, "%-7s %-6s %9s %6s %9s %9s %9s %9s %9s  %s\n", r.planner.c_str(), r.goal.c_str(),
-                  r.solved.c_str(), r.percent.c_str(), r.mean_s.c_str(), r.median_s.c_str(), r.mean_exp.c_str(),
-                  r.median_exp.c_str(), r.valid.c_str(), r.routes.c_str());
-    os << buf;
-  }
-}
-
-void write_summary_markdown(std::ostream& os, const std::vector<SummaryRow>& rows) {
-  os << "| planner | goal | solved | success | time mean (s) | time median (s) | expansions mean | expansions median "
-        "| valid | routes (solved runs) | not solved |\n"
-     << "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
-  for (const SummaryRow& r : rows) {
-    os << "| " << r.planner << " | " << r.goal << " | " << r.solved << " | " << r.percent << " | " << r.mean_s << " | "
-       << r.median_s << " | " << r.mean_exp << " | " << r.median_exp << " | " << r.valid << " | " << r.routes << " | "
-       << r.failures << " |\n";
-  }
-}
-
-void write_record(JsonWriter& w, std::size_t start, const Start& s, const Config& c, const Record& r) {
+void write_record(cli::JsonWriter& w, std::size_t start, const Start& s, const Trial& c, const Record& r) {
   w.begin_object().field("start", static_cast<std::uint64_t>(start)).field("x", s.x).field("y", s.y);
-  w.field("z", s.z).field("yaw", s.yaw).field("goal", c.goal).field("planner", fs::to_string(c.planner));
-  w.field("status", fs::to_string(r.status)).field("message", r.message).field("cost", r.cost);
+  w.field("z", s.z).field("yaw", s.yaw).field("goal", c.problem).field("planner", planner_of(c));
+  w.field("status", r.status).field("message", r.message).field("cost", r.cost);
   w.field("expansions", r.expansions).field("generated", r.generated);
   w.field("plan_seconds", r.plan_seconds).field("field_seconds", r.field_seconds);
   w.field("route", r.route).field("segments", static_cast<std::uint64_t>(r.segments));
@@ -333,20 +210,90 @@ void write_record(JsonWriter& w, std::size_t start, const Start& s, const Config
   w.end_object();
 }
 
-void declare(Args& args) {
-  const std::filesystem::path src{MRMHA_SOURCE_DIR};
-  args.option("scene", "FILE", "humanoid scene", (src / "scenes/industrial.yaml").string());
+void write_summary(cli::JsonWriter& jw, const Trial& c) {
+  std::vector<double> secs, exps;
+  solved_values(c, secs, exps);
+  jw.begin_object().field("planner", planner_of(c)).field("goal", c.problem);
+  jw.field("runs", static_cast<std::uint64_t>(c.runs.size())).field("solved", static_cast<std::uint64_t>(c.solved()));
+  jw.field("success_rate", static_cast<double>(c.solved()) / static_cast<double>(c.runs.size()));
+  jw.field("plan_seconds_mean", mean(secs)).field("plan_seconds_median", median(secs));
+  jw.field("expansions_mean", mean(exps)).field("expansions_median", median(exps));
+  jw.key("routes").begin_object();
+  for (const auto& [route, n] : route_counts(c)) jw.field(route, static_cast<std::uint64_t>(n));
+  jw.end_object().key("not_solved").begin_object();
+  for (const auto& [status, n] : failure_counts(c)) jw.field(status, static_cast<std::uint64_t>(n));
+  jw.end_object().end_object();
+}
+
+/// The options, checked.
+struct Settings {
+  std::vector<std::string> goals;
+  std::vector<PlannerKind> planners;
+  std::uint64_t starts = 0;
+  std::uint64_t seed = 1;
+  PlannerConfig search;  // every planner's weights, sharing, scheduler and threads
+  cli::Budget budget;
+  std::optional<std::string> markdown;  // --markdown=FILE
+};
+
+/// What the program reports besides the runs.
+struct Context {
+  const mrmha::world::Scene& scene;
+  const std::string& robot;  // the robot file
+  const std::string& footsteps;
+  const Settings& settings;
+  const mr::MultiPlanner& planner;
+  double build_seconds = 0.0;
+  double field_seconds = 0.0;
+  double wall = 0.0;
+  int redrawn = 0;
+};
+
+void write_json(const std::string& path, const Context& cx, const cli::Experiment<Record>& experiment) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  const PlannerConfig& c = cx.settings.search;
+  const std::vector<Start>& starts = experiment.starts();
+  cli::JsonWriter jw(out);
+  jw.begin_object().field("scene", cx.scene.file).field("robot", cx.robot).field("footsteps", cx.footsteps);
+  jw.field("seed", cx.settings.seed).field("threads", c.parallel.threads).field("sharing", to_string(c.sharing));
+  jw.field("scheduler", to_string(c.scheduler));
+  jw.field("w1", c.w1).field("w2", c.w2).field("w", c.w).field("max_expansions", cx.settings.budget.max_expansions);
+  jw.field("time_limit", cx.settings.budget.time_limit);
+  jw.field("build_seconds", cx.build_seconds).field("route_seconds", cx.planner.route_seconds());
+  jw.field("field_seconds", cx.field_seconds).field("wall_seconds", cx.wall).field("redrawn", cx.redrawn);
+  jw.key("portal_log").begin_array();
+  for (const std::string& line : cx.planner.graph().portal_log()) jw.value(line);
+  jw.end_array().key("starts").begin_array();
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    jw.begin_object().field("start", static_cast<std::uint64_t>(i)).field("x", starts[i].x);
+    jw.field("y", starts[i].y).field("z", starts[i].z).field("yaw", starts[i].yaw);
+    jw.field("redrawn", starts[i].redrawn).end_object();
+  }
+  jw.end_array().key("runs").begin_array();
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    for (const Trial& t : experiment.trials()) write_record(jw, i, starts[i], t, t.runs[i]);
+  jw.end_array().key("summary").begin_array();
+  for (const Trial& t : experiment.trials()) write_summary(jw, t);
+  jw.end_array().end_object();
+  out << "\n";
+}
+
+void declare(cli::Args& args) {
+  const std::vector<const cli::Preset*> preset = {&cli::preset("bench_industrial")};
+  args.option("scene", "FILE", "humanoid scene", "scenes/industrial.yaml");
   args.option("goals", "LIST", "comma-separated goals of the scene", "goal1,goal2");
-  args.option("planners", "LIST", "comma-separated planners: mrmha (MR-MHA*), wastar (weighted A*)", "mrmha,wastar");
-  args.option("robot", "FILE", "robot description", (src / "robots/atlas_v3.yaml").string());
+  cli::declare_planner_option(args, "planners", "comma-separated planners: " + cli::kinds_text(kKinds), preset);
+  args.option("robot", "FILE", "robot description", "robots/atlas_v3.yaml");
   args.option("footsteps", "FILE", "footstep set (default: derived from the robot's legs)");
   args.option("starts", "N", "valid random starts on the ground, in the scene's start region", "220");
   args.option("seed", "S", "seed of the starts", "1");
-  args.option("threads", "T", "search threads of each plan", "2");
-  args.option("sharing", "MODE", "MR-MHA* sharing: always, never, on_demand", "always");
-  args.option("w1", "W1", "heuristic inflation of MR-MHA*", "10");
-  args.option("w2", "W2", "anchor factor of MR-MHA*", "100");
-  args.option("w", "W", "inflation of weighted A*", "100");
+  cli::declare_planner_option(args, "threads", "search threads of each plan", preset);
+  cli::declare_planner_option(args, "sharing", "MR-MHA* sharing: always, never, on_demand", preset);
+  cli::declare_planner_option(args, "scheduler", "MR-MHA* queue scheduler: round_robin (rr), dts", preset);
+  cli::declare_planner_option(args, "w1", "heuristic inflation of MR-MHA*", preset);
+  cli::declare_planner_option(args, "w2", "anchor factor of MR-MHA*", preset);
+  cli::declare_planner_option(args, "w", "inflation of weighted A*", preset);
   args.option("max-expansions", "N", "expansion budget of each plan", "30000");
   args.option("time-limit", "SEC", "time limit of each plan", "20");
   args.option("csv", "FILE", "every run as CSV");
@@ -357,226 +304,146 @@ void declare(Args& args) {
 }
 
 std::string usage() {
-  Args args;
+  cli::Args args;
   declare(args);
-  return std::string("usage: ") + kProgram +
-         " [options]   (planning phase of thesis Tables 2.1-2.3 on the industrial scene)\n" + args.help();
+  return std::string(kUsage) + "\n" + args.help();
+}
+
+Settings parse(const cli::Args& args) {
+  Settings s;
+  s.starts = args.integer("starts");
+  if (s.starts == 0) throw cli::UsageError("option --starts: must be at least 1");
+  s.seed = args.integer("seed");
+  s.search = cli::planner_config(args, cli::preset("bench_industrial"), kKinds, kProgram);
+  for (const std::string& p : cli::split_list(args.str("planners"), "planners")) {
+    s.planners.push_back(cli::accepted_kind(p, kKinds, kProgram, "planners"));
+    PlannerConfig c = s.search;
+    c.kind = s.planners.back();
+    cli::check_config(c);
+  }
+  s.budget = {args.integer("max-expansions"), args.number("time-limit")};
+  if (s.budget.max_expansions == 0) throw cli::UsageError("option --max-expansions: must be at least 1");
+  if (!(s.budget.time_limit > 0.0)) throw cli::UsageError("option --time-limit: must be > 0");
+  s.goals = cli::split_list(args.str("goals"), "goals");
+  s.markdown = args.flag_value("markdown");
+  if (args.has("markdown") && s.markdown && s.markdown->empty())
+    throw cli::UsageError("option --markdown=FILE: empty FILE");
+  return s;
+}
+
+void print_header(const Context& cx, const std::vector<Start>& starts, const cli::Args& args) {
+  const PlannerConfig& c = cx.settings.search;
+  std::printf("scene %s (%s), goals %s; robot %s, footsteps %s\n", cx.scene.name.c_str(), cx.scene.file.c_str(),
+              args.str("goals").c_str(), cx.robot.c_str(), cx.footsteps.c_str());
+  std::printf("graph: %zu ladder portals, %zu passage portals; graph and route fields %.2f s (route fields %.2f s)\n",
+              cx.planner.graph().ladder_portals().size(), cx.planner.graph().passage_portals().size(), cx.build_seconds,
+              cx.planner.route_seconds());
+  std::printf("%zu starts, seed %llu (%d invalid draws redrawn); MR-MHA* w1 %g, w2 %g, sharing %s; wA* w %g\n",
+              starts.size(), static_cast<unsigned long long>(cx.settings.seed), cx.redrawn, c.w1, c.w2,
+              std::string(mrmha::to_string(c.sharing)).c_str(), c.w);
+  std::printf("%u threads, budget %llu expansions and %g s per plan\n", c.parallel.threads,
+              static_cast<unsigned long long>(cx.settings.budget.max_expansions), cx.settings.budget.time_limit);
+  std::fflush(stdout);
+}
+
+void print_summary(const Context& cx, const std::vector<Trial>& trials, bool markdown) {
+  std::uint64_t total_expansions = 0;
+  for (const Trial& t : trials)
+    for (const Record& r : t.runs) total_expansions += r.expansions;
+  const cli::Table table = summary_table(trials);
+  std::cout << "\n";
+  table.write_text(std::cout);
+  std::cout << "\nnot solved:";
+  for (const Trial& t : trials) std::cout << "  " << label(t) << " " << join_counts(failure_counts(t));
+  std::cout.flush();
+  std::printf(
+      "\n\nsolved = runs solved of the starts; times (planning, goal fields excluded) and expansions over solved runs; "
+      "routes = MultiPlanReport::route of the solved runs\n"
+      "goal fields %.2f s (once per goal), all plans %.1f s wall, %llu expansions in total\n",
+      cx.field_seconds, cx.wall, static_cast<unsigned long long>(total_expansions));
+  std::fflush(stdout);
+  if (!markdown) return;
+  if (cx.settings.markdown) {
+    std::ofstream out(*cx.settings.markdown);
+    if (!out) throw std::runtime_error(*cx.settings.markdown + ": cannot open for writing");
+    table.write_markdown(out);
+  } else {
+    std::cout << "\n";
+    table.write_markdown(std::cout);
+  }
+  std::cout.flush();
 }
 
 int run(int argc, char** argv) {
-  Args args;
+  cli::Args args;
   declare(args);
-  args.parse(argc, argv, 1);
-  if (args.has("help")) {
-    std::cout << usage();
-    return 0;
-  }
-  const std::uint64_t n_starts = args.integer("starts");
-  if (n_starts == 0) throw UsageError("option --starts: must be at least 1");
-  const std::uint64_t seed = args.integer("seed");
-  const std::uint64_t threads = args.integer("threads");
-  if (threads < 1 || threads > 256) throw UsageError("option --threads: must be in [1, 256]");
-  mrmha::SharingMode sharing = mrmha::SharingMode::Always;
-  try {
-    sharing = mrmha::parse_sharing_mode(args.str("sharing"));
-  } catch (const std::invalid_argument&) {
-    throw UsageError("option --sharing: '" + args.str("sharing") + "' is not always, never or on_demand");
-  }
-  const double w1 = args.number("w1");
-  const double w2 = args.number("w2");
-  const double w = args.number("w");
-  if (!(w1 >= 1.0) || !(w2 >= 1.0) || !(w >= 1.0)) throw UsageError("options --w1, --w2 and --w must be >= 1");
-  const std::uint64_t max_exp = args.integer("max-expansions");
-  if (max_exp == 0) throw UsageError("option --max-expansions: must be at least 1");
-  const double time_limit = args.number("time-limit");
-  if (!(time_limit > 0.0)) throw UsageError("option --time-limit: must be > 0");
-  std::vector<fs::PlannerKind> planners;
-  for (const std::string& p : split_list(args.str("planners"), "planners")) {
-    try {
-      planners.push_back(fs::parse_planner_kind(p));
-    } catch (const std::invalid_argument&) {
-      throw UsageError("option --planners: unknown planner '" + p + "' (planners: mrmha, wastar)");
-    }
-  }
-  const std::vector<std::string> goals = split_list(args.str("goals"), "goals");
-  const std::optional<std::string> markdown = args.flag_value("markdown");
-  if (args.has("markdown") && markdown && markdown->empty()) throw UsageError("option --markdown=FILE: empty FILE");
-
-  const mrmha::world::Scene scene = mrmha::world::load_scene(args.str("scene"));
-  for (const std::string& g : goals) {
-    if (scene.find_goal(g) != nullptr) continue;
-    std::string names;
-    for (const auto& sg : scene.goals) names += (names.empty() ? "" : ", ") + sg.name;
-    throw std::runtime_error(scene.file + ": scene '" + scene.name + "' has no goal '" + g +
-                             "' (goals: " + (names.empty() ? "none" : names) + ")");
-  }
+  if (args.parse_help(argc, argv, 1, kUsage)) return 0;
+  const Settings s = parse(args);
+  const cli::HumanoidInputs in = cli::load_humanoid(args);
+  const mrmha::world::Scene& scene = in.scene;
+  const mrmha::robot::Robot& robot = in.robot;
+  for (const std::string& g : s.goals) cli::require_goal(scene, g);
   if (!scene.start) throw std::runtime_error(scene.file + ": the scene has no start region");
-  const mrmha::humanoid::Robot robot = mrmha::humanoid::load_robot(args.str("robot"));
-  fs::FootstepSet set =
-      args.has("footsteps") ? fs::load_footstep_set(args.str("footsteps")) : fs::default_footstep_set(robot);
-  const std::string set_name = set.name;
 
   const auto t_build = std::chrono::steady_clock::now();
-  mr::MultiPlanner planner(scene, robot, std::move(set));  // the graph, its portals and the route fields
-  const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  mr::MultiPlanner planner(scene, robot, in.steps);  // the graph, its portals and the route fields
+  Context cx{scene, in.robot_file, in.steps.name, s, planner};
+  cx.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
 
-  // The starts: the same draws as `mrmha plan --random-starts` (apps/plan_common.h).
-  int redrawn = 0;
-  std::size_t never_valid = 0;
-  const std::vector<Start> starts = mrmha::cli::make_starts(
-      scene, std::nullopt, n_starts, seed,
-      [&](const Start& s) { return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == fs::StartStatus::Ok; },
-      redrawn, never_valid);
-  if (never_valid > 0)
-    throw std::runtime_error(scene.file + ": " + std::to_string(never_valid) +
-                             " of the starts found no valid draw in " + std::to_string(mrmha::cli::kMaxRedraws + 1) +
+  // The starts: the same draws as `mrmha plan --random-starts` (mrmha/cli/starts.h).
+  const cli::Starts drawn = cli::make_starts(scene, std::nullopt, s.starts, s.seed, [&](const Start& st) {
+    return planner.graph().add_start(st.x, st.y, st.z, st.yaw).status == fs::StartStatus::Ok;
+  });
+  if (drawn.never_valid > 0)
+    throw std::runtime_error(scene.file + ": " + std::to_string(drawn.never_valid) +
+                             " of the starts found no valid draw in " + std::to_string(cli::kMaxRedraws + 1) +
                              " draws each");
   planner.graph().clear_states();  // the draws registered states; every plan starts afresh anyway
+  cx.redrawn = drawn.redrawn;
+  print_header(cx, drawn.starts, args);
 
-  std::vector<Config> configs;  // goal by goal, planners in the given order
-  for (const std::string& g : goals) {
-    for (const fs::PlannerKind p : planners) configs.push_back(Config{g, p, {}});
+  cli::Experiment<Record> experiment(kProgram, drawn.starts);
+  for (const std::string& g : s.goals) {  // goal by goal, planners in the given order
+    for (const PlannerKind k : s.planners) {
+      PlannerConfig c = s.search;
+      c.kind = k;
+      experiment.add(Trial{"", g, c, s.budget, {}});
+    }
   }
-
-  std::printf("scene %s (%s), goals %s; robot %s, footsteps %s\n", scene.name.c_str(), scene.file.c_str(),
-              args.str("goals").c_str(), args.str("robot").c_str(), set_name.c_str());
-  std::printf("graph: %zu ladder portals, %zu passage portals; graph and route fields %.2f s (route fields %.2f s)\n",
-              planner.graph().ladder_portals().size(), planner.graph().passage_portals().size(), build_seconds,
-              planner.route_seconds());
-  std::printf("%zu starts, seed %llu (%d invalid draws redrawn); MR-MHA* w1 %g, w2 %g, sharing %s; wA* w %g\n",
-              starts.size(), static_cast<unsigned long long>(seed), redrawn, w1, w2,
-              std::string(mrmha::to_string(sharing)).c_str(), w);
-  std::printf("%llu threads, budget %llu expansions and %g s per plan\n", static_cast<unsigned long long>(threads),
-              static_cast<unsigned long long>(max_exp), time_limit);
-  std::fflush(stdout);
-
-  const std::size_t total = starts.size() * configs.size();
-  Progress progress(total);
-  double field_seconds = 0.0;
   std::unique_ptr<mr::MultiPlanValidator> validator;
   if (args.has("validate")) {
     mr::MultiValidateOptions vo;
     vo.params = planner.graph().params();
     if (planner.graph().has_crawl()) vo.posture = planner.graph().posture();
-    validator = std::make_unique<mr::MultiPlanValidator>(scene, robot, planner.graph().bipedal().footsteps(), vo);
+    validator =
+        std::make_unique<mr::MultiPlanValidator>(planner.world(), robot, planner.graph().bipedal().footsteps(), vo);
   }
-  const auto t_all = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    const Start& s = starts[i];
-    for (Config& c : configs) {
-      mr::MultiPlanRequest r;
-      r.goal = c.goal;
-      r.x = s.x;
-      r.y = s.y;
-      r.z = s.z;
-      r.yaw = s.yaw;
-      r.planner = c.planner;
-      r.sharing = sharing;
-      r.w = w;
-      r.w1 = w1;
-      r.w2 = w2;
-      r.threads = static_cast<int>(threads);
-      r.max_expansions = max_exp;
-      r.time_limit = time_limit;
-      const mr::MultiPlanReport rep = planner.plan(r);
-      c.runs.push_back(record_of(rep));
-      if (validator && rep.status == fs::PlanStatus::Solved) {
-        const mr::MultiValidationReport v = validator->validate(rep, r);
-        c.runs.back().valid = v.ok ? 1 : 0;
-        if (!v.ok && !v.violations.empty()) c.runs.back().violation = v.violations.front().what;
-      }
-      field_seconds += c.runs.back().field_seconds;
-      progress.step(configs);
-    }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
-  std::uint64_t total_expansions = 0;
-  for (const Config& c : configs) {
-    for (const Record& r : c.runs) total_expansions += r.expansions;
-  }
+  cx.wall = experiment.run(
+      cli::RunOrder::StartByStart,
+      [&](const Trial& t, const Start& st) {
+        const auto r = cli::make_request<mr::MultiPlanRequest>(t.problem, st, t.search, t.budget);
+        const mr::MultiPlanReport rep = planner.plan(r);
+        Record rec = record_of(rep);
+        if (validator && rep.status == fs::PlanStatus::Solved) {
+          const mr::MultiValidationReport v = validator->validate(rep, r);
+          rec.valid = v.ok ? 1 : 0;
+          if (!v.ok && !v.violations.empty()) rec.violation = v.violations.front().what;
+        }
+        return rec;
+      },
+      label);
+  for (const Trial& t : experiment.trials())
+    for (const Record& r : t.runs) cx.field_seconds += r.field_seconds;
 
-  std::vector<SummaryRow> rows;
-  for (const Config& c : configs) rows.push_back(summarise(c));
-  std::cout << "\n";
-  write_summary_text(std::cout, rows);
-  std::cout << "\nnot solved:";
-  for (const SummaryRow& r : rows) std::cout << "  " << r.planner << "/" << r.goal << " " << r.failures;
-  std::printf(
-      "\n\nsolved = runs solved of the starts; times (planning, goal fields excluded) and expansions over solved runs; "
-      "routes = MultiPlanReport::route of the solved runs\n"
-      "goal fields %.2f s (once per goal), all plans %.1f s wall, %llu expansions in total\n",
-      field_seconds, wall, static_cast<unsigned long long>(total_expansions));
-  if (args.has("markdown")) {
-    if (markdown) {
-      std::ofstream out(*markdown);
-      if (!out) throw std::runtime_error(*markdown + ": cannot open for writing");
-      write_summary_markdown(out, rows);
-    } else {
-      std::cout << "\n";
-      write_summary_markdown(std::cout, rows);
-    }
-  }
-  std::cout.flush();
-
-  if (args.has("csv")) write_csv(args.str("csv"), starts, configs);
-  if (args.has("json")) {
-    std::ofstream out(args.str("json"));
-    if (!out) throw std::runtime_error(args.str("json") + ": cannot open for writing");
-    JsonWriter jw(out);
-    jw.begin_object().field("scene", scene.file).field("robot", args.str("robot")).field("footsteps", set_name);
-    jw.field("seed", seed).field("threads", threads).field("sharing", std::string(mrmha::to_string(sharing)));
-    jw.field("w1", w1).field("w2", w2).field("w", w).field("max_expansions", max_exp).field("time_limit", time_limit);
-    jw.field("build_seconds", build_seconds).field("route_seconds", planner.route_seconds());
-    jw.field("field_seconds", field_seconds).field("wall_seconds", wall).field("redrawn", redrawn);
-    jw.key("portal_log").begin_array();
-    for (const std::string& line : planner.graph().portal_log()) jw.value(line);
-    jw.end_array().key("starts").begin_array();
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      jw.begin_object().field("start", static_cast<std::uint64_t>(i)).field("x", starts[i].x);
-      jw.field("y", starts[i].y).field("z", starts[i].z).field("yaw", starts[i].yaw);
-      jw.field("redrawn", starts[i].redrawn).end_object();
-    }
-    jw.end_array().key("runs").begin_array();
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      for (const Config& c : configs) write_record(jw, i, starts[i], c, c.runs[i]);
-    }
-    jw.end_array().key("summary").begin_array();
-    for (std::size_t k = 0; k < configs.size(); ++k) {
-      const Config& c = configs[k];
-      std::vector<double> secs, exps;
-      for (const Record& r : c.runs) {
-        if (!r.solved()) continue;
-        secs.push_back(r.plan_seconds);
-        exps.push_back(static_cast<double>(r.expansions));
-      }
-      jw.begin_object().field("planner", fs::to_string(c.planner)).field("goal", c.goal);
-      jw.field("runs", static_cast<std::uint64_t>(c.runs.size()))
-          .field("solved", static_cast<std::uint64_t>(c.solved()));
-      jw.field("success_rate", static_cast<double>(c.solved()) / static_cast<double>(c.runs.size()));
-      jw.field("plan_seconds_mean", mean(secs)).field("plan_seconds_median", median(secs));
-      jw.field("expansions_mean", mean(exps)).field("expansions_median", median(exps));
-      jw.key("routes").begin_object();
-      for (const auto& [route, n] : route_counts(c)) jw.field(route, static_cast<std::uint64_t>(n));
-      jw.end_object().key("not_solved").begin_object();
-      for (const auto& [status, n] : failure_counts(c)) jw.field(status, static_cast<std::uint64_t>(n));
-      jw.end_object().end_object();
-    }
-    jw.end_array().end_object();
-    out << "\n";
-  }
+  print_summary(cx, experiment.trials(), args.has("markdown"));
+  if (args.has("csv")) write_csv(args.str("csv"), drawn.starts, experiment.trials());
+  if (args.has("json")) write_json(args.str("json"), cx, experiment);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "%s: %s\n%s", kProgram, e.what(), usage().c_str());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 1;
-  }
+  return mrmha::cli::run_guarded(
+      kProgram, [&] { return run(argc, argv); }, usage());
 }

@@ -5,20 +5,32 @@
 //    1k .. 1M states with seeded random keys and ids in random order.
 //  * StateRegistry (state_registry.h): insert and lookup of packed lattice
 //    states std::array<int32_t, 3> (x, y, heading) with a mixing hash.
+//  * The thread-safe registry (concurrent_state_registry.h: one shared_mutex)
+//    against a TBB-container design, on the footstep graph's pattern: each
+//    "expansion" reads one state and interns 8 successors, 70 % of them known;
+//    1 and 2 threads on one registry, 400 iterations of 256 expansions per
+//    thread (a fixed amount of work, so the registry ends the same size in
+//    every run), real time (BM_ConcurrentRegistry_*).
 //
 // Each benchmark times one batch of N operations per iteration; the heap or
 // registry is rebuilt for the next batch with the timer paused. The
-// items_per_second counter is operations per second.
+// items_per_second counter is operations per second (interns + gets).
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <tbb/concurrent_unordered_map.h>
+#include <tbb/concurrent_vector.h>
 
+#include "mrmha/engine/concurrent_state_registry.h"
 #include "mrmha/engine/open_lists/indexed_heap.h"
 #include "mrmha/engine/state_registry.h"
 
@@ -67,69 +79,54 @@ void set_items(benchmark::State& state, std::size_t n) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
 }
 
-void BM_IndexedHeap_Push(benchmark::State& state) {
+/// The shape of every IndexedHeap benchmark (the fixture): a heap over N random
+/// states; per iteration `setup` untimed, then `body` timed.
+template <class Setup, class Body>
+void heap_benchmark(benchmark::State& state, Setup setup, Body body) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const HeapInput in = make_heap_input(n);
   IndexedHeap heap;
   heap.reserve_ids(n);
   for (auto _ : state) {
     state.PauseTiming();
-    heap.clear();
+    setup(heap, in);
     state.ResumeTiming();
-    for (std::size_t i = 0; i < n; ++i) heap.push_or_update(in.ids[i], in.keys[i]);
-    benchmark::DoNotOptimize(heap.top());
+    body(heap, in);
     benchmark::ClobberMemory();
   }
   set_items(state, n);
 }
 
+void BM_IndexedHeap_Push(benchmark::State& state) {
+  heap_benchmark(
+      state, [](IndexedHeap& heap, const HeapInput&) { heap.clear(); },
+      [](IndexedHeap& heap, const HeapInput& in) {
+        for (std::size_t i = 0; i < in.ids.size(); ++i) heap.push_or_update(in.ids[i], in.keys[i]);
+        benchmark::DoNotOptimize(heap.top());
+      });
+}
+
 void BM_IndexedHeap_Pop(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const HeapInput in = make_heap_input(n);
-  IndexedHeap heap;
-  heap.reserve_ids(n);
-  for (auto _ : state) {
-    state.PauseTiming();
-    fill(heap, in);
-    state.ResumeTiming();
+  heap_benchmark(state, fill, [](IndexedHeap& heap, const HeapInput&) {
     while (!heap.empty()) {
       const IndexedHeap::Entry e = heap.pop();
       benchmark::DoNotOptimize(e);
     }
-  }
-  set_items(state, n);
+  });
 }
 
 void BM_IndexedHeap_DecreaseKey(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const HeapInput in = make_heap_input(n);
-  IndexedHeap heap;
-  heap.reserve_ids(n);
-  for (auto _ : state) {
-    state.PauseTiming();
-    fill(heap, in);
-    state.ResumeTiming();
-    // Every member once, in the (random) insertion order, to a smaller key.
-    for (std::size_t i = 0; i < n; ++i) heap.push_or_update(in.ids[i], in.smaller[i]);
+  // Every member once, in the (random) insertion order, to a smaller key.
+  heap_benchmark(state, fill, [](IndexedHeap& heap, const HeapInput& in) {
+    for (std::size_t i = 0; i < in.ids.size(); ++i) heap.push_or_update(in.ids[i], in.smaller[i]);
     benchmark::DoNotOptimize(heap.top());
-    benchmark::ClobberMemory();
-  }
-  set_items(state, n);
+  });
 }
 
 void BM_IndexedHeap_Erase(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const HeapInput in = make_heap_input(n);
-  IndexedHeap heap;
-  heap.reserve_ids(n);
-  for (auto _ : state) {
-    state.PauseTiming();
-    fill(heap, in);
-    state.ResumeTiming();
+  heap_benchmark(state, fill, [](IndexedHeap& heap, const HeapInput& in) {
     for (const StateId id : in.erase_order) benchmark::DoNotOptimize(heap.erase(id));
-    benchmark::ClobberMemory();
-  }
-  set_items(state, n);
+  });
 }
 
 // --- StateRegistry ---
@@ -224,6 +221,103 @@ void BM_StateRegistry_LookupMiss(benchmark::State& state) {
   set_items(state, n);
 }
 
+// --- Thread-safe registries ---
+
+/// The TBB design measured against the registry (concurrent_state_registry.h,
+/// one std::shared_mutex) and not kept, because it was slower at 1 and 2
+/// threads (docs/engine.md): lock-free lookups in a tbb::concurrent_unordered_map,
+/// states in a tbb::concurrent_vector (never moved), registrations serialised
+/// by one mutex, the published size an atomic. Same interface and limit rule.
+template <class P, class Hash>
+class TbbRegistry {
+ public:
+  [[nodiscard]] StateId intern(const P& p) const {
+    if (const auto it = index_.find(p); it != index_.end()) return StateId{it->second};
+    std::lock_guard<std::mutex> lk(insert_mutex_);
+    if (const auto it = index_.find(p); it != index_.end()) return StateId{it->second};
+    const std::size_t n = published_.load(std::memory_order_relaxed);
+    if (n >= kLimit) throw std::length_error("TbbRegistry: full");
+    if (states_.size() == n) {  // slot n is unpublished: no reader touches it
+      states_.push_back(p);
+    } else {
+      states_[n] = p;  // left by a registration whose indexing threw
+    }
+    const auto id = static_cast<std::uint32_t>(n);
+    index_.emplace(p, id);
+    published_.store(n + 1, std::memory_order_release);
+    return StateId{id};
+  }
+  [[nodiscard]] P get(StateId id) const {
+    if (id.valid() && id.value() < published_.load(std::memory_order_acquire)) return states_[id.value()];
+    std::lock_guard<std::mutex> lk(insert_mutex_);  // a registration of `id` may be finishing
+    if (id.valid() && id.value() < published_.load(std::memory_order_relaxed)) return states_[id.value()];
+    throw std::out_of_range("TbbRegistry: unknown id");
+  }
+
+ private:
+  static constexpr std::size_t kLimit = (std::size_t{1} << 32U) - 2;
+  mutable std::mutex insert_mutex_;
+  mutable tbb::concurrent_vector<P> states_;
+  mutable tbb::concurrent_unordered_map<P, std::uint32_t, Hash> index_;
+  mutable std::atomic<std::size_t> published_{0};
+};
+
+constexpr std::uint64_t kKnownStates = 1 << 16;  // registered before the timing; the hits are among them
+constexpr int kSuccessors = 8;                   // interns per expansion
+constexpr std::uint64_t kHitPercent = 70;
+constexpr int kExpansionsPerIteration = 256;
+
+/// SplitMix64: a cheap, seeded stream of 64-bit numbers.
+struct SplitMix {
+  std::uint64_t x;
+  std::uint64_t next() noexcept { return PackedHash::mix(x += 0x9E3779B97F4A7C15ULL); }
+};
+
+/// Distinct lattice states for distinct k.
+Packed key_of(std::uint64_t k) {
+  return Packed{static_cast<std::int32_t>(k & 0xFFFFFU), static_cast<std::int32_t>(k >> 20U) - 2048,
+                static_cast<std::int32_t>(k % 16)};
+}
+
+template <class Registry>
+void BM_ConcurrentRegistry(benchmark::State& state) {
+  static Registry* reg = nullptr;  // one registry shared by the benchmark's threads
+  if (state.thread_index() == 0) {
+    reg = new Registry();
+    for (std::uint64_t k = 0; k < kKnownStates; ++k) benchmark::DoNotOptimize(reg->intern(key_of(k)));
+  }
+  // (Google Benchmark starts the threads' loops together, after the setup above.)
+  SplitMix rng{kSeed + static_cast<std::uint64_t>(state.thread_index())};
+  const auto stride = static_cast<std::uint64_t>(state.threads());
+  std::uint64_t fresh = kKnownStates + static_cast<std::uint64_t>(state.thread_index());  // this thread's new states
+  for (auto _ : state) {
+    for (int e = 0; e < kExpansionsPerIteration; ++e) {
+      benchmark::DoNotOptimize(reg->get(StateId{static_cast<std::uint32_t>(rng.next() % kKnownStates)}));
+      for (int i = 0; i < kSuccessors; ++i) {
+        std::uint64_t k = fresh;
+        if (rng.next() % 100 < kHitPercent) {
+          k = rng.next() % kKnownStates;
+        } else {
+          fresh += stride;
+        }
+        benchmark::DoNotOptimize(reg->intern(key_of(k)));
+      }
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kExpansionsPerIteration * (1 + kSuccessors));
+  if (state.thread_index() == 0) {  // after the loops' common end
+    delete reg;
+    reg = nullptr;
+  }
+}
+
+void BM_ConcurrentRegistry_SharedMutex(benchmark::State& state) {  // the kept design
+  BM_ConcurrentRegistry<mrmha::ConcurrentStateRegistry<Packed, PackedHash>>(state);
+}
+void BM_ConcurrentRegistry_Tbb(benchmark::State& state) {
+  BM_ConcurrentRegistry<TbbRegistry<Packed, PackedHash>>(state);
+}
+
 void sizes(benchmark::internal::Benchmark* b) { b->RangeMultiplier(4)->Range(1 << 10, 1 << 20); }
 
 }  // namespace
@@ -235,5 +329,7 @@ BENCHMARK(BM_IndexedHeap_Erase)->Apply(sizes);
 BENCHMARK(BM_StateRegistry_Insert)->Apply(sizes);
 BENCHMARK(BM_StateRegistry_Lookup)->Apply(sizes);
 BENCHMARK(BM_StateRegistry_LookupMiss)->Apply(sizes);
+BENCHMARK(BM_ConcurrentRegistry_Tbb)->Threads(1)->Threads(2)->Iterations(400)->UseRealTime();
+BENCHMARK(BM_ConcurrentRegistry_SharedMutex)->Threads(1)->Threads(2)->Iterations(400)->UseRealTime();
 
 BENCHMARK_MAIN();

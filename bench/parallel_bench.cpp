@@ -1,6 +1,6 @@
 // bench_parallel: what a second thread buys the planners (and what it costs).
 //
-// Slow edges (BM_SlowEdge_*): mrmha::CpuBurningGraph over a Moving AI
+// Slow edges (BM_SlowEdge_*): mrmha::test::CpuBurningGraph (tests/support/) over a Moving AI
 // GridGraph; every edge check burns edge_us microseconds of real CPU work,
 // the stand-in for a collision check. Planners:
 //   WAStar  weighted A*, w = 2, octile;
@@ -61,19 +61,20 @@
 
 #include <benchmark/benchmark.h>
 
+#include "mrmha/cli/data_files.h"
+#include "mrmha/cli/planner_options.h"
 #include "mrmha/engine/graph.h"
-#include "mrmha/engine/graphs/cpu_burning_graph.h"
 #include "mrmha/engine/heuristic.h"
 #include "mrmha/engine/heuristic_lists.h"
-#include "mrmha/engine/parallel/parallel_options.h"
-#include "mrmha/engine/planners/mr_mha_star.h"
-#include "mrmha/engine/planners/weighted_astar.h"
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/engine/termination.h"
 #include "mrmha/grid/grid_graph.h"
 #include "mrmha/grid/movingai.h"
 #include "mrmha/heuristics/distance.h"
 #include "mrmha/heuristics/misleading.h"
+
+#include "support/cpu_burning_graph.h"
 
 namespace {
 
@@ -114,8 +115,6 @@ class OthersMeter {
 };
 namespace heur = mrmha::heuristics;
 
-enum class Algo { WAStar, MrMha };
-
 /// The heuristics of one problem (they depend on its goal).
 struct ProblemHeuristics {
   ProblemHeuristics(const grid::GridGraph& g, heur::Cell2 goal)
@@ -139,6 +138,9 @@ std::vector<grid::ScenarioProblem> load_scenario(const grid::MovingAiMap& map, c
   return all;
 }
 
+/// A Moving AI file of data/movingai/ (mrmha/cli/data_files.h: the working directory, $MRMHA_DATA_DIR, share/mrmha).
+std::string movingai_file(const std::string& name) { return mrmha::cli::find_data_file("data/movingai/" + name); }
+
 void finish_set(ProblemSet& s) {
   s.graph = std::make_unique<grid::GridGraph>(s.map.grid);
   for (const auto& p : s.problems) s.heuristics.push_back(std::make_unique<ProblemHeuristics>(*s.graph, p.goal));
@@ -147,10 +149,9 @@ void finish_set(ProblemSet& s) {
 /// Problems `indices` (0-based, file order) of a scenario.
 std::unique_ptr<ProblemSet> pick(const std::string& map_file, const std::string& scen_file,
                                  const std::vector<std::size_t>& indices) {
-  const std::string dir = std::string(MRMHA_DATA_DIR) + "/movingai/";
   auto s = std::make_unique<ProblemSet>();
-  s->map = grid::parse_map(dir + map_file);
-  const std::vector<grid::ScenarioProblem> all = load_scenario(s->map, dir + scen_file);
+  s->map = grid::parse_map(movingai_file(map_file));
+  const std::vector<grid::ScenarioProblem> all = load_scenario(s->map, movingai_file(scen_file));
   for (const std::size_t i : indices) s->problems.push_back(all.at(i));
   finish_set(*s);
   return s;
@@ -158,10 +159,9 @@ std::unique_ptr<ProblemSet> pick(const std::string& map_file, const std::string&
 
 /// The `count` longest problems (by optimal length; ties keep file order).
 std::unique_ptr<ProblemSet> longest(const std::string& map_file, const std::string& scen_file, std::size_t count) {
-  const std::string dir = std::string(MRMHA_DATA_DIR) + "/movingai/";
   auto s = std::make_unique<ProblemSet>();
-  s->map = grid::parse_map(dir + map_file);
-  std::vector<grid::ScenarioProblem> all = load_scenario(s->map, dir + scen_file);
+  s->map = grid::parse_map(movingai_file(map_file));
+  std::vector<grid::ScenarioProblem> all = load_scenario(s->map, movingai_file(scen_file));
   std::stable_sort(all.begin(), all.end(),
                    [](const auto& a, const auto& b) { return a.optimal_length > b.optimal_length; });
   if (all.size() > count) all.resize(count);
@@ -185,36 +185,27 @@ const ProblemSet& cheap_set() {
 
 /// One CpuBurningGraph per edge cost, shared by all cases (calibrated once, so
 /// the threads 1 and 2 cases burn exactly the same work per edge).
-const mrmha::CpuBurningGraph& burning_graph(int edge_us) {
-  static std::map<int, std::unique_ptr<mrmha::CpuBurningGraph>> graphs;
+const mrmha::test::CpuBurningGraph& burning_graph(int edge_us) {
+  static std::map<int, std::unique_ptr<mrmha::test::CpuBurningGraph>> graphs;
   auto& g = graphs[edge_us];
-  if (!g) g = std::make_unique<mrmha::CpuBurningGraph>(*slow_set(edge_us).graph, static_cast<double>(edge_us));
+  if (!g) g = std::make_unique<mrmha::test::CpuBurningGraph>(*slow_set(edge_us).graph, static_cast<double>(edge_us));
   return *g;
 }
 
-/// The planner of `algo` over `graph`, reading its heuristics from the slots.
+/// The planner of `kind` over `graph` with the weights of `mrmha grid` (its preset: w 2, w1 2, w2 1.5, sharing
+/// always, round robin), reading its heuristics from the slots.
 struct PlannerSetup {
   mrmha::HeuristicSlot anchor;
   mrmha::HeuristicSlot manhattan;
   mrmha::HeuristicSlot misleading;
   std::unique_ptr<mrmha::Planner> planner;
 
-  PlannerSetup(Algo algo, const mrmha::Graph& graph, const ProblemHeuristics& h0, unsigned threads)
+  PlannerSetup(mrmha::PlannerKind kind, const mrmha::Graph& graph, const ProblemHeuristics& h0, unsigned threads)
       : anchor(h0.octile), manhattan(h0.manhattan), misleading(h0.misleading) {
-    if (algo == Algo::WAStar) {
-      mrmha::WeightedAStarOptions o;
-      o.w = 2.0;
-      o.parallel.threads = threads;
-      planner = std::make_unique<mrmha::WeightedAStar>(graph, anchor, o);
-    } else {
-      mrmha::MrMhaOptions o;
-      o.w1 = 2.0;
-      o.w2 = 1.5;
-      o.sharing = mrmha::SharingMode::Always;
-      o.parallel.threads = threads;
-      planner = std::make_unique<mrmha::MrMhaStar>(graph,
-                                                   mrmha::HeuristicLists::single(anchor, {&manhattan, &misleading}), o);
-    }
+    mrmha::PlannerConfig o = mrmha::cli::preset("grid").config;
+    o.kind = kind;
+    o.parallel.threads = threads;
+    planner = mrmha::make_planner(graph, mrmha::HeuristicLists::single(anchor, {&manhattan, &misleading}), o);
   }
   void set(const ProblemHeuristics& h) {
     anchor.set(h.octile);
@@ -285,12 +276,12 @@ void report(benchmark::State& state, const Totals& t, double seconds, unsigned t
   }
 }
 
-void slow_edge(benchmark::State& state, Algo algo) {
+void slow_edge(benchmark::State& state, mrmha::PlannerKind kind) {
   const int edge_us = static_cast<int>(state.range(0));
   const auto threads = static_cast<unsigned>(state.range(1));
   const ProblemSet& set = slow_set(edge_us);
-  const mrmha::CpuBurningGraph& graph = burning_graph(edge_us);
-  PlannerSetup ps(algo, graph, *set.heuristics.front(), threads);
+  const mrmha::test::CpuBurningGraph& graph = burning_graph(edge_us);
+  PlannerSetup ps(kind, graph, *set.heuristics.front(), threads);
 
   // Warm-up, untimed: a few expansions create the parallel engine and bring
   // the TBB worker into its arena (which takes a while the first time).
@@ -311,18 +302,18 @@ void slow_edge(benchmark::State& state, Algo algo) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto checks = static_cast<double>(graph.checks() - checks0);
-  const std::string config = std::string(algo == Algo::WAStar ? "wastar" : "mrmha") + "/" + std::to_string(edge_us);
+  const std::string config = std::string(mrmha::to_string(kind)) + "/" + std::to_string(edge_us);
   report(state, t, seconds, threads, config);
   state.counters["checks/s"] = benchmark::Counter(checks, benchmark::Counter::kIsRate);
   state.counters["burn_util"] = checks * edge_us * 1e-6 / (static_cast<double>(threads) * seconds);
   state.counters["others_cores"] = others.cores(seconds);
 }
 
-void cheap_edge(benchmark::State& state, Algo algo) {
+void cheap_edge(benchmark::State& state, mrmha::PlannerKind kind) {
   const auto threads = static_cast<unsigned>(state.range(0));
   const ProblemSet& set = cheap_set();
   const grid::GridGraph& graph = *set.graph;
-  PlannerSetup ps(algo, graph, *set.heuristics.front(), threads);
+  PlannerSetup ps(kind, graph, *set.heuristics.front(), threads);
   Totals t;
   if (!solve_all(state, set, graph, ps, t)) return;  // warm-up, untimed: tables reach their size
   t = Totals{};
@@ -332,14 +323,14 @@ void cheap_edge(benchmark::State& state, Algo algo) {
     if (!solve_all(state, set, graph, ps, t)) return;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report(state, t, seconds, threads, std::string(algo == Algo::WAStar ? "cheap/wastar" : "cheap/mrmha"));
+  report(state, t, seconds, threads, "cheap/" + std::string(mrmha::to_string(kind)));
   state.counters["others_cores"] = others.cores(seconds);
 }
 
-void BM_SlowEdge_WAStar(benchmark::State& state) { slow_edge(state, Algo::WAStar); }
-void BM_SlowEdge_MrMha(benchmark::State& state) { slow_edge(state, Algo::MrMha); }
-void BM_CheapEdge_WAStar(benchmark::State& state) { cheap_edge(state, Algo::WAStar); }
-void BM_CheapEdge_MrMha(benchmark::State& state) { cheap_edge(state, Algo::MrMha); }
+void BM_SlowEdge_WAStar(benchmark::State& state) { slow_edge(state, mrmha::PlannerKind::WeightedAStar); }
+void BM_SlowEdge_MrMha(benchmark::State& state) { slow_edge(state, mrmha::PlannerKind::MrMha); }
+void BM_CheapEdge_WAStar(benchmark::State& state) { cheap_edge(state, mrmha::PlannerKind::WeightedAStar); }
+void BM_CheapEdge_MrMha(benchmark::State& state) { cheap_edge(state, mrmha::PlannerKind::MrMha); }
 
 void slow_cases(benchmark::internal::Benchmark* b) {
   b->ArgNames({"edge_us", "planner_threads"});

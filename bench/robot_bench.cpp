@@ -29,28 +29,28 @@
 
 #include <benchmark/benchmark.h>
 
-#include "mrmha/humanoid/inverse_kinematics.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/cli/data_files.h"
+#include "mrmha/robot/inverse_kinematics.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 
 namespace {
 
 using namespace mrmha;
-using humanoid::CollisionMode;
-using humanoid::Configuration;
-using humanoid::Limb;
+using robot::CollisionMode;
+using robot::Configuration;
+using robot::Limb;
 
 constexpr std::size_t kConfigs = 4096;
 
-const humanoid::Robot& robot() {
-  static const humanoid::Robot r =
-      humanoid::load_robot(MRMHA_ATLAS_URDF, std::filesystem::path(MRMHA_ROBOTS_DIR) / "atlas_v3.yaml");
+const robot::Robot& robot() {
+  static const robot::Robot r = robot::load_robot(MRMHA_ATLAS_URDF, mrmha::cli::find_data_file("robots/atlas_v3.yaml"));
   return r;
 }
 
 const world::CollisionWorld& industrial() {
-  static const world::Scene scene = world::load_scene(std::filesystem::path(MRMHA_SCENES_DIR) / "industrial.yaml");
+  static const world::Scene scene = world::load_scene(mrmha::cli::find_data_file("scenes/industrial.yaml"));
   static const world::CollisionWorld w(scene);
   return w;
 }
@@ -105,8 +105,8 @@ const std::vector<Configuration>& random_configs() {
   return qs;
 }
 
-humanoid::CollisionQuery standing_query(CollisionMode mode) {
-  humanoid::CollisionQuery q;
+robot::CollisionQuery standing_query(CollisionMode mode) {
+  robot::CollisionQuery q;
   q.mode = mode;
   const auto& d = robot().description();
   q.world_exempt_links = {d.end_effector(Limb::LeftLeg).link, d.end_effector(Limb::RightLeg).link};
@@ -122,9 +122,9 @@ void finish(benchmark::State& state, std::int64_t hits) {
 }
 
 void full_body(benchmark::State& state, CollisionMode mode, const std::vector<Configuration>& qs, bool world) {
-  const humanoid::Robot& r = robot();
+  const robot::Robot& r = robot();
   auto ctx = r.make_context(world ? &industrial() : nullptr);
-  humanoid::CollisionQuery q = standing_query(mode);
+  robot::CollisionQuery q = standing_query(mode);
   q.world = world;
   std::size_t i = static_cast<std::size_t>(state.thread_index()) * 997;
   std::int64_t hits = 0;
@@ -144,7 +144,7 @@ void BM_FullBody_Exact_Random(benchmark::State& s) { full_body(s, CollisionMode:
 void BM_SelfOnly_Fast_Random(benchmark::State& s) { full_body(s, CollisionMode::Fast, random_configs(), false); }
 
 void BM_ForwardKinematics(benchmark::State& state) {
-  const humanoid::Robot& r = robot();
+  const robot::Robot& r = robot();
   auto ctx = r.make_context();
   const auto& qs = random_configs();
   std::size_t i = static_cast<std::size_t>(state.thread_index()) * 997;
@@ -164,12 +164,12 @@ struct IkCase {
 };
 
 const std::vector<IkCase>& ik_cases(Limb limb) {
-  static const std::array<std::vector<IkCase>, humanoid::kLimbCount> all = [] {
-    std::array<std::vector<IkCase>, humanoid::kLimbCount> out;
-    const humanoid::Robot& r = robot();
+  static const std::array<std::vector<IkCase>, robot::kLimbCount> all = [] {
+    std::array<std::vector<IkCase>, robot::kLimbCount> out;
+    const robot::Robot& r = robot();
     auto ctx = r.make_context();
     const Configuration nominal = r.nominal_configuration();
-    for (const Limb l : humanoid::kAllLimbs) {
+    for (const Limb l : robot::kAllLimbs) {
       const auto& chain = r.description().limb(l);
       for (const Configuration& goal : random_configs()) {
         IkCase c{goal, r.end_effector_pose(goal, chain.end_effector, *ctx)};
@@ -185,7 +185,7 @@ const std::vector<IkCase>& ik_cases(Limb limb) {
 }
 
 void ik(benchmark::State& state, Limb limb) {
-  const humanoid::Robot& r = robot();
+  const robot::Robot& r = robot();
   auto ctx = r.make_context();
   const std::vector<IkCase>& cases = ik_cases(limb);
   std::size_t i = static_cast<std::size_t>(state.thread_index()) * 997;
@@ -195,7 +195,7 @@ void ik(benchmark::State& state, Limb limb) {
     const IkCase& c = cases[i % cases.size()];
     q.joints = c.seed.joints;  // no allocation: same size
     q.base = c.seed.base;
-    const humanoid::IkResult res = humanoid::solve_limb_ik(r, limb, c.target, q, *ctx);
+    const robot::IkResult res = robot::solve_limb_ik(r, limb, c.target, q, *ctx);
     benchmark::DoNotOptimize(res.position_error);
     failed += res.success ? 0 : 1;
     ++i;

@@ -7,10 +7,12 @@
 #   target_link_libraries(app PRIVATE mrmha::mrmha)   # or mrmha::engine, ...
 #
 # Layout under CMAKE_INSTALL_PREFIX (GNUInstallDirs):
-#   include/mrmha/...                     headers of engine, heuristics, representations/*
+#   include/mrmha/...                     headers of engine, world, robot, heuristics, representations/*
 #   lib/libmrmha_*.a                      the compiled libraries (static or shared)
 #   lib/cmake/mrmha/mrmhaConfig.cmake     + mrmhaConfigVersion.cmake, mrmhaTargets*.cmake
 #   bin/mrmha                             the command-line tool, when it is built
+#   share/mrmha/{scenes,robots,data/movingai}  the data the tool's defaults name; it finds them
+#                                         at <exe>/../share/mrmha (apps/support/.../data_files.h)
 #
 # What gets exported: the umbrella target `mrmha` and everything of this project it
 # links, transitively (see _mrmha_collect_exported below). That closure matters:
@@ -21,8 +23,8 @@
 #    unless mrmha_warnings is in the same export set. It is; its flags are made
 #    BUILD_INTERFACE-only so the installed copy carries no compile options (and
 #    LINK_ONLY would not propagate them anyway).
-#  * New sub-libraries (say representations/grid as its own target) are picked up
-#    without editing this file, as long as the umbrella reaches them.
+#  * Every library made by mrmha_add_library (cmake/MrmhaLibrary.cmake) is exported and
+#    its include/ installed without editing this file.
 # Works for STATIC, SHARED, OBJECT and INTERFACE libraries alike: install(TARGETS)
 # ignores the artifact destinations that do not apply to a target's type.
 
@@ -74,7 +76,8 @@ function(_mrmha_collect_exported out_var)
 endfunction()
 
 set(_mrmha_roots "")
-foreach(_t IN ITEMS mrmha mrmha_engine mrmha_heuristics mrmha_representations mrmha_warnings)
+get_property(_mrmha_libraries GLOBAL PROPERTY MRMHA_LIBRARIES)
+foreach(_t IN ITEMS mrmha mrmha_engine ${_mrmha_libraries} mrmha_warnings)
   if(TARGET ${_t})
     list(APPEND _mrmha_roots ${_t})
   endif()
@@ -115,18 +118,8 @@ install(TARGETS ${_mrmha_lib_targets}
 # ---------------------------------------------------------------------------
 # Headers: every component's include/ tree merges into one include/.
 # ---------------------------------------------------------------------------
-set(_mrmha_include_dirs "")
-foreach(_d IN ITEMS engine/include heuristics/include representations/include)
-  if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${_d})
-    list(APPEND _mrmha_include_dirs ${PROJECT_SOURCE_DIR}/${_d})
-  endif()
-endforeach()
-file(GLOB _mrmha_rep_include_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/representations/*/include)
-foreach(_d IN LISTS _mrmha_rep_include_dirs)
-  if(IS_DIRECTORY ${_d})
-    list(APPEND _mrmha_include_dirs ${_d})
-  endif()
-endforeach()
+get_property(_mrmha_include_dirs GLOBAL PROPERTY MRMHA_INCLUDE_DIRS)
+list(PREPEND _mrmha_include_dirs ${PROJECT_SOURCE_DIR}/engine/include)
 foreach(_d IN LISTS _mrmha_include_dirs)
   install(DIRECTORY ${_d}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
     FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp" PATTERN "*.inl" PATTERN "*.ipp")
@@ -138,6 +131,17 @@ endforeach()
 if(TARGET mrmha_cli)
   install(TARGETS mrmha_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# ---------------------------------------------------------------------------
+# The data the commands' defaults name (scenes/industrial.yaml, robots/atlas_v3.yaml,
+# data/movingai/...), under share/mrmha with the same relative paths: the tool looks
+# for a default at <exe>/../share/mrmha/<path> after $MRMHA_DATA_DIR and the working
+# directory (apps/support/include/mrmha/cli/data_files.h), so keep the layout
+# bin/ + share/mrmha/ (CMAKE_INSTALL_BINDIR and CMAKE_INSTALL_DATADIR at their defaults).
+# ---------------------------------------------------------------------------
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/robots
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mrmha)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/movingai DESTINATION ${CMAKE_INSTALL_DATADIR}/mrmha/data)
 
 # ---------------------------------------------------------------------------
 # The package files.
@@ -181,4 +185,4 @@ unset(_mrmha_roots)
 unset(_mrmha_export_targets)
 unset(_mrmha_lib_targets)
 unset(_mrmha_include_dirs)
-unset(_mrmha_rep_include_dirs)
+unset(_mrmha_libraries)

@@ -1,5 +1,8 @@
 # mrmha::engine: generic search machinery. Links no FCL, urdfdom or robot code.
 add_library(mrmha_engine
+  src/text.cpp
+  src/vocabulary.cpp
+  src/planner_config.cpp
   src/search_result.cpp
   src/search_common.cpp
   src/path_builder.cpp
@@ -7,8 +10,8 @@ add_library(mrmha_engine
   src/weighted_astar.cpp
   src/mr_mha_star.cpp
   src/imha_star.cpp
+  src/mha_queues.cpp
   src/parallel_search.cpp
-  src/cpu_burning_graph.cpp
 )
 add_library(mrmha::engine ALIAS mrmha_engine)
 set_target_properties(mrmha_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME mrmha_engine)

@@ -6,7 +6,7 @@
 #                                            BUILD_DIR/compile_commands.json (fails on any finding)
 #   bash scripts/lint.sh BUILD_DIR --tidy FILE...   clang-tidy over the given files only
 #
-# Sources: *.h and *.cpp under engine heuristics representations apps bench tests.
+# Sources: *.h and *.cpp under engine world robot heuristics representations apps bench tests.
 # To fix formatting: clang-format -i FILE (see .clang-format). Exit status: 0
 # clean, 1 findings, 2 usage or setup error.
 # Environment: CLANG_FORMAT, CLANG_TIDY (tool names), LINT_JOBS (parallel clang-tidy runs).
@@ -30,7 +30,7 @@ fi
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
-DIRS=(engine heuristics representations apps bench tests)
+DIRS=(engine world robot heuristics representations apps bench tests)
 
 pick_tool() {  # first of the candidates that exists
   local c

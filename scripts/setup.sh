@@ -16,7 +16,7 @@ PACKAGES=(
   git
   libtbb-dev          # oneTBB: task_arena, task_group, concurrent containers (engine)
   libeigen3-dev       # Eigen: linear algebra (representations, heuristics)
-  libfcl-dev          # FCL: collision checking (representations/world)
+  libfcl-dev          # FCL: collision checking (world/)
   libccd-dev          # libccd: GJK/EPA backend of FCL
   libgtest-dev        # GoogleTest (tests/)
   libgmock-dev        # GoogleMock (tests/)
@@ -26,10 +26,12 @@ PACKAGES=(
   clang-tidy          # scripts/lint.sh --tidy
   dpkg-dev            # dpkg-source, for the TSan-instrumented libtbb recipe
   python3             # helper scripts
-  libyaml-cpp-dev     # yaml-cpp: scene files and robot descriptions (representations/world, humanoid)
-  liburdfdom-dev      # urdfdom: URDF robot models (representations/humanoid)
+  libyaml-cpp-dev     # yaml-cpp: scene files and robot descriptions (world/, humanoid)
+  liburdfdom-dev      # urdfdom: URDF robot models (robot/)
   libassimp-dev       # assimp: collision meshes of the robot (STL/DAE)
   dart-doc            # ships the Atlas v3 URDF and meshes (BSD-2), the default robot
+  clang               # clang++ 14 for the libFuzzer targets (fuzz/, scripts/test.sh step 6)
+  libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for clang (-fsanitize=fuzzer)
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

@@ -8,6 +8,10 @@
 #   5. ThreadSanitizer: libtbb rebuilt with TSan from Debian's own source
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
+#   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan) built in
+#      build/fuzz and run 15 s each, two at a time (9 targets: about 75 s of
+#      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
+#      input fails (docs/testing.md, "Fuzzing").
 #
 # Usage: bash scripts/test.sh        (build trees under build/; reruns are incremental)
 set -euo pipefail
@@ -59,5 +63,11 @@ for exe in build/tsan/tests/test_*; do
 done
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=10 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
+
+step "+6 Fuzzing (libFuzzer, ASan + UBSan), 15 s per target"
+CC=clang CXX=clang++ cmake -S . -B build/fuzz "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined \
+  -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF >/dev/null
+cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
+JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 15
 
 printf '\nscripts/test.sh: all steps passed in %d s\n' $(($(date +%s) - start))

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(test_engine
   engine/test_indexed_heap.cpp
   engine/test_state_registry.cpp
+  engine/test_concurrent_state_registry.cpp
   engine/test_planners_basic.cpp)
 target_include_directories(test_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_engine PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
@@ -17,12 +18,13 @@ add_executable(test_grid
   grid/test_heuristics.cpp
   grid/test_path_validation.cpp
 )
-target_link_libraries(test_grid PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+target_link_libraries(test_grid PRIVATE mrmha::grid GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_grid PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
 gtest_discover_tests(test_grid PROPERTIES LABELS "unit")
 
 # Threaded engine tests: also built and run under ThreadSanitizer in CI.
-add_executable(test_parallel engine/test_parallel.cpp)
+add_executable(test_parallel engine/test_parallel.cpp engine/test_concurrent_state_registry_threads.cpp
+                             support/cpu_burning_graph.cpp)
 target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_parallel PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_parallel PROPERTIES LABELS "threaded")
@@ -33,7 +35,7 @@ add_executable(test_multilevel
   multilevel/test_multilevel_graph.cpp
   multilevel/test_multilevel_search.cpp)
 target_include_directories(test_multilevel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_multilevel PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+target_link_libraries(test_multilevel PRIVATE mrmha::multilevel GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_multilevel PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 gtest_discover_tests(test_multilevel PROPERTIES LABELS "unit")
 
@@ -44,7 +46,7 @@ add_executable(test_planners
   planners/test_conformance.cpp)
 target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_planners PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
-target_link_libraries(test_planners PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+target_link_libraries(test_planners PRIVATE mrmha::grid GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_planners PROPERTIES LABELS "planners" DISCOVERY_TIMEOUT 60)
 
 # The parallel engine on the Moving AI sets and the multi-level scenes.
@@ -52,19 +54,33 @@ add_executable(test_parallel_bounds planners/test_parallel_bounds.cpp)
 target_include_directories(test_parallel_bounds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_parallel_bounds PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}"
                                                         MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-target_link_libraries(test_parallel_bounds PRIVATE mrmha::representations GTest::gtest_main mrmha_warnings)
+target_link_libraries(test_parallel_bounds PRIVATE mrmha::grid mrmha::multilevel GTest::gtest_main mrmha_warnings)
 gtest_discover_tests(test_parallel_bounds PROPERTIES LABELS "threaded" DISCOVERY_TIMEOUT 60)
 
+# The graph conformance suite on the grids, multi-level scenes and test lattices (two walkers at once).
+add_executable(test_graph_conformance planners/test_graph_conformance.cpp)
+target_include_directories(test_graph_conformance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_graph_conformance PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}"
+                                                          MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_link_libraries(test_graph_conformance PRIVATE mrmha::grid mrmha::multilevel GTest::gtest_main mrmha_warnings)
+gtest_discover_tests(test_graph_conformance PROPERTIES LABELS "threaded")
+
 # The threaded tests, as one target the ThreadSanitizer build of scripts/test.sh builds.
-add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bounds)
+add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bounds test_graph_conformance)
 
 # World and robot tests: see their .cmake files.
-include(${CMAKE_CURRENT_SOURCE_DIR}/world/world_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/humanoid/humanoid_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/world/world_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/robot/robot_tests.cmake)
+
+# Distance fields and inflations over a world (heuristics/).
+add_executable(test_heuristics heuristics/test_distance_field.cpp)
+target_link_libraries(test_heuristics PRIVATE mrmha::heuristics GTest::gtest_main mrmha_warnings)
+target_compile_definitions(test_heuristics PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+gtest_discover_tests(test_heuristics PROPERTIES LABELS "unit")
 # Representation packages (footstep, crawl, ladder, multirep): tests/representation_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/representation_tests.cmake)
 mrmha_representation_tests(footstep)
-mrmha_representation_tests(crawl)
+mrmha_representation_tests(crawl footstep)  # the crawl tests show where the walking robot cannot go
 mrmha_representation_tests(ladder)
 mrmha_representation_tests(multirep)
 
@@ -85,9 +101,16 @@ if(TARGET mrmha_cli)
   add_test(NAME cli.multi_local_minimum COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/local_minimum.txt
                                                 --starts 20 --planner wastar,smha,mrmha:on_demand)
   set_tests_properties(cli.multi_local_minimum PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "mrmha:on_demand:round_robin +100.0%")
-  add_test(NAME cli.multi_bad_planner COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --planner astar)
+  # One vocabulary: every command parses the engine's planner words and refuses, by name, the kinds it cannot run.
+  add_test(NAME cli.multi_bad_planner COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --planner bogus)
   set_tests_properties(cli.multi_bad_planner PROPERTIES LABELS "cli"
-                       PASS_REGULAR_EXPRESSION "unknown planner 'astar' \\(expected wastar, smha or mrmha\\)")
+                       PASS_REGULAR_EXPRESSION "unknown planner 'bogus' \\(expected astar, wastar, imha, smha or mrmha\\)")
+  add_test(NAME cli.multi_refuses_imha COMMAND mrmha_cli multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --planner imha)
+  set_tests_properties(cli.multi_refuses_imha PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "mrmha multi cannot run 'imha' \\(it accepts astar \\| wastar \\| smha \\| mrmha\\)")
+  add_test(NAME cli.grid_mrmha_on_demand COMMAND mrmha_cli grid --map ${_maps}/arena.map --scen ${_maps}/arena.map.scen
+                                                --planner mrmha --sharing on_demand --scheduler rr --first 40 --quiet)
+  set_tests_properties(cli.grid_mrmha_on_demand PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "failures     0\n")
   set(_stairs ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml)
   set(_atlas --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml)
   add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
@@ -102,6 +125,22 @@ if(TARGET mrmha_cli)
                                                     --representations legs)
   set_tests_properties(cli.plan_bad_representations PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "option --representations: expected all or bipedal, got 'legs'")
+  # PlannerConfig::validate() is the one check of the numbers; the CLI names the option (exit 2).
+  add_test(NAME cli.plan_bad_w1 COMMAND mrmha_cli plan --scene ${_stairs} --goal upstairs --start 1.5,2.5,0 --w1 0.5)
+  set_tests_properties(cli.plan_bad_w1 PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "option --w1: MR-MHA\\*: weight w1 must be a finite number >= 1, got 0.5")
+  add_test(NAME cli.plan_bad_threads COMMAND mrmha_cli plan --scene ${_stairs} --goal upstairs --start 1.5,2.5,0
+                                             --threads 0)
+  set_tests_properties(cli.plan_bad_threads PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "option --threads: MR-MHA\\*: threads must lie in \\[1, 256\\], got 0")
+  add_test(NAME cli.plan_all_refuses_imha COMMAND mrmha_cli plan --scene ${_stairs} --goal upstairs --start 1.5,2.5,0
+                                                  --planner imha)
+  set_tests_properties(cli.plan_all_refuses_imha PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "cannot run 'imha' \\(it accepts astar \\| wastar \\| mrmha\\)")
+  # The help shows every default once, generated from the preset table (two modes: both values).
+  add_test(NAME cli.plan_help_defaults COMMAND mrmha_cli plan --help)
+  set_tests_properties(cli.plan_help_defaults PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "--w1 W1 +heuristic inflation of the MHA\\* planners \\(default 10 all, 5 bipedal\\)")
   add_test(NAME cli.plan_unknown_goal COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal roof --start 1.5,2.5,0)
   set_tests_properties(cli.plan_unknown_goal PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "has no goal 'roof' \\(goals: upstairs, floor\\)")
@@ -129,4 +168,24 @@ if(TARGET mrmha_cli)
                                            --pose ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad.pose)
   set_tests_properties(cli.scene_bad_pose PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "bad.pose:1: expected 'base X Y Z YAW' with four finite numbers")
+  # Default data files: found through MRMHA_DATA_DIR (or the working directory, or <exe>/../share/mrmha);
+  # missing everywhere, the error lists where it looked.
+  add_test(NAME cli.scene_default_from_data_dir COMMAND mrmha_cli scene)
+  set_tests_properties(cli.scene_default_from_data_dir PROPERTIES LABELS "cli" ENVIRONMENT "MRMHA_DATA_DIR=${CMAKE_SOURCE_DIR}"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PASS_REGULAR_EXPRESSION "scene        industrial \\(")
+  add_test(NAME cli.scene_default_missing COMMAND mrmha_cli scene)
+  set_tests_properties(cli.scene_default_missing PROPERTIES LABELS "cli" ENVIRONMENT "MRMHA_DATA_DIR="
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       PASS_REGULAR_EXPRESSION "scenes/industrial.yaml: data file not found \\(looked at .*MRMHA_DATA_DIR is not set")
+endif()
+
+# The experiment programs: the help shows the relative defaults, never the source tree.
+if(MRMHA_BUILD_BENCH)
+  add_test(NAME cli.bench_industrial_help COMMAND bench_industrial --help)
+  set_tests_properties(cli.bench_industrial_help PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "--scene FILE +humanoid scene \\(default scenes/industrial.yaml\\)"
+                       FAIL_REGULAR_EXPRESSION "${CMAKE_SOURCE_DIR}")
+  add_test(NAME cli.bench_footsteps_bad_threads COMMAND bench_footsteps --threads-list 1,300)
+  set_tests_properties(cli.bench_footsteps_bad_threads PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "option --threads-list: MR-MHA\\*: threads must lie in \\[1, 256\\], got 300")
 endif()

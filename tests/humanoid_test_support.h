@@ -3,7 +3,7 @@
 // scenes and robots are, and the Atlas robot loaded once per test program.
 #include <filesystem>
 
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 
 namespace mrmha::test {
 
@@ -11,8 +11,8 @@ inline const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
 inline const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
 
 /// robots/atlas_v3.yaml, loaded on first use (thread-safe static).
-inline const humanoid::Robot& atlas() {
-  static const humanoid::Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
+inline const robot::Robot& atlas() {
+  static const robot::Robot robot = robot::load_robot(kRobots / "atlas_v3.yaml");
   return robot;
 }
 

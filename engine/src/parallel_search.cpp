@@ -1,8 +1,12 @@
-#include "mrmha/engine/parallel/parallel_search.h"
+#include "mrmha/engine/detail/parallel_search.h"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -11,25 +15,15 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
-#include "mrmha/engine/parallel/parallel_options.h"
-#include "mrmha/engine/planners/node_table.h"
-#include "mrmha/engine/planners/path_builder.h"
-#include "mrmha/engine/planners/search_common.h"
-
-namespace mrmha {
-
-std::string_view to_string(ParallelMode m) noexcept {
-  switch (m) {
-    case ParallelMode::Auto: return "auto";
-    case ParallelMode::Always: return "always";
-  }
-  return "unknown";
-}
-
-}  // namespace mrmha
+#include "mrmha/engine/detail/mha_queues.h"
+#include "mrmha/engine/detail/node_table.h"
+#include "mrmha/engine/detail/path_builder.h"
+#include "mrmha/engine/detail/search_common.h"
 
 namespace mrmha::detail {
-namespace {
+// The parallel engine's own types (a named namespace: Impl, a member of a
+// class with linkage, holds them).
+namespace parallel {
 
 constexpr unsigned kBlockBits = 12;  // 4096 states per block
 constexpr unsigned kDirBits = 10;    // 1024 blocks per directory, 1024 directories: 2^32 states
@@ -54,7 +48,7 @@ struct PNode {
 /// directories of 1024 blocks and blocks of 4096 states are allocated on first
 /// touch and published with a CAS, so readers never lock and nothing is ever
 /// reallocated under them. A planner costs 8 KiB until it touches states.
-class ConcurrentNodeTable {
+class ConcurrentNodeTable : private NonCopyable<ConcurrentNodeTable> {
  public:
   explicit ConcurrentNodeTable(std::size_t stride)
       : stride_(stride), dirs_(std::make_unique<std::atomic<Dir*>[]>(kDirSize)) {}
@@ -66,8 +60,6 @@ class ConcurrentNodeTable {
       delete dir;
     }
   }
-  ConcurrentNodeTable(const ConcurrentNodeTable&) = delete;
-  ConcurrentNodeTable& operator=(const ConcurrentNodeTable&) = delete;
 
   PNode& node(StateId s) { return block(s.value() >> kBlockBits).nodes[s.value() & (kBlockSize - 1)]; }
   double* h(StateId s) { return &block(s.value() >> kBlockBits).h[(s.value() & (kBlockSize - 1)) * stride_]; }
@@ -154,38 +146,27 @@ tbb::task_arena& shared_arena(unsigned threads) {
   return *arenas->back().second;
 }
 
-std::size_t max_list(const ParallelSpec& spec) {
-  std::size_t m = 0;
-  for (const auto& l : spec.lists) m = std::max(m, l.size());
-  return m;
-}
-
-}  // namespace
+}  // namespace parallel
+using namespace parallel;  // NOLINT(google-build-using-namespace): this file's own types
 
 struct ParallelSearch::Impl {
   explicit Impl(ParallelSpec s)
       : spec(std::move(s)),
-        nodes(1 + max_list(spec)),
-        arena(shared_arena(spec.threads)),
+        queues(*spec.graph, spec.lists, spec.config),
+        nodes(queues.heuristics_per_state()),
+        arena(shared_arena(spec.config.parallel.threads)),
         contexts([g = spec.graph] { return g->make_context(); }) {}
 
   ParallelSpec spec;
+  MhaQueues queues;  // guarded by `open_mutex`
   ConcurrentNodeTable nodes;
   std::array<Stripe, kStripes> stripes;
   std::uint32_t stamp = 0;  // written before the workers start
 
   // Everything below is guarded by `open_mutex` (the search lock).
   std::mutex open_mutex;
-  std::vector<IndexedHeap> heaps;
   std::vector<char> busy;
   std::vector<InFlight> in_flight;
-  std::vector<DtsBelief> beliefs;
-  std::vector<double> best_h;
-  std::size_t rr_next = 1;
-  std::mt19937_64 rng;
-  double best_goal_g = kInfinity;
-  StateId best_goal;
-  std::uint64_t expansions = 0;
   std::uint64_t clock_calls = 0;
   std::uint64_t clock_stride = Termination::kClockStride;
   unsigned active_workers = 0;
@@ -197,6 +178,7 @@ struct ParallelSearch::Impl {
   SearchResult* result = nullptr;
   const Goal* goal = nullptr;
   const Termination* term = nullptr;
+  SearchObserver* observer = nullptr;
   tbb::task_group* group = nullptr;
 
   std::atomic<bool> stop_flag{false};  // mirror of `done` for lock-free checks
@@ -212,32 +194,6 @@ struct ParallelSearch::Impl {
     stop_flag.store(true, std::memory_order_release);
   }
 
-  [[nodiscard]] std::size_t pick_inadmissible_locked() {
-    const std::size_t n = heaps.size() - 1;
-    if (n == 0) return 0;
-    if (!spec.thompson_scheduler) {
-      for (std::size_t t = 0; t < n; ++t) {
-        const std::size_t q = 1 + (rr_next - 1 + t) % n;
-        if (!heaps[q].empty() && busy[q] == 0) {
-          rr_next = 1 + q % n;
-          return q;
-        }
-      }
-      return 0;
-    }
-    std::size_t best = 0;
-    double best_draw = -1.0;
-    for (std::size_t q = 1; q <= n; ++q) {
-      if (heaps[q].empty() || busy[q] != 0) continue;
-      const double d = beliefs[q].sample(rng);
-      if (d > best_draw) {
-        best_draw = d;
-        best = q;
-      }
-    }
-    return best;
-  }
-
   [[nodiscard]] double in_flight_min_locked() const {
     double m = kInfinity;
     for (const InFlight& f : in_flight) m = std::min(m, f.key0);
@@ -245,31 +201,20 @@ struct ParallelSearch::Impl {
   }
 
   void take_locked(std::size_t q, Work& w) {
-    const StateId s = heaps[q].top().id;
+    const StateId s = queues.top(q).id;
     PNode& n = nodes.node(s);
     const double* hv = nodes.h(s);
     const RepresentationId rep = spec.graph->representation_of(s);
-    heaps[0].erase(s);
-    for (const std::size_t j : spec.rep_queues[rep]) heaps[j].erase(s);
-    QueueStats& qs = result->queues[q];
     if (q == 0) {
       n.flags.fetch_or(kClosedAnchor);
       count_expansion(n.expansions_anchor);
     } else {
       n.flags.fetch_or(kClosedInad);
       count_expansion(n.expansions_inad);
-      const double hq = hv[spec.queues[q].slot];
-      const double reward = hq < best_h[q] ? 1.0 : 0.0;
-      if (hq < best_h[q]) best_h[q] = hq;
-      beliefs[q].update(reward, spec.dts.window);
     }
-    ++qs.expansions;
-    ++expansions;
-    if (q != 0 && (qs.expansions % spec.belief_trace_stride == 1 || spec.belief_trace_stride == 1)) {
-      qs.belief_trace.emplace_back(expansions, beliefs[q].mean());
-    }
-    ++result->representations[rep].expansions;
-    in_flight.push_back(InFlight{s, n.g.load() + spec.w1 * hv[0], q});
+    queues.on_expanded(s, q, rep, hv, *result);
+    if (observer != nullptr) observer->on_expand(s, q);
+    in_flight.push_back(InFlight{s, n.g.load() + queues.w1() * hv[0], q});
     busy[q] = 1;
     ++expanding_now;
     peak = std::max(peak, expanding_now);
@@ -284,7 +229,7 @@ struct ParallelSearch::Impl {
       finish_locked(SearchStatus::Cancelled);
       return false;
     }
-    if (expansions >= term->expansion_budget()) {
+    if (queues.expansions() >= term->expansion_budget()) {
       finish_locked(SearchStatus::ExpansionLimit);
       return false;
     }
@@ -292,39 +237,23 @@ struct ParallelSearch::Impl {
       finish_locked(SearchStatus::Timeout);
       return false;
     }
-    if (heaps[0].empty() && in_flight.empty()) {
-      finish_locked(best_goal.valid() ? SearchStatus::Solved : SearchStatus::NoSolution);
+    if (queues.empty(0) && in_flight.empty()) {
+      finish_locked(queues.best_goal().valid() ? SearchStatus::Solved : SearchStatus::NoSolution);
       return false;
     }
-    const double flight_min = in_flight_min_locked();
-    const double m0 = std::min(heaps[0].empty() ? kInfinity : heaps[0].top().key.primary, flight_min);
-    const std::size_t q = pick_inadmissible_locked();
-    if (q != 0) {
-      const double mk = heaps[q].top().key.primary;
-      if (mk <= spec.w2 * m0) {
-        if (best_goal_g <= mk) {
-          finish_locked(SearchStatus::Solved);
-          return false;
-        }
-        take_locked(q, w);
-        return true;
-      }
-      beliefs[q].update(0.0, spec.dts.window);  // failed the w2 test: no progress (as in the serial planner)
-    }
-    if (best_goal_g <= m0) {
+    const MhaQueues::Choice c = queues.choose(&busy, in_flight_min_locked());
+    if (c.kind == MhaQueues::Choice::Kind::Solved) {
       finish_locked(SearchStatus::Solved);
       return false;
     }
-    if (busy[0] == 0 && !heaps[0].empty() && heaps[0].top().key.primary <= flight_min) {
-      take_locked(0, w);
-      return true;
-    }
-    return false;
+    if (c.kind == MhaQueues::Choice::Kind::Wait) return false;
+    take_locked(c.queue, w);
+    return true;
   }
 
   [[nodiscard]] bool spare_work_locked() const {
-    for (std::size_t q = 0; q < heaps.size(); ++q) {
-      if (busy[q] == 0 && !heaps[q].empty()) return true;
+    for (std::size_t q = 0; q < queues.size(); ++q) {
+      if (busy[q] == 0 && !queues.empty(q)) return true;
     }
     return false;
   }
@@ -332,7 +261,9 @@ struct ParallelSearch::Impl {
   /// Starts one more worker when a slot is free, every active worker is busy
   /// expanding, and some queue has work nobody is taking.
   void spawn_locked() {
-    if (done || active_workers >= spec.threads || active_workers > expanding_now || !spare_work_locked()) return;
+    if (done || active_workers >= spec.config.parallel.threads || active_workers > expanding_now ||
+        !spare_work_locked())
+      return;
     ++active_workers;
     group->run([this] { worker(); });
   }
@@ -349,8 +280,8 @@ struct ParallelSearch::Impl {
     r.expansions_anchor = 0;
     r.expansions_inad = 0;
     std::uint8_t f = 0;
-    hv[0] = spec.anchor->evaluate(s);
-    const auto& list = spec.lists[rep];
+    hv[0] = spec.lists.anchor->evaluate(s);
+    const auto& list = spec.lists.inadmissible[rep];
     for (std::size_t k = 0; k < list.size(); ++k) hv[1 + k] = list[k]->evaluate(s);
     if (hv[0] == kInfinity) f |= kDeadEnd;
     if (goal->contains(s)) f |= kGoal;
@@ -367,7 +298,7 @@ struct ParallelSearch::Impl {
     }
     succ.clear();
     const Graph& graph = *spec.graph;
-    const std::size_t k = spec.edge_parallel ? graph.candidate_count(w.s) : 0;
+    const std::size_t k = spec.config.parallel.edge_parallel ? graph.candidate_count(w.s) : 0;
     if (k > 0) {
       cand.assign(k, Edge{});
       valid.assign(k, 0);
@@ -413,29 +344,9 @@ struct ParallelSearch::Impl {
       PNode& r = nodes.node(imp.s);
       if (r.g.load(std::memory_order_acquire) != imp.g) continue;  // a better g was found; its finder inserts it
       const std::uint8_t flags = r.flags.load(std::memory_order_acquire);
-      if ((flags & kGoal) != 0 && imp.g < best_goal_g) {
-        best_goal_g = imp.g;
-        best_goal = imp.s;
-      }
-      const double* hv = nodes.h(imp.s);
-      const double k0 = imp.g + spec.w1 * hv[0];
-      if ((flags & kClosedAnchor) == 0) {
-        heaps[0].push_or_update(imp.s, SearchKey{k0, hv[0]});
-        ++res.queues[0].insertions;
-      }
-      if ((flags & kClosedInad) != 0) continue;
-      for (const std::size_t j : spec.rep_queues[imp.rep]) {
-        const double hj = hv[spec.queues[j].slot];
-        if (hj == kInfinity) continue;
-        const double kj = imp.g + spec.w1 * hj;
-        if (kj > spec.w2 * k0) continue;
-        if (spec.policy != nullptr && !spec.policy->accepts(j, w.queue, beliefs, imp.rep != w.rep, heaps[j].empty())) {
-          ++res.queues[j].skipped_by_sharing;
-          continue;
-        }
-        heaps[j].push_or_update(imp.s, SearchKey{kj, hj});
-        ++res.queues[j].insertions;
-      }
+      if ((flags & kGoal) != 0) queues.offer_goal(imp.s, imp.g);
+      queues.insert_successor(imp.s, imp.g, imp.rep, nodes.h(imp.s), (flags & kClosedAnchor) != 0,
+                              (flags & kClosedInad) != 0, w.queue, imp.rep != w.rep, res, observer);
     }
     for (std::size_t i = 0; i < in_flight.size(); ++i) {
       if (in_flight[i].s == w.s && in_flight[i].queue == w.queue) {
@@ -454,6 +365,9 @@ struct ParallelSearch::Impl {
     }
     spawn_locked();
   }
+
+  /// Resets the search state for `problem` and inserts its start.
+  void begin(const Problem& problem, const Termination& termination, SearchObserver* obs, SearchResult& res);
 
   void worker() {
     std::vector<Edge> succ;
@@ -493,70 +407,50 @@ std::uint32_t ParallelSearch::inadmissible_expansions_of(StateId s) const {
   const PNode* n = impl_->nodes.find(s, impl_->stamp);
   return n == nullptr ? 0 : n->expansions_inad;
 }
+const IndexedHeap& ParallelSearch::queue(std::size_t i) const { return impl_->queues.heap(i); }
 
-SearchResult ParallelSearch::solve(const Problem& problem, const Termination& termination) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Impl& m = *impl_;
-  const ParallelSpec& spec = m.spec;
+void ParallelSearch::Impl::begin(const Problem& problem, const Termination& termination, SearchObserver* obs,
+                                 SearchResult& res) {
   const Graph& graph = *spec.graph;
+  queues.init_result(res, spec.bound);
+  // The workers run in the arena's slots: that many threads, at most.
+  res.threads_used = static_cast<unsigned>(std::max(1, arena.max_concurrency()));
+  res.thread_stats.assign(res.threads_used, ThreadStats{});
+  res.edge_parallel = spec.config.parallel.edge_parallel && graph.costly_edges();
 
-  SearchResult result;
-  result.bound = spec.bound;
-  result.queues.resize(spec.queues.size());
-  for (std::size_t q = 0; q < spec.queues.size(); ++q) {
-    result.queues[q].name = spec.queues[q].name;
-    result.queues[q].representation = spec.queues[q].rep;
-  }
-  result.representations.resize(graph.representation_count());
-  for (std::size_t r = 0; r < result.representations.size(); ++r) {
-    result.representations[r].name = graph.representation_name(static_cast<RepresentationId>(r));
-  }
-  result.threads_used = spec.threads;
-  result.thread_stats.assign(spec.threads, ThreadStats{});
-  result.edge_parallel = spec.edge_parallel && graph.costly_edges();
-
-  ++m.stamp;
-  if (m.heaps.size() != spec.queues.size()) m.heaps.assign(spec.queues.size(), IndexedHeap{});
-  for (IndexedHeap& h : m.heaps) h.clear();
-  m.busy.assign(spec.queues.size(), 0);
-  m.in_flight.clear();
-  m.beliefs.assign(spec.queues.size(), DtsBelief(spec.dts.alpha0, spec.dts.beta0));
-  m.best_h.assign(spec.queues.size(), kInfinity);
-  m.rr_next = 1;
-  m.rng.seed(spec.seed);
-  m.best_goal_g = kInfinity;
-  m.best_goal = StateId::invalid();
-  m.expansions = 0;
-  m.clock_calls = 0;
-  m.clock_stride = graph.costly_edges() ? 1 : Termination::kClockStride;
-  m.active_workers = 0;
-  m.expanding_now = 0;
-  m.peak = 0;
-  m.done = false;
-  m.status = SearchStatus::NoSolution;
-  m.error = nullptr;
-  m.result = &result;
-  m.goal = problem.goal;
-  m.term = &termination;
-  m.stop_flag.store(false);
+  ++stamp;
+  queues.reset();
+  busy.assign(queues.size(), 0);
+  in_flight.clear();
+  clock_calls = 0;
+  clock_stride = graph.costly_edges() ? 1 : Termination::kClockStride;
+  active_workers = 0;
+  expanding_now = 0;
+  peak = 0;
+  done = false;
+  status = SearchStatus::NoSolution;
+  error = nullptr;
+  result = &res;
+  goal = problem.goal;
+  term = &termination;
+  observer = obs;
+  stop_flag.store(false);
 
   // The start state (no workers yet).
   const RepresentationId srep = graph.representation_of(problem.start);
-  PNode& sn = m.nodes.node(problem.start);
-  double* hs = m.nodes.h(problem.start);
-  m.init_node_locked_stripe(sn, hs, problem.start, srep);
+  PNode& sn = nodes.node(problem.start);
+  double* hs = nodes.h(problem.start);
+  init_node_locked_stripe(sn, hs, problem.start, srep);
   sn.g.store(0.0);
-  if ((sn.flags.load() & kGoal) != 0) {
-    m.best_goal_g = 0.0;
-    m.best_goal = problem.start;
-  }
-  if (hs[0] != kInfinity) {
-    m.heaps[0].push_or_update(problem.start, SearchKey{spec.w1 * hs[0], hs[0]});
-    for (const std::size_t j : spec.rep_queues[srep]) {
-      const double hj = hs[spec.queues[j].slot];
-      if (hj != kInfinity) m.heaps[j].push_or_update(problem.start, SearchKey{spec.w1 * hj, hj});
-    }
-  }
+  if ((sn.flags.load() & kGoal) != 0) queues.offer_goal(problem.start, 0.0);
+  queues.insert_start(problem.start, srep, hs, observer);
+}
+
+SearchResult ParallelSearch::solve(const Problem& problem, const Termination& termination, SearchObserver* observer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  SearchResult result;
+  m.begin(problem, termination, observer, result);
 
   tbb::task_group group;
   m.group = &group;
@@ -571,25 +465,23 @@ SearchResult ParallelSearch::solve(const Problem& problem, const Termination& te
     });
   });
   m.group = nullptr;
+  m.observer = nullptr;
   if (m.error) std::rethrow_exception(m.error);
 
   result.status = m.status;
-  result.expansions = m.expansions;
   result.peak_concurrency = m.peak;
   if (m.status == SearchStatus::Solved) {
     build_path(
-        problem.start, m.best_goal, graph.state_capacity(),
+        problem.start, m.queues.best_goal(), m.spec.graph->state_capacity(),
         [&m](StateId s) {
           const PNode& r = m.nodes.node(s);
           return PathLink{r.bp, r.bp_cost};
         },
         result);
   } else {
-    result.message = stop_message(m.status, m.expansions);
+    result.message = stop_message(m.status, m.queues.expansions());
   }
-  for (std::size_t q = 1; q < spec.queues.size(); ++q) {
-    if (result.queues[q].expansions > 0) result.queues[q].belief_trace.emplace_back(m.expansions, m.beliefs[q].mean());
-  }
+  m.queues.close_result(result);
   m.result = nullptr;
   result.seconds = seconds_since(t0);
   return result;

@@ -1,4 +1,4 @@
-#include "mrmha/engine/planners/path_builder.h"
+#include "mrmha/engine/detail/path_builder.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,25 +1,6 @@
-#include "mrmha/engine/planners/search_common.h"
-
-#include <cmath>
-#include <sstream>
-#include <stdexcept>
+#include "mrmha/engine/detail/search_common.h"
 
 namespace mrmha::detail {
-
-void require_weight(std::string_view planner, std::string_view name, double w) {
-  if (std::isnan(w) || !std::isfinite(w) || w < 1.0) {
-    std::ostringstream os;
-    os << planner << ": weight " << name << " must be a finite number >= 1, got " << w;
-    throw std::invalid_argument(os.str());
-  }
-}
-
-void require_threads(std::string_view planner, unsigned threads) {
-  if (threads < 1 || threads > 256) {
-    throw std::invalid_argument(std::string(planner) + ": threads must lie in [1, 256], got " +
-                                std::to_string(threads));
-  }
-}
 
 std::optional<SearchResult> check_problem(const Graph& graph, const Problem& problem) {
   SearchResult r;

@@ -1,101 +1,131 @@
 #include "mrmha/engine/planners/weighted_astar.h"
 
 #include <chrono>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
-#include "mrmha/engine/planners/path_builder.h"
-#include "mrmha/engine/planners/search_common.h"
+#include "mrmha/engine/detail/node_table.h"
+#include "mrmha/engine/detail/parallel_search.h"
+#include "mrmha/engine/detail/path_builder.h"
+#include "mrmha/engine/detail/search_common.h"
+#include "mrmha/engine/open_lists/indexed_heap.h"
 
 namespace mrmha {
 
-WeightedAStar::WeightedAStar(const Graph& graph, const Heuristic& h, WeightedAStarOptions options)
-    : graph_(graph), h_(h), options_(options), reopen_(h.admissible() && !h.consistent()), ctx_(graph.make_context()) {
-  detail::require_weight("weighted A*", "w", options_.w);
-  detail::require_threads("weighted A*", options_.parallel.threads);
-  use_parallel_ =
-      options_.parallel.threads > 1 && (options_.parallel.mode == ParallelMode::Always || graph_.costly_edges());
-  if (use_parallel_ && reopen_) {
-    throw std::invalid_argument(
-        "weighted A*: threads > 1 needs a consistent heuristic (the parallel engine never "
-        "reopens states), but '" +
-        h_.name() + "' is admissible and inconsistent");
+struct WeightedAStar::Impl {
+  Impl(const Graph& g, const Heuristic& heuristic, const PlannerConfig& c)
+      : graph(g), h(heuristic), config(c), reopen(h.admissible() && !h.consistent()), ctx(g.make_context()) {
+    config.validate();
+    if (config.kind != PlannerKind::AStar && config.kind != PlannerKind::WeightedAStar) {
+      throw std::invalid_argument("weighted A*: planner kind '" + std::string(to_string(config.kind)) +
+                                  "' is not astar or wastar (make_planner builds every kind)");
+    }
+    w = config.kind == PlannerKind::AStar ? 1.0 : config.w;
+    use_parallel = config.parallel.threads > 1 && (config.parallel.mode == ParallelMode::Always || g.costly_edges());
+    if (use_parallel && reopen) {
+      throw std::invalid_argument(
+          "weighted A*: threads > 1 needs a consistent heuristic (the parallel engine never "
+          "reopens states), but '" +
+          h.name() + "' is admissible and inconsistent");
+    }
   }
-}
+
+  [[nodiscard]] double bound() const { return h.admissible() ? w : detail::kInfinity; }
+  SearchResult solve_serial(const Problem& problem, const Termination& termination, SearchObserver* observer);
+
+  const Graph& graph;
+  const Heuristic& h;
+  PlannerConfig config;
+  double w = 1.0;
+  bool reopen;
+  detail::NodeTable nodes;
+  IndexedHeap open;
+  std::unique_ptr<GraphContext> ctx;
+  std::vector<Edge> succ;
+  bool use_parallel = false;
+  std::unique_ptr<detail::ParallelSearch> parallel;
+};
+
+WeightedAStar::WeightedAStar(const Graph& graph, const Heuristic& h, const PlannerConfig& config)
+    : impl_(std::make_unique<Impl>(graph, h, config)) {}
+WeightedAStar::~WeightedAStar() = default;
 
 std::string WeightedAStar::name() const {
   std::ostringstream os;
-  if (options_.w == 1.0) {
-    os << "A*(" << h_.name() << ")";
+  if (impl_->w == 1.0) {
+    os << "A*(" << impl_->h.name() << ")";
   } else {
-    os << "wA*(w=" << options_.w << ", " << h_.name() << ")";
+    os << "wA*(w=" << impl_->w << ", " << impl_->h.name() << ")";
   }
   return os.str();
 }
 
-double WeightedAStar::suboptimality_bound() const { return h_.admissible() ? options_.w : detail::kInfinity; }
+double WeightedAStar::suboptimality_bound() const { return impl_->bound(); }
 
 std::uint32_t WeightedAStar::expansions_of(StateId s) const {
-  if (use_parallel_) return parallel_ ? parallel_->anchor_expansions_of(s) : 0;
-  const detail::NodeRecord* r = nodes_.find(s);
+  if (impl_->use_parallel) return impl_->parallel ? impl_->parallel->anchor_expansions_of(s) : 0;
+  const detail::NodeRecord* r = impl_->nodes.find(s);
   return r == nullptr ? 0 : r->expansions_anchor;
 }
 
 SearchResult WeightedAStar::solve(const Problem& problem, const Termination& termination) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (auto bad = detail::check_problem(graph_, problem)) return *bad;
-  if (use_parallel_) {
-    if (!parallel_) {
-      detail::ParallelSpec spec;
-      spec.graph = &graph_;
-      spec.anchor = &h_;
-      spec.lists.assign(graph_.representation_count(), {});
-      spec.queues.push_back(detail::ParallelQueueSpec{0, 0, &h_, h_.name()});
-      spec.rep_queues.assign(graph_.representation_count(), {});
-      spec.w1 = options_.w;
-      spec.w2 = 1.0;
-      spec.threads = options_.parallel.threads;
-      spec.edge_parallel = options_.parallel.edge_parallel;
-      spec.bound = suboptimality_bound();
-      parallel_ = std::make_unique<detail::ParallelSearch>(std::move(spec));
+  if (auto bad = detail::check_problem(impl_->graph, problem)) return *bad;
+  Impl& m = *impl_;
+  if (m.use_parallel) {
+    if (!m.parallel) {
+      HeuristicLists lists;
+      lists.anchor = &m.h;
+      lists.inadmissible.assign(m.graph.representation_count(), {});
+      m.parallel = std::make_unique<detail::ParallelSearch>(
+          detail::ParallelSpec{&m.graph, std::move(lists), m.config, m.bound()});
     }
-    return parallel_->solve(problem, termination);
+    return m.parallel->solve(problem, termination, observer());
   }
+  SearchResult result = m.solve_serial(problem, termination, observer());
+  result.seconds = detail::seconds_since(t0);
+  result.queues.front().seconds = result.seconds;
+  result.thread_stats.push_back(ThreadStats{result.expansions, result.seconds});
+  return result;
+}
 
-  const double w = options_.w;
+SearchResult WeightedAStar::Impl::solve_serial(const Problem& problem, const Termination& termination,
+                                               SearchObserver* observer) {
   const Goal& goal = *problem.goal;
-  nodes_.begin_search();
-  open_.clear();
+  nodes.begin_search();
+  open.clear();
 
   SearchResult result;
-  result.bound = suboptimality_bound();
+  result.bound = bound();
   QueueStats stats;
-  stats.name = h_.name();
+  stats.name = h.name();
 
   bool fresh = false;
-  detail::NodeRecord& start = nodes_.touch(problem.start, fresh);
+  detail::NodeRecord& start = nodes.touch(problem.start, fresh);
   start.g = 0.0;
-  const double hs = h_.evaluate(problem.start);
-  *nodes_.h(problem.start) = hs;
+  const double hs = h.evaluate(problem.start);
+  *nodes.h(problem.start) = hs;
   if (hs != detail::kInfinity) {
-    open_.push_or_update(problem.start, SearchKey{w * hs, hs});
+    open.push_or_update(problem.start, SearchKey{w * hs, hs});
     ++stats.insertions;
+    if (observer != nullptr)
+      observer->on_insert(QueueInsertEvent{0, graph.representation_of(problem.start), problem.start});
   }
 
-  detail::TerminationCheck stop(termination, graph_);
+  detail::TerminationCheck stop(termination, graph);
   std::uint64_t expansions = 0;
   std::uint64_t generated = 0;
   StateId found = StateId::invalid();
   SearchStatus status = SearchStatus::NoSolution;
 
-  while (!open_.empty()) {
+  while (!open.empty()) {
     if (auto why = stop.should_stop(expansions)) {
       status = *why;
       break;
     }
-    const StateId s = open_.pop().id;
-    detail::NodeRecord& rec = nodes_.at(s);
+    const StateId s = open.pop().id;
+    detail::NodeRecord& rec = nodes.at(s);
     if (goal.contains(s)) {
       found = s;
       status = SearchStatus::Solved;
@@ -104,27 +134,29 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
     rec.flags |= detail::kClosedAnchor;
     ++expansions;
     detail::count_expansion(rec.expansions_anchor);
+    if (observer != nullptr) observer->on_expand(s, 0);
 
     const double gs = rec.g;
-    succ_.clear();
-    graph_.successors(s, *ctx_, succ_);
-    generated += succ_.size();
-    for (const Edge& e : succ_) {
-      detail::NodeRecord& r = nodes_.touch(e.to, fresh);
-      double* hv = nodes_.h(e.to);
-      if (fresh) *hv = h_.evaluate(e.to);
+    succ.clear();
+    graph.successors(s, *ctx, succ);
+    generated += succ.size();
+    for (const Edge& e : succ) {
+      detail::NodeRecord& r = nodes.touch(e.to, fresh);
+      double* hv = nodes.h(e.to);
+      if (fresh) *hv = h.evaluate(e.to);
       const double g_new = gs + e.cost;
       if (g_new >= r.g) continue;
       if ((r.flags & detail::kClosedAnchor) != 0) {
-        if (!reopen_) continue;
+        if (!reopen) continue;
         r.flags = static_cast<std::uint8_t>(r.flags & ~detail::kClosedAnchor);
       }
       if (*hv == detail::kInfinity) continue;
       r.g = g_new;
       r.bp = s;
       r.bp_cost = e.cost;
-      open_.push_or_update(e.to, SearchKey{g_new + w * *hv, *hv});
+      open.push_or_update(e.to, SearchKey{g_new + w * *hv, *hv});
       ++stats.insertions;
+      if (observer != nullptr) observer->on_insert(QueueInsertEvent{0, graph.representation_of(e.to), e.to});
     }
   }
 
@@ -135,19 +167,16 @@ SearchResult WeightedAStar::solve(const Problem& problem, const Termination& ter
   result.status = status;
   if (status == SearchStatus::Solved) {
     detail::build_path(
-        problem.start, found, graph_.state_capacity(),
+        problem.start, found, graph.state_capacity(),
         [this](StateId s) {
-          const detail::NodeRecord& r = nodes_.at(s);
+          const detail::NodeRecord& r = nodes.at(s);
           return detail::PathLink{r.bp, r.bp_cost};
         },
         result);
   } else {
     result.message = detail::stop_message(status, expansions);
   }
-  result.seconds = detail::seconds_since(t0);
-  stats.seconds = result.seconds;
   result.queues.push_back(std::move(stats));
-  result.thread_stats.push_back(ThreadStats{expansions, result.seconds});
   return result;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mrmha/engine/concurrent_state_registry.h"
 #include "mrmha/engine/graph.h"
 #include "mrmha/engine/heuristic.h"
 #include "mrmha/engine/open_lists/indexed_heap.h"
@@ -23,6 +24,7 @@
 #include "mrmha/engine/termination.h"
 
 #if __has_include("mrmha/engine/planners/weighted_astar.h")
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/planners/weighted_astar.h"
 #define MRMHA_CONSUMER_HAS_WEIGHTED_ASTAR 1
 #else
@@ -137,11 +139,22 @@ void run_checks() {
 
   check_chain_path(graph, dijkstra(graph, problem, zero), "Dijkstra over IndexedHeap");
 
+  // The thread-safe registry (header-only, over TBB) from the installed tree.
+  mrmha::ConcurrentStateRegistry<int> shared;
+  check(shared.intern(41).value() == 0 && shared.intern(42).value() == 1 && shared.intern(41).value() == 0,
+        "ConcurrentStateRegistry hands out dense ids");
+  check(shared.get(mrmha::StateId{1}) == 42 && shared.size() == 2, "ConcurrentStateRegistry round trip");
+
 #if MRMHA_CONSUMER_HAS_WEIGHTED_ASTAR
-  mrmha::WeightedAStar planner(graph, zero, mrmha::WeightedAStarOptions{1.0});
+  mrmha::WeightedAStar planner(graph, zero, mrmha::PlannerConfig::defaults(mrmha::PlannerKind::AStar));
   const mrmha::SearchResult r = planner.solve(problem, mrmha::Termination{}.with_expansion_budget(1000));
   check_chain_path(graph, r, planner.name().c_str());
   check(r.bound == 1.0, "A* with h = 0 proves bound 1");
+  mrmha::HeuristicLists lists;
+  lists.anchor = &zero;
+  lists.inadmissible.resize(1);
+  const auto made = mrmha::make_planner(graph, lists, mrmha::PlannerConfig::defaults(mrmha::PlannerKind::AStar));
+  check_chain_path(graph, made->solve(problem), "make_planner(astar)");
 #else
   std::printf("consumer: mrmha/engine/planners/weighted_astar.h not installed; planner check skipped\n");
 #endif

@@ -16,8 +16,9 @@
 #include "mrmha/crawl/crawl_graph.h"
 #include "mrmha/crawl/heuristics.h"
 #include "mrmha/crawl/posture.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 #include "humanoid_test_support.h"
 
@@ -65,7 +66,8 @@ world::Scene pole_scene() {
 
 TEST(CrawlGraph, StartsSupportAndBodyBox) {
   const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  CrawlGraph g(scene, atlas(), posture());
+  const world::World world(scene);
+  CrawlGraph g(world, atlas(), posture());
   // In front of crawl_duct, facing it (-y): valid, snapped to the lattice.
   const CrawlStartResult ok = g.add_start(3.51, 5.49, 0.0, -kPi / 2.0 + 0.01);
   ASSERT_EQ(ok.status, CrawlStartStatus::Ok) << ok.message;
@@ -93,7 +95,7 @@ TEST(CrawlGraph, StartsSupportAndBodyBox) {
   EXPECT_NE(edge.message.find("no support surface"), std::string::npos) << edge.message;
   EXPECT_EQ(g.state_count(), 1U);
 
-  auto ctx = g.world().make_context();
+  auto ctx = g.world().collision().make_context();
   EXPECT_EQ(g.check_pose(pose(3.5, 5.5, 0.0, -kPi / 2.0), *ctx), CrawlCheck::Ok);
   EXPECT_EQ(g.check_pose(pose(3.5, 4.5, 0.0, -kPi / 2.0), *ctx), CrawlCheck::Ok);  // in the duct, along it
   // Across it: the left knee and the right hand are on the duct's walls' footprint.
@@ -113,8 +115,9 @@ TEST(CrawlGraph, StartsSupportAndBodyBox) {
 
 TEST(CrawlGraph, MovesLimitsSweepAndCosts) {
   const world::Scene scene = pole_scene();
-  CrawlGraph g(scene, atlas(), posture());
-  auto ctx = g.world().make_context();
+  const world::World world(scene);
+  CrawlGraph g(world, atlas(), posture());
+  auto ctx = g.world().collision().make_context();
   const CrawlPose a = pose(2.0, 2.0, 0.0, 0.0);
   const CrawlPose turned = pose(2.0, 2.0, 0.0, kPi / 8.0);
   EXPECT_EQ(g.check_pose(a, *ctx), CrawlCheck::Ok);
@@ -183,10 +186,11 @@ TEST(CrawlGraph, MovesLimitsSweepAndCosts) {
 
 TEST(CrawlGraph, ParametersAreChecked) {
   const world::Scene scene = pole_scene();
+  const world::World world(scene);
   CrawlParams odd;
   odd.primitives.push_back({0.0, 0.0, 0.3});  // not a whole number of headings
   try {
-    CrawlGraph g(scene, atlas(), posture(), odd);
+    CrawlGraph g(world, atlas(), posture(), odd);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("primitive 9 (0, 0, 0.3): dtheta is not a whole number of headings"),
@@ -195,13 +199,13 @@ TEST(CrawlGraph, ParametersAreChecked) {
   }
   CrawlParams far;
   far.primitives.push_back({0.3, 0.0, 0.0});
-  EXPECT_THROW(CrawlGraph(scene, atlas(), posture(), far), std::invalid_argument);
+  EXPECT_THROW(CrawlGraph(world, atlas(), posture(), far), std::invalid_argument);
   CrawlParams free;
   free.costs.move = 0.0;
-  EXPECT_THROW(CrawlGraph(scene, atlas(), posture(), free), std::invalid_argument);
+  EXPECT_THROW(CrawlGraph(world, atlas(), posture(), free), std::invalid_argument);
   CrawlParams still;
   still.primitives = {{0.01, 0.0, 0.0}};
-  EXPECT_THROW(CrawlGraph(scene, atlas(), posture(), still), std::invalid_argument);
+  EXPECT_THROW(CrawlGraph(world, atlas(), posture(), still), std::invalid_argument);
 }
 
 /// Random valid states of a scene, from random poses in the rectangle.
@@ -221,7 +225,8 @@ std::vector<StateId> sample_states(CrawlGraph& g, std::mt19937_64& rng, const Ei
 TEST(CrawlHeuristics, AnchorIsConsistentOnSampledEdgesAndZeroAtTheGoal) {
   for (const char* file : {"industrial.yaml", "crawl_only.yaml"}) {
     const world::Scene scene = world::load_scene(kScenes / file);
-    CrawlGraph g(scene, atlas(), posture());
+    const world::World world(scene);
+    CrawlGraph g(world, atlas(), posture());
     CrawlGoal goal;
     goal.point =
         std::string(file) == "industrial.yaml" ? Eigen::Vector3d(3.5, 3.0, 0.0) : Eigen::Vector3d(6.5, 2.5, 0.0);

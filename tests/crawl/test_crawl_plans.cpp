@@ -20,9 +20,10 @@
 #include "mrmha/engine/planners/weighted_astar.h"
 #include "mrmha/footstep/footstep_graph.h"
 #include "mrmha/footstep/footstep_set.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 #include "humanoid_test_support.h"
 
@@ -48,7 +49,7 @@ Plan plan(CrawlGraph& g, const CrawlStartResult& start, const CrawlGoal& goal, C
   const CrawlGoalFields fields = make_crawl_goal_fields(g, goal);
   const CrawlHeuristic h(g, fields, kind);
   const CrawlGoalTest test(g, goal);
-  WeightedAStarOptions o;
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
   o.w = w;
   WeightedAStar planner(g, h, o);
   Plan p;
@@ -88,14 +89,14 @@ void expect_valid_plan(const world::Scene& scene, const CrawlGraph& g, const Pla
   for (const CrawlState& st : p.states) {
     const CrawlLiftResult lift = lift_crawl_state(atlas(), g.posture(), st.pose, *ctx);
     ASSERT_TRUE(lift.ok()) << lift.message;
-    humanoid::CollisionQuery q;
-    q.mode = humanoid::CollisionMode::Exact;
+    robot::CollisionQuery q;
+    q.mode = robot::CollisionMode::Exact;
     q.world_exempt_links = g.posture().contact_links;
     EXPECT_FALSE(atlas().check_collision(lift.q, *ctx, q).collision);
-    humanoid::Configuration raised = lift.q;
+    robot::Configuration raised = lift.q;
     raised.base.translation().z() += 0.002;
-    humanoid::CollisionQuery all;
-    all.mode = humanoid::CollisionMode::Exact;
+    robot::CollisionQuery all;
+    all.mode = robot::CollisionMode::Exact;
     EXPECT_FALSE(atlas().check_collision(raised, *ctx, all).collision);
     for (std::size_t c = 0; c < g.posture().contacts.size(); ++c)
       EXPECT_NEAR(g.posture().contact_at(c, st.pose).z(), st.pose.z, 1e-5);
@@ -104,7 +105,8 @@ void expect_valid_plan(const world::Scene& scene, const CrawlGraph& g, const Pla
 
 TEST(CrawlPlans, IndustrialCrawlDuctIntoThePumpRoom) {
   const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  CrawlGraph g(scene, atlas(), posture());
+  const world::World world(scene);
+  CrawlGraph g(world, atlas(), posture());
   // In front of crawl_duct in the hall, facing it; the goal inside the pump room.
   const CrawlStartResult start = g.add_start(3.5, 5.5, 0.0, -kPi / 2.0);
   ASSERT_EQ(start.status, CrawlStartStatus::Ok) << start.message;
@@ -135,6 +137,7 @@ TEST(CrawlPlans, IndustrialCrawlDuctIntoThePumpRoom) {
 
 TEST(CrawlPlans, CrawlOnlySceneRouteThroughTheLowPassage) {
   const world::Scene scene = world::load_scene(kScenes / "crawl_only.yaml");
+  const world::World world(scene);
   // A standing robot does not fit: a 1.8 m tall box in the passage hits it, and
   // the footstep graph's volumes (the standing Atlas) cannot stand there.
   const world::CollisionWorld w(scene);
@@ -144,11 +147,11 @@ TEST(CrawlPlans, CrawlOnlySceneRouteThroughTheLowPassage) {
   EXPECT_TRUE(w.box_collides(Eigen::Vector3d(0.3, 0.5, 1.8), standing, *wctx));
   standing.translation().z() = 0.301;  // a 0.6 m box fits
   EXPECT_FALSE(w.box_collides(Eigen::Vector3d(0.3, 0.5, 0.6), standing, *wctx));
-  footstep::FootstepGraph walk(scene, atlas(), footstep::default_footstep_set(atlas()));
+  footstep::FootstepGraph walk(world, atlas(), footstep::default_footstep_set(atlas()));
   EXPECT_EQ(walk.add_start(4.0, 2.5, 0.0, 0.0).status, footstep::StartStatus::InCollision);
   EXPECT_EQ(walk.add_start(1.5, 2.5, 0.0, 0.0).status, footstep::StartStatus::Ok);  // west of the wall it stands
   // Crawling through.
-  CrawlGraph g(scene, atlas(), posture());
+  CrawlGraph g(world, atlas(), posture());
   const CrawlStartResult start = g.add_start(1.5, 2.5, 0.0, 0.0);
   ASSERT_EQ(start.status, CrawlStartStatus::Ok) << start.message;
   const CrawlGoal goal = crawl_goal(*scene.find_goal("east"));
@@ -169,7 +172,8 @@ TEST(CrawlPlans, CrawlOnlySceneRouteThroughTheLowPassage) {
 
 TEST(CrawlValidator, ReportsBrokenPlans) {
   const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  CrawlGraph g(scene, atlas(), posture());
+  const world::World world(scene);
+  CrawlGraph g(world, atlas(), posture());
   const CrawlStartResult start = g.add_start(3.5, 5.5, 0.0, -kPi / 2.0);
   ASSERT_EQ(start.status, CrawlStartStatus::Ok);
   CrawlGoal goal;

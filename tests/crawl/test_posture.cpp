@@ -18,23 +18,23 @@
 
 #include "mrmha/crawl/lift.h"
 #include "mrmha/crawl/posture.h"
-#include "mrmha/humanoid/robot.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/robot.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::crawl {
 namespace {
 
-using humanoid::CollisionMode;
-using humanoid::CollisionQuery;
-using humanoid::Robot;
+using robot::CollisionMode;
+using robot::CollisionQuery;
+using robot::Robot;
 
 const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
 const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
 
 const Robot& atlas() {
-  static const Robot robot = humanoid::load_robot(kRobots / "atlas_v3.yaml");
+  static const Robot robot = robot::load_robot(kRobots / "atlas_v3.yaml");
   return robot;
 }
 
@@ -54,13 +54,13 @@ world::Scene flat_floor() {
 }
 
 /// Lowest and highest vertex height of the links' collision meshes at q.
-std::pair<double, double> mesh_range(const Robot& r, const humanoid::Configuration& q,
-                                     const std::vector<std::size_t>& links, humanoid::RobotContext& ctx) {
+std::pair<double, double> mesh_range(const Robot& r, const robot::Configuration& q,
+                                     const std::vector<std::size_t>& links, robot::RobotContext& ctx) {
   const std::vector<Eigen::Isometry3d>& poses = r.forward_kinematics(q, ctx);
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (const std::size_t l : links) {
-    for (const humanoid::CollisionShape& s : r.model().link(l).collision) {
+    for (const robot::CollisionShape& s : r.model().link(l).collision) {
       if (!s.mesh) continue;
       for (const Eigen::Vector3d& v : s.mesh->vertices) {
         const double z = (poses[l] * (s.origin * v)).z();
@@ -96,8 +96,8 @@ TEST(CrawlPosture, ExistsFitsUnderTheDuctAndIsStableAndCollisionFreeInExactMode)
   EXPECT_NEAR(lowest, 0.0, 1e-5);      // the contacts touch the floor, nothing goes below it
   // The body box: every capsule inside it, its top under the 0.8 m ceilings of the scenes, narrower than 1 m.
   const std::vector<Eigen::Isometry3d>& poses = r.forward_kinematics(p.q, *ctx);
-  for (const humanoid::LinkCapsule& c : r.collision_model().capsules()) {
-    const humanoid::Capsule w = humanoid::transformed(c.capsule, poses[c.link]);
+  for (const robot::LinkCapsule& c : r.collision_model().capsules()) {
+    const robot::Capsule w = robot::transformed(c.capsule, poses[c.link]);
     for (const Eigen::Vector3d& e : {w.a, w.b}) {
       EXPECT_GE(e.x() - w.radius, p.body_min.x());
       EXPECT_LE(e.x() + w.radius, p.body_max.x());
@@ -134,7 +134,7 @@ TEST(CrawlPosture, ExistsFitsUnderTheDuctAndIsStableAndCollisionFreeInExactMode)
   // Stable: the COM inside the contacts' polygon by the margin.
   std::vector<Eigen::Vector2d> pts;
   for (const CrawlContact& c : p.contacts) pts.emplace_back(c.point.head<2>());
-  const double margin = humanoid::signed_distance_to_polygon(humanoid::convex_hull(pts), com.head<2>());
+  const double margin = robot::signed_distance_to_polygon(robot::convex_hull(pts), com.head<2>());
   EXPECT_NEAR(margin, p.stability_margin, 1e-9);
   EXPECT_GE(margin, 0.05);
   // Exact mode: no self-collision (robot's own query), and on a floor: no world
@@ -150,13 +150,13 @@ TEST(CrawlPosture, ExistsFitsUnderTheDuctAndIsStableAndCollisionFreeInExactMode)
   body.mode = CollisionMode::Exact;
   body.world_exempt_links = p.contact_links;
   EXPECT_FALSE(r.check_collision(p.q, *wctx, body).collision);
-  humanoid::Configuration raised = p.q;
+  robot::Configuration raised = p.q;
   raised.base.translation().z() += 0.002;
   CollisionQuery exact;
   exact.mode = CollisionMode::Exact;
   EXPECT_FALSE(r.check_collision(raised, *wctx, exact).collision);
   // ...while sunk 2 mm the contacts hit the floor (the check can fail).
-  humanoid::Configuration sunk = p.q;
+  robot::Configuration sunk = p.q;
   sunk.base.translation().z() -= 0.002;
   EXPECT_TRUE(r.check_collision(sunk, *wctx, exact).collision);
 }
@@ -191,7 +191,7 @@ TEST(CrawlPosture, IsDeterministicAndHasAClearErrorWhenNothingFits) {
                  "crawl posture: robot 'atlas_v3' has no active joint 'r_leg_knee' (CrawlPostureOptions::knee_joints)");
   }
   // A robot the defaults are not for.
-  const Robot biped = humanoid::load_robot(kRobots / "test_biped.yaml");
+  const Robot biped = robot::load_robot(kRobots / "test_biped.yaml");
   try {
     (void)make_crawl_posture(biped);
     FAIL();

@@ -7,31 +7,34 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <tbb/info.h>
 
-#include "mrmha/engine/graphs/cpu_burning_graph.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
 
+#include "support/cpu_burning_graph.h"
 #include "support/explicit_graph.h"
 #include "support/path_check.h"
 
 namespace mrmha {
 namespace {
 
+using test::CpuBurningGraph;
 using test::LatticeGraph;
 using test::ManhattanTo;
 using test::RandomLattice;
 
-WeightedAStarOptions wa(double w, unsigned threads) {
-  WeightedAStarOptions o;
+PlannerConfig wa(double w, unsigned threads) {
+  PlannerConfig o;
+  o.kind = w == 1.0 ? PlannerKind::AStar : PlannerKind::WeightedAStar;
   o.w = w;
   o.parallel.threads = threads;
   o.parallel.mode = ParallelMode::Always;
   return o;
 }
 
-MrMhaOptions mo(SharingMode sharing, QueueScheduler sched, unsigned threads, double w1 = 2.0, double w2 = 1.5) {
-  MrMhaOptions o;
+PlannerConfig mo(SharingMode sharing, QueueScheduler sched, unsigned threads, double w1 = 2.0, double w2 = 1.5) {
+  PlannerConfig o;
   o.w1 = w1;
   o.w2 = w2;
   o.sharing = sharing;
@@ -67,6 +70,11 @@ class Wells final : public Heuristic {
   std::vector<StateId> wells_;
 };
 
+/// The worker threads a search with `threads` really runs with: the arena's width.
+unsigned arena_width(unsigned threads) {
+  return std::min(threads, static_cast<unsigned>(tbb::info::default_concurrency()));
+}
+
 void expect_expansion_limits(const MrMhaStar& p, std::size_t capacity) {
   for (std::uint32_t i = 0; i < capacity; ++i) {
     ASSERT_LE(p.anchor_expansions_of(StateId{i}), 1U) << "state " << i;
@@ -98,7 +106,8 @@ TEST(Parallel, BoundsForEveryThreadCountOnRandomLattices) {
         ASSERT_EQ(r1.status, opt.status);
         if (!opt.solved()) continue;
         EXPECT_NEAR(r1.cost, opt.cost, 1e-9);
-        EXPECT_EQ(r1.threads_used, t);
+        EXPECT_EQ(r1.threads_used, arena_width(t));
+        EXPECT_EQ(r1.thread_stats.size(), arena_width(t));
         EXPECT_EQ(test::check_path(g, prob, r1), std::nullopt);
         for (std::uint32_t i = 0; i < g.state_capacity(); ++i) ASSERT_LE(astar.expansions_of(StateId{i}), 1U);
 
@@ -133,8 +142,8 @@ TEST(Parallel, ThreadsOneIsTheSerialPlannerBitForBit) {
     StateGoal goal(goal_id, true);
     ManhattanTo h(g.width(), goal_id);
     ManhattanTo h3(g.width(), goal_id, 3.0);
-    MrMhaOptions one = mo(SharingMode::OnDemand, QueueScheduler::Thompson, 1);
-    MrMhaOptions plain = one;
+    PlannerConfig one = mo(SharingMode::OnDemand, QueueScheduler::Thompson, 1);
+    PlannerConfig plain = one;
     plain.parallel = ParallelOptions{};
     MrMhaStar a(g, HeuristicLists::single(h, {&h3}), one);
     MrMhaStar b(g, HeuristicLists::single(h, {&h3}), plain);
@@ -170,8 +179,7 @@ TEST(Parallel, EdgeLevelParallelismUsedForCostlyEdges) {
   const StateId goal_id = base.random_free(rng);
   StateGoal goal(goal_id, true);
   ManhattanTo h(base.width(), goal_id);
-  WeightedAStarOptions o;
-  o.w = 1.0;
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::AStar);
   o.parallel.threads = 2;  // Auto mode: costly edges select the parallel engine
   WeightedAStar astar(g, h, o);
   const SearchResult r = astar.solve({start, &goal});
@@ -179,7 +187,7 @@ TEST(Parallel, EdgeLevelParallelismUsedForCostlyEdges) {
   const SearchResult opt = serial.solve({start, &goal});
   ASSERT_EQ(r.status, opt.status);
   EXPECT_TRUE(r.edge_parallel);
-  EXPECT_EQ(r.threads_used, 2U);
+  EXPECT_EQ(r.threads_used, arena_width(2));
   if (opt.solved()) {
     EXPECT_NEAR(r.cost, opt.cost, 1e-9);
   }
@@ -189,10 +197,10 @@ TEST(Parallel, AutoModeKeepsCheapGraphsSerial) {
   RandomLattice g(30, 30, 0.1, 4);
   StateGoal goal(StateId{899}, true);
   ManhattanTo h(30, StateId{899});
-  WeightedAStarOptions o;
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::AStar);
   o.parallel.threads = 2;
   WeightedAStar astar(g, h, o);
-  EXPECT_EQ(astar.solve({StateId{0}, &goal}).threads_used, 1U);
+  EXPECT_EQ(astar.solve({StateId{0}, &goal}).threads_used, 1U);  // cheap edges: the serial engine ran
 }
 
 TEST(Parallel, CancelFromAnotherThreadWhileTwoWorkersRun) {
@@ -281,6 +289,59 @@ TEST(Parallel, NoSolutionWhenExhausted) {
   }
   EXPECT_GE(r.expansions, 400U);
   EXPECT_LE(r.expansions, 800U);
+}
+
+/// Records what the parallel engine reports. No lock: the engine promises
+/// that observer calls never overlap (they run under its search lock), and
+/// ThreadSanitizer would report these vectors if they did.
+struct Recorder final : SearchObserver {
+  std::vector<std::pair<StateId, std::size_t>> expanded;
+  std::vector<QueueInsertEvent> inserted;
+  void on_expand(StateId s, std::size_t q) override { expanded.emplace_back(s, q); }
+  void on_insert(const QueueInsertEvent& e) override { inserted.push_back(e); }
+};
+
+TEST(Parallel, ObserverSeesEveryExpansionAndInsertionOfBothEngines) {
+  RandomLattice base(40, 40, 0.2, 6);
+  CpuBurningGraph g(base, 2.0);
+  std::mt19937_64 rng(31);
+  const StateId start = base.random_free(rng);
+  const StateId goal_id = base.random_free(rng);
+  StateGoal goal(goal_id, true);
+  ManhattanTo h(base.width(), goal_id);
+  ManhattanTo h2(base.width(), goal_id, 2.0, "m2");
+  ManhattanTo h4(base.width(), goal_id, 4.0, "m4");
+  for (const bool mha : {false, true}) {
+    SCOPED_TRACE(mha ? "MR-MHA*" : "A*");
+    std::unique_ptr<Planner> p;
+    if (mha) {
+      p = std::make_unique<MrMhaStar>(g, HeuristicLists::single(h, {&h2, &h4}),
+                                      mo(SharingMode::OnDemand, QueueScheduler::Thompson, 2, 1.5, 4.0));
+    } else {
+      p = std::make_unique<WeightedAStar>(g, h, wa(1.0, 2));
+    }
+    Recorder rec;
+    p->set_observer(&rec);
+    const SearchResult r = p->solve({start, &goal});
+    ASSERT_EQ(r.threads_used, arena_width(2));  // the parallel engine ran
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_GT(r.expansions, 50U);
+    EXPECT_EQ(rec.expanded.size(), r.expansions);
+    std::vector<std::uint64_t> per_queue(r.queues.size(), 0);
+    for (const auto& [s, q] : rec.expanded) {
+      ASSERT_LT(q, r.queues.size());
+      ++per_queue[q];
+    }
+    for (std::size_t q = 0; q < r.queues.size(); ++q) EXPECT_EQ(per_queue[q], r.queues[q].expansions) << q;
+    std::uint64_t counted = 0;
+    for (const QueueStats& qs : r.queues) counted += qs.insertions;
+    std::size_t start_events = 0;
+    for (const QueueInsertEvent& e : rec.inserted) {
+      if (e.state == start) ++start_events;
+    }
+    EXPECT_GE(start_events, 1U);
+    EXPECT_EQ(rec.inserted.size(), counted + start_events);  // the parallel engine does not count the start's
+  }
 }
 
 TEST(Parallel, StressThousandsOfShortPlans) {

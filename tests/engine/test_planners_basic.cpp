@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/planners/imha_star.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
@@ -20,8 +21,8 @@ using test::ExplicitGraph;
 using test::LatticeGraph;
 using test::TableHeuristic;
 
-WeightedAStarOptions wopt(double w, unsigned threads = 1) {
-  WeightedAStarOptions o;
+PlannerConfig wopt(double w, unsigned threads = 1) {
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
   o.w = w;
   o.parallel.threads = threads;
   return o;
@@ -186,48 +187,236 @@ TEST(Termination, CancelFromAnotherThreadMidSearch) {
   ZeroHeuristic h;
   cancel_from_other_thread([&](const Graph& g) { return std::make_unique<WeightedAStar>(g, h); });
   TableHeuristic inad(std::vector<double>(2000 * 2000, 0.0), false, false);
-  cancel_from_other_thread([&](const Graph& g) { return make_smha_star(g, h, {&inad}, 2.0, 2.0); });
+  cancel_from_other_thread([&](const Graph& g) {
+    return make_planner(g, HeuristicLists::single(h, {&inad}), PlannerConfig::defaults(PlannerKind::Smha));
+  });
   cancel_from_other_thread(
       [&](const Graph& g) { return std::make_unique<ImhaStar>(g, h, std::vector<const Heuristic*>{&inad}); });
+}
+
+PlannerConfig smha(double w1, double w2) {
+  PlannerConfig c = PlannerConfig::defaults(PlannerKind::Smha);
+  c.w1 = w1;
+  c.w2 = w2;
+  return c;
 }
 
 TEST(MhaConfig, RejectsBadConfigurations) {
   Diamond g;
   ZeroHeuristic h0;
   TableHeuristic inconsistent({0, 0, 0, 0, 0}, false, false, "bad");
-  EXPECT_EQ(what_of([&] { (void)make_smha_star(g, h0, {}, 2.0, 2.0); }),
+  auto make = [&](const Heuristic& anchor, std::vector<const Heuristic*> inad, const PlannerConfig& c) {
+    (void)make_planner(g, HeuristicLists::single(anchor, std::move(inad)), c);
+  };
+  EXPECT_EQ(what_of([&] { make(h0, {}, smha(2.0, 2.0)); }),
             "MR-MHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
-  EXPECT_EQ(what_of([&] { (void)make_smha_star(g, h0, {&inconsistent}, 0.9, 2.0); }),
-            "MR-MHA*: weight w1 must be a finite number >= 1, got 0.9");
-  EXPECT_EQ(what_of([&] { (void)make_smha_star(g, h0, {&inconsistent}, 2.0, 0.5); }),
-            "MR-MHA*: weight w2 must be a finite number >= 1, got 0.5");
-  EXPECT_NE(what_of([&] { (void)make_smha_star(g, h0, {&inconsistent}, std::nan(""), 2.0); }).find("w1 must be"),
-            std::string::npos);
-  EXPECT_EQ(what_of([&] { (void)make_smha_star(g, inconsistent, {&h0}, 2.0, 2.0); }),
+  EXPECT_EQ(what_of([&] { make(h0, {&inconsistent}, smha(0.9, 2.0)); }),
+            "SMHA*: weight w1 must be a finite number >= 1, got 0.9");
+  EXPECT_EQ(what_of([&] { make(h0, {&inconsistent}, smha(2.0, 0.5)); }),
+            "SMHA*: weight w2 must be a finite number >= 1, got 0.5");
+  EXPECT_EQ(what_of([&] { make(h0, {&inconsistent}, smha(std::nan(""), 2.0)); }),
+            "SMHA*: weight w1 must be a finite number >= 1, got nan");
+  EXPECT_EQ(what_of([&] { make(inconsistent, {&h0}, smha(2.0, 2.0)); }),
             "MR-MHA*: the anchor heuristic 'bad' is not consistent; the w1*w2 bound needs a consistent anchor");
   HeuristicLists two;
   two.anchor = &h0;
   two.inadmissible = {{&inconsistent}, {&inconsistent}};
   EXPECT_EQ(what_of([&] { MrMhaStar p(g, two); }),
             "MR-MHA*: heuristic lists name 2 representations but the graph has 1");
+  EXPECT_EQ(what_of([&] { (void)make_planner(g, two, smha(2.0, 2.0)); }),
+            "SMHA*: heuristic lists name 2 representations but the graph has 1");
   EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {}); }),
             "IMHA*: no inadmissible heuristics (use weighted A* for the anchor alone)");
-  EXPECT_EQ(what_of([&] {
-              ImhaStar p(g, h0, {&inconsistent}, ImhaOptions{1.0, 0.0});
-            }),
+  PlannerConfig imha = PlannerConfig::defaults(PlannerKind::Imha);
+  imha.w1 = 1.0;
+  imha.w2 = 0.0;
+  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {&inconsistent}, imha); }),
             "IMHA*: weight w2 must be a finite number >= 1, got 0");
-  MrMhaOptions o;
+  imha.w2 = 1.0;
+  imha.parallel.threads = 2;
+  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {&inconsistent}, imha); }),
+            "IMHA*: threads must be 1 (IMHA* runs serially), got 2");
+  PlannerConfig o;
   o.on_demand_threshold = 1.5;
   EXPECT_EQ(what_of([&] { MrMhaStar p(g, HeuristicLists::single(h0, {&inconsistent}), o); }),
-            "MR-MHA*: on_demand_threshold must lie in [0, 1], got 1.500000");
-  MrMhaOptions o2;
+            "MR-MHA*: on_demand_threshold must lie in [0, 1], got 1.5");
+  PlannerConfig o2;
   o2.dts.window = 0;
   EXPECT_EQ(what_of([&] { MrMhaStar p(g, HeuristicLists::single(h0, {&inconsistent}), o2); }),
-            "DTS: window C must be a finite number > 0, got 0.000000");
+            "MR-MHA*: dts.window must be a finite number > 0, got 0");
+  o2 = PlannerConfig{};
+  o2.dts.beta0 = -1;
+  EXPECT_EQ(what_of([&] { o2.validate(); }), "MR-MHA*: dts.beta0 must be a finite number > 0, got -1");
+  o2 = PlannerConfig{};
+  o2.belief_trace_stride = 0;
+  EXPECT_EQ(what_of([&] { o2.validate(); }), "MR-MHA*: belief_trace_stride must be >= 1, got 0");
+  o2 = PlannerConfig{};
+  o2.parallel.threads = 0;
+  EXPECT_EQ(what_of([&] { o2.validate(); }), "MR-MHA*: threads must lie in [1, 256], got 0");
+  o2.parallel.threads = 257;
+  EXPECT_EQ(what_of([&] { WeightedAStar p(g, h0, o2); }), "MR-MHA*: threads must lie in [1, 256], got 257");
+  EXPECT_EQ(what_of([&] { WeightedAStar p(g, h0, PlannerConfig{}); }),
+            "weighted A*: planner kind 'mrmha' is not astar or wastar (make_planner builds every kind)");
+  EXPECT_EQ(what_of([&] { MrMhaStar p(g, HeuristicLists::single(h0, {&inconsistent}), wopt(2.0)); }),
+            "MR-MHA*: planner kind 'wastar' is not smha or mrmha (make_planner builds every kind)");
+  EXPECT_EQ(what_of([&] { ImhaStar p(g, h0, {&inconsistent}, PlannerConfig{}); }),
+            "IMHA*: planner kind 'mrmha' is not imha (make_planner builds every kind)");
+  EXPECT_EQ(what_of([&] { (void)make_planner(g, HeuristicLists{}, PlannerConfig{}); }), "MR-MHA*: no anchor heuristic");
+  // astar ignores w; wastar ignores the MHA* fields.
+  PlannerConfig astar = PlannerConfig::defaults(PlannerKind::AStar);
+  astar.w = -3.0;
+  astar.w1 = 0.0;
+  EXPECT_EQ(what_of([&] { astar.validate(); }), "<no exception>");
+  PlannerConfig wastar = wopt(1.5);
+  wastar.dts.window = 0.0;
+  EXPECT_EQ(what_of([&] { wastar.validate(); }), "<no exception>");
+}
+
+TEST(Vocabulary, OneSpellingPerWordAndExactErrors) {
+  for (const PlannerKind k :
+       {PlannerKind::AStar, PlannerKind::WeightedAStar, PlannerKind::Imha, PlannerKind::Smha, PlannerKind::MrMha}) {
+    EXPECT_EQ(parse_planner_kind(to_string(k)), k);
+  }
+  EXPECT_EQ(to_string(PlannerKind::WeightedAStar), "wastar");
+  EXPECT_EQ(parse_queue_scheduler("round_robin"), QueueScheduler::RoundRobin);
+  EXPECT_EQ(parse_queue_scheduler("rr"), QueueScheduler::RoundRobin);  // the documented alias
+  EXPECT_EQ(parse_queue_scheduler("dts"), QueueScheduler::Thompson);
+  EXPECT_EQ(to_string(QueueScheduler::Thompson), "dts");
+  for (const SharingMode m : {SharingMode::Always, SharingMode::Never, SharingMode::OnDemand}) {
+    EXPECT_EQ(parse_sharing_mode(to_string(m)), m);
+  }
+  EXPECT_EQ(parse_parallel_mode("always"), ParallelMode::Always);
+  EXPECT_EQ(what_of([] { (void)parse_planner_kind("dijkstra"); }),
+            "unknown planner 'dijkstra' (expected astar, wastar, imha, smha or mrmha)");
   EXPECT_EQ(what_of([] { (void)parse_sharing_mode("sometimes"); }),
             "unknown sharing mode 'sometimes' (expected always, never or on_demand)");
   EXPECT_EQ(what_of([] { (void)parse_queue_scheduler("fifo"); }),
             "unknown queue scheduler 'fifo' (expected round_robin or dts)");
+  EXPECT_EQ(what_of([] { (void)parse_parallel_mode("never"); }),
+            "unknown parallel mode 'never' (expected auto or always)");
+}
+
+TEST(PlannerConfig, DescribeNamesWhatTheKindUses) {
+  PlannerConfig c;
+  c.sharing = SharingMode::OnDemand;
+  c.w1 = 10;
+  c.w2 = 100;
+  c.parallel.threads = 2;
+  EXPECT_EQ(c.describe(), "mrmha, sharing on_demand, scheduler round_robin, w1 10, w2 100 (bound 1000), threads 2");
+  PlannerConfig d = c;
+  d.on_demand_threshold = 0.25;
+  d.scheduler = QueueScheduler::Thompson;
+  d.seed = 7;
+  EXPECT_EQ(d.describe(),
+            "mrmha, sharing on_demand, scheduler dts, threshold 0.25, seed 7, w1 10, w2 100 (bound 1000), threads 2");
+  c.kind = PlannerKind::WeightedAStar;
+  c.w = 100;
+  EXPECT_EQ(c.describe(), "wastar, w 100, threads 2");
+  c.kind = PlannerKind::Smha;
+  c.parallel.mode = ParallelMode::Always;
+  EXPECT_EQ(c.describe(), "smha, w1 10, w2 100 (bound 1000), threads 2 (parallel always)");
+  EXPECT_EQ(PlannerConfig::defaults(PlannerKind::AStar).describe(), "astar, threads 1");
+}
+
+TEST(MakePlanner, EveryKindBuildsItsPlanner) {
+  Diamond g;
+  ZeroHeuristic h0;
+  TableHeuristic inad({1, 1, 1, 0, 9}, false, false, "inad");
+  const HeuristicLists lists = HeuristicLists::single(h0, {&inad});
+  StateGoal goal(StateId{3}, true);
+  const char* names[] = {"A*(zero)", "wA*(w=1.5, zero)", "IMHA*(w1=2, w2=2)",
+                         "SMHA*(w1=2, w2=2, sharing=always, scheduler=round_robin)",
+                         "SMHA*(w1=2, w2=2, sharing=never, scheduler=dts)"};
+  const double bounds[] = {1.0, 1.5, 4.0, 4.0, 4.0};
+  int i = 0;
+  for (const PlannerKind k :
+       {PlannerKind::AStar, PlannerKind::WeightedAStar, PlannerKind::Imha, PlannerKind::Smha, PlannerKind::MrMha}) {
+    PlannerConfig c = PlannerConfig::defaults(k);
+    c.w = 1.5;
+    c.sharing = SharingMode::Never;  // smha forces always and round robin; mrmha keeps them
+    c.scheduler = QueueScheduler::Thompson;
+    const auto p = make_planner(g, lists, c);
+    EXPECT_EQ(p->name(), names[i]);
+    EXPECT_EQ(p->suboptimality_bound(), bounds[i]);
+    const SearchResult r = p->solve({StateId{0}, &goal});
+    ASSERT_TRUE(r.solved()) << names[i];
+    EXPECT_LE(r.cost, bounds[i] * 2.0 + 1e-12);
+    ++i;
+  }
+}
+
+/// Records what a planner reports.
+struct Recorder final : SearchObserver {
+  std::vector<std::pair<StateId, std::size_t>> expanded;
+  std::vector<QueueInsertEvent> inserted;
+  void on_expand(StateId s, std::size_t q) override { expanded.emplace_back(s, q); }
+  void on_insert(const QueueInsertEvent& e) override { inserted.push_back(e); }
+};
+
+TEST(SearchObserver, EverySerialPlannerReportsEachExpansionAndInsertion) {
+  LatticeGraph g(12, 12);
+  StateGoal goal(g.at(11, 11), true);
+  ZeroHeuristic h0;
+  TableHeuristic inad(std::vector<double>(144, 0.0), false, false, "zero2");
+  const HeuristicLists lists = HeuristicLists::single(h0, {&inad, &inad});
+  for (const PlannerKind k :
+       {PlannerKind::AStar, PlannerKind::WeightedAStar, PlannerKind::Imha, PlannerKind::Smha, PlannerKind::MrMha}) {
+    SCOPED_TRACE(std::string(to_string(k)));
+    const auto p = make_planner(g, lists, PlannerConfig::defaults(k));
+    Recorder rec;
+    p->set_observer(&rec);
+    const SearchResult r = p->solve({g.at(0, 0), &goal});
+    ASSERT_TRUE(r.solved());
+    EXPECT_EQ(rec.expanded.size(), r.expansions);
+    std::vector<std::uint64_t> per_queue(r.queues.size(), 0);
+    for (const auto& [s, q] : rec.expanded) {
+      ASSERT_LT(q, r.queues.size());
+      ++per_queue[q];
+    }
+    for (std::size_t q = 0; q < r.queues.size(); ++q) EXPECT_EQ(per_queue[q], r.queues[q].expansions) << q;
+    // Every counted insertion is reported, and so is the start's (once per queue it entered).
+    std::uint64_t counted = 0;
+    for (const QueueStats& qs : r.queues) counted += qs.insertions;
+    std::size_t start_events = 0;
+    for (const QueueInsertEvent& e : rec.inserted)
+      if (e.state == g.at(0, 0)) ++start_events;
+    EXPECT_GE(start_events, 1U);
+    const bool single_queue = k == PlannerKind::AStar || k == PlannerKind::WeightedAStar;
+    EXPECT_EQ(rec.inserted.size(), single_queue ? counted : counted + start_events);
+    // An observer changes nothing.
+    p->set_observer(nullptr);
+    const SearchResult again = p->solve({g.at(0, 0), &goal});
+    EXPECT_EQ(again.expansions, r.expansions);
+    EXPECT_EQ(again.path, r.path);
+  }
+}
+
+struct OtherContext final : GraphContext {};
+struct MyContext final : GraphContext {
+  int scratch = 7;
+};
+
+TEST(ContextCast, ChecksTheDynamicTypeAndReturnsTheSameObject) {
+  MyContext mine;
+  OtherContext other;
+  GraphContext& a = mine;
+  GraphContext& b = other;
+  EXPECT_EQ(&context_cast<MyContext>(a), &mine);
+  EXPECT_EQ(checked_context_cast<MyContext>(a).scratch, 7);
+  const GraphContext& ca = mine;
+  EXPECT_EQ(&context_cast<MyContext>(ca), &mine);
+  try {
+    (void)checked_context_cast<MyContext>(b);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::logic_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("context_cast: the GraphContext is a "), std::string::npos) << what;
+    EXPECT_NE(what.find(typeid(OtherContext).name()), std::string::npos) << what;
+    EXPECT_NE(what.find(typeid(MyContext).name()), std::string::npos) << what;
+  }
+#ifndef NDEBUG
+  EXPECT_THROW((void)context_cast<MyContext>(b), std::logic_error);  // debug builds check context_cast too
+#endif
 }
 
 TEST(DynamicThompson, UpdateMatchesHandComputedValues) {

@@ -15,7 +15,7 @@
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/footstep/heuristics.h"
 #include "mrmha/footstep/planner.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
@@ -67,7 +67,7 @@ TEST(FootstepSet, ErrorsNameFileAndLine) {
             "f.yaml:3: steps[1] [0.9, 0.2, 0]: |dx| exceeds limits.max_length 0.4");
   EXPECT_EQ(error_of("steps:\n  - [0.1, x, 0]\n"), "f.yaml:2: step [dx, dy, dtheta] must be a number, not 'x'");
   EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\ncosts: {step: 0}\n"),
-            "f.yaml:1: costs.step must be > 0 (the search needs a positive lower bound on step costs)");
+            "f.yaml:2: costs.step must be > 0 (the search needs a positive lower bound on step costs)");
   EXPECT_EQ(error_of("name: x\n"), "f.yaml:1: footstep set: 'steps' is missing");
   EXPECT_EQ(error_of(""), "f.yaml:0: empty footstep set file");
   try {
@@ -168,6 +168,30 @@ TEST(FootstepHeuristics, AnchorIsConsistentOnSampledEdgesOfTheStairsScene) {
 
 TEST(FootstepHeuristics, AnchorIsConsistentOnSampledEdgesOfTheIndustrialScene) {
   expect_anchor_consistent("industrial.yaml", "goal1", 20, 40);
+}
+
+}  // namespace
+}  // namespace mrmha::footstep
+
+namespace mrmha::footstep {
+namespace {
+
+// Issue 15: footstep set range errors at their own line, bounded sizes, names.
+TEST(FootstepSetHostile, RangeErrorsAtTheirOwnLine) {
+  EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\nlimits:\n  min_width: 0.1\n  max_width: 0.05\n"),
+            "f.yaml:4: limits.max_width must be >= min_width and > 0");
+  EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\nswing:\n  height: -1\n"), "f.yaml:3: swing.height must be > 0");
+  EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\nlimits:\n  max_length: 1e300\n"),
+            "f.yaml:3: limits.max_length must be at most 5 m, got 1e+300");
+  EXPECT_EQ(error_of("steps: []\n"), "f.yaml:1: steps: at least one step is needed");
+  std::string many = "steps:\n";
+  for (int i = 0; i < 300; ++i) many += "  - [0.1, 0.2, 0]\n";
+  EXPECT_EQ(error_of(many), "f.yaml:2: steps: 300 steps, at most 256 (each is tried at every expansion)");
+  EXPECT_EQ(error_of("name: \"a\\tb\"\nsteps: [[0.1, 0.2, 0]]\n"),
+            "f.yaml:1: name 'a\\x09b' holds the control character \\x09 at offset 1");
+  EXPECT_EQ(error_of("steps: [[0.1, 0.2, 0]]\rname: x\r"),
+            "f.yaml:1: a carriage return without a line feed (CR-only line endings are not supported; use LF or CR "
+            "LF)");
 }
 
 }  // namespace

@@ -17,19 +17,19 @@
 #include <gtest/gtest.h>
 
 #include "mrmha/footstep/lift.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::footstep {
 namespace {
 
-using humanoid::CollisionMode;
-using humanoid::Limb;
-using humanoid::Robot;
+using robot::CollisionMode;
+using robot::Limb;
+using robot::Robot;
 
 const Robot& atlas() {
-  static const Robot robot = humanoid::load_robot(MRMHA_ROBOTS_DIR "/atlas_v3.yaml");
+  static const Robot robot = robot::load_robot(MRMHA_ROBOTS_DIR "/atlas_v3.yaml");
   return robot;
 }
 
@@ -50,18 +50,18 @@ FootPose pose(double x, double y, double z, double yaw) {
 }
 
 /// Distance of an end effector's frame from a target, and the angle between their orientations.
-double position_error(const humanoid::Configuration& q, Limb l, const Eigen::Isometry3d& target,
-                      humanoid::RobotContext& ctx) {
+double position_error(const robot::Configuration& q, Limb l, const Eigen::Isometry3d& target,
+                      robot::RobotContext& ctx) {
   return (atlas().end_effector_pose(q, foot_ee(l), ctx).translation() - target.translation()).norm();
 }
-double rotation_error(const humanoid::Configuration& q, Limb l, const Eigen::Isometry3d& target,
-                      humanoid::RobotContext& ctx) {
+double rotation_error(const robot::Configuration& q, Limb l, const Eigen::Isometry3d& target,
+                      robot::RobotContext& ctx) {
   return Eigen::AngleAxisd(atlas().end_effector_pose(q, foot_ee(l), ctx).linear() * target.linear().transpose())
       .angle();
 }
 
 /// Everything a successful double-support lift promises, checked independently.
-void expect_valid_stance(const LiftResult& r, const FootPose& left, const FootPose& right, humanoid::RobotContext& ctx,
+void expect_valid_stance(const LiftResult& r, const FootPose& left, const FootPose& right, robot::RobotContext& ctx,
                          double margin = 0.02) {
   ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.message;
   EXPECT_TRUE(r.message.empty());
@@ -72,21 +72,21 @@ void expect_valid_stance(const LiftResult& r, const FootPose& left, const FootPo
   EXPECT_LE(rotation_error(r.q, Limb::RightLeg, right.transform(), ctx), 1e-2);
   EXPECT_LE(r.foot_position_error, 1e-3);
   const std::vector<std::size_t> feet = {foot_ee(Limb::LeftLeg), foot_ee(Limb::RightLeg)};
-  const humanoid::StabilityReport st = humanoid::static_stability(atlas(), r.q, feet, margin, ctx);
+  const robot::StabilityReport st = robot::static_stability(atlas(), r.q, feet, margin, ctx);
   EXPECT_TRUE(st.stable) << "margin " << st.margin;
   EXPECT_NEAR(st.margin, r.stability_margin, 1e-9);
   // The pelvis upright.
   const Eigen::Vector3d z = r.q.base.linear().col(2);
   EXPECT_NEAR(z.z(), 1.0, 1e-12);
   // Collision-free in exact mode, feet exempt; the feet free when raised 2 mm.
-  humanoid::CollisionQuery check;
+  robot::CollisionQuery check;
   check.mode = CollisionMode::Exact;
   check.world_exempt_links = {atlas().description().end_effector(Limb::LeftLeg).link,
                               atlas().description().end_effector(Limb::RightLeg).link};
   EXPECT_FALSE(atlas().in_collision(r.q, ctx, check));
-  humanoid::Configuration raised = r.q;
+  robot::Configuration raised = r.q;
   raised.base.translation().z() += 0.002;
-  humanoid::CollisionQuery all;
+  robot::CollisionQuery all;
   all.mode = CollisionMode::Exact;
   EXPECT_FALSE(atlas().in_collision(raised, ctx, all)) << "raised by 2 mm, the whole robot";
 }
@@ -119,7 +119,7 @@ TEST(LiftStance, FlatGroundSideBySide) {
   EXPECT_NEAR(com.y(), kOpenY, 0.01);
   EXPECT_NEAR(com.x(), kOpenX, 0.01);
   // Arms and torso at their nominal values.
-  const humanoid::Configuration nominal = r.nominal_configuration();
+  const robot::Configuration nominal = r.nominal_configuration();
   for (const Limb l : {Limb::LeftArm, Limb::RightArm}) {
     for (const std::size_t d : r.description().limb(l).dofs)
       EXPECT_EQ(res.q.joints[static_cast<Eigen::Index>(d)], nominal.joints[static_cast<Eigen::Index>(d)]);
@@ -358,15 +358,14 @@ TEST(LiftSingleSupport, SwingFootAboveTheGroundAhead) {
   EXPECT_LE(position_error(res.q, Limb::RightLeg, swing, *ctx), 1e-3);
   EXPECT_LE(rotation_error(res.q, Limb::RightLeg, swing, *ctx), 1e-2);
   // The COM over the left sole with the margin; not over the right (swing) one.
-  const humanoid::StabilityReport st =
-      humanoid::static_stability(r, res.q, std::vector<std::size_t>{foot_ee(Limb::LeftLeg)}, 0.02, *ctx);
+  const robot::StabilityReport st =
+      robot::static_stability(r, res.q, std::vector<std::size_t>{foot_ee(Limb::LeftLeg)}, 0.02, *ctx);
   EXPECT_TRUE(st.stable) << st.margin;
   EXPECT_NEAR(st.margin, res.stability_margin, 1e-9);
   EXPECT_NEAR(st.com.y(), stance.y, 0.045);
-  EXPECT_FALSE(
-      humanoid::static_stability(r, res.q, std::vector<std::size_t>{foot_ee(Limb::RightLeg)}, 0.0, *ctx).stable);
+  EXPECT_FALSE(robot::static_stability(r, res.q, std::vector<std::size_t>{foot_ee(Limb::RightLeg)}, 0.0, *ctx).stable);
   // Collision-free in exact mode with only the stance foot exempt (the swing foot is in the air).
-  humanoid::CollisionQuery check;
+  robot::CollisionQuery check;
   check.mode = CollisionMode::Exact;
   check.world_exempt_links = {r.description().end_effector(Limb::LeftLeg).link};
   EXPECT_FALSE(r.in_collision(res.q, *ctx, check));
@@ -376,8 +375,8 @@ TEST(LiftSingleSupport, SwingFootAboveTheGroundAhead) {
   swing = pose(kOpenX + 0.15, kOpenY + 0.11, 0.1, 0.2).transform();
   const LiftResult mirror = lift_single_support(r, Foot::Right, rstance, swing, *ctx);
   ASSERT_TRUE(mirror.ok()) << mirror.message;
-  const humanoid::StabilityReport rs =
-      humanoid::static_stability(r, mirror.q, std::vector<std::size_t>{foot_ee(Limb::RightLeg)}, 0.02, *ctx);
+  const robot::StabilityReport rs =
+      robot::static_stability(r, mirror.q, std::vector<std::size_t>{foot_ee(Limb::RightLeg)}, 0.02, *ctx);
   EXPECT_TRUE(rs.stable) << rs.margin;
   EXPECT_LE(position_error(mirror.q, Limb::LeftLeg, swing, *ctx), 1e-3);
 }
@@ -396,8 +395,8 @@ TEST(LiftSingleSupport, PelvisReplacedForALargeMargin) {
   ASSERT_TRUE(res.ok()) << res.message;
   EXPECT_GE(res.pelvis_iterations, 1);
   EXPECT_GE(res.stability_margin, 0.05);
-  const humanoid::StabilityReport st =
-      humanoid::static_stability(r, res.q, std::vector<std::size_t>{foot_ee(Limb::LeftLeg)}, 0.05, *ctx);
+  const robot::StabilityReport st =
+      robot::static_stability(r, res.q, std::vector<std::size_t>{foot_ee(Limb::LeftLeg)}, 0.05, *ctx);
   EXPECT_TRUE(st.stable) << st.margin;
   o.max_pelvis_iterations = 0;
   const LiftResult stuck = lift_single_support(r, Foot::Left, stance, swing, *ctx, o);

@@ -23,10 +23,11 @@
 
 #include <gtest/gtest.h>
 
+#include "mrmha/engine/termination.h"
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/footstep/planner.h"
 #include "mrmha/footstep/validator.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
@@ -60,7 +61,7 @@ struct Config {
 };
 
 std::string describe(const Config& c) {
-  std::string s = to_string(c.planner);
+  std::string s(to_string(c.planner));
   if (c.planner == PlannerKind::MrMha) {
     s += " " + std::string(mrmha::to_string(c.sharing));
   } else {
@@ -77,17 +78,13 @@ PlanRequest request(const std::string& goal, const Start& s, const Config& c, st
   r.x = s.x;
   r.y = s.y;
   r.yaw = s.yaw;
-  r.planner = c.planner;
-  r.sharing = c.sharing;
-  r.w = c.w;
-  r.threads = c.threads;
+  r.search.kind = c.planner;
+  r.search.sharing = c.sharing;
+  r.search.w = c.w;
+  r.search.parallel.threads = static_cast<unsigned>(c.threads);
   r.max_expansions = budget;
   r.time_limit = 30.0;
   return r;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /// Everything a solved plan promises, checked without the planner's graph.

@@ -12,7 +12,7 @@
 
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/footstep/validator.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"

@@ -239,7 +239,7 @@ TEST(MapParser, MalformedInputGivesFileLineMessage) {
       {"trailing garbage after blank", "type octile\nheight 1\nwidth 2\nmap\n..\n\nthe end\n",
        ":7: unexpected text after the last of the 1 map rows: 'the end'"},
       {"lone CR line ends", "type octile\rheight 1\rwidth 1\rmap\r.\r",
-       R"(:1: expected 'type octile', found 'type octile\x0dheight 1\x0dwidth 1\x0dmap\x0d.')"},
+       ":1: a carriage return without a line feed (CR-only line endings are not supported; use LF or CR LF)"},
       {"CRLF error line numbers", "type octile\r\nheight 2\r\nwidth 2\r\nmap\r\n..\r\n.\r\n",
        ":6: row has 1 character, expected 2 (the width)"},
   };
@@ -437,6 +437,34 @@ TEST(ScenarioParser, ValidateAgainstMap) {
   MovingAiMap anonymous{"", map.grid};
   const auto other = parse_scenario_text("version 1\n0\tother.map\t4\t3\t0\t0\t3\t2\t1\n", "s.scen");
   EXPECT_NO_THROW(validate_scenario_against_map(other, anonymous, "s.scen"));
+}
+
+}  // namespace
+}  // namespace mrmha::grid
+
+namespace mrmha::grid {
+namespace {
+
+using test::parse_error_of;
+
+// Issue 15: hostile Moving AI files.
+TEST(HostileMovingAi, RowsAreCountedBeforeTheCellsAreAllocated) {
+  // A five-line file claiming 1 048 576 x 4000 cells reserved 4 GB before reading a row.
+  EXPECT_EQ(parse_error_of([] { (void)parse_map_text("type octile\nheight 4000\nwidth 1048576\nmap\n.\n", "m.map"); }),
+            "m.map:6: map ends after 1 of 4000 rows");
+}
+
+TEST(HostileMovingAi, NonRegularFilesAndBadNames) {
+  EXPECT_EQ(parse_error_of([] { (void)parse_map("/dev/zero"); }),
+            "/dev/zero:0: not a regular file (a device, FIFO or socket cannot be read as file)");
+  EXPECT_EQ(parse_error_of([] { (void)parse_scenario("/dev/zero"); }),
+            "/dev/zero:0: not a regular file (a device, FIFO or socket cannot be read as file)");
+  EXPECT_EQ(parse_error_of(
+                [] { (void)parse_scenario_text("version 1\n0\ta\x1b.map\t8\t8\t0\t0\t1\t1\t1.41421356\n", "s.scen"); }),
+            "s.scen:2: field 2 (map) 'a\\x1b.map' holds the control character \\x1b at offset 1");
+  EXPECT_EQ(parse_error_of([] { (void)parse_scenario_text("version 1\r0\tm.map\t8\t8\t0\t0\t1\t1\t1\r", "s.scen"); }),
+            "s.scen:1: a carriage return without a line feed (CR-only line endings are not supported; use LF or CR "
+            "LF)");
 }
 
 }  // namespace

@@ -20,10 +20,11 @@
 
 #include <gtest/gtest.h>
 
-#include "mrmha/humanoid/stability.h"
 #include "mrmha/ladder/ladder_graph.h"
 #include "mrmha/ladder/lift.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/world.h"
 
 #include "humanoid_test_support.h"
 
@@ -33,9 +34,9 @@ namespace {
 using test::atlas;
 using test::kRobots;
 using test::kScenes;
-const world::Scene& industrial() {
-  static const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  return scene;
+const world::World& industrial() {
+  static const world::World world(world::load_scene(kScenes / "industrial.yaml"));
+  return world;
 }
 
 LadderState state(Contact ll, Contact rl, Contact la, Contact ra) {
@@ -49,29 +50,28 @@ LadderState state(Contact ll, Contact rl, Contact la, Contact ra) {
 LadderState bottom() { return state({2, 1}, {1, -1}, {5, 1}, {5, -1}); }
 
 /// Everything a successful lift promises, checked independently of lift.cpp.
-void expect_lifted(const LadderLiftResult& r, const LadderSpace& sp, const LadderState& s,
-                   humanoid::RobotContext& ctx) {
+void expect_lifted(const LadderLiftResult& r, const LadderSpace& sp, const LadderState& s, robot::RobotContext& ctx) {
   ASSERT_TRUE(r.ok()) << to_string(s) << ": " << to_string(r.failure) << ": " << r.message;
-  const humanoid::Robot& robot = atlas();
+  const robot::Robot& robot = atlas();
   EXPECT_TRUE(robot.model().within_limits(r.q));
   const LadderContacts c = sp.contacts(s);
   for (const Limb l : kAllLimbs) {
     const Eigen::Isometry3d ee = robot.end_effector_pose(r.q, robot.description().limb(l).end_effector, ctx);
-    EXPECT_LE((ee.translation() - c.targets[index(l)].translation()).norm(), 1e-3) << humanoid::to_string(l);
+    EXPECT_LE((ee.translation() - c.targets[index(l)].translation()).norm(), 1e-3) << robot::to_string(l);
     if (is_leg(l)) {  // flat soles heading along the ladder
       EXPECT_LE(Eigen::AngleAxisd(ee.linear() * c.targets[index(l)].linear().transpose()).angle(), 0.01);
     }
   }
   // Exact collision: nothing but the hands and feet touches the world; no self-collision.
-  humanoid::CollisionQuery q;
-  q.mode = humanoid::CollisionMode::Exact;
+  robot::CollisionQuery q;
+  q.mode = robot::CollisionMode::Exact;
   for (const Limb l : kAllLimbs) q.world_exempt_links.push_back(robot.description().end_effector(l).link);
   EXPECT_FALSE(robot.in_collision(r.q, ctx, q));
   // Feet: free 2 mm up. Hands: only their own rung.
-  humanoid::Configuration up = r.q;
+  robot::Configuration up = r.q;
   up.base.translation().z() += 0.002;
-  humanoid::CollisionQuery feet;
-  feet.mode = humanoid::CollisionMode::Exact;
+  robot::CollisionQuery feet;
+  feet.mode = robot::CollisionMode::Exact;
   feet.self = false;
   for (std::size_t link = 0; link < robot.model().links().size(); ++link) {
     if (link != robot.description().end_effector(Limb::LeftLeg).link &&
@@ -79,7 +79,7 @@ void expect_lifted(const LadderLiftResult& r, const LadderSpace& sp, const Ladde
       feet.world_exempt_links.push_back(link);
   }
   EXPECT_FALSE(robot.in_collision(up, ctx, feet));
-  const auto wctx = sp.world().make_context();
+  const auto wctx = sp.world().collision().make_context();
   const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
   for (const Limb l : {Limb::LeftArm, Limb::RightArm}) {
     const std::size_t link = robot.description().end_effector(l).link;
@@ -88,8 +88,9 @@ void expect_lifted(const LadderLiftResult& r, const LadderSpace& sp, const Ladde
       fcl::CollisionObjectd o(*robot.collision_model().exact_shapes()[i].prototype);
       o.setTransform(poses[link] * robot.collision_model().exact_shapes()[i].origin);
       o.computeAABB();
-      for (const std::size_t hit : sp.world().colliding_solids(o, *wctx))
-        EXPECT_EQ(hit, sp.rung_solid(s[l].rung)) << world::describe(industrial(), sp.world().solids()[hit]);
+      for (const std::size_t hit : sp.world().collision().colliding_solids(o, *wctx))
+        EXPECT_EQ(hit, sp.rung_solid(s[l].rung))
+            << world::describe(industrial().scene(), sp.world().collision().solids()[hit]);
     }
   }
   // The stability criterion recomputed.
@@ -100,7 +101,7 @@ void expect_lifted(const LadderLiftResult& r, const LadderSpace& sp, const Ladde
 TEST(LadderLift, BottomStateLiftsInExactMode) {
   LadderGraph g(industrial(), "ladder_a", atlas());
   const LadderSpace& sp = g.space();
-  auto ctx = atlas().make_context(&sp.world());
+  auto ctx = atlas().make_context(&sp.world().collision());
   const LadderLiftResult r = lift_ladder_state(atlas(), sp.contacts(bottom()), *ctx);
   expect_lifted(r, sp, bottom(), *ctx);
   // The graph's placement was the first one tried.
@@ -124,7 +125,7 @@ TEST(LadderLift, SuccessorsOfTheBottomStateLift) {
   std::vector<Edge> succ;
   g.successors(start.id, *gctx, succ);
   ASSERT_GE(succ.size(), 5U);
-  auto ctx = atlas().make_context(&g.space().world());
+  auto ctx = atlas().make_context(&g.space().world().collision());
   std::vector<LadderState> checked;
   for (const Edge& e : succ) {
     const LadderState s = g.state(e.to);
@@ -165,7 +166,7 @@ TEST(LadderLift, SuccessorsOfTheBottomStateLift) {
 TEST(LadderLift, FailuresNameTheirReason) {
   LadderGraph g(industrial(), "ladder_a", atlas());
   const LadderSpace& sp = g.space();
-  auto ctx = atlas().make_context(&sp.world());
+  auto ctx = atlas().make_context(&sp.world().collision());
   // Hands far above the feet: no body placement reaches both.
   LadderContacts far = sp.contacts(state({1, 1}, {1, -1}, {8, 1}, {8, -1}));
   LadderLiftResult r = lift_ladder_state(atlas(), far, *ctx);

@@ -40,11 +40,12 @@ namespace {
 using test::atlas;
 using test::kRobots;
 using test::kScenes;
-const world::Scene& scene_of(const std::string& file) {
-  static const world::Scene industrial = world::load_scene(kScenes / "industrial.yaml");
-  static const world::Scene ladder_only = world::load_scene(kScenes / "ladder_only.yaml");
+const world::World& world_of(const std::string& file) {
+  static const world::World industrial(world::load_scene(kScenes / "industrial.yaml"));
+  static const world::World ladder_only(world::load_scene(kScenes / "ladder_only.yaml"));
   return file == "industrial.yaml" ? industrial : ladder_only;
 }
+const world::Scene& scene_of(const std::string& file) { return world_of(file).scene(); }
 
 LadderState state(Contact ll, Contact rl, Contact la, Contact ra) {
   LadderState s;
@@ -72,7 +73,7 @@ struct Plan {
 
 Plan plan(const LadderGraph& g, StateId start, const LadderGoal& goal, const Heuristic& h, double w) {
   LadderStateGoal sg(g, goal);
-  WeightedAStarOptions o;
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
   o.w = w;
   WeightedAStar planner(g, h, o);
   const auto t0 = std::chrono::steady_clock::now();
@@ -115,7 +116,7 @@ class LadderClimb : public ::testing::TestWithParam<Case> {};
 
 TEST_P(LadderClimb, HandsOnTheTopTwoRungs) {
   const Case c = GetParam();
-  LadderGraph g(scene_of(c.file), c.ladder, atlas());
+  LadderGraph g(world_of(c.file), c.ladder, atlas());
   const LadderGraph::AddResult start = g.add_state(bottom());
   ASSERT_TRUE(start.ok()) << start.message;
   const LadderGoal goal = LadderGoal::hands_on_top(g.space().rungs());
@@ -137,7 +138,7 @@ TEST_P(LadderClimb, HandsOnTheTopTwoRungs) {
 
 TEST_P(LadderClimb, FeetUpTheLadderToo) {
   const Case c = GetParam();
-  LadderGraph g(scene_of(c.file), c.ladder, atlas());
+  LadderGraph g(world_of(c.file), c.ladder, atlas());
   const LadderGraph::AddResult start = g.add_state(bottom());
   ASSERT_TRUE(start.ok()) << start.message;
   LadderGoal goal = LadderGoal::hands_on_top(g.space().rungs());
@@ -159,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(Ladders, LadderClimb,
 
 TEST(LadderHeuristics, AnchorConsistentOnSampledEdges) {
   for (const Case c : {Case{"industrial.yaml", "ladder_a"}, Case{"ladder_only.yaml", "ladder_v"}}) {
-    LadderGraph g(scene_of(c.file), c.ladder, atlas());
+    LadderGraph g(world_of(c.file), c.ladder, atlas());
     const LadderGraph::AddResult start = g.add_state(bottom());
     ASSERT_TRUE(start.ok()) << start.message;
     const LadderGoal goal = LadderGoal::hands_on_top(g.space().rungs());
@@ -242,7 +243,7 @@ TEST(LadderValidator, RejectsTamperedPlans) {
   out[Limb::RightArm] = {9, -1};
   EXPECT_NE(violations({out}).find("right_arm rung 9 outside 1..8"), std::string::npos);
   // The validator's contact poses are the space's.
-  LadderSpace sp(s, "ladder_a", atlas());
+  LadderSpace sp(world_of("industrial.yaml"), "ladder_a", atlas());
   for (const Limb l : kAllLimbs) {
     for (int k = 1; k <= 8; ++k) {
       EXPECT_LE((v.contact_pose(l, {k, 1}).position() - sp.contact_point(l, {k, 1})).norm(), 1e-12);
@@ -251,7 +252,7 @@ TEST(LadderValidator, RejectsTamperedPlans) {
 }
 
 TEST(LadderHeuristics, StartChoicesAndUnsatisfiableGoals) {
-  LadderGraph g(scene_of("industrial.yaml"), "ladder_a", atlas());
+  LadderGraph g(world_of("industrial.yaml"), "ladder_a", atlas());
   // Hands on rungs 4 and 5 over feet on 1 and 2: the right hand leaves its reach shell.
   const LadderGraph::AddResult r = g.add_state(state({2, 1}, {1, -1}, {5, 1}, {4, -1}));
   EXPECT_FALSE(r.ok());

@@ -18,6 +18,7 @@
 
 #include "mrmha/ladder/ladder_space.h"
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/world.h"
 
 #include "humanoid_test_support.h"
 
@@ -27,13 +28,13 @@ namespace {
 using test::atlas;
 using test::kRobots;
 using test::kScenes;
-const world::Scene& industrial() {
-  static const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  return scene;
+const world::World& industrial() {
+  static const world::World world(world::load_scene(kScenes / "industrial.yaml"));
+  return world;
 }
-const world::Scene& ladder_only() {
-  static const world::Scene scene = world::load_scene(kScenes / "ladder_only.yaml");
-  return scene;
+const world::World& ladder_only() {
+  static const world::World world(world::load_scene(kScenes / "ladder_only.yaml"));
+  return world;
 }
 
 LadderState state(Contact ll, Contact rl, Contact la, Contact ra) {
@@ -68,9 +69,9 @@ TEST(LadderSpace, IndustrialLadderAContactGeometry) {
   EXPECT_NEAR(f.theta, 0.5 * 3.141592653589793, 1e-12);
   // The same through the world's rung solids: the grasp point is on rung 5's axis, the foot's rung point on
   // rung 2's surface, straight above its axis.
-  const world::Solid& rung5 = sp.world().solids().at(sp.rung_solid(5));
-  const world::Solid& rung2 = sp.world().solids().at(sp.rung_solid(2));
-  EXPECT_EQ(world::describe(industrial(), rung5), "ladder 'ladder_a' rung 5");
+  const world::Solid& rung5 = sp.world().collision().solids().at(sp.rung_solid(5));
+  const world::Solid& rung2 = sp.world().collision().solids().at(sp.rung_solid(2));
+  EXPECT_EQ(world::describe(industrial().scene(), rung5), "ladder 'ladder_a' rung 5");
   EXPECT_NEAR(rung5.signed_distance(h.position()), -l.rung_radius, 1e-9);
   const Eigen::Vector3d on_rung = f.position() + 0.08 * Eigen::Vector3d(0.0, 1.0, 0.0);
   EXPECT_NEAR(rung2.signed_distance(on_rung), 0.0, 1e-9);
@@ -103,7 +104,7 @@ TEST(LadderSpace, LadderOnlyContactGeometry) {
   EXPECT_NEAR(f.y, 2.125, 1e-12);
   EXPECT_NEAR(f.z, 0.32, 1e-12);
   // The deck's top is level with the top rung; the feet of the top rung stand above the floor strip's height.
-  const world::Solid& rung7 = sp.world().solids().at(sp.rung_solid(7));
+  const world::Solid& rung7 = sp.world().collision().solids().at(sp.rung_solid(7));
   EXPECT_NEAR(rung7.signed_distance(h.position()), -0.02, 1e-9);
   // A custom slot spacing and setback.
   LadderParams p;
@@ -149,8 +150,8 @@ TEST(LadderSpace, ValidStatePlacementInsideEveryShell) {
   for (const Limb l : kAllLimbs) {
     const double d = (p.base * sp.body().root[index(l)] - sp.contact_point(l, s[l])).norm();
     EXPECT_NEAR(d, p.reach[index(l)], 1e-12);
-    EXPECT_LE(d, sp.body().max_reach[index(l)] + 1e-9) << humanoid::to_string(l);
-    EXPECT_GE(d, sp.body().min_reach[index(l)] - 1e-9) << humanoid::to_string(l);
+    EXPECT_LE(d, sp.body().max_reach[index(l)] + 1e-9) << robot::to_string(l);
+    EXPECT_GE(d, sp.body().min_reach[index(l)] - 1e-9) << robot::to_string(l);
   }
   // Behind the rungs (mean sole depth 0.08 + half the leg length), leaning back 0.3 rad from the ladder's axis.
   EXPECT_NEAR(p.distance, 0.08 + 0.5 * sp.body().segment_length[index(Limb::LeftLeg)], 0.005);
@@ -159,7 +160,7 @@ TEST(LadderSpace, ValidStatePlacementInsideEveryShell) {
   EXPECT_NEAR(std::atan2(z.dot(sp.frame().normal), z.dot(sp.frame().axis)), -0.3, 1e-12);
   // The torso box is behind the rung plane.
   auto wctx = sp.make_world_context();
-  EXPECT_FALSE(sp.world().box_collides(sp.torso_box_size(), sp.torso_box_pose(p), *wctx));
+  EXPECT_FALSE(sp.world().collision().box_collides(sp.torso_box_size(), sp.torso_box_pose(p), *wctx));
   const Eigen::Vector3d front = sp.torso_box_pose(p) * Eigen::Vector3d(0.5 * sp.torso_box_size().x(), 0.0, 0.0);
   EXPECT_LT(sp.frame().depth(front), -0.05);
 }

@@ -1,8 +1,6 @@
-// The ladder graph from several threads: lazily registered states, per-thread
-// check contexts (world query + robot context for the kinematic check). Two
-// threads walk the graph at random from the bottom state of ladder_a,
-// registering states concurrently; afterwards, serially, every state they
-// expanded has exactly the same successors (ids and costs), and a serial
+// The ladder graph from several threads: the graph conformance suite
+// (support/graph_conformance.h) from the bottom state of ladder_a (per-thread
+// check contexts: world query + robot context for the kinematic check), and a
 // graph built from scratch agrees on the same states. Also: weighted A* with
 // two threads (edge-parallel candidate checks) finds a plan of the serial
 // plan's cost.
@@ -21,6 +19,7 @@
 #include "mrmha/ladder/ladder_graph.h"
 
 #include "humanoid_test_support.h"
+#include "support/graph_conformance.h"
 
 namespace mrmha::ladder {
 namespace {
@@ -38,80 +37,51 @@ LadderState bottom() {
   return s;
 }
 
-TEST(LadderThreads, ConcurrentSuccessorsMatchSerial) {
-  const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  LadderGraph g(scene, "ladder_a", atlas());
+TEST(LadderThreads, GraphConformance) {
+  const world::World world(world::load_scene(kScenes / "industrial.yaml"));
+  LadderGraph g(world, "ladder_a", atlas());
   const LadderGraph::AddResult start = g.add_state(bottom());
   ASSERT_TRUE(start.ok()) << start.message;
-  constexpr int kThreads = 2;
-  constexpr int kSteps = 25;
-  std::vector<std::vector<std::pair<StateId, std::vector<Edge>>>> seen(kThreads);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < kThreads; ++t) {
-    pool.emplace_back([&, t] {
-      std::mt19937_64 rng(static_cast<std::uint64_t>(t) + 7);
-      auto ctx = g.make_context();
-      StateId s = start.id;
-      for (int k = 0; k < kSteps; ++k) {
-        std::vector<Edge> succ;
-        g.successors(s, *ctx, succ);
-        seen[static_cast<std::size_t>(t)].emplace_back(s, succ);
-        if (succ.empty()) break;
-        s = succ[std::uniform_int_distribution<std::size_t>(0, succ.size() - 1)(rng)].to;
-      }
-    });
-  }
-  for (std::thread& th : pool) th.join();
+  test::ConformanceOptions o;
+  o.roots = {start.id};
+  o.walk_steps = 25;
+  o.distinct_states = true;
+  (void)test::check_graph_conformance(g, o);
+  // A graph that never saw threads gives the same successor states and costs (its ids differ).
+  LadderGraph fresh(world, "ladder_a", atlas());
   auto ctx = g.make_context();
-  LadderGraph fresh(scene, "ladder_a", atlas());
   auto fctx = fresh.make_context();
-  std::size_t checked = 0;
-  for (const auto& per_thread : seen) {
-    for (const auto& [s, succ] : per_thread) {
-      std::vector<Edge> again;
-      g.successors(s, *ctx, again);
-      ASSERT_EQ(again.size(), succ.size()) << g.describe(s);
-      for (std::size_t i = 0; i < succ.size(); ++i) {
-        EXPECT_EQ(again[i].to, succ[i].to);
-        EXPECT_EQ(again[i].cost, succ[i].cost);
-      }
-      // A graph that never saw threads: the same successor states and costs (its ids differ).
-      const LadderGraph::AddResult f = fresh.add_state(g.state(s));
-      ASSERT_TRUE(f.ok());
-      std::vector<Edge> serial;
-      fresh.successors(f.id, *fctx, serial);
-      ASSERT_EQ(serial.size(), succ.size());
-      for (std::size_t i = 0; i < succ.size(); ++i) {
-        EXPECT_EQ(fresh.state(serial[i].to), g.state(succ[i].to));
-        EXPECT_EQ(serial[i].cost, succ[i].cost);
-      }
-      ++checked;
+  const std::size_t n = std::min<std::size_t>(g.state_count(), 40);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::vector<Edge> succ;
+    g.successors(StateId{i}, *ctx, succ);
+    const LadderGraph::AddResult f = fresh.add_state(g.state(StateId{i}));
+    ASSERT_TRUE(f.ok()) << f.message;
+    std::vector<Edge> serial;
+    fresh.successors(f.id, *fctx, serial);
+    ASSERT_EQ(serial.size(), succ.size()) << g.describe(StateId{i});
+    for (std::size_t k = 0; k < succ.size(); ++k) {
+      EXPECT_EQ(fresh.state(serial[k].to), g.state(succ[k].to));
+      EXPECT_EQ(serial[k].cost, succ[k].cost);
     }
-  }
-  EXPECT_GE(checked, static_cast<std::size_t>(kThreads * 10));
-  // Every registered id names a distinct state.
-  std::vector<LadderState> all;
-  for (std::uint32_t i = 0; i < g.state_count(); ++i) all.push_back(g.state(StateId{i}));
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    for (std::size_t j = i + 1; j < all.size(); ++j) ASSERT_FALSE(all[i] == all[j]);
   }
 }
 
 TEST(LadderThreads, TwoThreadWeightedAStarMatchesSerialCost) {
-  const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
-  LadderGraph g(scene, "ladder_a", atlas());
+  const world::World world(world::load_scene(kScenes / "industrial.yaml"));
+  LadderGraph g(world, "ladder_a", atlas());
   const LadderGraph::AddResult start = g.add_state(bottom());
   ASSERT_TRUE(start.ok());
   const LadderGoal goal = LadderGoal::hands_on_top(g.space().rungs());
   const LadderGoalFields f = make_ladder_goal_fields(g, goal);
   const LadderHeuristic anchor(g, f, LadderHeuristicKind::Anchor);
   LadderStateGoal sg(g, goal);
-  WeightedAStarOptions serial;
+  PlannerConfig serial = PlannerConfig::defaults(PlannerKind::WeightedAStar);
   serial.w = 1.0;
   WeightedAStar a(g, anchor, serial);
   const SearchResult r1 = a.solve({start.id, &sg}, Termination().with_expansion_budget(5000));
   ASSERT_TRUE(r1.solved()) << r1.message;
-  WeightedAStarOptions two = serial;
+  PlannerConfig two = serial;
   two.parallel.threads = 2;
   WeightedAStar b(g, anchor, two);
   const SearchResult r2 = b.solve({start.id, &sg}, Termination().with_expansion_budget(5000));

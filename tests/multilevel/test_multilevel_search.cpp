@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
 #include "mrmha/heuristics/distance.h"
@@ -41,8 +42,8 @@ const PlannerSetup kSetups[] = {
     {SharingMode::Never, QueueScheduler::Thompson},      {SharingMode::OnDemand, QueueScheduler::Thompson},
 };
 
-MrMhaOptions options(const PlannerSetup& p, double w1, double w2, std::uint64_t seed = 1) {
-  MrMhaOptions o;
+PlannerConfig options(const PlannerSetup& p, double w1, double w2, std::uint64_t seed = 1) {
+  PlannerConfig o;
   o.w1 = w1;
   o.w2 = w2;
   o.sharing = p.sharing;
@@ -51,8 +52,8 @@ MrMhaOptions options(const PlannerSetup& p, double w1, double w2, std::uint64_t 
   return o;
 }
 
-WeightedAStarOptions wastar(double w) {
-  WeightedAStarOptions o;
+PlannerConfig wastar(double w) {
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
   o.w = w;
   return o;
 }
@@ -181,13 +182,15 @@ TEST(MultiLevelSearch, QueuesHoldOnlyStatesOfTheirRepresentation) {
         MrMhaStar p(g, h.lists(), options(setup, 3.0, 2.0));
         std::size_t inserts = 0;
         std::size_t wrong = 0;
-        p.set_insert_observer([&](const QueueInsertEvent& e) {
+        CallbackObserver observer;
+        p.set_observer(&observer);
+        observer.insert = [&](const QueueInsertEvent& e) {
           if (e.queue == 0) return;
           ++inserts;
           const RepresentationId r = g.representation_of(e.state);
           if (r != p.queue_representation(e.queue) || e.queue_rep != r) ++wrong;
           ++per_rep[r];
-        });
+        };
         const SearchResult res = p.solve(Problem{start, &sg});
         EXPECT_EQ(wrong, 0u);
         EXPECT_TRUE(res.solved() || res.status == SearchStatus::NoSolution);
@@ -319,14 +322,17 @@ TEST(MultiLevelSearch, SingleRepresentationReproducesSmhaStar) {
     HeuristicLists lists;
     lists.anchor = &anchor;
     lists.inadmissible = {{&h1, &h2}, {}, {}};
-    MrMhaOptions o;
+    PlannerConfig o;
     o.w1 = 2.0;
     o.w2 = 1.5;
     MrMhaStar mr(g, lists, o);
-    const std::unique_ptr<MrMhaStar> smha = make_smha_star(view, anchor, {&h1, &h2}, 2.0, 1.5);
+    o.kind = PlannerKind::Smha;
+    const std::unique_ptr<Planner> smha_planner = make_planner(view, HeuristicLists::single(anchor, {&h1, &h2}), o);
+    const auto* smha = dynamic_cast<const MrMhaStar*>(smha_planner.get());
+    ASSERT_NE(smha, nullptr);
     const StateGoal sg(goal, true);
     const SearchResult a = mr.solve(Problem{start, &sg});
-    const SearchResult b = smha->solve(Problem{start, &sg});
+    const SearchResult b = smha_planner->solve(Problem{start, &sg});
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.expansions, b.expansions);
     EXPECT_EQ(a.generated, b.generated);
@@ -374,8 +380,11 @@ TEST(MultiLevelExperiment, RunRandomStartsRecordsAndPairs) {
     EXPECT_EQ(g.info(s).owner, 0u);  // starts on the first level
     EXPECT_EQ(t, g.point_state("goal"));
   }
+  // wastar (w 2), SMHA* over the three representations (mrmha, sharing always) and mrmha on demand.
   for (const char* planner : {"wastar", "smha", "mrmha"}) {
-    c.planner = planner;
+    const std::string name = planner;
+    c.search = PlannerConfig::defaults(name == "wastar" ? PlannerKind::WeightedAStar : PlannerKind::MrMha);
+    c.search.sharing = name == "mrmha" ? SharingMode::OnDemand : SharingMode::Always;
     const std::vector<RunRecord> r = run_random_starts(g, c);
     const std::vector<RunRecord> again = run_random_starts(g, c);
     ASSERT_EQ(r.size(), 25u);
@@ -399,9 +408,9 @@ TEST(MultiLevelExperiment, RunRandomStartsRecordsAndPairs) {
   const std::vector<std::pair<StateId, StateId>> rp = sample_start_goal_pairs(g, c);
   EXPECT_EQ(rp, sample_start_goal_pairs(g, c));
   for (const auto& [s, t] : rp) EXPECT_EQ(g.info(t).owner, 1u);
-  c.planner = "bogus";
+  c.search.kind = PlannerKind::Smha;  // needs a single-representation graph
   EXPECT_THROW((void)run_random_starts(g, c), std::invalid_argument);
-  c.planner = "mrmha";
+  c.search.kind = PlannerKind::MrMha;
   c.goal_level = "roof";
   EXPECT_THROW((void)run_random_starts(g, c), std::invalid_argument);
   c.random_goals = false;
@@ -424,12 +433,11 @@ TEST(MultiLevelExperiment, LocalMinimumSceneShowsSharingOnDemand) {
   MultiRunConfig c;
   c.starts = 50;
   c.seed = 7;
-  c.w1 = 10.0;
-  c.w2 = 100.0;
-  c.planner = "smha";
+  c.search.w1 = 10.0;
+  c.search.w2 = 100.0;
+  c.search.sharing = SharingMode::Always;  // SMHA*
   const std::vector<RunRecord> always = run_random_starts(g, c);
-  c.planner = "mrmha";
-  c.sharing = SharingMode::OnDemand;
+  c.search.sharing = SharingMode::OnDemand;
   const std::vector<RunRecord> on_demand = run_random_starts(g, c);
   std::size_t better = 0;
   for (std::size_t i = 0; i < always.size(); ++i) better += on_demand[i].expansions < always[i].expansions ? 1u : 0u;

@@ -267,3 +267,26 @@ TEST(SceneParser, CorruptedInputNeverCrashes) {
 
 }  // namespace
 }  // namespace mrmha::multilevel
+
+namespace mrmha::multilevel {
+namespace {
+
+// Issue 15: hostile multi-level scenes.
+TEST(HostileSceneParser, NonRegularFilesLineEndingsAndCounts) {
+  try {
+    (void)parse_scene("/dev/zero");
+    ADD_FAILURE() << "/dev/zero was read";
+  } catch (const ParseError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero:0: not a regular file (a device, FIFO or socket cannot be read as scene file)");
+  }
+  EXPECT_EQ(error_of("mrmha-scene 1\rsize 2 2\r"),
+            "bad.txt:1: a carriage return without a line feed (CR-only line endings are not supported; use LF or CR "
+            "LF)");
+  // 200 ladders of 100 000 rungs from 200 lines: 2e7 graph states.
+  std::string s = "mrmha-scene 1\nsize 2 1\nlevel a 0\n..\nlevel b 3\n..\n";
+  for (int i = 0; i < 200; ++i) s += "ladder l" + std::to_string(i) + " a 0 0 b 1 0 100000\n";
+  EXPECT_EQ(error_of(s), "bad.txt:174: too many stair steps and ladder rungs in all together (limit 16777216)");
+}
+
+}  // namespace
+}  // namespace mrmha::multilevel

@@ -22,9 +22,9 @@
 #include <gtest/gtest.h>
 
 #include "mrmha/footstep/footstep_set.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/multirep/validator.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
@@ -58,7 +58,9 @@ MultiPlanRequest request(const std::string& goal, double x, double y, double yaw
   q.x = x;
   q.y = y;
   q.yaw = yaw;
-  q.threads = 1;
+  q.search.w1 = 10.0;  // thesis Table 2.1
+  q.search.w2 = 100.0;
+  q.search.parallel.threads = 1;
   q.max_expansions = 20000;
   return q;
 }

@@ -28,9 +28,9 @@
 #include "mrmha/engine/termination.h"
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/footstep/planner.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/multirep/heuristics.h"
 #include "mrmha/multirep/planner.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
@@ -41,10 +41,6 @@ namespace {
 using test::atlas;
 using test::kRobots;
 using test::kScenes;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void print(const char* what, const MultiPlanReport& r) {
   std::printf("%s: status %s cost %.3f bound %g expansions %llu plan %.3f s route '%s' %s\n", what,
@@ -64,10 +60,10 @@ MultiPlanRequest mrmha_request(const std::string& goal, double x, double y, doub
   q.x = x;
   q.y = y;
   q.yaw = yaw;
-  q.planner = PlannerKind::MrMha;
-  q.w1 = 10.0;
-  q.w2 = 100.0;
-  q.threads = 1;
+  q.search.kind = PlannerKind::MrMha;
+  q.search.w1 = 10.0;
+  q.search.w2 = 100.0;
+  q.search.parallel.threads = 1;
   q.max_expansions = 20000;
   q.time_limit = 120.0;
   return q;
@@ -240,8 +236,8 @@ TEST(MultiRoutes, TwoRoutesWithinBoundsOfTheOptimum) {
 
   // Exhaustive: weighted A* with w = 1 and the consistent joint anchor.
   MultiPlanRequest ex = mrmha_request("platform", kTwoRoutesX, kTwoRoutesY);
-  ex.planner = PlannerKind::WeightedAStar;
-  ex.w = 1.0;
+  ex.search.kind = PlannerKind::WeightedAStar;
+  ex.search.w = 1.0;
   ex.max_expansions = 300000;
   const MultiPlanReport opt = planner.plan(ex);
   print("two_routes optimal (A*, w 1)", opt);
@@ -263,7 +259,7 @@ TEST(MultiRoutes, TwoRoutesWithinBoundsOfTheOptimum) {
     ASSERT_EQ(start.status, footstep::StartStatus::Ok) << start.message;
     PredicateGoal pg([&](StateId s) { return planner.at_goal(g.state(s), goal); }, "platform");
     const ZeroHeuristic zero;
-    WeightedAStar dijkstra(g, zero, WeightedAStarOptions{});
+    WeightedAStar dijkstra(g, zero, PlannerConfig::defaults(PlannerKind::AStar));
     Termination term;
     term.with_expansion_budget(1000000);
     term.with_timeout(std::chrono::seconds(120));
@@ -287,10 +283,10 @@ TEST(MultiRoutes, TwoRoutesWithinBoundsOfTheOptimum) {
   };
   for (const Variant& v : variants) {
     MultiPlanRequest q = mrmha_request("platform", kTwoRoutesX, kTwoRoutesY);
-    q.planner = v.kind;
-    q.w = v.w;
-    q.w1 = v.w1;
-    q.w2 = v.w2;
+    q.search.kind = v.kind;
+    q.search.w = v.w;
+    q.search.w1 = v.w1;
+    q.search.w2 = v.w2;
     q.max_expansions = 300000;
     const MultiPlanReport r = planner.plan(q);
     print(v.name, r);
@@ -338,7 +334,7 @@ void expect_queues_by_representation(const std::string& scene_file, const std::s
     }
   for (const Rep r : reps) EXPECT_FALSE(kinds[static_cast<std::size_t>(r)].empty()) << to_string(r);
 
-  MrMhaOptions o;
+  PlannerConfig o = PlannerConfig::defaults(PlannerKind::MrMha);
   o.w1 = 10.0;
   o.w2 = 100.0;
   o.parallel.threads = 1;
@@ -349,7 +345,9 @@ void expect_queues_by_representation(const std::string& scene_file, const std::s
     EXPECT_EQ(mr.queue_representation(i), queue_rep[i]) << "queue " << i << " (" << queue_h[i]->name() << ")";
 
   std::vector<QueueInsertEvent> events;
-  mr.set_insert_observer([&events](const QueueInsertEvent& e) { events.push_back(e); });
+  CallbackObserver observer;
+  observer.insert = [&events](const QueueInsertEvent& e) { events.push_back(e); };
+  mr.set_observer(&observer);
   g.clear_states();
   const footstep::StartResult start = g.add_start(x, y, 0.0, 0.0);
   ASSERT_EQ(start.status, footstep::StartStatus::Ok) << start.message;

@@ -28,9 +28,9 @@
 
 #include "mrmha/crawl/posture.h"
 #include "mrmha/footstep/footstep_set.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/multirep/validator.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
@@ -59,8 +59,10 @@ MultiPlanRequest ladder_request() {
   r.y = 2.0;
   r.z = 0.0;
   r.yaw = 0.0;
-  r.planner = PlannerKind::MrMha;
-  r.threads = 1;
+  r.search.kind = PlannerKind::MrMha;
+  r.search.w1 = 10.0;  // thesis Table 2.1
+  r.search.w2 = 100.0;
+  r.search.parallel.threads = 1;
   r.max_expansions = 20000;
   r.time_limit = 30.0;
   return r;
@@ -221,7 +223,7 @@ TEST(MultiPlanValidator, CatchesHandsOffTopRungsAtDismount) {
   const std::size_t at = p.transitions[record_of(p, TransitionKind::DismountLadder)].from;
   ASSERT_EQ(p.states[at].rep, Rep::Ladder);
   const int rungs = ladder_only().ladders.at(p.states[at].ladder).rungs;
-  p.states[at].climb[humanoid::Limb::LeftArm].rung = rungs - 2;
+  p.states[at].climb[robot::Limb::LeftArm].rung = rungs - 2;
   const MultiValidationReport r = validator().validate(p, "deck_goal");
   expect_caught(r, at,
                 "dismount_ladder: left_arm on rung " + std::to_string(rungs - 2) + ", not on the top two rungs (" +

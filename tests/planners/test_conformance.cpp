@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/planners/imha_star.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
@@ -35,8 +36,8 @@ struct Config {
   friend void PrintTo(const Config& c, std::ostream* os) { *os << c.name; }
 };
 
-MrMhaOptions mr(SharingMode s, QueueScheduler q, unsigned threads) {
-  MrMhaOptions o;
+PlannerConfig mr(SharingMode s, QueueScheduler q, unsigned threads) {
+  PlannerConfig o;
   o.w1 = 2.0;
   o.w2 = 1.5;
   o.sharing = s;
@@ -52,25 +53,31 @@ std::vector<Config> configs() {
                  return std::make_unique<WeightedAStar>(g, h.octile);
                }});
   c.push_back({"wastar3", [](const grid::GridGraph& g, const Heuristics& h) {
-                 WeightedAStarOptions o;
+                 PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
                  o.w = 3.0;
                  return std::make_unique<WeightedAStar>(g, h.octile, o);
                }});
   c.push_back({"wastar2_threads2",
                [](const grid::GridGraph& g, const Heuristics& h) {
-                 WeightedAStarOptions o;
+                 PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
                  o.w = 2.0;
                  o.parallel.threads = 2;
                  o.parallel.mode = ParallelMode::Always;
                  return std::make_unique<WeightedAStar>(g, h.octile, o);
                },
                true});  // one queue: one expansion at a time, deterministic
-  c.push_back({"imha", [](const grid::GridGraph& g, const Heuristics& h) {
-                 return std::make_unique<ImhaStar>(
-                     g, h.octile, std::vector<const Heuristic*>{&h.manhattan, &h.misleading}, ImhaOptions{2.0, 1.5});
-               }});
+  c.push_back(
+      {"imha", [](const grid::GridGraph& g, const Heuristics& h) {
+         PlannerConfig o = PlannerConfig::defaults(PlannerKind::Imha);
+         o.w1 = 2.0;
+         o.w2 = 1.5;
+         return std::make_unique<ImhaStar>(g, h.octile, std::vector<const Heuristic*>{&h.manhattan, &h.misleading}, o);
+       }});
   c.push_back({"smha", [](const grid::GridGraph& g, const Heuristics& h) {
-                 return make_smha_star(g, h.octile, {&h.manhattan, &h.misleading}, 2.0, 1.5);
+                 PlannerConfig o = PlannerConfig::defaults(PlannerKind::Smha);
+                 o.w1 = 2.0;
+                 o.w2 = 1.5;
+                 return make_planner(g, HeuristicLists::single(h.octile, {&h.manhattan, &h.misleading}), o);
                }});
   for (const SharingMode s : {SharingMode::Always, SharingMode::Never, SharingMode::OnDemand}) {
     for (const QueueScheduler q : {QueueScheduler::RoundRobin, QueueScheduler::Thompson}) {

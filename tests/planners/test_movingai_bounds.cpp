@@ -4,6 +4,7 @@
 // and every 400th of maze512 (MRMHA_SCEN_STRIDE multiplies these).
 #include <gtest/gtest.h>
 
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/planners/imha_star.h"
 #include "mrmha/engine/planners/mr_mha_star.h"
 #include "mrmha/engine/planners/weighted_astar.h"
@@ -49,17 +50,21 @@ TEST_P(Bounds, SuboptimalPlannersKeepTheirBound) {
       ASSERT_EQ(grid::validate_path(g, start, goal_id, r), std::nullopt) << planner.name() << " line " << p.line;
     };
     for (const double w : {1.5, 3.0}) {
-      WeightedAStarOptions o;
+      PlannerConfig o = PlannerConfig::defaults(PlannerKind::WeightedAStar);
       o.w = w;
       WeightedAStar wastar(g, octile, o);
       check(wastar, w);
     }
-    ImhaStar imha(g, octile, {&manhattan, &misleading}, ImhaOptions{2.0, 1.5});
+    PlannerConfig mha = PlannerConfig::defaults(PlannerKind::Imha);
+    mha.w1 = 2.0;
+    mha.w2 = 1.5;
+    ImhaStar imha(g, octile, {&manhattan, &misleading}, mha);
     check(imha, 3.0);
-    auto smha = make_smha_star(g, octile, {&manhattan, &misleading}, 2.0, 1.5);
+    mha.kind = PlannerKind::Smha;
+    auto smha = make_planner(g, HeuristicLists::single(octile, {&manhattan, &misleading}), mha);
     check(*smha, 3.0);
     // The misleading heuristic alone, too: the anchor must still pull the search out.
-    auto smha_bad = make_smha_star(g, octile, {&misleading}, 2.0, 1.5);
+    auto smha_bad = make_planner(g, HeuristicLists::single(octile, {&misleading}), mha);
     check(*smha_bad, 3.0);
     ++checked;
   }

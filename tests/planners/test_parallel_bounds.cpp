@@ -49,7 +49,7 @@ TEST_P(ParallelMovingAi, BoundsForEveryThreadCount) {
     for (const unsigned t : kThreadCounts) {
       SCOPED_TRACE(set.map + " line " + std::to_string(p.line) + " threads " + std::to_string(t));
       for (const double w : {1.0, 2.0}) {
-        WeightedAStarOptions o;
+        PlannerConfig o = PlannerConfig::defaults(w == 1.0 ? PlannerKind::AStar : PlannerKind::WeightedAStar);
         o.w = w;
         o.parallel.threads = t;
         o.parallel.mode = ParallelMode::Always;
@@ -67,7 +67,7 @@ TEST_P(ParallelMovingAi, BoundsForEveryThreadCount) {
         heuristics::MisleadingOptions mopt;
         mopt.seed = seed * 1000 + p.line;
         heuristics::MisleadingHeuristic misleading(g, g.grid(), p.goal, mopt);
-        MrMhaOptions o;
+        PlannerConfig o;
         o.w1 = 2.0;
         o.w2 = 1.5;
         o.sharing = seed == 1 ? SharingMode::Always : SharingMode::OnDemand;
@@ -119,7 +119,7 @@ TEST_P(ParallelScenes, MrMhaBoundsForEveryThreadCountAndPolicy) {
     for (const unsigned t : kThreadCounts) {
       for (const SharingMode sm : {SharingMode::Always, SharingMode::Never, SharingMode::OnDemand}) {
         for (const std::uint64_t seed : {1ULL, 7ULL}) {
-          MrMhaOptions o;
+          PlannerConfig o;
           o.w1 = seed == 1 ? 2.0 : 10.0;
           o.w2 = seed == 1 ? 2.0 : 100.0;
           o.sharing = sm;
@@ -134,7 +134,7 @@ TEST_P(ParallelScenes, MrMhaBoundsForEveryThreadCountAndPolicy) {
           ASSERT_EQ(test::check_path(graph, prob, r), std::nullopt);
         }
       }
-      WeightedAStarOptions wo;
+      PlannerConfig wo = PlannerConfig::defaults(PlannerKind::AStar);
       wo.parallel.threads = t;
       wo.parallel.mode = ParallelMode::Always;
       WeightedAStar astar(graph, *h.anchor, wo);

@@ -61,6 +61,17 @@ std::string insert_line(std::size_t n, const std::string& text) {
 
 std::string error_at(std::size_t n, const std::string& text) { return parse_error(with_line(n, text)); }
 
+/// A scene text and the exact message parsing it must give.
+struct ErrorCase {
+  std::string text;
+  std::string message;
+};
+
+/// Every case gives its message.
+void expect_errors(const std::vector<ErrorCase>& cases) {
+  for (const ErrorCase& c : cases) EXPECT_EQ(parse_error(c.text), c.message) << c.text;
+}
+
 /// kBase with lines first, first + 1, ... replaced by `texts`.
 std::string with_lines(std::size_t first, const std::vector<std::string>& texts) {
   std::vector<std::string> l = kBase;
@@ -171,18 +182,20 @@ TEST(SceneParser, AllKeysAndDefaults) {
 }
 
 TEST(SceneParser, UnknownKeys) {
-  EXPECT_EQ(error_at(2, "nmae: small"),
-            "bad.yaml:2: scene: unknown key 'nmae' (expected one of: version, name, ground, boxes, obstacles, "
-            "platforms, staircases, ladders, handrails, low_passages, goals, start)");
-  EXPECT_EQ(error_at(6, "    sise: [3, 2]"),
-            "bad.yaml:6: platform 'deck': unknown key 'sise' (expected one of: name, size, thickness, pose, legs)");
-  EXPECT_EQ(error_at(7, "    pose: {x: 7, y: 5, z: 1.0, roll: 0.1}"),
-            "bad.yaml:7: platform 'deck' pose: unknown key 'roll' (expected one of: x, y, z, yaw; only boxes and "
-            "obstacles may have roll or pitch)");
-  EXPECT_EQ(error_at(22, "  - {name: crate, size: [1, 1, 1], pose: {x: 1.5, y: 1.5, z: 0.5, w: 1}}"),
-            "bad.yaml:22: box 'crate' pose: unknown key 'w' (expected one of: x, y, z, yaw, roll, pitch)");
-  EXPECT_EQ(error_at(25, "start: {min: [0.5, 0.5], max: [3, 3], zz: 0}"),
-            "bad.yaml:25: start: unknown key 'zz' (expected one of: name, min, max, z)");
+  expect_errors({
+      {with_line(2, "nmae: small"),
+       "bad.yaml:2: scene: unknown key 'nmae' (expected one of: version, name, ground, boxes, obstacles, "
+       "platforms, staircases, ladders, handrails, low_passages, goals, start)"},
+      {with_line(6, "    sise: [3, 2]"),
+       "bad.yaml:6: platform 'deck': unknown key 'sise' (expected one of: name, size, thickness, pose, legs)"},
+      {with_line(7, "    pose: {x: 7, y: 5, z: 1.0, roll: 0.1}"),
+       "bad.yaml:7: platform 'deck' pose: unknown key 'roll' (expected one of: x, y, z, yaw; only boxes and "
+       "obstacles may have roll or pitch)"},
+      {with_line(22, "  - {name: crate, size: [1, 1, 1], pose: {x: 1.5, y: 1.5, z: 0.5, w: 1}}"),
+       "bad.yaml:22: box 'crate' pose: unknown key 'w' (expected one of: x, y, z, yaw, roll, pitch)"},
+      {with_line(25, "start: {min: [0.5, 0.5], max: [3, 3], zz: 0}"),
+       "bad.yaml:25: start: unknown key 'zz' (expected one of: name, min, max, z)"},
+  });
 }
 
 TEST(SceneParser, DuplicateKeys) {
@@ -192,86 +205,87 @@ TEST(SceneParser, DuplicateKeys) {
 }
 
 TEST(SceneParser, MissingFields) {
-  EXPECT_EQ(error_at(13, ""), "bad.yaml:9: staircase 'up': missing key 'width'");
-  EXPECT_EQ(error_at(7, ""), "bad.yaml:5: platform 'deck': missing key 'pose'");
-  EXPECT_EQ(error_at(7, "    pose: {x: 7, y: 5}"), "bad.yaml:7: platform 'deck' pose: missing key 'z'");
-  EXPECT_EQ(error_at(5, "  - thickness: 0.2"), "bad.yaml:5: platforms[0]: missing key 'name'");
-  EXPECT_EQ(error_at(1, ""), "bad.yaml:2: scene: missing key 'version' (this format: version: 1)");
-  EXPECT_EQ(error_at(3, "ground: {min: [0, 0]}"), "bad.yaml:3: ground: missing key 'max'");
+  expect_errors({
+      {with_line(13, ""), "bad.yaml:9: staircase 'up': missing key 'width'"},
+      {with_line(7, ""), "bad.yaml:5: platform 'deck': missing key 'pose'"},
+      {with_line(7, "    pose: {x: 7, y: 5}"), "bad.yaml:7: platform 'deck' pose: missing key 'z'"},
+      {with_line(5, "  - thickness: 0.2"), "bad.yaml:5: platforms[0]: missing key 'name'"},
+      {with_line(1, ""), "bad.yaml:2: scene: missing key 'version' (this format: version: 1)"},
+      {with_line(3, "ground: {min: [0, 0]}"), "bad.yaml:3: ground: missing key 'max'"},
+  });
 }
 
 TEST(SceneParser, WrongTypes) {
-  EXPECT_EQ(error_at(11, "    rise: high"), "bad.yaml:11: staircase 'up': rise must be a number, got 'high'");
-  EXPECT_EQ(error_at(11, "    rise: \"0.2\""),
-            "bad.yaml:11: staircase 'up': rise must be a number, got the quoted string '0.2'");
-  EXPECT_EQ(error_at(11, "    rise: [0.2]"), "bad.yaml:11: staircase 'up': rise must be a number, got a list");
-  EXPECT_EQ(error_at(11, "    rise:"), "bad.yaml:11: staircase 'up': rise must be a number, got an empty value");
-  EXPECT_EQ(error_at(10, "    steps: 4.5"),
-            "bad.yaml:10: staircase 'up': steps must be an integer from 1 to 1000, got '4.5'");
-  EXPECT_EQ(error_at(6, "    size: 3"),
-            "bad.yaml:6: platform 'deck': size must be a list of 2 numbers [x, y], got '3'");
-  EXPECT_EQ(error_at(6, "    size: [3]"),
-            "bad.yaml:6: platform 'deck': size must be a list of 2 numbers [x, y], got 1 number");
-  EXPECT_EQ(error_at(6, "    size: [3, two]"), "bad.yaml:6: platform 'deck': size[1] must be a number, got 'two'");
-  EXPECT_EQ(error_at(7, "    pose: [7, 5, 1]"),
-            "bad.yaml:7: platform 'deck' pose must be a map (key: value), got a list");
-  EXPECT_EQ(error_at(1, "version: 2"), "bad.yaml:1: scene: version must be 1, got '2'");
-  EXPECT_EQ(parse_error(with_lines(4, {"platforms: {name: deck}", "#", "#", "#"})),
-            "bad.yaml:4: scene: platforms must be a list (lines starting with '- '), got a map");
-  EXPECT_EQ(parse_error(with_lines(5, {"  - deck", "#", "#"})),
-            "bad.yaml:5: platforms[0] must be a map (key: value), got 'deck'");
-  EXPECT_EQ(error_at(2, "name: [a, b]"), "bad.yaml:2: scene: name must be a string, got a list");
-  EXPECT_EQ(parse_error(insert_line(14, "    handrails: yes")),
-            "bad.yaml:14: staircase 'up': handrails must be none, left, right or both, got 'yes'");
-  EXPECT_EQ(parse_error(insert_line(20, "    rails: maybe")),
-            "bad.yaml:20: ladder 'lad': rails must be true or false, got 'maybe'");
-  EXPECT_EQ(error_at(22, "  - {name: crate, shape: cylinder, size: [1, 1, 1], pose: {x: 1.5, y: 1.5, z: 0.5}}"),
-            "bad.yaml:22: box 'crate': unknown key 'shape' (expected one of: name, size, pose)");
+  expect_errors({
+      {with_line(11, "    rise: high"), "bad.yaml:11: staircase 'up': rise must be a number, got 'high'"},
+      {with_line(11, "    rise: \"0.2\""),
+       "bad.yaml:11: staircase 'up': rise must be a number, got the quoted string '0.2'"},
+      {with_line(11, "    rise: [0.2]"), "bad.yaml:11: staircase 'up': rise must be a number, got a list"},
+      {with_line(11, "    rise:"), "bad.yaml:11: staircase 'up': rise must be a number, got an empty value"},
+      {with_line(10, "    steps: 4.5"),
+       "bad.yaml:10: staircase 'up': steps must be an integer from 1 to 1000, got '4.5'"},
+      {with_line(6, "    size: 3"), "bad.yaml:6: platform 'deck': size must be a list of 2 numbers [x, y], got '3'"},
+      {with_line(6, "    size: [3]"),
+       "bad.yaml:6: platform 'deck': size must be a list of 2 numbers [x, y], got 1 number"},
+      {with_line(6, "    size: [3, two]"), "bad.yaml:6: platform 'deck': size[1] must be a number, got 'two'"},
+      {with_line(7, "    pose: [7, 5, 1]"), "bad.yaml:7: platform 'deck' pose must be a map (key: value), got a list"},
+      {with_line(1, "version: 2"), "bad.yaml:1: scene: version must be 1, got '2'"},
+      {with_lines(4, {"platforms: {name: deck}", "#", "#", "#"}),
+       "bad.yaml:4: scene: platforms must be a list (lines starting with '- '), got a map"},
+      {with_lines(5, {"  - deck", "#", "#"}), "bad.yaml:5: platforms[0] must be a map (key: value), got 'deck'"},
+      {with_line(2, "name: [a, b]"), "bad.yaml:2: scene: name must be a string, got a list"},
+      {insert_line(14, "    handrails: yes"),
+       "bad.yaml:14: staircase 'up': handrails must be none, left, right or both, got 'yes'"},
+      {insert_line(20, "    rails: maybe"), "bad.yaml:20: ladder 'lad': rails must be true or false, got 'maybe'"},
+      {with_line(22, "  - {name: crate, shape: cylinder, size: [1, 1, 1], pose: {x: 1.5, y: 1.5, z: 0.5}}"),
+       "bad.yaml:22: box 'crate': unknown key 'shape' (expected one of: name, size, pose)"},
+  });
 }
 
 TEST(SceneParser, NonFiniteAndNegativeValues) {
-  EXPECT_EQ(error_at(11, "    rise: .nan"), "bad.yaml:11: staircase 'up': rise must be finite, got nan");
-  EXPECT_EQ(error_at(11, "    rise: nan"), "bad.yaml:11: staircase 'up': rise must be finite, got nan");
-  EXPECT_EQ(error_at(12, "    run: .inf"), "bad.yaml:12: staircase 'up': run must be finite, got inf");
-  EXPECT_EQ(error_at(12, "    run: -.inf"), "bad.yaml:12: staircase 'up': run must be finite, got -inf");
-  EXPECT_EQ(error_at(12, "    run: 1e999"), "bad.yaml:12: staircase 'up': run must be finite, got inf");
-  EXPECT_EQ(error_at(13, "    width: -1"), "bad.yaml:13: staircase 'up': width must be > 0, got -1");
-  EXPECT_EQ(error_at(13, "    width: 0"), "bad.yaml:13: staircase 'up': width must be > 0, got 0");
-  EXPECT_EQ(error_at(13, "    width: 2000"),
-            "bad.yaml:13: staircase 'up': width must be at most 1000 in magnitude, got 2000");
-  EXPECT_EQ(error_at(10, "    steps: 0"),
-            "bad.yaml:10: staircase 'up': steps must be an integer from 1 to 1000, got 0");
-  EXPECT_EQ(error_at(10, "    steps: -3"),
-            "bad.yaml:10: staircase 'up': steps must be an integer from 1 to 1000, got -3");
-  EXPECT_EQ(error_at(22, "  - {name: crate, size: [1, -1, 1], pose: {x: 1.5, y: 1.5, z: 0.5}}"),
-            "bad.yaml:22: box 'crate': size[1] must be > 0, got -1");
-  EXPECT_EQ(error_at(22, "  - {name: crate, size: [1, .nan, 1], pose: {x: 1.5, y: 1.5, z: 0.5}}"),
-            "bad.yaml:22: box 'crate': size[1] must be finite, got nan");
-  EXPECT_EQ(error_at(7, "    pose: {x: .nan, y: 5, z: 1.0}"),
-            "bad.yaml:7: platform 'deck' pose: x must be finite, got nan");
-  EXPECT_EQ(error_at(14, "    pose: {x: 4.3, y: 5, yaw: .inf}"),
-            "bad.yaml:14: staircase 'up' pose: yaw must be finite, got inf");
-  EXPECT_EQ(error_at(3, "ground: {min: [0, 0], max: [10, 8], thickness: -0.1}"),
-            "bad.yaml:3: ground: thickness must be > 0, got -0.1");
-  EXPECT_EQ(error_at(3, "ground: {min: [0, 0], max: [0, 8]}"),
-            "bad.yaml:3: ground: min must be below max in x and in y, got min [0, 0] and max [0, 8]");
-  EXPECT_EQ(parse_error(insert_line(20, "    incline: -0.1")),
-            "bad.yaml:20: ladder 'lad': incline must be >= 0, got -0.1");
+  expect_errors({
+      {with_line(11, "    rise: .nan"), "bad.yaml:11: staircase 'up': rise must be finite, got nan"},
+      {with_line(11, "    rise: nan"), "bad.yaml:11: staircase 'up': rise must be finite, got nan"},
+      {with_line(12, "    run: .inf"), "bad.yaml:12: staircase 'up': run must be finite, got inf"},
+      {with_line(12, "    run: -.inf"), "bad.yaml:12: staircase 'up': run must be finite, got -inf"},
+      {with_line(12, "    run: 1e999"), "bad.yaml:12: staircase 'up': run must be finite, got inf"},
+      {with_line(13, "    width: -1"), "bad.yaml:13: staircase 'up': width must be > 0, got -1"},
+      {with_line(13, "    width: 0"), "bad.yaml:13: staircase 'up': width must be > 0, got 0"},
+      {with_line(13, "    width: 2000"),
+       "bad.yaml:13: staircase 'up': width must be at most 1000 in magnitude, got 2000"},
+      {with_line(10, "    steps: 0"), "bad.yaml:10: staircase 'up': steps must be an integer from 1 to 1000, got 0"},
+      {with_line(10, "    steps: -3"), "bad.yaml:10: staircase 'up': steps must be an integer from 1 to 1000, got -3"},
+      {with_line(22, "  - {name: crate, size: [1, -1, 1], pose: {x: 1.5, y: 1.5, z: 0.5}}"),
+       "bad.yaml:22: box 'crate': size[1] must be > 0, got -1"},
+      {with_line(22, "  - {name: crate, size: [1, .nan, 1], pose: {x: 1.5, y: 1.5, z: 0.5}}"),
+       "bad.yaml:22: box 'crate': size[1] must be finite, got nan"},
+      {with_line(7, "    pose: {x: .nan, y: 5, z: 1.0}"),
+       "bad.yaml:7: platform 'deck' pose: x must be finite, got nan"},
+      {with_line(14, "    pose: {x: 4.3, y: 5, yaw: .inf}"),
+       "bad.yaml:14: staircase 'up' pose: yaw must be finite, got inf"},
+      {with_line(3, "ground: {min: [0, 0], max: [10, 8], thickness: -0.1}"),
+       "bad.yaml:3: ground: thickness must be > 0, got -0.1"},
+      {with_line(3, "ground: {min: [0, 0], max: [0, 8]}"),
+       "bad.yaml:3: ground: min must be below max in x and in y, got min [0, 0] and max [0, 8]"},
+      {insert_line(20, "    incline: -0.1"), "bad.yaml:20: ladder 'lad': incline must be >= 0, got -0.1"},
+  });
 }
 
 TEST(SceneParser, ElementRules) {
-  EXPECT_EQ(parse_error(insert_line(14, "    tread: 0.3")),
-            "bad.yaml:9: staircase 'up': tread 0.3 must not be thicker than the rise 0.2");
-  EXPECT_EQ(parse_error(insert_line(20, "    incline: 1.2")),
-            "bad.yaml:16: ladder 'lad': incline 1.2 must be at most pi/3 (60 degrees from the vertical)");
-  EXPECT_EQ(parse_error(insert_line(20, "    rung_radius: 0.2")),
-            "bad.yaml:16: ladder 'lad': rung_radius 0.2 is too large for the spacing 0.3 (rungs would touch)");
-  EXPECT_EQ(parse_error(insert_line(7, "    legs: {size: 0.2, base: 0.9}")),
-            "bad.yaml:5: platform 'deck': legs.base 0.9 must be below the platform's underside at 0.8");
-  EXPECT_EQ(parse_error(insert_line(7, "    legs: {size: 1.5}")),
-            "bad.yaml:5: platform 'deck': legs.size 1.5 is more than half the platform's smaller side 2");
-  EXPECT_EQ(parse_error(join({"version: 1", "handrails:", "  - {name: h, from: [1, 1, 0], to: [1, 1, 0]}"})),
-            "bad.yaml:3: handrail 'h': from and to must be at least one thickness apart in x-y");
+  expect_errors({
+      {insert_line(14, "    tread: 0.3"),
+       "bad.yaml:9: staircase 'up': tread 0.3 must not be thicker than the rise 0.2"},
+      {insert_line(20, "    incline: 1.2"),
+       "bad.yaml:16: ladder 'lad': incline 1.2 must be at most pi/3 (60 degrees from the vertical)"},
+      {insert_line(20, "    rung_radius: 0.2"),
+       "bad.yaml:16: ladder 'lad': rung_radius 0.2 is too large for the spacing 0.3 (rungs would touch)"},
+      {insert_line(7, "    legs: {size: 0.2, base: 0.9}"),
+       "bad.yaml:5: platform 'deck': legs.base 0.9 must be below the platform's underside at 0.8"},
+      {insert_line(7, "    legs: {size: 1.5}"),
+       "bad.yaml:5: platform 'deck': legs.size 1.5 is more than half the platform's smaller side 2"},
+      {join({"version: 1", "handrails:", "  - {name: h, from: [1, 1, 0], to: [1, 1, 0]}"}),
+       "bad.yaml:3: handrail 'h': from and to must be at least one thickness apart in x-y"},
+  });
 }
 
 TEST(SceneParser, DuplicateNames) {

@@ -114,8 +114,10 @@ TEST(SceneRules, GoalsAndStartOnSurfaces) {
   EXPECT_EQ(parse_error(deck_and("goals:\n  - {name: g, pose: {x: 3, y: 0, z: 1.5}}")),
             "bad.yaml:6: goal 'g' at (3, 0, 1.5) is not on a free support surface (ground, box top, platform or stair "
             "tread at that height)");
+  // Under the deck (its underside 0.8 m up): no room to stand for the planners' walk field.
   EXPECT_EQ(parse_error(deck_and("goals:\n  - {name: g, pose: {x: 3, y: 0, z: 0.0}}")),
-            "<no error>");  // under the deck
+            "bad.yaml:6: goal 'g' at (3, 0, 0) has no room to stand: platform 'deck' slab is less than 1 m above it "
+            "or within 0.25 m of it above knee height 0.25 m");
   EXPECT_EQ(parse_error(deck_and("boxes:\n  - {name: b, size: [1, 1, 1], pose: {x: 0, y: 0, z: 0.5}}\n"
                                  "goals:\n  - {name: g, pose: {x: 0, y: 0, z: 0}}")),
             "bad.yaml:8: goal 'g' at (0, 0, 0) is not on a free support surface (ground, box top, platform or stair "

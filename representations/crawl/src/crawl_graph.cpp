@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/robot.h"
 
 namespace mrmha::crawl {
 
@@ -51,7 +50,7 @@ constexpr double kEps = 1e-9;
 
 }  // namespace
 
-std::size_t CrawlGraph::PackedHash::operator()(const Packed& p) const noexcept {
+std::size_t PackedCrawlPoseHash::operator()(const PackedCrawlPose& p) const noexcept {
   std::uint64_t h = 1469598103934665603ULL;
   const auto mix = [&h](std::uint64_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6U) + (h >> 2U); };
   mix(static_cast<std::uint32_t>(p.x));
@@ -61,14 +60,8 @@ std::size_t CrawlGraph::PackedHash::operator()(const Packed& p) const noexcept {
   return static_cast<std::size_t>(h);
 }
 
-CrawlGraph::CrawlGraph(const world::Scene& scene, const humanoid::Robot& robot, CrawlPosture posture,
-                       CrawlParams params)
-    : scene_(scene),
-      world_(std::make_unique<world::CollisionWorld>(scene)),
-      surfaces_(scene),
-      robot_(robot),
-      posture_(std::move(posture)),
-      params_(std::move(params)) {
+CrawlGraph::CrawlGraph(const world::World& world, const robot::Robot& robot, CrawlPosture posture, CrawlParams params)
+    : world_(world), robot_(robot), posture_(std::move(posture)), params_(std::move(params)) {
   const CrawlParams& p = params_;
   if (!(p.resolution > 0.0) || !std::isfinite(p.resolution) || p.headings < 1 || p.headings > 3600)
     throw std::invalid_argument("crawl graph: resolution must be finite and > 0, headings in 1..3600");
@@ -81,7 +74,7 @@ CrawlGraph::CrawlGraph(const world::Scene& scene, const humanoid::Robot& robot, 
     throw std::invalid_argument("crawl graph: limits must be finite, max_step > 0, max_turn and max_rise >= 0");
   if (p.sweep_samples < 1 || p.sweep_samples > 1000)
     throw std::invalid_argument("crawl graph: sweep_samples must be in 1..1000");
-  if (surfaces_.surfaces().size() > UINT16_MAX)
+  if (surfaces().surfaces().size() > UINT16_MAX)
     throw std::invalid_argument("crawl graph: more than 65535 support surfaces");
   if (p.primitives.empty()) throw std::invalid_argument("crawl graph: no primitives");
   if (posture_.contacts.empty() || !(posture_.body_min.array() < posture_.body_max.array()).all())
@@ -116,31 +109,24 @@ CrawlGraph::CrawlGraph(const world::Scene& scene, const humanoid::Robot& robot, 
 CrawlGraph::~CrawlGraph() = default;
 
 std::unique_ptr<GraphContext> CrawlGraph::make_context() const {
-  return std::make_unique<CrawlContext>(world_->make_context());
+  return std::make_unique<CrawlContext>(world_.collision().make_context());
 }
 
 world::WorldQueryContext& CrawlGraph::world_context(GraphContext& ctx) {
-  auto* c = dynamic_cast<CrawlContext*>(&ctx);
-  if (c == nullptr) throw std::invalid_argument("CrawlGraph: context not made by CrawlGraph::make_context()");
-  return *c->world;
+  return *context_cast<CrawlContext>(ctx).world;
 }
 
-CrawlPose CrawlGraph::unpack(const Packed& p) const {
+CrawlPose CrawlGraph::unpack(const PackedCrawlPose& p) const {
   CrawlPose pose;
   pose.x = p.x * params_.resolution;
   pose.y = p.y * params_.resolution;
   pose.yaw = wrap_angle(p.th * 2.0 * std::numbers::pi / params_.headings);
-  pose.z = surfaces_.surfaces().at(p.surface).height;
+  pose.z = surfaces().surfaces().at(p.surface).height;
   return pose;
 }
 
 CrawlState CrawlGraph::state(StateId s) const {
-  Packed p;
-  {
-    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-    if (!s.valid() || s.value() >= states_.size()) throw std::out_of_range("CrawlGraph::state: unknown state");
-    p = states_[s.value()];
-  }
+  const PackedCrawlPose p = packed(s);
   CrawlState st;
   st.pose = unpack(p);
   st.surface = p.surface;
@@ -167,36 +153,6 @@ std::vector<CrawlMove> CrawlGraph::moves(const std::vector<StateId>& path) const
   return out;
 }
 
-void CrawlGraph::clear_states() {
-  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
-  states_.clear();
-  index_.clear();
-}
-
-std::size_t CrawlGraph::state_count() const {
-  std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-  return states_.size();
-}
-
-std::size_t CrawlGraph::state_capacity() const { return state_count(); }
-
-bool CrawlGraph::is_valid_state(StateId s) const { return s.valid() && s.value() < state_count(); }
-
-StateId CrawlGraph::intern(const Packed& p) const {
-  {
-    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-    const auto it = index_.find(p);
-    if (it != index_.end()) return StateId{it->second};
-  }
-  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
-  const auto [it, inserted] = index_.try_emplace(p, static_cast<std::uint32_t>(states_.size()));
-  if (inserted) {
-    if (states_.size() >= UINT32_MAX - 1) throw std::length_error("CrawlGraph: too many states");
-    states_.push_back(p);
-  }
-  return StateId{it->second};
-}
-
 std::size_t CrawlGraph::candidate_count(StateId /*s*/) const { return params_.primitives.size(); }
 
 std::string CrawlGraph::representation_name(RepresentationId /*r*/) const { return "crawl"; }
@@ -207,7 +163,7 @@ std::string CrawlGraph::describe(StateId s) const {
   o.setf(std::ios::fixed);
   o.precision(3);
   o << "COM (" << st.pose.x << ", " << st.pose.y << ", " << st.pose.z << ") yaw " << st.pose.yaw << " on "
-    << surfaces_.surfaces().at(st.surface).name;
+    << surfaces().surfaces().at(st.surface).name;
   return o.str();
 }
 
@@ -216,7 +172,7 @@ std::optional<world::SupportHit> CrawlGraph::support(const CrawlPose& pose, doub
   std::optional<world::SupportHit> first;
   for (std::size_t c = 0; c < posture_.contacts.size(); ++c) {
     const Eigen::Vector3d p = posture_.contact_at(c, pose);
-    const auto hit = surfaces_.support_at(p.head<2>(), z_min, z_max);
+    const auto hit = surfaces().support_at(p.head<2>(), z_min, z_max);
     if (!hit) {
       if (why != nullptr) *why = CrawlCheck::Unsupported;
       return std::nullopt;
@@ -242,7 +198,7 @@ bool CrawlGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d&
   if (size.minCoeff() <= 0.0) return false;
   Eigen::Isometry3d pose = frame;
   pose.translate(0.5 * (lo + hi));
-  return world_->box_collides(size, pose, ctx);
+  return world_.collision().box_collides(size, pose, ctx);
 }
 
 CrawlCheck CrawlGraph::check_pose(const CrawlPose& pose, world::WorldQueryContext& ctx) const {
@@ -308,7 +264,7 @@ CrawlStartResult CrawlGraph::add_start(double x, double y, double z, double yaw)
     throw std::invalid_argument("CrawlGraph::add_start: non-finite start");
   const double res = params_.resolution;
   const double hstep = 2.0 * std::numbers::pi / params_.headings;
-  Packed p;
+  PackedCrawlPose p;
   p.x = static_cast<std::int32_t>(std::lround(x / res));
   p.y = static_cast<std::int32_t>(std::lround(y / res));
   long t = std::lround(wrap_angle(yaw) / hstep) % params_.headings;
@@ -321,7 +277,7 @@ CrawlStartResult CrawlGraph::add_start(double x, double y, double z, double yaw)
   pose.z = z;
   CrawlCheck why = CrawlCheck::Ok;
   const auto hit = support(pose, z - 0.3, z + 0.3, &why);
-  auto ctx = world_->make_context();
+  auto ctx = world_.collision().make_context();
   if (!hit) {
     r.state.pose = pose;
     const bool hits = box_hits(pose.transform(), posture_.body_min, posture_.body_max, *ctx);
@@ -345,18 +301,13 @@ CrawlStartResult CrawlGraph::add_start(double x, double y, double z, double yaw)
 }
 
 bool CrawlGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& gctx, Edge& out) const {
-  Packed from_p;
-  {
-    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-    if (!s.valid() || s.value() >= states_.size()) throw std::out_of_range("CrawlGraph: unknown state");
-    from_p = states_[s.value()];
-  }
+  const PackedCrawlPose from_p = packed(s);
   const CrawlPose from = unpack(from_p);
   const CrawlPrimitive& m = params_.primitives.at(k);
   const double c = std::cos(from.yaw);
   const double sn = std::sin(from.yaw);
   const double res = params_.resolution;
-  Packed to_p;
+  PackedCrawlPose to_p;
   to_p.x = static_cast<std::int32_t>(std::lround((from.x + c * m.dx - sn * m.dy) / res));
   to_p.y = static_cast<std::int32_t>(std::lround((from.y + sn * m.dx + c * m.dy) / res));
   int th = (from_p.th + turn_steps_[k]) % params_.headings;
@@ -376,13 +327,6 @@ bool CrawlGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& gctx
   out.to = intern(to_p);
   out.cost = move_cost(from, to);
   return true;
-}
-
-void CrawlGraph::successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const {
-  Edge e;
-  for (std::size_t k = 0; k < params_.primitives.size(); ++k) {
-    if (evaluate_candidate(s, k, ctx, e)) out.push_back(e);
-  }
 }
 
 }  // namespace mrmha::crawl

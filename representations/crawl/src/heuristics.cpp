@@ -38,7 +38,7 @@ std::string CrawlGoalTest::describe() const {
 CrawlGoalFields make_crawl_goal_fields(const CrawlGraph& graph, const CrawlGoal& goal,
                                        const CrawlFieldOptions& options) {
   const CrawlPosture& p = graph.posture();
-  footstep::WalkFieldOptions wo;
+  heuristics::WalkFieldOptions wo;
   wo.resolution = options.resolution;
   wo.headroom = options.headroom >= 0.0 ? options.headroom : p.height;
   wo.knee_height = wo.headroom;
@@ -48,7 +48,7 @@ CrawlGoalFields make_crawl_goal_fields(const CrawlGraph& graph, const CrawlGoal&
                      : std::max(0.0, 0.5 * (p.body_max.y() - p.body_min.y()) - 2.0 * options.resolution);
   CrawlGoalFields f;
   f.goal = goal;
-  f.walk = std::make_unique<footstep::WalkField>(graph.scene(), graph.surfaces(), goal.point, wo);
+  f.walk = std::make_unique<heuristics::WalkField>(graph.scene(), graph.surfaces(), goal.point, wo);
   return f;
 }
 

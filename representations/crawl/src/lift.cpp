@@ -1,36 +1,31 @@
 #include "mrmha/crawl/lift.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fcl/narrowphase/collision_object.h>
 
-#include "mrmha/humanoid/link_hits.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/link_hits.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::crawl {
 
 namespace {
 
-using humanoid::CollisionMode;
-using humanoid::CollisionQuery;
-using humanoid::CollisionReport;
-using humanoid::Configuration;
-using humanoid::Robot;
-using humanoid::RobotContext;
+using robot::CollisionMode;
+using robot::CollisionQuery;
+using robot::CollisionReport;
+using robot::Configuration;
+using robot::Robot;
+using robot::RobotContext;
 
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3f", v);
-  return buf.data();
-}
+std::string mm3(double v) { return world::fixed_text(v, 3); }
 
 }  // namespace
 
@@ -61,22 +56,9 @@ CrawlLiftResult check_crawl_configuration(const Robot& robot, const Configuratio
   body.world_exempt_links.assign(contact_links.begin(), contact_links.end());
   const CollisionReport rep = robot.check_collision(q, ctx, body);
   if (rep.collision) {
-    if (rep.pairs.empty()) {
-      r.failure = CrawlLiftFailure::SelfCollision;
-      r.message = "collision (no pair reported)";
-      return r;
-    }
-    const humanoid::CollisionPair& pair = rep.pairs.front();
-    if (pair.link_b != humanoid::kNone) {
-      r.failure = CrawlLiftFailure::SelfCollision;
-      r.message = "self-collision: link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with link " +
-                  humanoid::quoted_link_name(robot, pair.link_b);
-    } else {
-      r.failure = CrawlLiftFailure::WorldCollision;
-      const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(q, ctx);
-      r.message = "link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with " +
-                  humanoid::link_hit_names(robot, poses, pair.link_a, options.mode, *ctx.world());
-    }
+    robot::CollisionText t = robot::describe_collision(robot, q, ctx, rep, options.mode);
+    r.failure = t.self ? CrawlLiftFailure::SelfCollision : CrawlLiftFailure::WorldCollision;
+    r.message = std::move(t.message);
     return r;
   }
   // 3: the contact links alone, raised, exact.
@@ -96,13 +78,13 @@ CrawlLiftResult check_crawl_configuration(const Robot& robot, const Configuratio
       r.failure = CrawlLiftFailure::ContactCollision;
       if (crep.pairs.empty()) {
         r.message =
-            "a contact link intersects the world (checked " + num(options.contact_clearance) + " m above its surface)";
+            "a contact link intersects the world (checked " + mm3(options.contact_clearance) + " m above its surface)";
       } else {
         const std::size_t link = crep.pairs.front().link_a;
         const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(raised, ctx);
-        r.message = "contact link " + humanoid::quoted_link_name(robot, link) + " intersects " +
-                    humanoid::link_hit_names(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
-                    num(options.contact_clearance) + " m above its surface)";
+        r.message = "contact link " + robot::quoted_link_name(robot, link) + " intersects " +
+                    robot::link_hit_names(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
+                    mm3(options.contact_clearance) + " m above its surface)";
       }
       return r;
     }
@@ -111,13 +93,13 @@ CrawlLiftResult check_crawl_configuration(const Robot& robot, const Configuratio
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(contact_points.size());
   for (const Eigen::Vector3d& p : contact_points) pts.emplace_back(p.head<2>());
-  const std::vector<Eigen::Vector2d> polygon = humanoid::convex_hull(std::move(pts));
+  const std::vector<Eigen::Vector2d> polygon = robot::convex_hull(std::move(pts));
   r.com = robot.center_of_mass(q, ctx);
-  r.stability_margin = humanoid::signed_distance_to_polygon(polygon, r.com.head<2>());
+  r.stability_margin = robot::signed_distance_to_polygon(polygon, r.com.head<2>());
   if (!(r.stability_margin >= options.stability_margin)) {
     r.failure = CrawlLiftFailure::Unstable;
-    r.message = "unstable: the centre of mass projects " + num(r.stability_margin) +
-                " m from the contacts' polygon boundary (positive inside), " + num(options.stability_margin) +
+    r.message = "unstable: the centre of mass projects " + mm3(r.stability_margin) +
+                " m from the contacts' polygon boundary (positive inside), " + mm3(options.stability_margin) +
                 " m required";
   }
   return r;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -12,45 +11,42 @@
 #include <vector>
 
 #include "mrmha/crawl/lift.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::crawl {
 
 namespace {
 
-using humanoid::Configuration;
-using humanoid::Limb;
-using humanoid::Robot;
-using humanoid::RobotContext;
+using robot::Configuration;
+using robot::Limb;
+using robot::Robot;
+using robot::RobotContext;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kContactTolerance = 1e-5;  // contact vertices on the ground to this
 
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3f", v);
-  return buf.data();
-}
+std::string num(double v) { return world::fixed_text(v, 3); }
 
 /// Points of a collision shape in its link's frame: a mesh's vertices, a box's
 /// corners, a cylinder's rims and a sphere's poles and equator (64 points per circle).
-std::vector<Eigen::Vector3d> shape_points(const humanoid::CollisionShape& s) {
+std::vector<Eigen::Vector3d> shape_points(const robot::CollisionShape& s) {
   std::vector<Eigen::Vector3d> local;
   switch (s.type) {
-    case humanoid::ShapeType::Mesh:
+    case robot::ShapeType::Mesh:
       if (s.mesh) local = s.mesh->vertices;
       break;
-    case humanoid::ShapeType::Box:
+    case robot::ShapeType::Box:
       for (int i = 0; i < 8; ++i) {
         const Eigen::Vector3d h = 0.5 * s.box_size;
         local.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
       }
       break;
-    case humanoid::ShapeType::Cylinder:
-    case humanoid::ShapeType::Sphere: {
-      const bool cyl = s.type == humanoid::ShapeType::Cylinder;
+    case robot::ShapeType::Cylinder:
+    case robot::ShapeType::Sphere: {
+      const bool cyl = s.type == robot::ShapeType::Cylinder;
       for (int i = 0; i < 64; ++i) {
         const double a = 2.0 * std::numbers::pi * i / 64.0;
         const double c = s.radius * std::cos(a);
@@ -103,16 +99,16 @@ std::size_t link_of(const Robot& robot, const std::string& name, const char* opt
 
 Model resolve(const Robot& robot, const CrawlPostureOptions& o) {
   Model m{robot, {}, {}, {}, {}, {}, {}, {}, {}, {}};
-  const humanoid::RobotModel& model = robot.model();
+  const robot::RobotModel& model = robot.model();
   m.points.resize(model.links().size());
   for (std::size_t l = 0; l < model.links().size(); ++l) {
-    for (const humanoid::CollisionShape& s : model.link(l).collision) {
+    for (const robot::CollisionShape& s : model.link(l).collision) {
       const std::vector<Eigen::Vector3d> p = shape_points(s);
       m.points[l].insert(m.points[l].end(), p.begin(), p.end());
     }
   }
   for (const auto& [name, value] : o.joints) {
-    const humanoid::Joint& j = model.joint(joint_of(robot, name, "joints"));
+    const robot::Joint& j = model.joint(joint_of(robot, name, "joints"));
     if (!(value >= j.lower && value <= j.upper))
       throw std::invalid_argument("crawl posture: joint '" + name + "' value " + num(value) + " outside its limits [" +
                                   num(j.lower) + ", " + num(j.upper) + "]");
@@ -120,17 +116,17 @@ Model resolve(const Robot& robot, const CrawlPostureOptions& o) {
   }
   for (std::size_t side = 0; side < 2; ++side) {
     m.hip_dof[side] = model.joint(joint_of(robot, o.hip_pitch_joints[side], "hip_pitch_joints")).dof;
-    const humanoid::Joint& knee = model.joint(joint_of(robot, o.knee_joints[side], "knee_joints"));
+    const robot::Joint& knee = model.joint(joint_of(robot, o.knee_joints[side], "knee_joints"));
     m.knee_dof[side] = knee.dof;
     m.knee_links[side] = {std::min(knee.parent_link, knee.child_link), std::max(knee.parent_link, knee.child_link)};
     m.shoulder_link[side] = link_of(robot, o.shoulder_links[side], "shoulder_links");
-    const humanoid::LimbChain& arm = robot.description().limb(side == 0 ? Limb::LeftArm : Limb::RightArm);
+    const robot::LimbChain& arm = robot.description().limb(side == 0 ? Limb::LeftArm : Limb::RightArm);
     if (arm.joints.empty() || arm.end_effector >= robot.description().end_effectors.size() ||
-        robot.description().end_effectors[arm.end_effector].kind != humanoid::EndEffectorKind::Hand)
+        robot.description().end_effectors[arm.end_effector].kind != robot::EndEffectorKind::Hand)
       throw std::invalid_argument("crawl posture: robot '" + robot.description().name + "' has no " +
-                                  humanoid::to_string(side == 0 ? Limb::LeftArm : Limb::RightArm) +
+                                  robot::to_string(side == 0 ? Limb::LeftArm : Limb::RightArm) +
                                   " with a hand end effector");
-    const humanoid::EndEffector& ee = robot.description().end_effectors[arm.end_effector];
+    const robot::EndEffector& ee = robot.description().end_effectors[arm.end_effector];
     m.hand_ee[side] = arm.end_effector;
     m.hand_link[side] = ee.link;
     if (m.points[ee.link].empty())
@@ -200,7 +196,7 @@ struct Candidate {
 bool build(const Model& m, const CrawlPostureOptions& o, const Candidate& c, RobotContext& ctx, CrawlPosture& out,
            Failure& why) {
   const Robot& robot = m.robot;
-  const humanoid::RobotModel& model = robot.model();
+  const robot::RobotModel& model = robot.model();
   Configuration q = robot.nominal_configuration();
   q.base = Eigen::Translation3d(0.0, 0.0, 1.0) * Eigen::AngleAxisd(c.pitch, Eigen::Vector3d::UnitY());
   for (const auto& [dof, value] : m.seed) q.joints[static_cast<Eigen::Index>(dof)] = value;
@@ -237,7 +233,7 @@ bool build(const Model& m, const CrawlPostureOptions& o, const Candidate& c, Rob
       h1 = h2;
       f1 = knee_z(h1);
     }
-    const humanoid::Joint& hip = model.joint(model.dof_joint(m.hip_dof[side]));
+    const robot::Joint& hip = model.joint(model.dof_joint(m.hip_dof[side]));
     if (std::abs(f1) > kContactTolerance || h1 < hip.lower || h1 > hip.upper) {
       why = {Reason::Knees, std::string(side == 0 ? "left" : "right") + " knee stays " + num(f1) +
                                 " m off the ground after adjusting its hip pitch"};
@@ -254,17 +250,17 @@ bool build(const Model& m, const CrawlPostureOptions& o, const Candidate& c, Rob
     world_axes.col(1) = tilt * -Eigen::Vector3d::UnitZ();
     world_axes.col(2) = world_axes.col(0).cross(world_axes.col(1));
     const Eigen::Matrix3d link_rot = world_axes * m.hand_axes[side].transpose();
-    const humanoid::EndEffector& ee = robot.description().end_effectors[m.hand_ee[side]];
+    const robot::EndEffector& ee = robot.description().end_effectors[m.hand_ee[side]];
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     target.linear() = link_rot * ee.frame.linear();
     target.translation() = Eigen::Vector3d(shoulder.x() + c.forward, shoulder.y(), 0.05);
-    humanoid::IkOptions ik = o.ik;
+    robot::IkOptions ik = o.ik;
     ik.seed = o.ik.seed + side;
     double z = kInf;
     for (int it = 0; it < 8; ++it) {
-      const humanoid::IkResult res = humanoid::solve_limb_ik(robot, limb, target, q, ctx, ik);
+      const robot::IkResult res = robot::solve_limb_ik(robot, limb, target, q, ctx, ik);
       if (!res.success) {
-        why = {Reason::Ik, std::string(humanoid::to_string(limb)) + ": the hand stays " + num(res.position_error) +
+        why = {Reason::Ik, std::string(robot::to_string(limb)) + ": the hand stays " + num(res.position_error) +
                                " m and " + num(res.orientation_error) + " rad from its target"};
         return false;
       }
@@ -273,8 +269,8 @@ bool build(const Model& m, const CrawlPostureOptions& o, const Candidate& c, Rob
       target.translation().z() -= z;
     }
     if (std::abs(z) > kContactTolerance) {
-      why = {Reason::Hands, std::string(humanoid::to_string(limb)) + ": the hand's lowest point stays " + num(z) +
-                                " m off the ground"};
+      why = {Reason::Hands,
+             std::string(robot::to_string(limb)) + ": the hand's lowest point stays " + num(z) + " m off the ground"};
       return false;
     }
   }
@@ -294,8 +290,8 @@ bool build(const Model& m, const CrawlPostureOptions& o, const Candidate& c, Rob
   out.contact_links.erase(std::unique(out.contact_links.begin(), out.contact_links.end()), out.contact_links.end());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf);
   Eigen::Vector3d hi = -lo;
-  for (const humanoid::LinkCapsule& cap : robot.collision_model().capsules()) {
-    const humanoid::Capsule w = humanoid::transformed(cap.capsule, poses[cap.link]);
+  for (const robot::LinkCapsule& cap : robot.collision_model().capsules()) {
+    const robot::Capsule w = robot::transformed(cap.capsule, poses[cap.link]);
     const Eigen::Vector3d r = Eigen::Vector3d::Constant(w.radius);
     lo = lo.cwiseMin(w.a.cwiseMin(w.b) - r);
     hi = hi.cwiseMax(w.a.cwiseMax(w.b) + r);
@@ -361,8 +357,8 @@ void check_options(const CrawlPostureOptions& o) {
 
 }  // namespace
 
-humanoid::Configuration CrawlPosture::placed(const CrawlPose& pose) const {
-  humanoid::Configuration out = q;
+robot::Configuration CrawlPosture::placed(const CrawlPose& pose) const {
+  robot::Configuration out = q;
   out.base = pose.transform() * q.base;
   return out;
 }
@@ -409,7 +405,7 @@ CrawlPosture make_crawl_posture(const Robot& robot, const CrawlPostureOptions& o
           p.body_min.z() = options.box_floor;
           std::vector<Eigen::Vector2d> pts;
           for (const CrawlContact& c : p.contacts) pts.emplace_back(c.point.head<2>());
-          p.support_polygon = humanoid::convex_hull(std::move(pts));
+          p.support_polygon = robot::convex_hull(std::move(pts));
           p.base_pitch = pitch;
           p.leg_angles = Eigen::Vector2d(p.q.joints[static_cast<Eigen::Index>(m.hip_dof[0])],
                                          p.q.joints[static_cast<Eigen::Index>(m.knee_dof[0])]);

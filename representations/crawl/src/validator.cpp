@@ -1,35 +1,22 @@
 #include "mrmha/crawl/validator.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "mrmha/world/text.h"
+
 namespace mrmha::crawl {
 
 namespace {
 
 /// A number for messages: 6 decimals, trailing zeros dropped ("0.412", "0.25", "2").
-std::string num(double v) {
-  std::array<char, 64> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.6f", v);
-  std::string s = buf.data();
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
-}
-
-std::string pose_text(const CrawlPose& p) {
-  return "(" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) + ", yaw " + num(p.yaw) + ")";
-}
+std::string trimmed(double v) { return world::trimmed_text(v); }
+using world::pose_text;
 
 void add(CrawlValidationReport& rep, std::size_t index, std::string what) {
   rep.ok = false;
@@ -52,16 +39,15 @@ std::string CrawlValidationReport::summary() const {
   return out;
 }
 
-CrawlPlanValidator::CrawlPlanValidator(const world::Scene& scene, const humanoid::Robot& robot, CrawlPosture posture,
+CrawlPlanValidator::CrawlPlanValidator(world::WorldHolder world, const robot::Robot& robot, CrawlPosture posture,
                                        CrawlLimits limits, CrawlValidateOptions options)
-    : world_(std::make_unique<world::CollisionWorld>(scene)),
-      surfaces_(scene),
+    : world_(std::move(world)),
       robot_(robot),
       posture_(std::move(posture)),
       limits_(limits),
       options_(std::move(options)),
-      ctx_(robot.make_context(world_.get())),
-      wctx_(world_->make_context()) {
+      ctx_(robot.make_context(&world_.get().collision())),
+      wctx_(world_.get().collision().make_context()) {
   if (!(options_.sweep_spacing > 0.0) || !std::isfinite(options_.sweep_spacing))
     throw std::invalid_argument("crawl validator: sweep_spacing must be finite and > 0");
 }
@@ -75,7 +61,7 @@ bool CrawlPlanValidator::box_free(const CrawlPose& pose, double grow, double ext
   t.translate(pose.position());
   t.rotate(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
   t.translate(0.5 * (lo + hi));
-  return !world_->box_collides(hi - lo, t, *wctx_);
+  return !world_.get().collision().box_collides(hi - lo, t, *wctx_);
 }
 
 void CrawlPlanValidator::check_state(const CrawlState& st, std::size_t i, CrawlValidationReport& rep) const {
@@ -84,7 +70,7 @@ void CrawlPlanValidator::check_state(const CrawlState& st, std::size_t i, CrawlV
     add(rep, i, where + ": not finite");
     return;
   }
-  const std::vector<world::SupportSurface>& all = surfaces_.surfaces();
+  const std::vector<world::SupportSurface>& all = world_.get().surfaces().surfaces();
   if (st.surface >= all.size()) {
     add(rep, i,
         where + ": surface index " + std::to_string(st.surface) + " out of range (" + std::to_string(all.size()) +
@@ -93,7 +79,8 @@ void CrawlPlanValidator::check_state(const CrawlState& st, std::size_t i, CrawlV
   }
   const world::SupportSurface& surf = all[st.surface];
   if (std::abs(surf.height - st.pose.z) > options_.height_tolerance) {
-    add(rep, i, where + ": z " + num(st.pose.z) + " is not the height " + num(surf.height) + " of " + surf.name);
+    add(rep, i,
+        where + ": z " + trimmed(st.pose.z) + " is not the height " + trimmed(surf.height) + " of " + surf.name);
     return;
   }
   const double c = std::cos(st.pose.yaw);
@@ -102,14 +89,15 @@ void CrawlPlanValidator::check_state(const CrawlState& st, std::size_t i, CrawlV
     const Eigen::Vector2d p(st.pose.x + c * ct.point.x() - s * ct.point.y(),
                             st.pose.y + s * ct.point.x() + c * ct.point.y());
     if (!surf.contains(p, world::SupportSurfaces::kEdgeTolerance)) {
-      add(rep, i, where + ": contact " + ct.name + " at (" + num(p.x()) + ", " + num(p.y()) + ") is off " + surf.name);
+      add(rep, i,
+          where + ": contact " + ct.name + " at (" + trimmed(p.x()) + ", " + trimmed(p.y()) + ") is off " + surf.name);
       continue;
     }
-    const auto hit =
-        surfaces_.support_at(p, st.pose.z - options_.height_tolerance, st.pose.z + options_.height_tolerance);
+    const auto hit = world_.get().surfaces().support_at(p, st.pose.z - options_.height_tolerance,
+                                                        st.pose.z + options_.height_tolerance);
     if (!hit || hit->surface != st.surface)
       add(rep, i,
-          where + ": contact " + ct.name + " at (" + num(p.x()) + ", " + num(p.y()) + ") is not supported by " +
+          where + ": contact " + ct.name + " at (" + trimmed(p.x()) + ", " + trimmed(p.y()) + ") is not supported by " +
               surf.name + (hit ? " (" + all[hit->surface].name + " is)" : " (something stands on it)"));
   }
   if (!box_free(st.pose, 0.0, 0.0)) add(rep, i, where + ": the body box hits the world");
@@ -135,15 +123,15 @@ void CrawlPlanValidator::check_move(const CrawlState& a, const CrawlState& b, st
   const double tol = options_.tolerance;
   bool limits_ok = true;
   if (travel > limits_.max_step + tol) {
-    add(rep, i, where + ": planar travel " + num(travel) + " > max_step " + num(limits_.max_step));
+    add(rep, i, where + ": planar travel " + trimmed(travel) + " > max_step " + trimmed(limits_.max_step));
     limits_ok = false;
   }
   if (std::abs(dth) > limits_.max_turn + tol) {
-    add(rep, i, where + ": heading change " + num(dth) + " exceeds max_turn " + num(limits_.max_turn));
+    add(rep, i, where + ": heading change " + trimmed(dth) + " exceeds max_turn " + trimmed(limits_.max_turn));
     limits_ok = false;
   }
   if (std::abs(dz) > limits_.max_rise + tol) {
-    add(rep, i, where + ": height change " + num(dz) + " exceeds max_rise " + num(limits_.max_rise));
+    add(rep, i, where + ": height change " + trimmed(dz) + " exceeds max_rise " + trimmed(limits_.max_rise));
     limits_ok = false;
   }
   if (!limits_ok) return;  // no sweep for a move the controller cannot make
@@ -164,7 +152,7 @@ void CrawlPlanValidator::check_move(const CrawlState& a, const CrawlState& b, st
     p.yaw = a.pose.yaw + t * dth;
     ++rep.sweep_boxes;
     if (!box_free(p, grow, std::abs(dz))) {
-      add(rep, i, where + ": the swept volume hits the world at " + num(t) + " of the move " + pose_text(p));
+      add(rep, i, where + ": the swept volume hits the world at " + trimmed(t) + " of the move " + pose_text(p));
       return;
     }
   }
@@ -187,7 +175,7 @@ CrawlValidationReport CrawlPlanValidator::validate(const std::vector<CrawlState>
   return rep;
 }
 
-CrawlValidationReport validate_crawl_plan(const world::Scene& scene, const humanoid::Robot& robot,
+CrawlValidationReport validate_crawl_plan(const world::Scene& scene, const robot::Robot& robot,
                                           const CrawlPosture& posture, const std::vector<CrawlState>& states,
                                           const CrawlLimits& limits, const CrawlValidateOptions& options) {
   return CrawlPlanValidator(scene, robot, posture, limits, options).validate(states);

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include "mrmha/humanoid/robot.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/robot.h"
+#include "mrmha/robot/stability.h"
 
 namespace mrmha::footstep {
 
@@ -92,7 +91,7 @@ double polygon_distance(const std::vector<Eigen::Vector2d>& a, const std::vector
 
 }  // namespace
 
-std::size_t FootstepGraph::PackedHash::operator()(const Packed& p) const noexcept {
+std::size_t PackedStanceHash::operator()(const PackedStance& p) const noexcept {
   std::uint64_t h = 1469598103934665603ULL;
   const auto mix = [&h](std::uint64_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6U) + (h >> 2U); };
   mix(static_cast<std::uint32_t>(p.lx));
@@ -106,11 +105,11 @@ std::size_t FootstepGraph::PackedHash::operator()(const Packed& p) const noexcep
 
 namespace {
 
-BodyVolumes measure_volumes(const humanoid::Robot& robot) {
-  using humanoid::Limb;
-  const humanoid::RobotDescription& d = robot.description();
+BodyVolumes measure_volumes(const robot::Robot& robot) {
+  using robot::Limb;
+  const robot::RobotDescription& d = robot.description();
   auto ctx = robot.make_context();
-  const humanoid::Configuration q = robot.nominal_configuration();
+  const robot::Configuration q = robot.nominal_configuration();
   const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(q, *ctx);
   const Eigen::Isometry3d left = robot.end_effector_pose(poses, d.limb(Limb::LeftLeg).end_effector);
   const Eigen::Isometry3d right = robot.end_effector_pose(poses, d.limb(Limb::RightLeg).end_effector);
@@ -147,7 +146,7 @@ BodyVolumes measure_volumes(const humanoid::Robot& robot) {
                             0.5 * (left.translation().y() + right.translation().y()), sole_z);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
-  for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+  for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
     if (lower[c.link]) continue;
     for (const Eigen::Vector3d& p : {c.capsule.a, c.capsule.b}) {
       const Eigen::Vector3d w = poses[c.link] * p - mid;
@@ -164,32 +163,27 @@ BodyVolumes measure_volumes(const humanoid::Robot& robot) {
 
 }  // namespace
 
-FootstepGraph::FootstepGraph(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
+FootstepGraph::FootstepGraph(const world::World& world, const robot::Robot& robot, FootstepSet steps,
                              FootstepParams params)
-    : scene_(scene),
-      world_(std::make_unique<world::CollisionWorld>(scene)),
-      surfaces_(scene),
-      robot_(robot),
-      steps_(std::move(steps)),
-      params_(params),
-      volumes_(measure_volumes(robot)) {
+    : world_(world), robot_(robot), steps_(std::move(steps)), params_(params), volumes_(measure_volumes(robot)) {
   steps_.validate();
   if (!std::isfinite(params_.resolution) || params_.resolution <= 0.0 || params_.resolution > 0.2)
     throw std::invalid_argument("FootstepParams: resolution must be in (0, 0.2] m");
   if (params_.headings < 4 || params_.headings > 360 || params_.headings % 4 != 0)
     throw std::invalid_argument("FootstepParams: headings must be a multiple of 4 in [4, 360]");
-  if (surfaces_.surfaces().size() > UINT16_MAX) throw std::invalid_argument("FootstepGraph: too many support surfaces");
-  for (const auto& s : surfaces_.surfaces()) surface_heights_.push_back(s.height);
+  if (surfaces().surfaces().size() > UINT16_MAX)
+    throw std::invalid_argument("FootstepGraph: too many support surfaces");
+  for (const auto& s : surfaces().surfaces()) surface_heights_.push_back(s.height);
 }
 
 FootstepGraph::~FootstepGraph() = default;
 
 world::WorldQueryContext& FootstepGraph::world_context(GraphContext& ctx) {
-  return *static_cast<FootstepContext&>(ctx).world;
+  return *context_cast<FootstepContext>(ctx).world;
 }
 
 std::unique_ptr<GraphContext> FootstepGraph::make_context() const {
-  return std::make_unique<FootstepContext>(world_->make_context());
+  return std::make_unique<FootstepContext>(world_.collision().make_context());
 }
 
 FootPose FootstepGraph::unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const {
@@ -202,12 +196,7 @@ FootPose FootstepGraph::unpack(std::int32_t ix, std::int32_t iy, std::int16_t th
 }
 
 FootstepState FootstepGraph::state(StateId s) const {
-  Packed p;
-  {
-    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-    if (!s.valid() || s.value() >= states_.size()) throw std::out_of_range("FootstepGraph::state: unknown state");
-    p = states_[s.value()];
-  }
+  const PackedStance p = packed(s);
   FootstepState st;
   st.left = unpack(p.lx, p.ly, p.lth, p.ls);
   st.right = unpack(p.rx, p.ry, p.rth, p.rs);
@@ -216,38 +205,6 @@ FootstepState FootstepGraph::state(StateId s) const {
   st.next = p.next == 0 ? Foot::Left : Foot::Right;
   return st;
 }
-
-void FootstepGraph::clear_states() {
-  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
-  states_.clear();
-  index_.clear();
-}
-
-std::size_t FootstepGraph::state_count() const {
-  std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-  return states_.size();
-}
-
-std::size_t FootstepGraph::state_capacity() const { return state_count(); }
-
-StateId FootstepGraph::intern_shared(const Packed& p) const {
-  {
-    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-    const auto it = index_.find(p);
-    if (it != index_.end()) return StateId{it->second};
-  }
-  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
-  const auto [it, inserted] = index_.try_emplace(p, static_cast<std::uint32_t>(states_.size()));
-  if (inserted) {
-    if (states_.size() >= UINT32_MAX - 1) throw std::length_error("FootstepGraph: too many states");
-    states_.push_back(p);
-  }
-  return StateId{it->second};
-}
-
-StateId FootstepGraph::intern(const Packed& p) { return intern_shared(p); }
-
-bool FootstepGraph::is_valid_state(StateId s) const { return s.valid() && s.value() < state_count(); }
 
 std::string FootstepGraph::representation_name(RepresentationId /*r*/) const { return "bipedal"; }
 
@@ -263,7 +220,7 @@ std::string FootstepGraph::describe(StateId s) const {
 
 std::optional<world::SupportHit> FootstepGraph::support_of(const FootPose& at, double z_min, double z_max) const {
   const std::vector<Eigen::Vector2d> poly = sole_in_world(at, volumes_.sole);
-  return surfaces_.support(poly, z_min, z_max);
+  return surfaces().support(poly, z_min, z_max);
 }
 
 double FootstepGraph::step_cost(const FootPose& from, const FootPose& to) const {
@@ -301,37 +258,48 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
   for (const FootPose* f : {&a, &b}) {
     const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
     const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
-    if (box_hits(*world_, f->transform(), lo, hi, ctx)) {
+    if (box_hits(world_.collision(), f->transform(), lo, hi, ctx)) {
       why = StepCheck::LegCollision;
       return false;
     }
   }
   const Eigen::Vector2d mid = 0.5 * (a.planar() + b.planar());
   const double yaw = std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw));
-  if (box_hits(*world_, planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
+  if (box_hits(world_.collision(), planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
     why = StepCheck::BodyCollision;
     return false;
   }
   return true;
 }
 
-StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
-                                    world::WorldQueryContext& ctx) const {
-  const StepLimits& lim = steps_.limits;
+namespace {
+
+constexpr double kEps = 1e-9;
+
+/// The planar constraints of Q on a foot at `to` relative to the other foot at `stance`, for the foot on `side`
+/// (+1 left, -1 right) in the stance foot's frame: length, width, rotation, toe-in.
+StepCheck planar_limits(const StepLimits& lim, const FootPose& stance, const FootPose& to, double side) {
   const double c = std::cos(stance.yaw);
   const double s = std::sin(stance.yaw);
   const Eigen::Vector2d d = to.planar() - stance.planar();
   const double dx = c * d.x() + s * d.y();
-  const double dy_left = -s * d.x() + c * d.y();
-  const double side = moving == Foot::Left ? 1.0 : -1.0;
-  const double dy = side * dy_left;
+  const double dy = side * (-s * d.x() + c * d.y());
   const double dth = side * wrap_angle(to.yaw - stance.yaw);
-  constexpr double kEps = 1e-9;
   if (std::abs(dx) > lim.max_length + kEps) return StepCheck::TooLong;
   if (dy < lim.min_width - kEps) return StepCheck::TooNarrow;
   if (dy > lim.max_width + kEps) return StepCheck::TooWide;
   if (std::abs(dth) > lim.max_rotation + kEps) return StepCheck::TooMuchRotation;
   if (-dth > lim.max_toe_in + kEps) return StepCheck::TooMuchToeIn;
+  return StepCheck::Ok;
+}
+
+}  // namespace
+
+StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
+                                    world::WorldQueryContext& ctx) const {
+  const StepLimits& lim = steps_.limits;
+  if (const StepCheck q = planar_limits(lim, stance, to, moving == Foot::Left ? 1.0 : -1.0); q != StepCheck::Ok)
+    return q;
   if (to.z - stance.z > lim.max_step_up + kEps) return StepCheck::TooHigh;
   if (stance.z - to.z > lim.max_step_down + kEps) return StepCheck::TooLow;
   const auto hit = support_of(to, to.z - 1e-6, to.z + 1e-6);
@@ -343,6 +311,8 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
   // Swing volume: the rectangle (in the stance heading) around both soles of
   // the moving foot, from the higher surface + clearance up by the swing height.
   {
+    const double c = std::cos(stance.yaw);
+    const double s = std::sin(stance.yaw);
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = -lo;
     for (const FootPose* f : {&from, &to}) {
@@ -357,7 +327,7 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
     const double cc = volumes_.column_clearance;
     const Eigen::Vector3d blo(lo.x() + cc, lo.y() + cc, top - stance.z + cc);
     const Eigen::Vector3d bhi(hi.x() - cc, hi.y() - cc, top - stance.z + steps_.swing_height);
-    if (box_hits(*world_, planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx))
+    if (box_hits(world_.collision(), planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx))
       return StepCheck::SwingCollision;
   }
   return StepCheck::Ok;
@@ -371,17 +341,7 @@ StepCheck FootstepGraph::check_stance(const FootPose& left, const FootPose& righ
   }
   // Widths and turn as if the left foot had just stepped next to the right one.
   const StepLimits& lim = steps_.limits;
-  const double c = std::cos(right.yaw);
-  const double s = std::sin(right.yaw);
-  const Eigen::Vector2d d = left.planar() - right.planar();
-  const double dx = c * d.x() + s * d.y();
-  const double dy = -s * d.x() + c * d.y();
-  constexpr double kEps = 1e-9;
-  if (std::abs(dx) > lim.max_length + kEps) return StepCheck::TooLong;
-  if (dy < lim.min_width - kEps) return StepCheck::TooNarrow;
-  if (dy > lim.max_width + kEps) return StepCheck::TooWide;
-  if (std::abs(wrap_angle(left.yaw - right.yaw)) > lim.max_rotation + kEps) return StepCheck::TooMuchRotation;
-  if (-wrap_angle(left.yaw - right.yaw) > lim.max_toe_in + kEps) return StepCheck::TooMuchToeIn;
+  if (const StepCheck q = planar_limits(lim, right, left, 1.0); q != StepCheck::Ok) return q;
   if (std::abs(left.z - right.z) > std::max(lim.max_step_up, lim.max_step_down) + kEps) return StepCheck::TooHigh;
   if (polygon_distance(sole_in_world(left, volumes_.sole), sole_in_world(right, volumes_.sole)) < lim.foot_gap - kEps)
     return StepCheck::FeetOverlap;
@@ -401,7 +361,7 @@ StartResult FootstepGraph::add_stance(const FootPose& left_in, const FootPose& r
     if (t < 0) t += params_.headings;
     th = static_cast<std::int16_t>(t);
   };
-  Packed p;
+  PackedStance p;
   snap(left_in, p.lx, p.ly, p.lth);
   snap(right_in, p.rx, p.ry, p.rth);
   p.next = next == Foot::Left ? 0 : 1;
@@ -417,7 +377,7 @@ StartResult FootstepGraph::add_stance(const FootPose& left_in, const FootPose& r
   if (!hl || !hr) {
     // Nothing to stand on there: in collision when the robot's volumes at the
     // asked height hit the world (a start inside a crate), else unsupported.
-    auto qctx = world_->make_context();
+    auto qctx = world_.collision().make_context();
     StepCheck why = StepCheck::Ok;
     if (!volumes_clear(l, rr, *qctx, why)) {
       r.status = StartStatus::InCollision;
@@ -433,7 +393,7 @@ StartResult FootstepGraph::add_stance(const FootPose& left_in, const FootPose& r
   p.rs = static_cast<std::uint16_t>(hr->surface);
   r.state.left_surface = hl->surface;
   r.state.right_surface = hr->surface;
-  auto ctx = world_->make_context();
+  auto ctx = world_.collision().make_context();
   const StepCheck c = check_stance(l, rr, *ctx);
   if (c != StepCheck::Ok) {
     r.status = (c == StepCheck::LegCollision || c == StepCheck::BodyCollision) ? StartStatus::InCollision
@@ -461,20 +421,7 @@ StartResult FootstepGraph::add_start(double x, double y, double z, double yaw, F
 
 std::size_t FootstepGraph::candidate_count(StateId /*s*/) const { return steps_.steps.size(); }
 
-void FootstepGraph::set_expansion_recording(bool on) { record_.store(on, std::memory_order_relaxed); }
-
-std::vector<StateId> FootstepGraph::take_expanded() {
-  std::lock_guard<std::mutex> lk(expanded_mutex_);
-  std::vector<StateId> out;
-  out.swap(expanded_);
-  return out;
-}
-
 bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& gctx, Edge& out) const {
-  if (k == 0 && record_.load(std::memory_order_relaxed)) {
-    std::lock_guard<std::mutex> lk(expanded_mutex_);
-    expanded_.push_back(s);
-  }
   const FootstepState st = state(s);
   const Foot moving = st.next;
   const FootPose& stance = st.foot(other(moving));
@@ -502,7 +449,7 @@ bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& g
     if (!hit) continue;
     to.z = hit->height;
     if (check_step(stance, moving, from, to, world_context(gctx)) != StepCheck::Ok) return false;
-    Packed p;
+    PackedStance p;
     const auto put = [&](Foot f, std::int32_t x, std::int32_t y, std::int16_t h, std::size_t surf) {
       if (f == Foot::Left) {
         p.lx = x;
@@ -531,18 +478,11 @@ bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& g
     }
     put(moving, ix, iy, th, hit->surface);
     p.next = moving == Foot::Left ? 1 : 0;
-    out.to = intern_shared(p);
+    out.to = intern(p);
     out.cost = step_cost(from, to);
     return true;
   }
   return false;
-}
-
-void FootstepGraph::successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const {
-  Edge e;
-  for (std::size_t k = 0; k < steps_.steps.size(); ++k) {
-    if (evaluate_candidate(s, k, ctx, e)) out.push_back(e);
-  }
 }
 
 }  // namespace mrmha::footstep

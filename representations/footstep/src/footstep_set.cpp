@@ -7,16 +7,18 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "mrmha/engine/input_error.h"
-#include "mrmha/humanoid/robot.h"
-#include "mrmha/humanoid/yaml_reader.h"
+#include "mrmha/robot/robot.h"
+#include "mrmha/world/input_text.h"
+#include "mrmha/world/yaml_reader.h"
 
 namespace mrmha::footstep {
 
 namespace {
 
-using Reader = detail::YamlReader<InputError>;
+using Reader = world::YamlReader;
 
 /// Shortest text that reads back as exactly v.
 std::string num(double v) {
@@ -46,6 +48,20 @@ std::string problem(const FootstepSet& set) {
   if (!non_negative(set.costs.down)) return "costs.down must be >= 0";
   if (!non_negative(set.snap_window)) return "snap.window must be >= 0";
   if (!positive(set.swing_height)) return "swing.height must be > 0";
+  for (const auto& [key, v] : {std::pair{"limits.max_length", l.max_length},
+                               {"limits.min_width", l.min_width},
+                               {"limits.max_width", l.max_width},
+                               {"limits.max_step_up", l.max_step_up},
+                               {"limits.max_step_down", l.max_step_down},
+                               {"limits.foot_gap", l.foot_gap},
+                               {"snap.window", set.snap_window},
+                               {"swing.height", set.swing_height}}) {
+    if (v > kMaxStepLength) return std::string(key) + " must be at most " + num(kMaxStepLength) + " m, got " + num(v);
+  }
+  for (const auto& [key, v] :
+       {std::pair{"costs.step", set.costs.step}, {"costs.up", set.costs.up}, {"costs.down", set.costs.down}}) {
+    if (v > kMaxStepCost) return std::string(key) + " must be at most " + num(kMaxStepCost) + ", got " + num(v);
+  }
   if (set.steps.empty()) return "steps: at least one step is needed";
   for (std::size_t i = 0; i < set.steps.size(); ++i) {
     const StepPrimitive& p = set.steps[i];
@@ -63,6 +79,27 @@ std::string problem(const FootstepSet& set) {
   return "";
 }
 
+/// The node a problem() message is about: the step "steps[i] ...", the key "limits.max_width ..."
+/// (or the map it is missing from), else the file's root.
+YAML::Node problem_node(const YAML::Node& root, const YAML::Node& steps, const std::string& p) {
+  if (p.starts_with("steps[")) {
+    std::size_t i = 0;
+    const auto [end, ec] = std::from_chars(p.data() + 6, p.data() + p.size(), i);
+    if (ec == std::errc{} && i < steps.size()) return steps[i];
+    return steps;
+  }
+  if (p.starts_with("steps:")) return steps;
+  const std::size_t dot = p.find('.');
+  const std::size_t space = p.find(' ');
+  if (dot == std::string::npos || space == std::string::npos || dot > space) return root;
+  const std::string section = p.substr(0, dot);
+  const std::string key = p.substr(dot + 1, space - dot - 1);
+  const YAML::Node map = root[section];
+  if (!map || !map.IsMap()) return root;
+  const YAML::Node value = map[key];
+  return value ? value : map;
+}
+
 }  // namespace
 
 double FootstepSet::max_foot_travel() const {
@@ -77,15 +114,22 @@ void FootstepSet::validate() const {
 
 FootstepSet parse_footstep_set(const std::string& yaml, const std::string& file) {
   const Reader r(file);
-  const YAML::Node root = detail::parse_yaml<InputError>(yaml, file);
+  const YAML::Node root = world::parse_yaml(yaml, file);
   if (!root || root.IsNull()) throw InputError(file, 0, "empty footstep set file");
   r.expect_map(root, "footstep set");
   r.only_keys(root, {"name", "steps", "limits", "costs", "snap", "swing"}, "footstep set");
   FootstepSet set;
   set.file = file;
   set.name = root["name"] ? r.scalar(root["name"], "name") : std::string("footsteps");
+  if (const auto bad = world::name_problem(set.name)) {
+    r.fail(root["name"], "name '" + world::printable(set.name) + "' " + *bad);
+  }
   const YAML::Node steps = r.required(root, "steps", "footstep set");
   if (!steps.IsSequence()) r.fail(steps, "steps must be a list of [dx, dy, dtheta]");
+  if (steps.size() > kMaxFootstepSteps) {
+    r.fail(steps, "steps: " + std::to_string(steps.size()) + " steps, at most " + std::to_string(kMaxFootstepSteps) +
+                      " (each is tried at every expansion)");
+  }
   for (const YAML::Node& st : steps) {
     const Eigen::Vector3d v = r.vec3(st, "step [dx, dy, dtheta]");
     set.steps.push_back(StepPrimitive{v.x(), v.y(), v.z()});
@@ -126,20 +170,12 @@ FootstepSet parse_footstep_set(const std::string& yaml, const std::string& file)
     if (s["height"]) set.swing_height = r.number(s["height"], "swing.height");
   }
   const std::string p = problem(set);
-  if (!p.empty()) {
-    // Point at the step that is wrong when it is one, else at the file's root.
-    const std::size_t open = p.find("steps[");
-    if (open == 0) {
-      const std::size_t i = std::stoul(p.substr(6));
-      if (i < steps.size()) r.fail(steps[i], p);
-    }
-    r.fail(root, p);
-  }
+  if (!p.empty()) r.fail(problem_node(root, steps, p), p);
   return set;
 }
 
 FootstepSet load_footstep_set(const std::filesystem::path& file) {
-  return parse_footstep_set(detail::read_text_file<InputError>(file, "footstep set"), file.string());
+  return parse_footstep_set(world::read_input_file(file, "footstep set", {}, kMaxFootstepFileBytes), file.string());
 }
 
 std::string to_yaml(const FootstepSet& set) {
@@ -167,11 +203,11 @@ std::string to_yaml(const FootstepSet& set) {
   return o.str();
 }
 
-FootstepSet default_footstep_set(const humanoid::Robot& robot) {
-  using humanoid::Limb;
-  const humanoid::RobotDescription& d = robot.description();
+FootstepSet default_footstep_set(const robot::Robot& robot) {
+  using robot::Limb;
+  const robot::RobotDescription& d = robot.description();
   auto ctx = robot.make_context();
-  const humanoid::Configuration q = robot.nominal_configuration();
+  const robot::Configuration q = robot.nominal_configuration();
   const auto& poses = robot.forward_kinematics(q, *ctx);
   const Eigen::Isometry3d left = robot.end_effector_pose(poses, d.limb(Limb::LeftLeg).end_effector);
   const Eigen::Isometry3d right = robot.end_effector_pose(poses, d.limb(Limb::RightLeg).end_effector);

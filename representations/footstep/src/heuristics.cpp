@@ -12,21 +12,21 @@ GoalFields make_goal_fields(const FootstepGraph& graph, const Eigen::Vector3d& g
   GoalFields f;
   f.goal = goal;
   f.goal_radius = goal_radius;
-  AnchorFieldOptions ao = options.anchor;
+  heuristics::AnchorFieldOptions ao = options.anchor;
   ao.max_hop = std::max(set.max_foot_travel(), goal_radius);
   ao.max_rise = set.limits.max_step_up + set.limits.max_step_down;
-  f.anchor = std::make_unique<AnchorField>(graph.scene(), graph.surfaces(), goal, ao);
+  f.anchor = std::make_unique<heuristics::AnchorField>(graph.scene(), graph.surfaces(), goal, ao);
   if (set.costs.step < f.anchor->quantization()) {
     throw std::invalid_argument("footstep set '" + set.name + "': costs.step " + std::to_string(set.costs.step) +
                                 " is below the anchor field's quantisation " +
                                 std::to_string(f.anchor->quantization()) +
                                 " (sqrt(3) x its resolution): the anchor heuristic would not be consistent");
   }
-  WalkFieldOptions wo = options.walk;
+  heuristics::WalkFieldOptions wo = options.walk;
   wo.max_rise = std::min(wo.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
-  f.walk = std::make_unique<WalkField>(graph.scene(), graph.surfaces(), goal, wo);
-  f.stairs = std::make_unique<StairInflation>(graph.scene(), options.stair_gain);
-  f.ladder = std::make_unique<LadderPlatformInflation>(graph.scene(), options.ladder_gain);
+  f.walk = std::make_unique<heuristics::WalkField>(graph.scene(), graph.surfaces(), goal, wo);
+  f.stairs = std::make_unique<heuristics::StairInflation>(graph.scene(), options.stair_gain);
+  f.ladder = std::make_unique<heuristics::LadderPlatformInflation>(graph.scene(), options.ladder_gain);
   return f;
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,29 +12,27 @@
 
 #include <fcl/narrowphase/collision_object.h>
 
-#include "mrmha/humanoid/link_hits.h"
-#include "mrmha/humanoid/stability.h"
+#include "mrmha/robot/lift_attempt.h"
+#include "mrmha/robot/link_hits.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::footstep {
 
 namespace {
 
-using humanoid::CollisionMode;
-using humanoid::CollisionQuery;
-using humanoid::CollisionReport;
-using humanoid::Configuration;
-using humanoid::Limb;
-using humanoid::Robot;
-using humanoid::RobotContext;
+using robot::CollisionMode;
+using robot::CollisionQuery;
+using robot::CollisionReport;
+using robot::Configuration;
+using robot::Limb;
+using robot::Robot;
+using robot::RobotContext;
 
 /// "%.3f" of a value.
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3f", v);
-  return buf.data();
-}
+std::string mm3(double v) { return world::fixed_text(v, 3); }
 
 bool finite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
 
@@ -43,13 +40,6 @@ bool finite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
 double heading(const Eigen::Isometry3d& t) { return std::atan2(t.linear()(1, 0), t.linear()(0, 0)); }
 
 /// Circular mean of two angles; the first when they are opposite.
-double mean_heading(double a, double b) {
-  const double s = std::sin(a) + std::sin(b);
-  const double c = std::cos(a) + std::cos(b);
-  if (s * s + c * c < 1e-18) return wrap_angle(a);
-  return std::atan2(s, c);
-}
-
 /// Area centroid of a convex polygon; the vertex mean when it has no area.
 Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& poly) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -73,8 +63,8 @@ Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& poly) {
 /// A leg's data from the description, checked.
 struct Leg {
   Limb limb = Limb::LeftLeg;
-  std::size_t ee = humanoid::kNone;    // end effector index
-  std::size_t link = humanoid::kNone;  // foot link
+  std::size_t ee = robot::kNone;    // end effector index
+  std::size_t link = robot::kNone;  // foot link
   // Reach pre-check. The first joint's origin (the hip) is fixed in the base
   // frame (torso joints nominal), the last one's (the ankle) in the sole
   // frame, so a sole target puts the ankle at a known point; the distance
@@ -86,12 +76,12 @@ struct Leg {
 };
 
 Leg leg_of(const Robot& robot, Limb limb) {
-  const humanoid::RobotDescription& d = robot.description();
-  const humanoid::LimbChain& chain = d.limb(limb);
+  const robot::RobotDescription& d = robot.description();
+  const robot::LimbChain& chain = d.limb(limb);
   if (chain.joints.empty() || chain.end_effector >= d.end_effectors.size() ||
-      d.end_effectors[chain.end_effector].kind != humanoid::EndEffectorKind::Foot ||
+      d.end_effectors[chain.end_effector].kind != robot::EndEffectorKind::Foot ||
       d.end_effectors[chain.end_effector].contact_polygon.empty())
-    throw std::invalid_argument(std::string("lift: robot '") + d.name + "' has no " + humanoid::to_string(limb) +
+    throw std::invalid_argument(std::string("lift: robot '") + d.name + "' has no " + robot::to_string(limb) +
                                 " with a foot end effector");
   Leg leg;
   leg.limb = limb;
@@ -120,7 +110,7 @@ NominalFrame nominal_frame(const Robot& robot, Leg& left, Leg& right, RobotConte
     std::vector<Eigen::Vector3d> points;
     bool prismatic = false;
     for (const std::size_t j : robot.description().limb(leg->limb).joints) {
-      prismatic = prismatic || joints[j].type == humanoid::JointType::Prismatic;
+      prismatic = prismatic || joints[j].type == robot::JointType::Prismatic;
       points.push_back(poses[joints[j].child_link].translation());
     }
     leg->hip = base_inv * points.front();
@@ -160,22 +150,9 @@ void check_collisions(const Robot& robot, const Problem& p, RobotContext& ctx, c
   body.world_exempt_links = p.support_links;
   const CollisionReport rep = robot.check_collision(r.q, ctx, body);
   if (rep.collision) {
-    if (rep.pairs.empty()) {  // check_collision reports the first pair; never expected
-      r.failure = LiftFailure::SelfCollision;
-      r.message = "collision (no pair reported)";
-      return;
-    }
-    const humanoid::CollisionPair& pair = rep.pairs.front();
-    if (pair.link_b != humanoid::kNone) {
-      r.failure = LiftFailure::SelfCollision;
-      r.message = "self-collision: link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with link " +
-                  humanoid::quoted_link_name(robot, pair.link_b);
-    } else {
-      r.failure = LiftFailure::WorldCollision;
-      const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
-      r.message = "link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with " +
-                  humanoid::link_hit_names(robot, poses, pair.link_a, options.mode, *ctx.world());
-    }
+    robot::CollisionText t = robot::describe_collision(robot, r.q, ctx, rep, options.mode);
+    r.failure = t.self ? LiftFailure::SelfCollision : LiftFailure::WorldCollision;
+    r.message = std::move(t.message);
     return;
   }
   const world::CollisionWorld* world = ctx.world();
@@ -186,7 +163,7 @@ void check_collisions(const Robot& robot, const Problem& p, RobotContext& ctx, c
   // need not be asked (they cost 0.1 ms against a surface 2 mm below).
   Configuration raised = r.q;
   raised.base.translation().z() += options.sole_clearance;
-  const humanoid::RobotCollisionModel& cm = robot.collision_model();
+  const robot::RobotCollisionModel& cm = robot.collision_model();
   const std::vector<Eigen::Isometry3d>& raised_poses = robot.forward_kinematics(raised, ctx);
   const auto wctx = world->make_context();
   bool boxes_free = true;
@@ -213,37 +190,33 @@ void check_collisions(const Robot& robot, const Problem& p, RobotContext& ctx, c
   if (frep.collision) {
     r.failure = LiftFailure::WorldCollision;
     if (frep.pairs.empty()) {
-      r.message = "a foot intersects the world (checked " + num(options.sole_clearance) + " m above its sole)";
+      r.message = "a foot intersects the world (checked " + mm3(options.sole_clearance) + " m above its sole)";
       return;
     }
     const std::size_t link = frep.pairs.front().link_a;
     const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(raised, ctx);
-    r.message = "foot link " + humanoid::quoted_link_name(robot, link) + " intersects " +
-                humanoid::link_hit_names(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
-                num(options.sole_clearance) + " m above its sole)";
+    r.message = "foot link " + robot::quoted_link_name(robot, link) + " intersects " +
+                robot::link_hit_names(robot, poses, link, CollisionMode::Exact, *world) + " (checked " +
+                mm3(options.sole_clearance) + " m above its sole)";
   }
 }
 
-/// How far an attempt got: the better of two failed attempts is kept.
-int progress(LiftFailure f) {
-  switch (f) {
-    case LiftFailure::None: return 4;
+/// How far an attempt got (collision > unstable > IK), for keeping the better of two failed attempts.
+robot::AttemptRank rank(const LiftResult& r) {
+  int stage = 0;
+  switch (r.failure) {
+    case LiftFailure::None: stage = 4; break;
     case LiftFailure::SelfCollision:
-    case LiftFailure::WorldCollision: return 3;
-    case LiftFailure::Unstable: return 2;
-    case LiftFailure::Ik: return 1;
+    case LiftFailure::WorldCollision: stage = 3; break;
+    case LiftFailure::Unstable: stage = 2; break;
+    case LiftFailure::Ik: stage = 1; break;
   }
-  return 0;
+  return {stage, r.failure == LiftFailure::Ik, r.foot_position_error, r.failure == LiftFailure::Unstable,
+          r.stability_margin};
 }
 
-bool better(const LiftResult& a, const LiftResult& b) {
-  const int pa = progress(a.failure);
-  const int pb = progress(b.failure);
-  if (pa != pb) return pa > pb;
-  if (a.failure == LiftFailure::Ik) return a.foot_position_error < b.foot_position_error;
-  if (a.failure == LiftFailure::Unstable) return a.stability_margin > b.stability_margin;
-  return false;  // the same progress: keep the earlier (higher pelvis)
-}
+/// The same progress: keep the earlier (higher pelvis).
+bool better(const LiftResult& a, const LiftResult& b) { return robot::better_attempt(rank(a), rank(b)); }
 
 /// One pelvis height and COM target: IK, COM placement, collisions.
 LiftResult attempt(const Robot& robot, const Problem& p, const NominalFrame& nominal, double height,
@@ -252,7 +225,7 @@ LiftResult attempt(const Robot& robot, const Problem& p, const NominalFrame& nom
   r.pelvis_height = height;
   r.q = nominal.q;
   const Eigen::Rotation2Dd yaw(p.yaw);
-  const std::string where = " (pelvis " + num(height) + " m above the lower sole)";
+  const std::string where = " (pelvis " + mm3(height) + " m above the lower sole)";
   Eigen::Vector2d xy = target - (yaw * nominal.com_offset);
   for (int it = 0;; ++it) {
     r.pelvis_iterations = it;
@@ -264,29 +237,28 @@ LiftResult attempt(const Robot& robot, const Problem& p, const NominalFrame& nom
       if (distance > leg.leg.reach) {
         r.failure = LiftFailure::Ik;
         r.foot_position_error = std::max(r.foot_position_error, distance - leg.leg.reach);
-        r.message = std::string(humanoid::to_string(leg.leg.limb)) + " IK: the sole target puts the ankle " +
-                    num(distance) + " m from the hip, beyond the leg's reach of " + num(leg.leg.reach) + " m" + where;
+        r.message = std::string(robot::to_string(leg.leg.limb)) + " IK: the sole target puts the ankle " +
+                    mm3(distance) + " m from the hip, beyond the leg's reach of " + mm3(leg.leg.reach) + " m" + where;
         return r;
       }
-      humanoid::IkOptions ik = options.ik;
+      robot::IkOptions ik = options.ik;
       ik.seed = options.ik.seed + static_cast<std::uint64_t>(leg.leg.limb);
-      const humanoid::IkResult res = humanoid::solve_limb_ik(robot, leg.leg.limb, leg.pose, r.q, ctx, ik);
+      const robot::IkResult res = robot::solve_limb_ik(robot, leg.leg.limb, leg.pose, r.q, ctx, ik);
       r.foot_position_error = std::max(r.foot_position_error, res.position_error);
       if (!res.success) {
         r.failure = LiftFailure::Ik;
-        r.message = std::string(humanoid::to_string(leg.leg.limb)) + " IK: the sole stays " + num(res.position_error) +
-                    " m and " + num(res.orientation_error) + " rad from its target" + where;
+        r.message = std::string(robot::to_string(leg.leg.limb)) + " IK: the sole stays " + mm3(res.position_error) +
+                    " m and " + mm3(res.orientation_error) + " rad from its target" + where;
         return r;
       }
     }
-    const humanoid::StabilityReport st =
-        humanoid::static_stability(robot, r.q, p.contacts, options.stability_margin, ctx);
+    const robot::StabilityReport st = robot::static_stability(robot, r.q, p.contacts, options.stability_margin, ctx);
     r.stability_margin = st.margin;
     if (st.stable) break;
     if (it >= options.max_pelvis_iterations) {
       r.failure = LiftFailure::Unstable;
-      r.message = "unstable: the centre of mass projects " + num(st.margin) +
-                  " m from the support polygon's boundary (positive inside), " + num(options.stability_margin) +
+      r.message = "unstable: the centre of mass projects " + mm3(st.margin) +
+                  " m from the support polygon's boundary (positive inside), " + mm3(options.stability_margin) +
                   " m required, after " + std::to_string(it) + " pelvis re-placements" + where;
       return r;
     }
@@ -312,7 +284,7 @@ void check_options(const LiftOptions& o) {
 /// signed distance is concave along a line: bisection.
 double room(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& from, const Eigen::Vector2d& u,
             double margin) {
-  auto inside = [&](double t) { return humanoid::signed_distance_to_polygon(polygon, from + t * u) >= margin; };
+  auto inside = [&](double t) { return robot::signed_distance_to_polygon(polygon, from + t * u) >= margin; };
   if (!inside(0.0)) return 0.0;
   double lo = 0.0;
   double hi = 0.1;
@@ -398,8 +370,8 @@ LiftResult lift_stance(const Robot& robot, const FootPose& left, const FootPose&
   std::vector<Eigen::Vector2d> pts = sole_in_world(left, robot.description().end_effectors[l.ee].contact_polygon);
   const std::vector<Eigen::Vector2d> rs = sole_in_world(right, robot.description().end_effectors[r.ee].contact_polygon);
   pts.insert(pts.end(), rs.begin(), rs.end());
-  p.polygon = humanoid::convex_hull(std::move(pts));
-  p.yaw = mean_heading(left.yaw, right.yaw);
+  p.polygon = robot::convex_hull(std::move(pts));
+  p.yaw = world::mean_heading(left.yaw, right.yaw);
   p.lower_z = std::min(left.z, right.z);
   return solve(robot, p, nominal, ctx, options);
 }
@@ -423,9 +395,8 @@ LiftResult lift_single_support(const Robot& robot, Foot stance, const FootPose& 
   p.legs[1].pose = left_stance ? swing_foot_pose : stance_pose.transform();
   p.contacts = {st.ee};
   p.support_links = {st.link};
-  p.polygon =
-      humanoid::convex_hull(sole_in_world(stance_pose, robot.description().end_effectors[st.ee].contact_polygon));
-  p.yaw = mean_heading(stance_pose.yaw, heading(swing_foot_pose));
+  p.polygon = robot::convex_hull(sole_in_world(stance_pose, robot.description().end_effectors[st.ee].contact_polygon));
+  p.yaw = world::mean_heading(stance_pose.yaw, heading(swing_foot_pose));
   p.lower_z = std::min(stance_pose.z, swing_foot_pose.translation().z());
   return solve(robot, p, nominal, ctx, options);
 }

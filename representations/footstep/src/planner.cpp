@@ -3,21 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
-#include "mrmha/engine/planners/weighted_astar.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/engine/termination.h"
 
 namespace mrmha::footstep {
-
-const char* to_string(PlannerKind k) noexcept { return k == PlannerKind::WeightedAStar ? "wastar" : "mrmha"; }
-
-PlannerKind parse_planner_kind(const std::string& s) {
-  if (s == "wastar") return PlannerKind::WeightedAStar;
-  if (s == "mrmha") return PlannerKind::MrMha;
-  throw std::invalid_argument("unknown planner '" + s + "' (expected wastar or mrmha)");
-}
 
 const char* to_string(PlanStatus s) noexcept {
   switch (s) {
@@ -32,9 +24,11 @@ const char* to_string(PlanStatus s) noexcept {
   return "?";
 }
 
-FootstepPlanner::FootstepPlanner(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
+FootstepPlanner::FootstepPlanner(world::WorldHolder world, const robot::Robot& robot, FootstepSet steps,
                                  FootstepParams params, FieldOptions fields)
-    : graph_(std::make_unique<FootstepGraph>(scene, robot, std::move(steps), params)), field_options_(fields) {}
+    : world_(std::move(world)),
+      graph_(std::make_unique<FootstepGraph>(world_.get(), robot, std::move(steps), params)),
+      field_options_(fields) {}
 
 const world::Goal& find_goal(const world::Scene& scene, const std::string& name) {
   const world::Goal* g = scene.find_goal(name);
@@ -47,13 +41,7 @@ const world::Goal& find_goal(const world::Scene& scene, const std::string& name)
   return *g;
 }
 
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 const GoalFields& FootstepPlanner::fields(const std::string& goal) {
   const auto it = fields_.find(goal);
@@ -66,27 +54,6 @@ const GoalFields& FootstepPlanner::fields(const std::string& goal) {
 
 bool FootstepPlanner::at_goal(const FootstepState& st, const world::Goal& goal) const {
   return stance_at_goal(st, goal);
-}
-
-SearchResult run_search(const Graph& graph, const HeuristicLists& lists, const SearchSettings& s,
-                        const Problem& problem, const Termination& termination, std::string& name) {
-  if (s.planner == PlannerKind::WeightedAStar) {
-    WeightedAStarOptions o;
-    o.w = s.w;
-    o.parallel.threads = static_cast<unsigned>(s.threads);
-    WeightedAStar p(graph, *lists.anchor, o);
-    name = "wastar";
-    return p.solve(problem, termination);
-  }
-  MrMhaOptions o;
-  o.w1 = s.w1;
-  o.w2 = s.w2;
-  o.sharing = s.sharing;
-  o.scheduler = s.scheduler;
-  o.parallel.threads = static_cast<unsigned>(s.threads);
-  MrMhaStar p(graph, lists, o);
-  name = std::string("mrmha (sharing ") + std::string(mrmha::to_string(s.sharing)) + ")";
-  return p.solve(problem, termination);
 }
 
 PlanStatus plan_status(SearchStatus s) noexcept {
@@ -115,8 +82,7 @@ bool stance_at_goal(const FootstepState& st, const world::Goal& goal) {
 PlanReport FootstepPlanner::plan(const PlanRequest& req) {
   PlanReport rep;
   const world::Goal& goal = find_goal(graph_->scene(), req.goal);
-  if (!(req.w >= 1.0) || !(req.w1 >= 1.0) || !(req.w2 >= 1.0)) throw std::invalid_argument("weights must be >= 1");
-  if (req.threads < 1) throw std::invalid_argument("threads must be >= 1");
+  req.search.validate();  // THE check of the configuration (make_planner repeats it), before any work
   const auto tf = std::chrono::steady_clock::now();
   const bool cached = fields_.count(req.goal) != 0;
   const GoalFields& f = fields(req.goal);
@@ -155,21 +121,20 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
   term.with_expansion_budget(req.max_expansions);
   term.with_timeout(std::chrono::duration<double>(req.time_limit));
 
-  graph_->set_expansion_recording(req.record_expansions);
-  (void)graph_->take_expanded();
-  const auto t0 = std::chrono::steady_clock::now();
   std::vector<const Heuristic*> list;
   for (const auto& h : inad) list.push_back(h.get());
-  const SearchSettings settings{req.planner, req.sharing, req.scheduler, req.w, req.w1, req.w2, req.threads};
-  rep.search = run_search(*graph_, HeuristicLists::single(anchor, list), settings, problem, term, rep.planner);
+  const std::unique_ptr<Planner> planner = make_planner(*graph_, HeuristicLists::single(anchor, list), req.search);
+  rep.planner = planner->name();
+  // For drawings: the foot that moved into each expanded state (called under the parallel engine's lock).
+  CallbackObserver recorder;
+  recorder.expand = [this, &rep](StateId s, std::size_t /*queue*/) {
+    const FootstepState st = graph_->state(s);
+    rep.expanded_feet.push_back(st.foot(other(st.next)));
+  };
+  if (req.record_expansions) planner->set_observer(&recorder);
+  const auto t0 = std::chrono::steady_clock::now();
+  rep.search = planner->solve(problem, term);
   rep.plan_seconds = seconds_since(t0);
-  graph_->set_expansion_recording(false);
-  if (req.record_expansions) {
-    for (const StateId s : graph_->take_expanded()) {
-      const FootstepState st = graph_->state(s);
-      rep.expanded_feet.push_back(st.foot(other(st.next)));
-    }
-  }
   rep.bound = rep.search.bound;
   rep.status = plan_status(rep.search.status);
   if (rep.status != PlanStatus::Solved) {

@@ -1,37 +1,23 @@
 #include "mrmha/footstep/validator.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "mrmha/humanoid/robot_description.h"
+#include "mrmha/robot/robot_description.h"
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::footstep {
 
 namespace {
 
 /// A number for messages: fixed with 6 decimals, trailing zeros dropped ("0.081", "0.14", "2").
-std::string num(double v) {
-  std::array<char, 64> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.6f", v);
-  std::string s = buf.data();
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
-}
-
-std::string pose_text(const FootPose& p) {
-  return "(" + num(p.x) + ", " + num(p.y) + ", " + num(p.z) + ", yaw " + num(p.yaw) + ")";
-}
+std::string trimmed(double v) { return world::trimmed_text(v); }
+using world::pose_text;
 
 /// "step 7 (right foot)" / "start stance (left foot)".
 std::string where(std::size_t step, Foot f) {
@@ -55,13 +41,6 @@ double point_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const E
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
-}
-
-double mean_heading(double a, double b) {
-  const double s = std::sin(a) + std::sin(b);
-  const double c = std::cos(a) + std::cos(b);
-  if (s * s + c * c < 1e-18) return wrap_angle(a);
-  return std::atan2(s, c);
 }
 
 }  // namespace
@@ -94,22 +73,18 @@ double convex_polygon_distance(const std::vector<Eigen::Vector2d>& a, const std:
   return best;
 }
 
-PlanValidator::PlanValidator(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
+PlanValidator::PlanValidator(world::WorldHolder world, const robot::Robot& robot, FootstepSet steps,
                              ValidateOptions options)
-    : world_(std::make_unique<world::CollisionWorld>(scene)),
-      surfaces_(scene),
-      robot_(robot),
-      steps_(std::move(steps)),
-      options_(std::move(options)) {
+    : world_(std::move(world)), robot_(robot), steps_(std::move(steps)), options_(std::move(options)) {
   steps_.validate();
   if (!(options_.tolerance >= 0.0) || !(options_.height_tolerance >= 0.0) || !std::isfinite(options_.tolerance) ||
       !std::isfinite(options_.height_tolerance))
     throw std::invalid_argument("ValidateOptions: tolerance and height_tolerance must be finite and >= 0");
-  sole_left_ = robot_.description().end_effector(humanoid::Limb::LeftLeg).contact_polygon;
-  sole_right_ = robot_.description().end_effector(humanoid::Limb::RightLeg).contact_polygon;
+  sole_left_ = robot_.description().end_effector(robot::Limb::LeftLeg).contact_polygon;
+  sole_right_ = robot_.description().end_effector(robot::Limb::RightLeg).contact_polygon;
   if (sole_left_.size() < 3 || sole_right_.size() < 3)
     throw std::invalid_argument("PlanValidator: the robot's feet have no sole polygons");
-  ctx_ = robot_.make_context(world_.get());
+  ctx_ = robot_.make_context(&world_.get().collision());
 }
 
 PlanValidator::~PlanValidator() = default;
@@ -118,7 +93,7 @@ void PlanValidator::check_support(const FootstepState& st, Foot f, std::size_t s
   const FootPose& p = st.foot(f);
   const std::size_t idx = f == Foot::Left ? st.left_surface : st.right_surface;
   const std::vector<Eigen::Vector2d> sole = sole_in_world(p, f == Foot::Left ? sole_left_ : sole_right_);
-  const auto& all = surfaces_.surfaces();
+  const auto& all = surfaces().surfaces();
   const double ht = options_.height_tolerance;
   if (idx >= all.size()) {
     add(rep, step,
@@ -128,7 +103,8 @@ void PlanValidator::check_support(const FootstepState& st, Foot f, std::size_t s
     const world::SupportSurface& s = all[idx];
     if (std::abs(s.height - p.z) > ht)
       add(rep, step,
-          where(step, f) + ": z " + num(p.z) + " is not the height " + num(s.height) + " of its surface " + s.name);
+          where(step, f) + ": z " + trimmed(p.z) + " is not the height " + trimmed(s.height) + " of its surface " +
+              s.name);
     std::size_t outside = 0;
     double worst = 0.0;
     for (const Eigen::Vector2d& v : sole) {
@@ -143,12 +119,12 @@ void PlanValidator::check_support(const FootstepState& st, Foot f, std::size_t s
     if (outside > 0)
       add(rep, step,
           where(step, f) + ": sole at " + pose_text(p) + " not fully on " + s.name + ": " + std::to_string(outside) +
-              " of " + std::to_string(sole.size()) + " corners outside, up to " + num(worst) + " m");
+              " of " + std::to_string(sole.size()) + " corners outside, up to " + trimmed(worst) + " m");
   }
-  const auto hit = surfaces_.support(sole, p.z - ht, p.z + ht);
+  const auto hit = surfaces().support(sole, p.z - ht, p.z + ht);
   if (!hit) {
     add(rep, step,
-        where(step, f) + ": unsupported: no horizontal surface at z " + num(p.z) + " holds the whole sole at " +
+        where(step, f) + ": unsupported: no horizontal surface at z " + trimmed(p.z) + " holds the whole sole at " +
             pose_text(p));
   } else if (hit->surface != idx && idx < all.size()) {
     add(rep, step,
@@ -169,26 +145,27 @@ void PlanValidator::check_relative(const FootPose& stance, Foot moving, const Fo
   const double dth = wrap_angle(to.yaw - stance.yaw);
   const std::string w = where(step, moving);
   if (std::abs(dx) > lim.max_length + eps)
-    add(rep, step, w + ": |dx| " + num(std::abs(dx)) + " > max_length " + num(lim.max_length));
-  if (dy < lim.min_width - eps) add(rep, step, w + ": dy " + num(dy) + " < min_width " + num(lim.min_width));
-  if (dy > lim.max_width + eps) add(rep, step, w + ": dy " + num(dy) + " > max_width " + num(lim.max_width));
+    add(rep, step, w + ": |dx| " + trimmed(std::abs(dx)) + " > max_length " + trimmed(lim.max_length));
+  if (dy < lim.min_width - eps) add(rep, step, w + ": dy " + trimmed(dy) + " < min_width " + trimmed(lim.min_width));
+  if (dy > lim.max_width + eps) add(rep, step, w + ": dy " + trimmed(dy) + " > max_width " + trimmed(lim.max_width));
   if (std::abs(dth) > lim.max_rotation + eps)
-    add(rep, step, w + ": |dtheta| " + num(std::abs(dth)) + " > max_rotation " + num(lim.max_rotation));
+    add(rep, step, w + ": |dtheta| " + trimmed(std::abs(dth)) + " > max_rotation " + trimmed(lim.max_rotation));
   // Toe-in: the moving foot turned towards the stance foot (clockwise for the left foot).
   const double toe_in = moving == Foot::Left ? -dth : dth;
   if (toe_in > lim.max_toe_in + eps)
-    add(rep, step, w + ": toe-in " + num(toe_in) + " > max_toe_in " + num(lim.max_toe_in));
+    add(rep, step, w + ": toe-in " + trimmed(toe_in) + " > max_toe_in " + trimmed(lim.max_toe_in));
   const double up = to.z - stance.z;
-  if (up > lim.max_step_up + eps) add(rep, step, w + ": step up " + num(up) + " > max_step_up " + num(lim.max_step_up));
+  if (up > lim.max_step_up + eps)
+    add(rep, step, w + ": step up " + trimmed(up) + " > max_step_up " + trimmed(lim.max_step_up));
   if (-up > lim.max_step_down + eps)
-    add(rep, step, w + ": step down " + num(-up) + " > max_step_down " + num(lim.max_step_down));
+    add(rep, step, w + ": step down " + trimmed(-up) + " > max_step_down " + trimmed(lim.max_step_down));
 }
 
 void PlanValidator::check_gap(const FootstepState& st, Foot moving, std::size_t step, ValidationReport& rep) const {
   const double gap = convex_polygon_distance(sole_in_world(st.left, sole_left_), sole_in_world(st.right, sole_right_));
   if (gap < steps_.limits.foot_gap - options_.tolerance)
     add(rep, step,
-        where(step, moving) + ": soles " + num(gap) + " m apart < foot_gap " + num(steps_.limits.foot_gap) +
+        where(step, moving) + ": soles " + trimmed(gap) + " m apart < foot_gap " + trimmed(steps_.limits.foot_gap) +
             (gap == 0.0 ? " (they overlap)" : ""));
 }
 
@@ -214,7 +191,7 @@ void PlanValidator::lift_swing(const FootstepState& before, const FootstepState&
   mid.x = 0.5 * (from.x + to.x);
   mid.y = 0.5 * (from.y + to.y);
   mid.z = std::max(from.z, to.z) + 0.5 * steps_.swing_height;
-  mid.yaw = mean_heading(from.yaw, to.yaw);
+  mid.yaw = world::mean_heading(from.yaw, to.yaw);
   const LiftResult r =
       lift_single_support(robot_, stance, before.foot(stance), mid.transform(), *ctx_, options_.lift_options);
   if (!r.ok()) {
@@ -263,9 +240,9 @@ ValidationReport PlanValidator::validate(const std::vector<FootstepState>& state
     const double turned = std::abs(wrap_angle(s1.yaw - s0.yaw));
     if (moved > options_.tolerance || turned > options_.tolerance || surf0 != surf1)
       add(rep, i,
-          where(i, stance) + ": the " + to_string(stance) + " foot moved (by " + num(moved) + " m, " + num(turned) +
-              " rad" + (surf0 != surf1 ? ", surface changed" : "") + ") but state " + std::to_string(i - 1) +
-              " names the " + to_string(moving) + " foot as the next to move");
+          where(i, stance) + ": the " + to_string(stance) + " foot moved (by " + trimmed(moved) + " m, " +
+              trimmed(turned) + " rad" + (surf0 != surf1 ? ", surface changed" : "") + ") but state " +
+              std::to_string(i - 1) + " names the " + to_string(moving) + " foot as the next to move");
     // (A step may put the foot back where it was: a step in place passes the turn.)
     const FootPose& to = st.foot(moving);
     if (st.next != stance)
@@ -280,7 +257,7 @@ ValidationReport PlanValidator::validate(const std::vector<FootstepState>& state
   return rep;
 }
 
-ValidationReport validate_plan(const world::Scene& scene, const humanoid::Robot& robot, const FootstepSet& steps,
+ValidationReport validate_plan(const world::Scene& scene, const robot::Robot& robot, const FootstepSet& steps,
                                const std::vector<FootstepState>& states, const ValidateOptions& options) {
   const PlanValidator v(scene, robot, steps, options);
   return v.validate(states);

@@ -8,6 +8,8 @@
 #include <system_error>
 #include <utility>
 
+#include "mrmha/world/input_text.h"
+
 #include "text_util.h"
 
 namespace mrmha::grid {
@@ -80,10 +82,7 @@ std::vector<std::string_view> split_lines(std::string_view text) {
 
 std::string read_file(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw ParseError(file, 0, "file not found");
-  if (std::filesystem::is_directory(status)) throw ParseError(file, 0, "is a directory, not a file");
+  world::check_input_file(path, "file");  // regular files of at most 256 MiB only
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(file, 0, "cannot open file for reading");
   std::ostringstream ss;
@@ -144,8 +143,9 @@ MovingAiMap parse_map(const std::filesystem::path& path) {
 }
 
 MovingAiMap parse_map_text(std::string_view text, const std::string& file) {
-  const std::vector<std::string_view> lines = split_lines(text);
   auto fail = [&](std::size_t line, const std::string& message) { throw ParseError(file, line, message); };
+  if (const std::size_t l = world::lone_cr_line(text)) fail(l, world::lone_cr_message());
+  const std::vector<std::string_view> lines = split_lines(text);
 
   // Line 1: "type octile".
   if (lines.empty()) fail(1, "empty file, expected 'type octile'");
@@ -197,6 +197,12 @@ MovingAiMap parse_map_text(std::string_view text, const std::string& file) {
     fail(map_line, detail::cat("map of ", width, 'x', height, " cells is too large"));
   }
 
+  // The rows the header claims must be in the file before their cells are allocated: a short
+  // file claiming a huge map is refused at its first missing row.
+  if (lines.size() - map_line < static_cast<std::size_t>(height)) {
+    const std::size_t present = lines.size() - map_line;
+    fail(lines.size() + 1, detail::cat("map ends after ", present, " of ", height, " rows"));
+  }
   std::vector<std::uint8_t> cells;
   cells.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   const auto w = static_cast<std::size_t>(width);
@@ -241,8 +247,9 @@ std::vector<ScenarioProblem> parse_scenario(const std::filesystem::path& path) {
 }
 
 std::vector<ScenarioProblem> parse_scenario_text(std::string_view text, const std::string& file) {
-  const std::vector<std::string_view> lines = split_lines(text);
   auto fail = [&](std::size_t line, const std::string& message) { throw ParseError(file, line, message); };
+  if (const std::size_t l = world::lone_cr_line(text)) fail(l, world::lone_cr_message());
+  const std::vector<std::string_view> lines = split_lines(text);
 
   if (lines.empty()) fail(1, "empty file, expected 'version 1'");
   {
@@ -288,6 +295,7 @@ std::vector<ScenarioProblem> parse_scenario_text(std::string_view text, const st
       if (!parse_int(f[k], v[k])) field_error(k, detail::cat("is not an integer: ", quote_text(f[k])));
     }
     if (f[1].empty()) field_error(1, "is empty");
+    if (const auto bad = world::name_problem(f[1])) field_error(1, detail::cat(quote_text(f[1]), ' ', *bad));
     if (v[0] < 0) field_error(0, detail::cat("must be >= 0, found ", v[0]));
     for (std::size_t k : {2u, 3u}) {
       if (v[k] <= 0 || v[k] > kMaxSide) field_error(k, detail::cat("must be in 1..", kMaxSide, ", found ", v[k]));

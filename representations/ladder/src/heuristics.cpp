@@ -160,8 +160,8 @@ LadderGoalFields make_ladder_goal_fields(const LadderGraph& graph, const LadderG
   const int n = space.rungs();
   LadderGoalFields f;
   f.goal = goal;
-  std::array<int, humanoid::kLimbCount> lo{};
-  std::array<int, humanoid::kLimbCount> hi{};
+  std::array<int, robot::kLimbCount> lo{};
+  std::array<int, robot::kLimbCount> hi{};
   for (const Limb l : kAllLimbs) {
     lo[index(l)] = std::max(1, goal.min_rung[index(l)]);
     hi[index(l)] = std::min(n, goal.max_rung[index(l)]);
@@ -180,7 +180,7 @@ LadderGoalFields make_ladder_goal_fields(const LadderGraph& graph, const LadderG
   const double rung_along = space.ladder().spacing / std::cos(space.ladder().incline);
   const int span = static_cast<int>(std::ceil(reach / rung_along)) + 1;
   const auto ctx = space.make_check_context();
-  std::array<std::vector<bool>, humanoid::kLimbCount> seen{};
+  std::array<std::vector<bool>, robot::kLimbCount> seen{};
   for (auto& v : seen) v.assign(static_cast<std::size_t>(3 * n), false);
   LadderState s;
   for (int la = lo[index(Limb::LeftArm)]; la <= hi[index(Limb::LeftArm)]; ++la) {

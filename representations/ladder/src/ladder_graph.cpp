@@ -1,7 +1,6 @@
 #include "mrmha/ladder/ladder_graph.h"
 
 #include <algorithm>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,8 +14,8 @@ class LadderContext final : public GraphContext {
   std::unique_ptr<LadderCheckContext> check;
 };
 
-LadderGraph::Packed pack(const LadderState& s) {
-  LadderGraph::Packed p{};
+PackedLadderState pack(const LadderState& s) {
+  PackedLadderState p{};
   for (const Limb l : kAllLimbs) {
     p[2 * index(l)] = static_cast<std::int16_t>(s[l].rung);
     p[2 * index(l) + 1] = static_cast<std::int16_t>(s[l].slot);
@@ -24,7 +23,7 @@ LadderGraph::Packed pack(const LadderState& s) {
   return p;
 }
 
-LadderState unpack(const LadderGraph::Packed& p) {
+LadderState unpack(const PackedLadderState& p) {
   LadderState s;
   for (const Limb l : kAllLimbs) {
     s[l].rung = p[2 * index(l)];
@@ -58,7 +57,7 @@ std::string LadderGoal::describe() const {
   return o.str();
 }
 
-std::size_t LadderGraph::PackedHash::operator()(const Packed& p) const noexcept {
+std::size_t PackedLadderStateHash::operator()(const PackedLadderState& p) const noexcept {
   std::uint64_t h = 1469598103934665603ULL;
   for (const std::int16_t v : p) {
     h ^= static_cast<std::uint16_t>(v);
@@ -67,32 +66,20 @@ std::size_t LadderGraph::PackedHash::operator()(const Packed& p) const noexcept 
   return static_cast<std::size_t>(h ^ (h >> 29U));
 }
 
-LadderGraph::LadderGraph(const world::Scene& scene, std::string_view ladder, const humanoid::Robot& robot,
+LadderGraph::LadderGraph(const world::World& world, std::string_view ladder, const robot::Robot& robot,
                          LadderParams params)
-    : space_(scene, ladder, robot, params),
+    : space_(world, ladder, robot, params),
       moves_per_limb_(static_cast<std::size_t>(2 * space_.params().max_rung_step + 1) * 3U) {}
 
 LadderGraph::~LadderGraph() = default;
 
-LadderCheckContext& LadderGraph::check_context(GraphContext& ctx) { return *static_cast<LadderContext&>(ctx).check; }
+LadderCheckContext& LadderGraph::check_context(GraphContext& ctx) { return *context_cast<LadderContext>(ctx).check; }
 
 std::unique_ptr<GraphContext> LadderGraph::make_context() const {
   return std::make_unique<LadderContext>(space_.make_check_context());
 }
 
-StateId LadderGraph::intern(const LadderState& s) const {
-  const Packed p = pack(s);
-  {
-    std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-    const auto it = index_.find(p);
-    if (it != index_.end()) return StateId{it->second};
-  }
-  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
-  if (states_.size() >= UINT32_MAX - 1) throw std::length_error("LadderGraph: too many states");
-  const auto [it, inserted] = index_.try_emplace(p, static_cast<std::uint32_t>(states_.size()));
-  if (inserted) states_.push_back(p);
-  return StateId{it->second};
-}
+StateId LadderGraph::intern_state(const LadderState& s) const { return intern(pack(s)); }
 
 LadderGraph::AddResult LadderGraph::add_state(const LadderState& s) {
   AddResult r;
@@ -105,28 +92,11 @@ LadderGraph::AddResult LadderGraph::add_state(const LadderState& s) {
       r.message += " (" + space_.kinematic_lift(s, *ctx).message + ")";
     return r;
   }
-  r.id = intern(s);
+  r.id = intern_state(s);
   return r;
 }
 
-LadderState LadderGraph::state(StateId s) const {
-  std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-  if (!s.valid() || s.value() >= states_.size()) throw std::out_of_range("LadderGraph::state: unknown state");
-  return unpack(states_[s.value()]);
-}
-
-std::size_t LadderGraph::state_count() const {
-  std::shared_lock<std::shared_mutex> lk(registry_mutex_);
-  return states_.size();
-}
-
-void LadderGraph::clear_states() {
-  std::unique_lock<std::shared_mutex> lk(registry_mutex_);
-  states_.clear();
-  index_.clear();
-}
-
-bool LadderGraph::is_valid_state(StateId s) const { return s.valid() && s.value() < state_count(); }
+LadderState LadderGraph::state(StateId s) const { return unpack(packed(s)); }
 
 std::size_t LadderGraph::candidate_count(StateId /*s*/) const { return kAllLimbs.size() * moves_per_limb_; }
 
@@ -144,17 +114,9 @@ bool LadderGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& ctx
   const LadderState from = state(s);
   const std::optional<LadderState> to = candidate_state(from, k);
   if (!to || space_.check_move(from, *to, check_context(ctx)) != LadderCheck::Ok) return false;
-  out.to = intern(*to);
+  out.to = intern_state(*to);
   out.cost = space_.move_cost(from, *to);
   return true;
-}
-
-void LadderGraph::successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const {
-  Edge e;
-  const std::size_t n = candidate_count(s);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (evaluate_candidate(s, k, ctx, e)) out.push_back(e);
-  }
 }
 
 std::string LadderGraph::representation_name(RepresentationId /*r*/) const { return "ladder"; }

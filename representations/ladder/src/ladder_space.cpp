@@ -40,13 +40,9 @@ void check_params(const LadderParams& p) {
 
 }  // namespace
 
-LadderSpace::LadderSpace(const world::Scene& scene, std::string_view ladder, const humanoid::Robot& robot,
+LadderSpace::LadderSpace(const world::World& world, std::string_view ladder, const robot::Robot& robot,
                          LadderParams params)
-    : scene_(scene),
-      ladder_index_(find_ladder(scene, ladder)),
-      world_(std::make_unique<world::CollisionWorld>(scene)),
-      robot_(robot),
-      params_(params) {
+    : world_(world), ladder_index_(find_ladder(world.scene(), ladder)), robot_(robot), params_(params) {
   check_params(params_);
   body_ = measure_climbing_body(robot_, params_.posture);
   const world::Ladder& l = this->ladder();
@@ -56,25 +52,14 @@ LadderSpace::LadderSpace(const world::Scene& scene, std::string_view ladder, con
     throw std::invalid_argument("LadderParams: slot_spacing " + std::to_string(slot_spacing_) +
                                 " puts the outer slots beyond the rung (width " + std::to_string(l.width) + ")");
   foot_spacing_ = params_.foot_spacing > 0.0 ? params_.foot_spacing : 0.7 * body_.stance_width;
-  rung_solids_.assign(static_cast<std::size_t>(l.rungs), humanoid::kNone);
-  std::size_t found = 0;
-  for (std::size_t i = 0; i < world_->solids().size(); ++i) {
-    const world::Solid& s = world_->solids()[i];
-    if (s.element.kind != world::ElementKind::Ladder || s.element.index != ladder_index_ ||
-        s.role != world::SolidRole::Rung)
-      continue;
-    rung_solids_.at(s.part) = i;
-    ++found;
-  }
-  if (found != rung_solids_.size()) throw std::logic_error("LadderSpace: rung solids not found in the world");
 }
 
 LadderSpace::~LadderSpace() = default;
 
 std::unique_ptr<LadderCheckContext> LadderSpace::make_check_context() const {
   auto c = std::make_unique<LadderCheckContext>();
-  c->world = world_->make_context();
-  c->robot = robot_.make_context(world_.get());
+  c->world = world_.collision().make_context();
+  c->robot = robot_.make_context(&world_.collision());
   return c;
 }
 
@@ -103,13 +88,13 @@ LadderContacts LadderSpace::contacts(const LadderState& s) const {
   for (const Limb l : kAllLimbs) {
     c.targets[index(l)] = contact_pose(l, s[l]).transform();
     const int rung = s[l].rung;
-    c.touching[index(l)] = rung >= 1 && rung <= rungs() ? rung_solid(rung) : humanoid::kNone;
+    c.touching[index(l)] = rung >= 1 && rung <= rungs() ? rung_solid(rung) : robot::kNone;
   }
   return c;
 }
 
 BodyPlacement LadderSpace::place(const LadderState& s) const {
-  std::array<Eigen::Vector3d, humanoid::kLimbCount> pts{};
+  std::array<Eigen::Vector3d, robot::kLimbCount> pts{};
   for (const Limb l : kAllLimbs) pts[index(l)] = contact_point(l, s[l]);
   return place_body(frame_, body_, pts, body_distance(frame_, body_, pts), params_.posture.lean);
 }
@@ -163,7 +148,8 @@ LadderCheck LadderSpace::check_state(const LadderState& s, LadderCheckContext& c
   BodyPlacement p;
   const LadderCheck c = check_limits(s, &p);
   if (c != LadderCheck::Ok) return c;
-  if (world_->box_collides(torso_box_size(), torso_box_pose(p), *ctx.world)) return LadderCheck::BodyCollision;
+  if (world_.collision().box_collides(torso_box_size(), torso_box_pose(p), *ctx.world))
+    return LadderCheck::BodyCollision;
   if (!params_.kinematic_check) return LadderCheck::Ok;
   const LadderLiftResult r = lift_ladder_state_at(robot_, contacts(s), p.base, *ctx.robot, params_.lift);
   switch (r.failure) {

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -12,46 +11,44 @@
 
 #include <fcl/narrowphase/collision_object.h>
 
-#include "mrmha/humanoid/link_hits.h"
-#include "mrmha/humanoid/stability.h"
 #include "mrmha/ladder/posture.h"
+#include "mrmha/robot/lift_attempt.h"
+#include "mrmha/robot/link_hits.h"
+#include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::ladder {
 
 namespace {
 
-using humanoid::CollisionMode;
-using humanoid::CollisionQuery;
-using humanoid::CollisionReport;
-using humanoid::Configuration;
-using humanoid::Robot;
-using humanoid::RobotContext;
+using robot::CollisionMode;
+using robot::CollisionQuery;
+using robot::CollisionReport;
+using robot::Configuration;
+using robot::Robot;
+using robot::RobotContext;
 
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3f", v);
-  return buf.data();
-}
+std::string num(double v) { return world::fixed_text(v, 3); }
 
 struct Limbs {
-  std::array<std::size_t, humanoid::kLimbCount> ee{};    // end effector indices
-  std::array<std::size_t, humanoid::kLimbCount> link{};  // their links
+  std::array<std::size_t, robot::kLimbCount> ee{};    // end effector indices
+  std::array<std::size_t, robot::kLimbCount> link{};  // their links
 };
 
 Limbs limbs_of(const Robot& robot) {
-  const humanoid::RobotDescription& d = robot.description();
+  const robot::RobotDescription& d = robot.description();
   Limbs out;
   for (const Limb l : kAllLimbs) {
-    const humanoid::LimbChain& chain = d.limb(l);
+    const robot::LimbChain& chain = d.limb(l);
     if (chain.joints.empty() || chain.end_effector >= d.end_effectors.size())
       throw std::invalid_argument(std::string("lift_ladder_state: robot '") + d.name + "' has no " +
-                                  humanoid::to_string(l) + " with an end effector");
-    const humanoid::EndEffector& ee = d.end_effectors[chain.end_effector];
-    if (is_leg(l) && (ee.kind != humanoid::EndEffectorKind::Foot || ee.contact_polygon.empty()))
+                                  robot::to_string(l) + " with an end effector");
+    const robot::EndEffector& ee = d.end_effectors[chain.end_effector];
+    if (is_leg(l) && (ee.kind != robot::EndEffectorKind::Foot || ee.contact_polygon.empty()))
       throw std::invalid_argument(std::string("lift_ladder_state: robot '") + d.name + "' has no " +
-                                  humanoid::to_string(l) + " with a foot end effector");
+                                  robot::to_string(l) + " with a foot end effector");
     out.ee[index(l)] = chain.end_effector;
     out.link[index(l)] = ee.link;
   }
@@ -76,26 +73,22 @@ void LadderLiftOptions::validate() const {
 
 namespace {
 
-int progress(LadderLiftFailure f) {
-  switch (f) {
-    case LadderLiftFailure::None: return 5;
-    case LadderLiftFailure::Unstable: return 4;
+/// How far an attempt got (unstable > collision > IK > unreachable), for keeping the better of two failed attempts.
+robot::AttemptRank rank(const LadderLiftResult& r) {
+  int stage = 0;
+  switch (r.failure) {
+    case LadderLiftFailure::None: stage = 5; break;
+    case LadderLiftFailure::Unstable: stage = 4; break;
     case LadderLiftFailure::SelfCollision:
-    case LadderLiftFailure::WorldCollision: return 3;
-    case LadderLiftFailure::Ik: return 2;
-    case LadderLiftFailure::Unreachable: return 1;
+    case LadderLiftFailure::WorldCollision: stage = 3; break;
+    case LadderLiftFailure::Ik: stage = 2; break;
+    case LadderLiftFailure::Unreachable: stage = 1; break;
   }
-  return 0;
+  return {stage, r.failure == LadderLiftFailure::Ik, r.contact_error, r.failure == LadderLiftFailure::Unstable,
+          r.stability_margin};
 }
 
-bool better(const LadderLiftResult& a, const LadderLiftResult& b) {
-  const int pa = progress(a.failure);
-  const int pb = progress(b.failure);
-  if (pa != pb) return pa > pb;
-  if (a.failure == LadderLiftFailure::Ik) return a.contact_error < b.contact_error;
-  if (a.failure == LadderLiftFailure::Unstable) return a.stability_margin > b.stability_margin;
-  return false;
-}
+bool better(const LadderLiftResult& a, const LadderLiftResult& b) { return robot::better_attempt(rank(a), rank(b)); }
 
 /// Collision checks of a configuration whose limbs reached their targets; fills failure and message.
 void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& limbs, RobotContext& ctx,
@@ -106,27 +99,9 @@ void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& 
   const CollisionReport rep = robot.check_collision(r.q, ctx, body);
   const world::CollisionWorld* world = ctx.world();
   if (rep.collision) {
-    if (rep.pairs.empty()) {
-      r.failure = LadderLiftFailure::SelfCollision;
-      r.message = "collision (no pair reported)";
-      return;
-    }
-    const humanoid::CollisionPair& pair = rep.pairs.front();
-    if (pair.link_b != humanoid::kNone) {
-      r.failure = LadderLiftFailure::SelfCollision;
-      r.message = "self-collision: link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with link " +
-                  humanoid::quoted_link_name(robot, pair.link_b);
-    } else {
-      r.failure = LadderLiftFailure::WorldCollision;
-      std::string what = "the world";
-      if (world != nullptr) {
-        const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(r.q, ctx);
-        const auto wctx = world->make_context();
-        what = humanoid::solid_names(
-            *world, humanoid::link_world_hits(robot, pair.link_a, poses[pair.link_a], options.mode, *world, *wctx));
-      }
-      r.message = "link " + humanoid::quoted_link_name(robot, pair.link_a) + " collides with " + what;
-    }
+    robot::CollisionText t = robot::describe_collision(robot, r.q, ctx, rep, options.mode);
+    r.failure = t.self ? LadderLiftFailure::SelfCollision : LadderLiftFailure::WorldCollision;
+    r.message = std::move(t.message);
     return;
   }
   if (world == nullptr) return;
@@ -139,11 +114,11 @@ void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& 
     for (const Limb l : {Limb::LeftLeg, Limb::RightLeg}) {
       const std::size_t link = limbs.link[index(l)];
       const std::vector<std::size_t> hits =
-          humanoid::link_world_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
+          robot::link_world_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
       if (!hits.empty()) {
         r.failure = LadderLiftFailure::WorldCollision;
-        r.message = "foot link " + humanoid::quoted_link_name(robot, link) + " intersects " +
-                    humanoid::solid_names(*world, hits) + " (checked " + num(options.sole_clearance) +
+        r.message = "foot link " + robot::quoted_link_name(robot, link) + " intersects " +
+                    robot::solid_names(*world, hits) + " (checked " + num(options.sole_clearance) +
                     " m above its sole)";
         return;
       }
@@ -154,13 +129,13 @@ void check_collisions(const Robot& robot, const LadderContacts& c, const Limbs& 
   for (const Limb l : {Limb::LeftArm, Limb::RightArm}) {
     const std::size_t link = limbs.link[index(l)];
     std::vector<std::size_t> hits =
-        humanoid::link_world_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
+        robot::link_world_hits(robot, link, poses[link], CollisionMode::Exact, *world, *wctx);
     const std::size_t held = c.touching[index(l)];
     hits.erase(std::remove(hits.begin(), hits.end(), held), hits.end());
     if (!hits.empty()) {
       r.failure = LadderLiftFailure::WorldCollision;
-      r.message = "hand link " + humanoid::quoted_link_name(robot, link) + " collides with " +
-                  humanoid::solid_names(*world, hits) + " (besides the rung it holds)";
+      r.message = "hand link " + robot::quoted_link_name(robot, link) + " collides with " +
+                  robot::solid_names(*world, hits) + " (besides the rung it holds)";
       return;
     }
   }
@@ -182,13 +157,13 @@ LadderLiftResult attempt(const Robot& robot, const LadderContacts& c, const Limb
       " (body " + num(r.body_distance) + " m behind the rungs, " + num(r.along) + " m along the ladder)";
   // Legs first (they carry the body), then arms.
   for (const Limb l : {Limb::LeftLeg, Limb::RightLeg, Limb::LeftArm, Limb::RightArm}) {
-    humanoid::IkOptions ik = is_arm(l) ? options.arm_ik : options.leg_ik;
+    robot::IkOptions ik = is_arm(l) ? options.arm_ik : options.leg_ik;
     ik.seed += static_cast<std::uint64_t>(index(l));
-    const humanoid::IkResult res = humanoid::solve_limb_ik(robot, l, c.targets[index(l)], r.q, ctx, ik);
+    const robot::IkResult res = robot::solve_limb_ik(robot, l, c.targets[index(l)], r.q, ctx, ik);
     r.contact_error = std::max(r.contact_error, res.position_error);
     if (!res.success) {
       r.failure = LadderLiftFailure::Ik;
-      r.message = std::string(humanoid::to_string(l)) + " IK: the " + (is_arm(l) ? "hand" : "sole") + " stays " +
+      r.message = std::string(robot::to_string(l)) + " IK: the " + (is_arm(l) ? "hand" : "sole") + " stays " +
                   num(res.position_error) + " m and " + num(res.orientation_error) + " rad from its target" + where;
       return r;
     }
@@ -238,10 +213,10 @@ double ladder_stability_margin(const Robot& robot, const Configuration& q, const
       pts.emplace_back(frame.lateral(t.translation()), frame.along(t.translation()));
     }
   }
-  const std::vector<Eigen::Vector2d> hull = humanoid::convex_hull(std::move(pts));
+  const std::vector<Eigen::Vector2d> hull = robot::convex_hull(std::move(pts));
   const Eigen::Vector3d c = robot.center_of_mass(q, ctx);
   if (com != nullptr) *com = c;
-  return humanoid::signed_distance_to_polygon(hull, Eigen::Vector2d(frame.lateral(c), frame.along(c)));
+  return robot::signed_distance_to_polygon(hull, Eigen::Vector2d(frame.lateral(c), frame.along(c)));
 }
 
 LadderLiftResult lift_ladder_state_at(const Robot& robot, const LadderContacts& contacts, const Eigen::Isometry3d& base,
@@ -267,7 +242,7 @@ LadderLiftResult lift_ladder_state(const Robot& robot, const LadderContacts& con
   const Limbs limbs = limbs_of(robot);
   const ClimbingBody body = measure_climbing_body(robot, ctx, options.posture);
   const ClimbFrame frame = ClimbFrame::of(contacts.ladder);
-  std::array<Eigen::Vector3d, humanoid::kLimbCount> points{};
+  std::array<Eigen::Vector3d, robot::kLimbCount> points{};
   for (const Limb l : kAllLimbs) points[index(l)] = contacts.targets[index(l)].translation();
   const double d0 = body_distance(frame, body, points);
   LadderLiftResult best;
@@ -284,7 +259,7 @@ LadderLiftResult lift_ladder_state(const Robot& robot, const LadderContacts& con
           best.body_distance = p.distance;
           best.along = p.along;
           best.lean = p.lean;
-          best.message = std::string(humanoid::to_string(p.worst)) +
+          best.message = std::string(robot::to_string(p.worst)) +
                          " out of reach: no body position along the ladder at " + num(p.distance) +
                          " m behind the rungs (lean " + num(p.lean) + " rad) lets every limb reach";
           first = false;

@@ -50,27 +50,26 @@ Eigen::Isometry3d ClimbFrame::body_pose(double along_, double lateral_, double d
   return t;
 }
 
-ClimbingBody measure_climbing_body(const humanoid::Robot& robot, const PostureParams& posture) {
+ClimbingBody measure_climbing_body(const robot::Robot& robot, const PostureParams& posture) {
   auto ctx = robot.make_context();
   return measure_climbing_body(robot, *ctx, posture);
 }
 
-ClimbingBody measure_climbing_body(const humanoid::Robot& robot, humanoid::RobotContext& ctx,
-                                   const PostureParams& posture) {
+ClimbingBody measure_climbing_body(const robot::Robot& robot, robot::RobotContext& ctx, const PostureParams& posture) {
   posture.validate();
-  const humanoid::RobotDescription& d = robot.description();
-  const humanoid::RobotModel& model = robot.model();
-  const humanoid::Configuration q = robot.nominal_configuration();
+  const robot::RobotDescription& d = robot.description();
+  const robot::RobotModel& model = robot.model();
+  const robot::Configuration q = robot.nominal_configuration();
   const std::vector<Eigen::Isometry3d> poses = robot.forward_kinematics(q, ctx);
   const Eigen::Isometry3d base_inv = q.base.inverse();
   ClimbingBody b;
   b.posture = posture;
   std::vector<bool> limb_link(model.links().size(), false);
-  std::array<Eigen::Isometry3d, humanoid::kLimbCount> ee_pose{};
+  std::array<Eigen::Isometry3d, robot::kLimbCount> ee_pose{};
   for (const Limb l : kAllLimbs) {
-    const humanoid::LimbChain& chain = d.limb(l);
+    const robot::LimbChain& chain = d.limb(l);
     if (chain.joints.empty())
-      throw std::invalid_argument(std::string("ladder: limb ") + humanoid::to_string(l) + " has no joints");
+      throw std::invalid_argument(std::string("ladder: limb ") + robot::to_string(l) + " has no joints");
     std::vector<Eigen::Vector3d> points;
     for (const std::size_t j : chain.joints) points.push_back(poses[model.joints()[j].child_link].translation());
     ee_pose[index(l)] = robot.end_effector_pose(poses, chain.end_effector);
@@ -92,7 +91,7 @@ ClimbingBody measure_climbing_body(const humanoid::Robot& robot, humanoid::Robot
   }
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf);
   Eigen::Vector3d hi = -lo;
-  for (const humanoid::LinkCapsule& c : robot.collision_model().capsules()) {
+  for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
     if (limb_link[c.link]) continue;
     for (const Eigen::Vector3d& p : {c.capsule.a, c.capsule.b}) {
       const Eigen::Vector3d w = base_inv * (poses[c.link] * p);
@@ -117,7 +116,7 @@ ClimbingBody measure_climbing_body(const humanoid::Robot& robot, humanoid::Robot
 }
 
 double body_distance(const ClimbFrame& frame, const ClimbingBody& body,
-                     const std::array<Eigen::Vector3d, humanoid::kLimbCount>& contacts) {
+                     const std::array<Eigen::Vector3d, robot::kLimbCount>& contacts) {
   const std::size_t l = index(Limb::LeftLeg);
   const std::size_t r = index(Limb::RightLeg);
   const double feet = -0.5 * (frame.depth(contacts[l]) + frame.depth(contacts[r]));
@@ -125,8 +124,7 @@ double body_distance(const ClimbFrame& frame, const ClimbingBody& body,
 }
 
 BodyPlacement place_body(const ClimbFrame& frame, const ClimbingBody& body,
-                         const std::array<Eigen::Vector3d, humanoid::kLimbCount>& contacts, double distance,
-                         double lean) {
+                         const std::array<Eigen::Vector3d, robot::kLimbCount>& contacts, double distance, double lean) {
   BodyPlacement p;
   p.distance = distance;
   p.lean = lean;

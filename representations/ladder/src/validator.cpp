@@ -1,29 +1,24 @@
 #include "mrmha/ladder/validator.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::ladder {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
-std::string num(double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.3f", v);
-  return buf.data();
-}
+std::string mm3(double v) { return world::fixed_text(v, 3); }
 
-std::string limb_name(Limb l) { return humanoid::to_string(l); }
+std::string limb_name(Limb l) { return robot::to_string(l); }
 
 std::string where(std::size_t i) { return "state " + std::to_string(i) + ": "; }
 
@@ -35,36 +30,29 @@ std::string LadderValidationReport::summary() const {
   return out;
 }
 
-LadderValidator::LadderValidator(const world::Scene& scene, std::string_view ladder, const humanoid::Robot& robot,
+LadderValidator::LadderValidator(world::WorldHolder world, std::string_view ladder, const robot::Robot& robot,
                                  LadderValidateOptions options)
-    : scene_(scene),
-      world_(std::make_unique<world::CollisionWorld>(scene)),
-      robot_(robot),
-      options_(std::move(options)) {
-  std::size_t which = scene_.ladders.size();
-  for (std::size_t i = 0; i < scene_.ladders.size(); ++i) {
-    if (scene_.ladders[i].name == ladder) which = i;
+    : world_(std::move(world)), robot_(robot), options_(std::move(options)) {
+  const world::Scene& scene = world_.get().scene();
+  std::size_t which = scene.ladders.size();
+  for (std::size_t i = 0; i < scene.ladders.size(); ++i) {
+    if (scene.ladders[i].name == ladder) which = i;
   }
-  if (which == scene_.ladders.size())
-    throw std::invalid_argument("LadderValidator: scene '" + scene_.name + "' has no ladder '" + std::string(ladder) +
+  if (which == scene.ladders.size())
+    throw std::invalid_argument("LadderValidator: scene '" + scene.name + "' has no ladder '" + std::string(ladder) +
                                 "'");
-  ladder_ = scene_.ladders[which];
+  ladder_ = scene.ladders[which];
   options_.params.posture.validate();
   const LadderParams& p = options_.params;
   slot_spacing_ = p.slot_spacing > 0.0 ? p.slot_spacing : 0.25 * ladder_.width;
-  rung_solids_.assign(static_cast<std::size_t>(ladder_.rungs), humanoid::kNone);
-  for (std::size_t i = 0; i < world_->solids().size(); ++i) {
-    const world::Solid& s = world_->solids()[i];
-    if (s.element.kind == world::ElementKind::Ladder && s.element.index == which && s.role == world::SolidRole::Rung)
-      rung_solids_.at(s.part) = i;
-  }
-  ctx_ = robot_.make_context(world_.get());
+  rung_solids_ = world_.get().rung_solids(which);
+  ctx_ = robot_.make_context(&world_.get().collision());
   // Reach shells and the stance width, from the model at its nominal pose.
-  const humanoid::Configuration q = robot_.nominal_configuration();
+  const robot::Configuration q = robot_.nominal_configuration();
   const std::vector<Eigen::Isometry3d> poses = robot_.forward_kinematics(q, *ctx_);
-  const humanoid::RobotDescription& d = robot_.description();
+  const robot::RobotDescription& d = robot_.description();
   for (const Limb l : kAllLimbs) {
-    const humanoid::LimbChain& chain = d.limb(l);
+    const robot::LimbChain& chain = d.limb(l);
     Eigen::Vector3d prev = poses[robot_.model().joints()[chain.joints.front()].child_link].translation();
     double sum = 0.0;
     for (const std::size_t j : chain.joints) {
@@ -139,8 +127,8 @@ void LadderValidator::check_state(const LadderState& s, std::size_t i, LadderVal
       const double need = is_leg(left) ? foot_spacing_ : p.hand_spacing;
       const double gap = (contact_pose(left, a).position() - contact_pose(right, b).position()).norm();
       if (gap < need - options_.tolerance)
-        fail(limb_name(left) + " and " + limb_name(right) + " " + num(gap) + " m apart on rung " +
-             std::to_string(a.rung) + ", less than " + num(need));
+        fail(limb_name(left) + " and " + limb_name(right) + " " + mm3(gap) + " m apart on rung " +
+             std::to_string(a.rung) + ", less than " + mm3(need));
     }
     if (std::abs(a.rung - b.rung) > p.max_pair_spread)
       fail(limb_name(left) + " rung " + std::to_string(a.rung) + " and " + limb_name(right) + " rung " +
@@ -183,28 +171,28 @@ void LadderValidator::check_lift(const LadderState& s, std::size_t i, LadderVali
   };
   if (!robot_.model().within_limits(r.q)) bad("the lifted configuration is outside the joint limits");
   const std::vector<Eigen::Isometry3d> poses = robot_.forward_kinematics(r.q, *ctx_);
-  const humanoid::RobotDescription& d = robot_.description();
+  const robot::RobotDescription& d = robot_.description();
   for (const Limb l : kAllLimbs) {
-    const humanoid::LimbChain& chain = d.limb(l);
+    const robot::LimbChain& chain = d.limb(l);
     const Eigen::Isometry3d ee = robot_.end_effector_pose(poses, chain.end_effector);
     const Eigen::Isometry3d& target = c.targets[index(l)];
     const double e = (ee.translation() - target.translation()).norm();
     if (e > options_.contact_tolerance)
-      bad(limb_name(l) + " end effector " + num(e) + " m from its contact (tolerance " +
-          num(options_.contact_tolerance) + ")");
+      bad(limb_name(l) + " end effector " + mm3(e) + " m from its contact (tolerance " +
+          mm3(options_.contact_tolerance) + ")");
     if (is_leg(l)) {
       const double angle = Eigen::AngleAxisd(ee.linear() * target.linear().transpose()).angle();
-      if (angle > 0.01) bad(limb_name(l) + " sole " + num(angle) + " rad from flat along the ladder");
+      if (angle > 0.01) bad(limb_name(l) + " sole " + mm3(angle) + " rad from flat along the ladder");
     }
     const Eigen::Vector3d root = poses[robot_.model().joints()[chain.joints.front()].child_link].translation();
     const double dist = (root - target.translation()).norm();
     if (dist > max_reach_[index(l)] + options_.tolerance || dist < min_reach_[index(l)] - options_.tolerance)
-      bad(limb_name(l) + " root joint " + num(dist) + " m from its contact, outside its reach [" +
-          num(min_reach_[index(l)]) + ", " + num(max_reach_[index(l)]) + "]");
+      bad(limb_name(l) + " root joint " + mm3(dist) + " m from its contact, outside its reach [" +
+          mm3(min_reach_[index(l)]) + ", " + mm3(max_reach_[index(l)]) + "]");
   }
   const double margin = ladder_stability_margin(robot_, r.q, c, *ctx_);
   if (options_.lift_options.require_stability && margin < options_.lift_options.stability_margin - 1e-9)
-    bad("stability margin " + num(margin) + " < " + num(options_.lift_options.stability_margin));
+    bad("stability margin " + mm3(margin) + " < " + mm3(options_.lift_options.stability_margin));
   if (good) {
     ++rep.lifted;
     rep.min_stability_margin = std::min(rep.min_stability_margin, margin);
@@ -213,7 +201,7 @@ void LadderValidator::check_lift(const LadderState& s, std::size_t i, LadderVali
 
 LadderValidationReport LadderValidator::validate(const std::vector<LadderState>& states) const {
   LadderValidationReport rep;
-  rep.min_stability_margin = kInf;
+  rep.min_stability_margin = kNoLimit;
   rep.steps = states.empty() ? 0 : states.size() - 1;
   for (std::size_t i = 0; i < states.size(); ++i) {
     check_state(states[i], i, rep);

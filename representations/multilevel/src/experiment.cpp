@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "mrmha/engine/planners/weighted_astar.h"
+#include "mrmha/engine/planner_config.h"
 
 namespace mrmha::multilevel {
 
@@ -19,34 +19,6 @@ std::size_t level_by_name(const MultiLevelGraph& graph, const std::string& name,
   const std::ptrdiff_t l = graph.scene().level_index(name);
   if (l < 0) throw std::invalid_argument("scene '" + graph.scene().file + "' has no level '" + name + "'");
   return static_cast<std::size_t>(l);
-}
-
-std::unique_ptr<Planner> make_planner(const MultiLevelGraph& graph, const SceneHeuristics& h,
-                                      const MultiRunConfig& config) {
-  if (config.planner == "wastar") {
-    WeightedAStarOptions wo;
-    wo.w = config.w1;
-    wo.parallel.threads = config.threads;
-    wo.parallel.mode = config.parallel_mode;
-    return std::make_unique<WeightedAStar>(graph, *h.anchor, wo);
-  }
-  MrMhaOptions o;
-  o.w1 = config.w1;
-  o.w2 = config.w2;
-  o.on_demand_threshold = config.on_demand_threshold;
-  o.seed = config.seed;
-  o.parallel.threads = config.threads;
-  o.parallel.mode = config.parallel_mode;
-  if (config.planner == "smha") {
-    o.sharing = SharingMode::Always;
-    o.scheduler = QueueScheduler::RoundRobin;
-  } else if (config.planner == "mrmha") {
-    o.sharing = config.sharing;
-    o.scheduler = config.scheduler;
-  } else {
-    throw std::invalid_argument("unknown planner '" + config.planner + "' (expected wastar, smha or mrmha)");
-  }
-  return std::make_unique<MrMhaStar>(graph, h.lists(), o);
 }
 
 }  // namespace
@@ -107,7 +79,7 @@ std::vector<RunRecord> run_random_starts(const MultiLevelGraph& graph, const Mul
       planner.reset();
       h = make_scene_heuristics(graph, goal, config.anchor);
       exact = std::make_unique<ExactDistance>(graph, goal);
-      planner = make_planner(graph, h, config);
+      planner = make_planner(graph, h.lists(), config.search);
       current_goal = goal;
     }
     StateGoal g(goal, true);

@@ -11,6 +11,8 @@
 #include <system_error>
 #include <utility>
 
+#include "mrmha/world/input_text.h"
+
 namespace mrmha::multilevel {
 
 std::ptrdiff_t Scene::level_index(std::string_view level_name) const noexcept {
@@ -74,7 +76,10 @@ std::string char_text(char c) {
 
 class SceneParser {
  public:
-  SceneParser(std::string_view text, std::string file) : file_(std::move(file)) { split_lines(text); }
+  SceneParser(std::string_view text, std::string file) : file_(std::move(file)) {
+    if (const std::size_t l = world::lone_cr_line(text)) fail(l, world::lone_cr_message());
+    split_lines(text);
+  }
 
   Scene parse() {
     scene_.file = file_;
@@ -321,6 +326,10 @@ class SceneParser {
       expect_fields(t, 4, lineno, "step X Y Z");
       if (st.steps.size() >= kMaxStairSteps)
         fail(lineno, who + " has too many steps (limit " + std::to_string(kMaxStairSteps) + ")");
+      if (++connector_states_ > kMaxConnectorStates) {
+        fail(lineno, "too many stair steps and ladder rungs in all together (limit " +
+                         std::to_string(kMaxConnectorStates) + ")");
+      }
       StairStep s;
       const std::string what = "step " + std::to_string(st.steps.size()) + " of " + who;
       s.cell = parse_cell(t[1], t[2], lineno, what);
@@ -347,6 +356,11 @@ class SceneParser {
     ld.a.cell = parse_cell(tok[3], tok[4], line, "the foot of " + who);
     ld.b.cell = parse_cell(tok[6], tok[7], line, "the top of " + who);
     ld.rungs = parse_int(tok[8], line, "RUNGS of " + who);
+    if (ld.rungs > 0 && ld.rungs <= kMaxLadderRungs &&
+        (connector_states_ += static_cast<std::size_t>(ld.rungs)) > kMaxConnectorStates) {
+      fail(line,
+           "too many stair steps and ladder rungs in all together (limit " + std::to_string(kMaxConnectorStates) + ")");
+    }
     scene_.ladders.push_back(std::move(ld));
     pending_.push_back(Pending{Kind::LadderA, scene_.ladders.size() - 1, std::string(tok[2]), line});
     pending_.push_back(Pending{Kind::LadderB, scene_.ladders.size() - 1, std::string(tok[5]), line});
@@ -399,6 +413,7 @@ class SceneParser {
   std::map<std::string, std::size_t> cost_lines_;
   std::map<std::string, std::size_t> connector_lines_;
   std::vector<Pending> pending_;
+  std::size_t connector_states_ = 0;  // steps and rungs so far (kMaxConnectorStates)
 };
 
 class SceneValidator {
@@ -426,6 +441,13 @@ class SceneValidator {
                             std::to_string(s_.levels[j].line) + ")");
         }
       }
+    }
+    std::size_t connector_states = 0;
+    for (const Stairs& st : s_.stairs) connector_states += st.steps.size();
+    for (const Ladder& ld : s_.ladders) connector_states += static_cast<std::size_t>(std::max(0, ld.rungs));
+    if (connector_states > kMaxConnectorStates) {
+      fail(0,
+           "too many stair steps and ladder rungs in all together (limit " + std::to_string(kMaxConnectorStates) + ")");
     }
     std::map<std::string, std::size_t> connectors;
     for (const Stairs& st : s_.stairs) {
@@ -549,8 +571,8 @@ Scene parse_scene_text(std::string_view text, const std::string& file) { return 
 
 Scene parse_scene(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParseError(file, 0, "is a directory, not a scene file");
+  // Regular files of at most 256 MiB only (not /dev/zero, a directory or a FIFO).
+  world::check_input_file(path, "scene file", "cannot open the file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(file, 0, "cannot open the file");
   std::ostringstream buf;

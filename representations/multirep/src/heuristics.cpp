@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "mrmha/engine/termination.h"
 #include "mrmha/footstep/planner.h"
 
 namespace mrmha::multirep {
@@ -15,19 +16,15 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 /// The walk field options of footstep::make_goal_fields for this graph's footstep set.
-footstep::WalkFieldOptions walk_options(const MultiGraph& graph) {
+heuristics::WalkFieldOptions walk_options(const MultiGraph& graph) {
   const footstep::FootstepSet& set = graph.bipedal().footsteps();
-  footstep::WalkFieldOptions wo = footstep::FieldOptions{}.walk;
+  heuristics::WalkFieldOptions wo = footstep::FieldOptions{}.walk;
   wo.max_rise = std::min(wo.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
   return wo;
 }
 
-double feet_sum(const footstep::WalkField& w, const footstep::FootstepState& s) {
+double feet_sum(const heuristics::WalkField& w, const footstep::FootstepState& s) {
   return w.at(s.left.position()) + w.at(s.right.position());
 }
 
@@ -43,11 +40,11 @@ footstep::FootstepState stance(const footstep::FootPose& l, const footstep::Foot
 RouteFields make_route_fields(const MultiGraph& graph) {
   const auto t0 = std::chrono::steady_clock::now();
   RouteFields f;
-  const footstep::WalkFieldOptions wo = walk_options(graph);
+  const heuristics::WalkFieldOptions wo = walk_options(graph);
   const world::Scene& scene = graph.scene();
   for (const LadderPortal& p : graph.ladder_portals()) {
     f.approach.push_back(
-        p.mount ? std::make_unique<footstep::WalkField>(scene, graph.bipedal().surfaces(), p.approach, wo) : nullptr);
+        p.mount ? std::make_unique<heuristics::WalkField>(scene, graph.bipedal().surfaces(), p.approach, wo) : nullptr);
     std::unique_ptr<ladder::LadderGoalFields> top;
     double climb = kInf;
     if (p.dismount) {
@@ -68,7 +65,7 @@ RouteFields make_route_fields(const MultiGraph& graph) {
     f.ladder_climb.push_back(climb);
   }
   for (const PassagePortal& p : graph.passage_portals()) {
-    f.stand.push_back(std::make_unique<footstep::WalkField>(scene, graph.bipedal().surfaces(), p.point, wo));
+    f.stand.push_back(std::make_unique<heuristics::WalkField>(scene, graph.bipedal().surfaces(), p.point, wo));
     crawl::CrawlGoal g;
     g.point = p.crawl_in.position();
     g.yaw = p.crawl_in.yaw;
@@ -170,7 +167,7 @@ double JointHeuristic::evaluate(const JointState& s) const {
     case JointHeuristicKind::WalkHeading: {
       const double h = walk_->evaluate(s.bipedal);
       if (!std::isfinite(h)) return h;
-      const footstep::WalkField& w = *goal_.bipedal.walk;
+      const heuristics::WalkField& w = *goal_.bipedal.walk;
       const Eigen::Vector3d mid = 0.5 * (s.bipedal.left.position() + s.bipedal.right.position());
       const double here = w.at(mid);
       double best = here;

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "mrmha/crawl/lift.h"
 #include "mrmha/footstep/lift.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/ladder/lift.h"
+#include "mrmha/robot/robot.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::multirep {
 
@@ -23,14 +24,10 @@ struct MultiContext final : GraphContext {
   std::unique_ptr<GraphContext> bipedal;
   std::unique_ptr<GraphContext> crawl;
   std::vector<std::unique_ptr<GraphContext>> ladders;
-  std::unique_ptr<humanoid::RobotContext> robot;
+  std::unique_ptr<robot::RobotContext> robot;
 };
 
-MultiContext& as_multi(GraphContext& ctx) {
-  auto* m = dynamic_cast<MultiContext*>(&ctx);
-  if (m == nullptr) throw std::invalid_argument("MultiGraph: a context not made by MultiGraph::make_context()");
-  return *m;
-}
+MultiContext& as_multi(GraphContext& ctx) { return context_cast<MultiContext>(ctx); }
 
 double angle_diff(double a, double b) { return std::abs(footstep::wrap_angle(a - b)); }
 
@@ -38,13 +35,7 @@ Eigen::Vector3d midpoint(const footstep::FootPose& l, const footstep::FootPose& 
   return 0.5 * (l.position() + r.position());
 }
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(3);
-  o << v;
-  return o.str();
-}
+std::string fmt(double v) { return world::fixed_text(v, 3); }
 
 }  // namespace
 
@@ -73,9 +64,9 @@ crawl::CrawlParams MultiGraphParams::default_multirep_crawl_params() {
   return p;
 }
 
-MultiGraph::MultiGraph(const world::Scene& scene, const humanoid::Robot& robot, footstep::FootstepSet steps,
+MultiGraph::MultiGraph(const world::World& world, const robot::Robot& robot, footstep::FootstepSet steps,
                        MultiGraphParams params)
-    : robot_(robot), params_(std::move(params)) {
+    : world_(world), robot_(robot), params_(std::move(params)) {
   const TransitionParams& tp = params_.transitions;
   for (const double c : {tp.mount_cost, tp.dismount_cost, tp.kneel_cost, tp.stand_cost})
     if (!(c > 0.0) || !std::isfinite(c))
@@ -86,13 +77,14 @@ MultiGraph::MultiGraph(const world::Scene& scene, const humanoid::Robot& robot, 
     throw std::invalid_argument(
         "multi graph: crawl costs.distance must be >= 2 (the joint anchor's consistency needs every crawl move to "
         "cost at least twice the distance its COM travels)");
-  bipedal_ = std::make_unique<footstep::FootstepGraph>(scene, robot, std::move(steps), params_.footstep);
+  const world::Scene& scene = world.scene();
+  bipedal_ = std::make_unique<footstep::FootstepGraph>(world, robot, std::move(steps), params_.footstep);
   if (!scene.low_passages.empty()) {
     posture_ = crawl::make_crawl_posture(robot);
-    crawl_ = std::make_unique<crawl::CrawlGraph>(scene, robot, posture_, params_.crawl);
+    crawl_ = std::make_unique<crawl::CrawlGraph>(world, robot, posture_, params_.crawl);
   }
   for (const world::Ladder& l : scene.ladders)
-    ladders_.push_back(std::make_unique<ladder::LadderGraph>(scene, l.name, robot, params_.ladder));
+    ladders_.push_back(std::make_unique<ladder::LadderGraph>(world, l.name, robot, params_.ladder));
   for (std::size_t i = 0; i < ladders_.size(); ++i) build_ladder_portal(i);
   if (crawl_)
     for (std::size_t i = 0; i < scene.low_passages.size(); ++i) build_passage_portals(i);
@@ -102,7 +94,7 @@ MultiGraph::MultiGraph(const world::Scene& scene, const humanoid::Robot& robot, 
 MultiGraph::~MultiGraph() = default;
 
 std::optional<footstep::FootstepState> MultiGraph::level_stance(const Eigen::Vector3d& at, double yaw,
-                                                                humanoid::RobotContext& ctx, std::string& why,
+                                                                robot::RobotContext& ctx, std::string& why,
                                                                 const std::string& what) {
   const footstep::StartResult st = bipedal_->add_start(at.x(), at.y(), at.z(), yaw);
   if (st.status != footstep::StartStatus::Ok) {
@@ -121,6 +113,57 @@ std::optional<footstep::FootstepState> MultiGraph::level_stance(const Eigen::Vec
   return st.state;
 }
 
+std::optional<footstep::FootstepState> MultiGraph::first_level_stance(
+    const std::vector<double>& distances, const std::function<Eigen::Vector3d(double)>& point, double yaw,
+    robot::RobotContext& ctx, std::string& why, const std::string& where) {
+  for (const double d : distances) {
+    std::optional<footstep::FootstepState> st =
+        level_stance(point(d), yaw, ctx, why, "standing point " + fmt(d) + where);
+    if (st) return st;
+  }
+  return std::nullopt;
+}
+
+std::vector<ladder::LadderState> MultiGraph::find_mount_states(const LadderPortal& p) const {
+  // The lower foot on rung 1, the feet at most one rung apart, the hands as low as valid.
+  const ladder::LadderSpace& sp = ladders_[p.ladder]->space();
+  auto lctx = sp.make_check_context();
+  std::vector<std::pair<double, ladder::LadderState>> found;
+  const int n = sp.rungs();
+  for (int fl = 1; fl <= std::min(2, n); ++fl)
+    for (int fr = 1; fr <= std::min(2, n); ++fr) {
+      if (std::min(fl, fr) != 1) continue;
+      for (int sl = ladder::kMinSlot; sl <= ladder::kMaxSlot; ++sl)
+        for (int sr = ladder::kMinSlot; sr <= ladder::kMaxSlot; ++sr)
+          for (int hl = 3; hl <= n; ++hl)
+            for (int hr = 3; hr <= n; ++hr)
+              for (int al = ladder::kMinSlot; al <= ladder::kMaxSlot; ++al)
+                for (int ar = ladder::kMinSlot; ar <= ladder::kMaxSlot; ++ar) {
+                  ladder::LadderState s;
+                  s[ladder::Limb::LeftLeg] = {fl, sl};
+                  s[ladder::Limb::RightLeg] = {fr, sr};
+                  s[ladder::Limb::LeftArm] = {hl, al};
+                  s[ladder::Limb::RightArm] = {hr, ar};
+                  if (sp.check_limits(s) != ladder::LadderCheck::Ok) continue;
+                  if (sp.check_state(s, *lctx) != ladder::LadderCheck::Ok) continue;
+                  JointState a;
+                  a.rep = Rep::Bipedal;
+                  a.bipedal.left = p.approach_left;
+                  a.bipedal.right = p.approach_right;
+                  JointState b;
+                  b.rep = Rep::Ladder;
+                  b.ladder = p.ladder;
+                  b.climb = s;
+                  found.emplace_back(transition_cost(a, b, TransitionKind::MountLadder), s);
+                }
+    }
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  constexpr std::size_t kMaxMountStates = 4;
+  std::vector<ladder::LadderState> out;
+  for (std::size_t k = 0; k < found.size() && k < kMaxMountStates; ++k) out.push_back(found[k].second);
+  return out;
+}
+
 void MultiGraph::build_ladder_portal(std::size_t i) {
   const world::Ladder& l = scene().ladders[i];
   LadderPortal p;
@@ -129,56 +172,17 @@ void MultiGraph::build_ladder_portal(std::size_t i) {
   p.yaw = l.pose.yaw;
   const Eigen::Vector3d u(std::cos(l.pose.yaw), std::sin(l.pose.yaw), 0.0);
   const Eigen::Vector3d foot = l.pose.position();
-  auto rctx = robot_.make_context(&bipedal_->world());
+  auto rctx = robot_.make_context(&world_.collision());
   // The foot side: a stance in front of the ladder that lifts, and the ladder states to mount to.
   std::string why = "no standing point in front of the foot passes the footstep checks";
-  for (const double d : params_.transitions.approach_distances) {
-    const Eigen::Vector3d at = foot - d * u;
-    const std::optional<footstep::FootstepState> st =
-        level_stance(at, l.pose.yaw, *rctx, why, "standing point " + fmt(d) + " m in front");
-    if (!st) continue;
+  if (const std::optional<footstep::FootstepState> st = first_level_stance(
+          params_.transitions.approach_distances, [&](double d) -> Eigen::Vector3d { return foot - d * u; }, l.pose.yaw,
+          *rctx, why, " m in front")) {
     p.approach_left = st->left;
     p.approach_right = st->right;
     p.approach = midpoint(p.approach_left, p.approach_right);
     p.mount = true;
-    break;
-  }
-  if (p.mount) {
-    // Mount states: the lower foot on rung 1, the feet at most one rung apart, the hands as low as valid.
-    const ladder::LadderSpace& sp = ladders_[i]->space();
-    auto lctx = sp.make_check_context();
-    std::vector<std::pair<double, ladder::LadderState>> found;
-    const int n = sp.rungs();
-    for (int fl = 1; fl <= std::min(2, n); ++fl)
-      for (int fr = 1; fr <= std::min(2, n); ++fr) {
-        if (std::min(fl, fr) != 1) continue;
-        for (int sl = ladder::kMinSlot; sl <= ladder::kMaxSlot; ++sl)
-          for (int sr = ladder::kMinSlot; sr <= ladder::kMaxSlot; ++sr)
-            for (int hl = 3; hl <= n; ++hl)
-              for (int hr = 3; hr <= n; ++hr)
-                for (int al = ladder::kMinSlot; al <= ladder::kMaxSlot; ++al)
-                  for (int ar = ladder::kMinSlot; ar <= ladder::kMaxSlot; ++ar) {
-                    ladder::LadderState s;
-                    s[ladder::Limb::LeftLeg] = {fl, sl};
-                    s[ladder::Limb::RightLeg] = {fr, sr};
-                    s[ladder::Limb::LeftArm] = {hl, al};
-                    s[ladder::Limb::RightArm] = {hr, ar};
-                    if (sp.check_limits(s) != ladder::LadderCheck::Ok) continue;
-                    if (sp.check_state(s, *lctx) != ladder::LadderCheck::Ok) continue;
-                    JointState a;
-                    a.rep = Rep::Bipedal;
-                    a.bipedal.left = p.approach_left;
-                    a.bipedal.right = p.approach_right;
-                    JointState b;
-                    b.rep = Rep::Ladder;
-                    b.ladder = i;
-                    b.climb = s;
-                    found.emplace_back(transition_cost(a, b, TransitionKind::MountLadder), s);
-                  }
-      }
-    std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    constexpr std::size_t kMaxMountStates = 4;
-    for (std::size_t k = 0; k < found.size() && k < kMaxMountStates; ++k) p.mount_states.push_back(found[k].second);
+    p.mount_states = find_mount_states(p);
     if (p.mount_states.empty()) {
       p.mount = false;
       why = "no valid ladder state with the lower foot on rung 1";
@@ -197,16 +201,16 @@ void MultiGraph::build_ladder_portal(std::size_t i) {
     p.top_region.min_rung[ladder::index(limb)] = std::max(1, l.rungs - 3);
   const double h = l.top_rung_height();
   why = "no standing point beyond the top passes the footstep checks";
-  for (const double d : params_.transitions.top_distances) {
-    const Eigen::Vector3d at = foot + (h * std::tan(l.incline) + d) * u + Eigen::Vector3d(0.0, 0.0, h);
-    const std::optional<footstep::FootstepState> st =
-        level_stance(at, l.pose.yaw, *rctx, why, "standing point " + fmt(d) + " m beyond the top");
-    if (!st) continue;
+  if (const std::optional<footstep::FootstepState> st = first_level_stance(
+          params_.transitions.top_distances,
+          [&](double d) -> Eigen::Vector3d {
+            return foot + (h * std::tan(l.incline) + d) * u + Eigen::Vector3d(0.0, 0.0, h);
+          },
+          l.pose.yaw, *rctx, why, " m beyond the top")) {
     p.top_left = st->left;
     p.top_right = st->right;
     p.top = midpoint(p.top_left, p.top_right);
     p.dismount = true;
-    break;
   }
   portal_log_.push_back(p.name + " top: " +
                         (p.dismount
@@ -218,7 +222,7 @@ void MultiGraph::build_ladder_portal(std::size_t i) {
 void MultiGraph::build_passage_portals(std::size_t i) {
   const world::LowPassage& lp = scene().low_passages[i];
   const Eigen::Vector3d u(std::cos(lp.pose.yaw), std::sin(lp.pose.yaw), 0.0);
-  auto rctx = robot_.make_context(&bipedal_->world());
+  auto rctx = robot_.make_context(&world_.collision());
   for (const int end : {-1, 1}) {
     PassagePortal p;
     p.passage = i;
@@ -464,7 +468,7 @@ std::unique_ptr<GraphContext> MultiGraph::make_context() const {
   c->bipedal = bipedal_->make_context();
   if (crawl_) c->crawl = crawl_->make_context();
   for (const auto& l : ladders_) c->ladders.push_back(l->make_context());
-  c->robot = robot_.make_context(&bipedal_->world());
+  c->robot = robot_.make_context(&world_.collision());
   return c;
 }
 

@@ -3,20 +3,16 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
-#include "mrmha/engine/planners/weighted_astar.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/engine/termination.h"
 
 namespace mrmha::multirep {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 TransitionKind kind_of(Rep from, Rep to) {
   if (from == Rep::Bipedal && to == Rep::Ladder) return TransitionKind::MountLadder;
@@ -42,9 +38,10 @@ std::size_t nearest_passage_portal(const MultiGraph& g, const crawl::CrawlPose& 
 
 }  // namespace
 
-MultiPlanner::MultiPlanner(const world::Scene& scene, const humanoid::Robot& robot, footstep::FootstepSet steps,
+MultiPlanner::MultiPlanner(world::WorldHolder world, const robot::Robot& robot, footstep::FootstepSet steps,
                            MultiGraphParams params)
-    : graph_(std::make_unique<MultiGraph>(scene, robot, std::move(steps), std::move(params))),
+    : world_(std::move(world)),
+      graph_(std::make_unique<MultiGraph>(world_.get(), robot, std::move(steps), std::move(params))),
       routes_(make_route_fields(*graph_)) {}
 
 const JointGoalFields& MultiPlanner::fields(const std::string& goal) {
@@ -61,8 +58,7 @@ bool MultiPlanner::at_goal(const JointState& s, const world::Goal& goal) const {
 MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   MultiPlanReport rep;
   const world::Goal& goal = footstep::find_goal(graph_->scene(), req.goal);
-  if (!(req.w >= 1.0) || !(req.w1 >= 1.0) || !(req.w2 >= 1.0)) throw std::invalid_argument("weights must be >= 1");
-  if (req.threads < 1) throw std::invalid_argument("threads must be >= 1");
+  req.search.validate();  // THE check of the configuration (make_planner repeats it), before any work
   const auto tf = std::chrono::steady_clock::now();
   const bool cached = fields_.count(req.goal) != 0;
   const JointGoalFields& f = fields(req.goal);
@@ -105,21 +101,19 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   Termination term;
   term.with_expansion_budget(req.max_expansions);
   term.with_timeout(std::chrono::duration<double>(req.time_limit));
-  graph_->bipedal().set_expansion_recording(req.record_expansions);
-  (void)graph_->bipedal().take_expanded();
+  const std::unique_ptr<Planner> planner = make_planner(*graph_, lists, req.search);
+  rep.planner = planner->name();
+  // For drawings: every expanded state's anchor point and representation (called under the parallel engine's lock).
+  CallbackObserver recorder;
+  recorder.expand = [this, &rep](StateId s, std::size_t /*queue*/) {
+    const JointState js = graph_->state(s);
+    rep.expanded.push_back(graph_->anchor_point(js));
+    rep.expanded_rep.push_back(js.rep);
+  };
+  if (req.record_expansions) planner->set_observer(&recorder);
   const auto t0 = std::chrono::steady_clock::now();
-  const footstep::SearchSettings settings{req.planner, req.sharing, req.scheduler, req.w, req.w1, req.w2, req.threads};
-  rep.search = footstep::run_search(*graph_, lists, settings, problem, term, rep.planner);
+  rep.search = planner->solve(problem, term);
   rep.plan_seconds = seconds_since(t0);
-  graph_->bipedal().set_expansion_recording(false);
-  if (req.record_expansions) {
-    for (const StateId s : graph_->bipedal().take_expanded()) {
-      JointState js;
-      js.bipedal = graph_->bipedal().state(s);
-      rep.expanded.push_back(graph_->anchor_point(js));
-      rep.expanded_rep.push_back(Rep::Bipedal);
-    }
-  }
   rep.bound = rep.search.bound;
   rep.status = footstep::plan_status(rep.search.status);
   if (rep.status != PlanStatus::Solved) {

@@ -1,10 +1,8 @@
 #pragma once
 // Graph: the state space a planner searches.
 //
-// Separation of concerns (OMPL style): the graph generates successors and
-// checks their validity; heuristics estimate cost-to-go; a Problem names start
-// and goal; a planner searches. Capabilities are data, not exceptions.
-//
+// The graph generates successors and checks their validity; heuristics
+// estimate cost-to-go; a Problem names start and goal; a planner searches.
 // Contract:
 //  * Edge costs are finite and >= min_edge_cost() > 0 (section 2.2: the bound
 //    proofs need costs bounded below by a positive delta).
@@ -18,12 +16,18 @@
 //  * representation_of() names the representation a state belongs to (0 for
 //    single-representation graphs); MR-MHA* inserts a successor only into the
 //    queues of its own representation.
+//  * A graph's own context type is recovered with context_cast<T>(ctx)
+//    (checked in debug builds, free in release builds).
 
 #include <cstddef>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <typeinfo>
 #include <vector>
 
+#include "mrmha/engine/noncopyable.h"
 #include "mrmha/engine/state_id.h"
 
 namespace mrmha {
@@ -35,19 +39,60 @@ struct Edge {
 
 /// Per-thread mutable scratch a graph needs for successor generation.
 /// Graphs that need none use the base class as is.
-class GraphContext {
+class GraphContext : private NonCopyable<GraphContext> {
  public:
-  GraphContext() = default;
-  GraphContext(const GraphContext&) = delete;
-  GraphContext& operator=(const GraphContext&) = delete;
   virtual ~GraphContext() = default;
 };
 
-class Graph {
+namespace detail {
+[[noreturn]] inline void throw_bad_context(const std::type_info& have, const std::type_info& want) {
+  throw std::logic_error(std::string("context_cast: the GraphContext is a ") + have.name() + ", not a " + want.name() +
+                         " (a context made by another graph?)");
+}
+}  // namespace detail
+
+/// `ctx` as the graph's own context type T, checked with dynamic_cast: throws
+/// std::logic_error naming both types when `ctx` is not a T (a context made by
+/// another graph).
+template <class T>
+[[nodiscard]] T& checked_context_cast(GraphContext& ctx) {
+  static_assert(std::is_base_of_v<GraphContext, T>, "context_cast: T must derive from GraphContext");
+  T* p = dynamic_cast<T*>(&ctx);
+  if (p == nullptr) detail::throw_bad_context(typeid(ctx), typeid(T));
+  return *p;
+}
+template <class T>
+[[nodiscard]] const T& checked_context_cast(const GraphContext& ctx) {
+  static_assert(std::is_base_of_v<GraphContext, T>, "context_cast: T must derive from GraphContext");
+  const T* p = dynamic_cast<const T*>(&ctx);
+  if (p == nullptr) detail::throw_bad_context(typeid(ctx), typeid(T));
+  return *p;
+}
+
+/// The one cast from GraphContext& to a graph's own context type, for
+/// successors() and evaluate_candidate(): static_cast in release builds
+/// (NDEBUG: no cost per edge), checked_context_cast() otherwise.
+template <class T>
+[[nodiscard]] T& context_cast(GraphContext& ctx) {
+#ifdef NDEBUG
+  static_assert(std::is_base_of_v<GraphContext, T>, "context_cast: T must derive from GraphContext");
+  return static_cast<T&>(ctx);
+#else
+  return checked_context_cast<T>(ctx);
+#endif
+}
+template <class T>
+[[nodiscard]] const T& context_cast(const GraphContext& ctx) {
+#ifdef NDEBUG
+  static_assert(std::is_base_of_v<GraphContext, T>, "context_cast: T must derive from GraphContext");
+  return static_cast<const T&>(ctx);
+#else
+  return checked_context_cast<T>(ctx);
+#endif
+}
+
+class Graph : private NonCopyable<Graph> {
  public:
-  Graph() = default;
-  Graph(const Graph&) = delete;
-  Graph& operator=(const Graph&) = delete;
   virtual ~Graph() = default;
 
   /// Appends the valid successors of `s` to `out` (which the caller cleared).

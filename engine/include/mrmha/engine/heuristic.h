@@ -14,15 +14,13 @@
 
 #include <string>
 
+#include "mrmha/engine/noncopyable.h"
 #include "mrmha/engine/state_id.h"
 
 namespace mrmha {
 
-class Heuristic {
+class Heuristic : private NonCopyable<Heuristic> {
  public:
-  Heuristic() = default;
-  Heuristic(const Heuristic&) = delete;
-  Heuristic& operator=(const Heuristic&) = delete;
   virtual ~Heuristic() = default;
 
   [[nodiscard]] virtual double evaluate(StateId s) const = 0;

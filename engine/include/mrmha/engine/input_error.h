@@ -5,6 +5,7 @@
 // (missing, unreadable). The parts are kept for programs that format their own.
 
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,8 @@ class InputError : public std::runtime_error {
         file_(std::move(file)),
         line_(line),
         message_(message) {}
+  InputError(const std::filesystem::path& file, std::size_t line, const std::string& message)
+      : InputError(file.string(), line, message) {}
 
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] std::size_t line() const noexcept { return line_; }

@@ -6,16 +6,14 @@
 #include <string>
 #include <utility>
 
+#include "mrmha/engine/noncopyable.h"
 #include "mrmha/engine/state_id.h"
 
 namespace mrmha {
 
 /// A goal condition. contains() is const and thread-safe.
-class Goal {
+class Goal : private NonCopyable<Goal> {
  public:
-  Goal() = default;
-  Goal(const Goal&) = delete;
-  Goal& operator=(const Goal&) = delete;
   virtual ~Goal() = default;
   [[nodiscard]] virtual bool contains(StateId s) const = 0;
   /// False when the goal can be seen to be empty or invalid up front

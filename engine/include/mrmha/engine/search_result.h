@@ -72,10 +72,14 @@ struct SearchResult {
   std::vector<RepresentationStats> representations;
 
   // Parallel search (all planners report these; threads = 1 gives one entry).
-  unsigned threads_used = 1;      // worker threads the search ran with
-  unsigned peak_concurrency = 1;  // most expansions in progress at one time
-  bool edge_parallel = false;     // candidate edges checked concurrently inside expansions
-  std::vector<ThreadStats> thread_stats;
+  /// Worker threads the search really ran with: the serial algorithm reports 1
+  /// (threads = 1, IMHA*, or ParallelMode::Auto on a graph with cheap edges);
+  /// the parallel engine reports the width of its arena, min(parallel.threads,
+  /// tbb::info::default_concurrency()), not the number asked for.
+  unsigned threads_used = 1;
+  unsigned peak_concurrency = 1;          // most expansions in progress at one time
+  bool edge_parallel = false;             // candidate edges checked concurrently inside expansions
+  std::vector<ThreadStats> thread_stats;  // one entry per worker thread (threads_used)
 
   [[nodiscard]] bool solved() const noexcept { return status == SearchStatus::Solved; }
 };

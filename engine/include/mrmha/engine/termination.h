@@ -21,6 +21,11 @@
 
 namespace mrmha {
 
+/// Seconds since `t0` on the steady clock (for timing reports).
+[[nodiscard]] inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 class Termination {
  public:
   using Clock = std::chrono::steady_clock;

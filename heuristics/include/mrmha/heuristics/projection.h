@@ -10,16 +10,14 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "mrmha/engine/noncopyable.h"
 #include "mrmha/engine/state_id.h"
 #include "mrmha/heuristics/occupancy_grid.h"
 
 namespace mrmha::heuristics {
 
-class Projection2D {
+class Projection2D : private NonCopyable<Projection2D> {
  public:
-  Projection2D() = default;
-  Projection2D(const Projection2D&) = delete;
-  Projection2D& operator=(const Projection2D&) = delete;
   virtual ~Projection2D() = default;
 
   /// The cell state `s` lies in. May be out of the bounds of any grid.

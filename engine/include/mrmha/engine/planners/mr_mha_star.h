@@ -1,168 +1,58 @@
 #pragma once
-// MR-MHA*: Multi-Representation Multi-Heuristic A* (thesis section 2.5,
-// Fig. 2.5), with the sharing policies of section 2.5.2 (Fig. 2.8:
-// Sharing-on-Demand driven by Dynamic Thompson Sampling) and a choice of
-// queue scheduler (round robin as in Fig. 2.5, or Thompson sampling over the
-// same beliefs as in Phillips et al., IJCAI 2015).
+// MR-MHA*: Multi-Representation Multi-Heuristic A* (thesis 2.5, Fig. 2.5) with
+// the sharing policies of 2.5.2 (Fig. 2.8) and a queue scheduler (round robin
+// or Thompson sampling). Kind smha is SMHA* (Aine et al., IJRR 2016): one
+// representation, sharing always, round robin. OPEN_0 is keyed by g + w1 * h_0
+// (the consistent anchor), every inadmissible heuristic of every representation
+// has its own queue (g + w1 * h_i), g-values are shared, successors enter only
+// their own representation's queues. Step by step: docs/engine.md.
 //
-// With one representation and sharing "always" this is exactly SMHA*
-// (Aine et al., "Multi-Heuristic A*", IJRR 2016); see make_smha_star().
-//
-// The algorithm (serial):
-//  * Queues: OPEN_0 keyed by key_0(s) = g(s) + w1 * h_0(s) (the consistent
-//    anchor), and one queue OPEN_i per inadmissible heuristic of every
-//    representation, keyed by key_i(s) = g(s) + w1 * h_i(s). g-values and back
-//    pointers are shared by all queues (the "shared" in SMHA*).
-//  * Step: the scheduler picks an inadmissible queue i among the non-empty
-//    ones (round robin: the next after the last one picked). If
-//    OPEN_i.minkey <= w2 * OPEN_0.minkey, the top of OPEN_i is expanded
-//    (after the goal test g(goal) <= OPEN_i.minkey); otherwise the top of
-//    OPEN_0 is (after the test g(goal) <= OPEN_0.minkey). When every
-//    inadmissible queue is empty the anchor is expanded. (Fig. 2.5 expands the
-//    anchor in the turn of an empty queue i; skipping empty queues instead is
-//    the round robin "over the queues that are not empty" and keeps the same
-//    proof, which only uses the two tests.)
-//  * Expand(s) removes s from OPEN_0 and from the queues of s's
-//    representation, marks it closed in the anchor (when expanded from OPEN_0)
-//    or in the inadmissible searches (otherwise), and relaxes each successor
-//    s'. If g(s') improved: s' enters OPEN_0 unless closed in the anchor, and
-//    unless closed in the inadmissible searches, each queue i of s' 's own
-//    representation (line 16) with key_i(s') <= w2 * key_0(s') (line 17) and
-//    that the sharing policy lets accept it (Fig. 2.8, lines 12-13; the policy
-//    is asked only when s and s' share a representation: a transition hands
-//    s' to its own representation's queues, see sharing_policy.h).
-//  * The expansion reward of queue i (1 when the expanded state's h_i beats
-//    the best h_i expanded from queue i so far) updates queue i's DTS belief;
-//    a turn of queue i whose best key fails the w2 test (the anchor expands
-//    instead) counts as reward 0 for queue i.
-//
-// Guarantees (anchor consistent, costs >= delta > 0, finite graph):
-//  * cost <= w1 * w2 * optimal, for every sharing policy and scheduler;
-//  * every state is expanded at most once from OPEN_0 and at most once from
-//    all inadmissible queues together;
-//  * complete: NoSolution means no path exists;
-//  * deterministic: the same inputs and seed give the same expansions.
-//
-// Threads (options.parallel): with threads > 1 on a graph with costly edges
-// (or ParallelMode::Always) the search runs on the lock-aware parallel engine
-// (parallel/parallel_search.h, docs/threading.md): workers expand from
-// different queues at once with shared g-values, the goal and w2 tests count
-// the anchor keys of states in flight, and the same bound and per-state
-// expansion limits hold. The schedule then depends on timing, so expansions
-// differ from run to run; threads = 1 is deterministic.
-//
-// Throws std::invalid_argument for w1 < 1, w2 < 1, NaN weights, a missing or
-// inconsistent anchor, no inadmissible heuristic at all, or heuristic lists
-// that do not match the graph's representations.
+// Guarantees (anchor consistent, costs >= delta > 0, finite graph): cost <=
+// w1 * w2 * optimal for every sharing policy and scheduler; at most one
+// expansion per state from OPEN_0 and one from all inadmissible queues; complete;
+// threads = 1 is deterministic. parallel.threads > 1 on costly edges (or
+// ParallelMode::Always): the lock-aware parallel engine, same guarantees,
+// timing-dependent schedule (docs/threading.md).
+// Errors: std::invalid_argument for a bad config or kind, a missing or
+// inconsistent anchor, no inadmissible heuristic, lists that do not match the
+// graph. One solve() at a time.
 
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <random>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "mrmha/engine/graph.h"
 #include "mrmha/engine/heuristic_lists.h"
 #include "mrmha/engine/open_lists/indexed_heap.h"
-#include "mrmha/engine/parallel/parallel_options.h"
-#include "mrmha/engine/parallel/parallel_search.h"
 #include "mrmha/engine/planner.h"
-#include "mrmha/engine/planners/node_table.h"
-#include "mrmha/engine/sharing/dynamic_thompson.h"
-#include "mrmha/engine/sharing/sharing_policy.h"
+#include "mrmha/engine/planner_config.h"
 
 namespace mrmha {
 
-enum class QueueScheduler { RoundRobin, Thompson };
-
-[[nodiscard]] std::string_view to_string(QueueScheduler s) noexcept;
-/// Parses "round_robin" or "dts"; throws std::invalid_argument otherwise.
-[[nodiscard]] QueueScheduler parse_queue_scheduler(std::string_view s);
-
-struct MrMhaOptions {
-  double w1 = 2.0;  // inflation of every heuristic in the keys, >= 1
-  double w2 = 2.0;  // how far the inadmissible queues may run ahead of the anchor, >= 1
-  SharingMode sharing = SharingMode::Always;
-  QueueScheduler scheduler = QueueScheduler::RoundRobin;
-  DtsParameters dts;
-  /// Sharing-on-Demand: a queue whose belief mean is above this refuses states
-  /// generated by other queues. Default 0.5, the mean of the Beta(1, 1) prior:
-  /// a queue refuses sharing once more than half of its recent expansions made
-  /// progress, and accepts it again when it stalls.
-  double on_demand_threshold = 0.5;
-  std::uint64_t seed = 1;                  // Thompson scheduler's RNG
-  std::uint32_t belief_trace_stride = 64;  // record a belief sample every this many expansions of a queue
-  ParallelOptions parallel;                // threads = 1: the serial algorithm above, bit for bit
-};
-
-/// What the planner reports to an observer (tests inspect queue membership).
-struct QueueInsertEvent {
-  std::size_t queue;           // 0 = anchor
-  RepresentationId queue_rep;  // representation the queue belongs to (anchor: the state's)
-  StateId state;
-};
-
 class MrMhaStar final : public Planner {
  public:
-  MrMhaStar(const Graph& graph, HeuristicLists lists, MrMhaOptions options = {});
+  /// Borrows `graph` and the heuristics of `lists`.
+  MrMhaStar(const Graph& graph, HeuristicLists lists, const PlannerConfig& config = {});
+  ~MrMhaStar() override;
 
   using Planner::solve;
   [[nodiscard]] SearchResult solve(const Problem& problem, const Termination& termination) override;
   [[nodiscard]] std::string name() const override;
-  [[nodiscard]] double suboptimality_bound() const override { return options_.w1 * options_.w2; }
+  [[nodiscard]] double suboptimality_bound() const override;
 
   /// Number of queues including the anchor, and which representation queue i
-  /// (i >= 1) serves.
-  [[nodiscard]] std::size_t queue_count() const noexcept { return heaps_.size(); }
-  [[nodiscard]] RepresentationId queue_representation(std::size_t i) const { return queues_.at(i).rep; }
+  /// (i >= 1) serves. Throw std::out_of_range for a bad index.
+  [[nodiscard]] std::size_t queue_count() const noexcept;
+  [[nodiscard]] RepresentationId queue_representation(std::size_t i) const;
   /// Members of queue i at the end of the last solve().
-  [[nodiscard]] const IndexedHeap& queue(std::size_t i) const { return heaps_.at(i); }
+  [[nodiscard]] const IndexedHeap& queue(std::size_t i) const;
   /// Expansions of `s` from the anchor / from the inadmissible queues in the last solve().
   [[nodiscard]] std::uint32_t anchor_expansions_of(StateId s) const;
   [[nodiscard]] std::uint32_t inadmissible_expansions_of(StateId s) const;
-  /// Called on every queue insertion or key update (nullptr: none). Serial
-  /// search only: the parallel engine does not call it.
-  void set_insert_observer(std::function<void(const QueueInsertEvent&)> observer) { observer_ = std::move(observer); }
 
  private:
-  struct QueueInfo {
-    RepresentationId rep = 0;
-    std::size_t slot = 0;  // index of this queue's heuristic in the state's h cache
-    const Heuristic* h = nullptr;
-  };
-
-  [[nodiscard]] std::size_t pick_queue();
-  [[nodiscard]] std::string queue_name(std::size_t q) const;
-  void expand(StateId s, std::size_t q, const class Goal& goal, SearchResult& result);
-
-  const Graph& graph_;
-  HeuristicLists lists_;
-  MrMhaOptions options_;
-  std::unique_ptr<SharingPolicy> policy_;
-  std::vector<QueueInfo> queues_;                     // [0] = anchor
-  std::vector<std::vector<std::size_t>> rep_queues_;  // queues of each representation
-  std::vector<IndexedHeap> heaps_;
-  detail::NodeTable nodes_;
-  std::vector<DtsBelief> beliefs_;
-  std::vector<double> best_h_;
-  std::unique_ptr<GraphContext> ctx_;
-  std::vector<Edge> succ_;
-  std::mt19937_64 rng_;
-  std::size_t rr_next_ = 1;
-  double best_goal_g_ = detail::kInfinity;
-  StateId best_goal_;
-  std::uint64_t expansions_ = 0;
-  std::function<void(const QueueInsertEvent&)> observer_;
-  bool use_parallel_ = false;
-  std::unique_ptr<detail::ParallelSearch> parallel_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
-
-/// SMHA* (Aine et al.): MR-MHA* over a single representation, sharing always,
-/// round robin.
-[[nodiscard]] std::unique_ptr<MrMhaStar> make_smha_star(const Graph& graph, const Heuristic& anchor,
-                                                        std::vector<const Heuristic*> inadmissible, double w1,
-                                                        double w2, unsigned threads = 1);
 
 }  // namespace mrmha

@@ -15,7 +15,6 @@
 // expanded state improved the best h_i value that queue has expanded so far.
 
 #include <random>
-#include <stdexcept>
 
 namespace mrmha {
 
@@ -63,8 +62,5 @@ class DtsBelief {
   double alpha_ = 1.0;
   double beta_ = 1.0;
 };
-
-/// Throws std::invalid_argument for a window or prior that is not positive and finite.
-void validate(const DtsParameters& p);
 
 }  // namespace mrmha

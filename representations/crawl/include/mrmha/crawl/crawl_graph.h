@@ -1,72 +1,39 @@
 #pragma once
 // CrawlGraph: the crawl representation of thesis 2.5.3 as a search graph over
-// a scene (world::Scene) for a robot in its crawling posture (posture.h).
-//
-// State: the pose (x, y, theta) of the COM frame of the posture on a lattice
-// (CrawlParams: `resolution` metres, default 0.05; `headings` per turn,
-// default 16) and the support surface it is on (world::SupportSurfaces; the
-// frame's z is that surface's height). States are discovered lazily and
-// registered under a lock (see Threads below).
-//
-// Successors: for each primitive (dx, dy, dtheta) of CrawlParams::primitives
-// (in the COM frame: dx forward, dy left, dtheta counter-clockwise; defaults:
-// forward 0.1 and 0.2 m, back 0.1, sideways 0.1 both ways, turns of 22.5
-// degrees in place and with a forward move of 0.1, both ways), the target
-// position is snapped to the lattice (the move executed is the snapped one:
-// at a heading off the axes a 0.1 m forward move may drift sideways by up to
-// resolution / sqrt(2)) and the heading moves by dtheta (a whole number of
-// lattice headings). A move that snaps onto its own start is no move and is
-// dropped. The move is valid when it satisfies the crawl controller's
-// constraints (check_move()):
-//   * every ground contact of the posture (its hands' and knees' points,
-//     posture.h) at the new pose is on one support surface
-//     (SupportSurfaces::support_at, all four finding the same surface) within
-//     limits.max_rise of the old surface's height: the new z is its height;
-//   * the move stays within the controller's limits (limits.max_step of
-//     planar travel of the COM, limits.max_turn of heading change);
-//   * the posture's body box (posture.h) at the new pose is clear of the world
-//     (fast mode: world::CollisionWorld::box_collides);
-//   * the swept volume of the move is clear: for a move without turning, the
-//     box in the old pose's frame stretched over the move (it contains the
-//     swept box exactly); for a turn, the box at CrawlParams::sweep_samples + 1
-//     poses along the move (position and heading interpolated linearly),
-//     each grown in x and y by delta / 2 with delta = (planar travel + R *
-//     |dtheta|) / sweep_samples, R = the box's largest corner radius about the
-//     COM: every point of the body travels at most delta between two samples,
-//     so each of its positions is within delta / 2 of one of them.
-// Cost: costs.move (> 0) + costs.distance (>= 1) x the 3D distance the COM frame's origin travels +
-// costs.turn * |dtheta|, so every cost is at least the distance travelled
-// (the anchor heuristic's consistency rests on that: heuristics.h).
-// Executable by the crawl controller: every move of this graph is (the crawl
-// controller tracks COM moves of the rigid posture); moves() records it.
-//
-// Candidates (Graph::costly_edges): candidate k is primitive k, each checked
-// independently, so the parallel planners check one expansion's moves concurrently.
-//
-// Threads: successors()/evaluate_candidate() may run on several threads at
-// once, each with its own context (make_context(): a world query context).
-// New states are registered under a std::shared_mutex (lookups shared,
-// insertions exclusive); state() copies under the shared lock.
+// a world (world::World) for a robot in its crawling posture (posture.h); the
+// world and the robot are borrowed and must outlive the graph. The lattice,
+// the primitives, the constraints and the costs in full: docs/crawl.md.
+// State: the COM frame's pose (x, y, theta) on a lattice (CrawlParams) and the
+// support surface it is on (z = its height). Candidate k (Graph::costly_edges)
+// is primitive k, snapped to the lattice (a move that snaps onto its start is
+// dropped); it is an edge when all contacts are on one surface within
+// max_rise, the move is within the limits, and the body box at the new pose
+// and the move's swept volume are clear (check_move()). Cost: costs.move +
+// costs.distance (>= 1) x the COM's 3D travel + costs.turn per radian, so at
+// least the distance travelled (the anchor's proof, heuristics.h).
+// Threads: successors()/evaluate_candidate() may run on several threads, each
+// with its own context (make_context()); states are registered in a
+// ConcurrentStateRegistry (ids dense, thread-safe).
+// Errors: std::invalid_argument for invalid params or a posture without contacts.
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <shared_mutex>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "mrmha/crawl/posture.h"
 #include "mrmha/crawl/types.h"
-#include "mrmha/engine/graph.h"
+#include "mrmha/engine/lazy_graph.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
+#include "mrmha/world/world.h"
 
-namespace mrmha::humanoid {
+namespace mrmha::robot {
 class Robot;
 }
 
@@ -138,14 +105,27 @@ struct CrawlStartResult {
   std::string message;
 };
 
-class CrawlGraph final : public Graph {
+/// A crawl pose on the lattice, as the registry keeps it.
+struct PackedCrawlPose {
+  std::int32_t x = 0;
+  std::int32_t y = 0;
+  std::int16_t th = 0;
+  std::uint16_t surface = 0;
+  friend bool operator==(const PackedCrawlPose&, const PackedCrawlPose&) = default;
+};
+struct PackedCrawlPoseHash {
+  std::size_t operator()(const PackedCrawlPose& p) const noexcept;
+};
+
+class CrawlGraph final : public LazyGraph<PackedCrawlPose, PackedCrawlPoseHash> {
  public:
-  /// Builds the collision world and support surfaces of `scene`; `robot` must
-  /// outlive the graph. Throws std::invalid_argument for an invalid scene,
+  /// Borrows `world` and `robot` (both must outlive the graph). Throws
+  /// std::invalid_argument for invalid
   /// params (resolution and headings > 0; every primitive moves and turns by a
   /// whole number of headings; the limits admit every primitive after snapping;
   /// costs.move > 0, costs.turn >= 0; sweep_samples >= 1) or a posture without contacts.
-  CrawlGraph(const world::Scene& scene, const humanoid::Robot& robot, CrawlPosture posture, CrawlParams params = {});
+  CrawlGraph(const world::World& world, const robot::Robot& robot, CrawlPosture posture, CrawlParams params = {});
+  CrawlGraph(const world::World&&, const robot::Robot&, CrawlPosture, CrawlParams = {}) = delete;  // would dangle
   ~CrawlGraph() override;
 
   /// Places the posture at (x, y) facing yaw (snapped to the lattice) on the
@@ -157,9 +137,6 @@ class CrawlGraph final : public Graph {
   [[nodiscard]] std::vector<CrawlState> states(const std::vector<StateId>& path) const;
   /// The moves of a path, with costs and whether the crawl controller executes them (always).
   [[nodiscard]] std::vector<CrawlMove> moves(const std::vector<StateId>& path) const;
-  /// Forgets every registered state (ids become invalid). Not during a search.
-  void clear_states();
-  [[nodiscard]] std::size_t state_count() const;
 
   /// The support of the posture at (x, y, yaw): the surface within [z_min,
   /// z_max] under all contacts (nullopt with `why` Unsupported or MixedSupport).
@@ -175,41 +152,25 @@ class CrawlGraph final : public Graph {
   [[nodiscard]] static bool controller_executable(const CrawlPose& /*from*/, const CrawlPose& /*to*/) { return true; }
 
   // Graph
-  void successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const override;
   [[nodiscard]] std::unique_ptr<GraphContext> make_context() const override;
-  [[nodiscard]] std::size_t state_capacity() const override;
-  [[nodiscard]] bool is_valid_state(StateId s) const override;
   [[nodiscard]] double min_edge_cost() const override { return params_.costs.move; }
-  [[nodiscard]] bool costly_edges() const override { return true; }
   [[nodiscard]] std::size_t candidate_count(StateId s) const override;
   [[nodiscard]] bool evaluate_candidate(StateId s, std::size_t k, GraphContext& ctx, Edge& out) const override;
   [[nodiscard]] std::string representation_name(RepresentationId r) const override;
   [[nodiscard]] std::string describe(StateId s) const override;
 
-  [[nodiscard]] const world::Scene& scene() const noexcept { return scene_; }
-  [[nodiscard]] const world::CollisionWorld& world() const noexcept { return *world_; }
-  [[nodiscard]] const world::SupportSurfaces& surfaces() const noexcept { return surfaces_; }
-  [[nodiscard]] const humanoid::Robot& robot() const noexcept { return robot_; }
+  [[nodiscard]] const world::World& world() const noexcept { return world_; }
+  [[nodiscard]] const world::Scene& scene() const noexcept { return world_.scene(); }
+  [[nodiscard]] const world::SupportSurfaces& surfaces() const noexcept { return world_.surfaces(); }
+  [[nodiscard]] const robot::Robot& robot() const noexcept { return robot_; }
   [[nodiscard]] const CrawlPosture& posture() const noexcept { return posture_; }
   [[nodiscard]] const CrawlParams& params() const noexcept { return params_; }
 
   /// The world query context inside a GraphContext made by make_context().
   [[nodiscard]] static world::WorldQueryContext& world_context(GraphContext& ctx);
 
-  struct Packed {
-    std::int32_t x = 0;
-    std::int32_t y = 0;
-    std::int16_t th = 0;
-    std::uint16_t surface = 0;
-    friend bool operator==(const Packed&, const Packed&) = default;
-  };
-  struct PackedHash {
-    std::size_t operator()(const Packed& p) const noexcept;
-  };
-
  private:
-  [[nodiscard]] CrawlPose unpack(const Packed& p) const;
-  [[nodiscard]] StateId intern(const Packed& p) const;  // registers under the lock (logically const)
+  [[nodiscard]] CrawlPose unpack(const PackedCrawlPose& p) const;
   /// Limits, body box and swept volume of a move whose target is supported.
   [[nodiscard]] CrawlCheck check_move_body(const CrawlPose& from, const CrawlPose& to,
                                            world::WorldQueryContext& ctx) const;
@@ -217,18 +178,12 @@ class CrawlGraph final : public Graph {
   [[nodiscard]] bool box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                               world::WorldQueryContext& ctx) const;
 
-  world::Scene scene_;
-  std::unique_ptr<world::CollisionWorld> world_;
-  world::SupportSurfaces surfaces_;
-  const humanoid::Robot& robot_;
+  const world::World& world_;
+  const robot::Robot& robot_;
   CrawlPosture posture_;
   CrawlParams params_;
   std::vector<int> turn_steps_;  // dtheta of each primitive in headings
   double corner_radius_ = 0.0;   // largest x-y distance of a body box corner from the COM frame's origin
-
-  mutable std::shared_mutex registry_mutex_;
-  mutable std::vector<Packed> states_;
-  mutable std::unordered_map<Packed, std::uint32_t, PackedHash> index_;
 };
 
 }  // namespace mrmha::crawl

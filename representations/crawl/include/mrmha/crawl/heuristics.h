@@ -1,34 +1,16 @@
 #pragma once
 // Goals and heuristics of the crawl representation (thesis 2.5.3: "3D grid
 // search (Dijkstra) from goal to the COM of the humanoid robot") over a
-// CrawlGraph.
-//
-// A goal is a point (the COM frame's origin: x, y and the surface height z),
-// a heading and tolerances; a state is at the goal when its COM is within
-// tolerance_xy of the point in x-y and tolerance_z in height and its heading
-// within tolerance_yaw.
-//
-//  anchor   (consistent, admissible): h(s) = max(0, |p_s - g| - r), p_s the
-//           COM frame's origin of s (3D), g the goal point, r =
-//           sqrt(tolerance_xy^2 + tolerance_z^2).
-//           Proof. Every move's cost is costs.move + costs.distance |p_s' - p_s|
-//           + costs.turn |dtheta| >= |p_s' - p_s| (crawl_graph.h; costs.move > 0,
-//           costs.distance >= 1, costs.turn >= 0). The distance to g is 1-Lipschitz (triangle
-//           inequality: |p_s - g| <= |p_s - p_s'| + |p_s' - g|), and so is
-//           x -> max(0, x - r); hence h(s) - h(s') <= |p_s - p_s'| <= c(s, s'):
-//           consistent on every edge. A goal state has |p_s - g| <=
-//           sqrt(tolerance_xy^2 + tolerance_z^2) = r, so h = 0 there; with
-//           consistency, h(s) <= c(path) + h(goal) = c(path) for every path to
-//           a goal: admissible. h is never infinite (no state is pruned).
-//  dijkstra (inadmissible): W(p_s), W a footstep::WalkField (a 3D grid
-//           Dijkstra from the goal over the voxel grid: docs/footsteps.md) whose
-//           nodes are floor voxels with the free height of the crawling
-//           posture above them (headroom = the posture's height), kept
-//           `clearance` away horizontally from obstacles up to that height
-//           (default: half the body box's width minus two voxels, so a low
-//           passage as wide as the box stays open), moves rising at most one
-//           voxel. +inf where the goal cannot be reached through such cells.
-//
+// CrawlGraph. A goal is a point (the COM frame's origin), a heading and
+// tolerances; a state is at the goal when its COM is within tolerance_xy of the
+// point in x-y and tolerance_z in height and its heading within tolerance_yaw.
+//  anchor   (consistent, admissible, never infinite): max(0, |p_s - g| - r),
+//           p_s the COM frame's origin, r = sqrt(tolerance_xy^2 + tolerance_z^2);
+//           every move costs at least |p_s' - p_s| (crawl_graph.h).
+//  dijkstra (inadmissible): a heuristics::WalkField from the goal with the
+//           crawling posture's headroom and clearance; +inf where the goal
+//           cannot be reached through such cells.
+// The proof and the field's parameters: docs/crawl.md, "Heuristics".
 // All are immutable after construction; evaluate() is thread-safe (the
 // graph's state() takes its shared lock).
 
@@ -41,7 +23,7 @@
 #include "mrmha/crawl/types.h"
 #include "mrmha/engine/heuristic.h"
 #include "mrmha/engine/problem.h"
-#include "mrmha/footstep/distance_field.h"
+#include "mrmha/heuristics/distance_field.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::crawl {
@@ -82,7 +64,7 @@ struct CrawlFieldOptions {
 /// The field of one goal, computed once and shared by every heuristic and thread.
 struct CrawlGoalFields {
   CrawlGoal goal;
-  std::unique_ptr<footstep::WalkField> walk;
+  std::unique_ptr<heuristics::WalkField> walk;
 };
 
 /// Builds the walk field for `goal` (throws std::invalid_argument when the goal is on no node of it).

@@ -31,15 +31,15 @@
 
 #include "mrmha/crawl/posture.h"
 #include "mrmha/crawl/types.h"
-#include "mrmha/humanoid/configuration.h"
-#include "mrmha/humanoid/robot.h"
+#include "mrmha/robot/configuration.h"
+#include "mrmha/robot/robot.h"
 
 namespace mrmha::crawl {
 
 struct CrawlLiftOptions {
-  humanoid::CollisionMode mode = humanoid::CollisionMode::Exact;  // steps 1 and 2
-  double contact_clearance = 0.002;                               // metres (step 3)
-  double stability_margin = 0.05;                                 // metres (step 4)
+  robot::CollisionMode mode = robot::CollisionMode::Exact;  // steps 1 and 2
+  double contact_clearance = 0.002;                         // metres (step 3)
+  double stability_margin = 0.05;                           // metres (step 4)
 };
 
 enum class CrawlLiftFailure { None, SelfCollision, WorldCollision, ContactCollision, Unstable };
@@ -48,7 +48,7 @@ enum class CrawlLiftFailure { None, SelfCollision, WorldCollision, ContactCollis
 [[nodiscard]] const char* to_string(CrawlLiftFailure f) noexcept;
 
 struct CrawlLiftResult {
-  humanoid::Configuration q;  // the placed configuration (also when not ok())
+  robot::Configuration q;  // the placed configuration (also when not ok())
   CrawlLiftFailure failure = CrawlLiftFailure::None;
   double stability_margin = 0.0;  // signed distance of the COM projection to the polygon's boundary
   Eigen::Vector3d com{0.0, 0.0, 0.0};
@@ -60,16 +60,15 @@ struct CrawlLiftResult {
 
 /// Steps 1-4 for a configuration `q` whose `contact_links` rest on the world
 /// at `contact_points` (world coordinates; their x-y span the support polygon).
-[[nodiscard]] CrawlLiftResult check_crawl_configuration(const humanoid::Robot& robot, const humanoid::Configuration& q,
+[[nodiscard]] CrawlLiftResult check_crawl_configuration(const robot::Robot& robot, const robot::Configuration& q,
                                                         std::span<const std::size_t> contact_links,
                                                         std::span<const Eigen::Vector3d> contact_points,
-                                                        humanoid::RobotContext& ctx,
-                                                        const CrawlLiftOptions& options = {});
+                                                        robot::RobotContext& ctx, const CrawlLiftOptions& options = {});
 
 /// The posture placed at `pose`, checked by check_crawl_configuration.
 /// Throws std::invalid_argument for a non-finite pose.
-[[nodiscard]] CrawlLiftResult lift_crawl_state(const humanoid::Robot& robot, const CrawlPosture& posture,
-                                               const CrawlPose& pose, humanoid::RobotContext& ctx,
+[[nodiscard]] CrawlLiftResult lift_crawl_state(const robot::Robot& robot, const CrawlPosture& posture,
+                                               const CrawlPose& pose, robot::RobotContext& ctx,
                                                const CrawlLiftOptions& options = {});
 
 }  // namespace mrmha::crawl

@@ -7,34 +7,13 @@
 // (z = the surface's height), its x axis the crawling direction (yaw), z up.
 // The posture (posture.h) is stored in that frame.
 
-#include <cmath>
-#include <numbers>
-
-#include <Eigen/Geometry>
+#include "mrmha/world/surface_pose.h"
 
 namespace mrmha::crawl {
 
-struct CrawlPose {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;    // height of the support surface
-  double yaw = 0.0;  // crawling direction, radians
+/// The COM frame of the crawling posture (see above); a world::SurfacePose of its own type.
+struct CrawlPose : world::SurfacePose {};
 
-  [[nodiscard]] Eigen::Vector3d position() const { return {x, y, z}; }
-  [[nodiscard]] Eigen::Vector2d planar() const { return {x, y}; }
-  /// The COM frame in the world: Rz(yaw), translated to the position.
-  [[nodiscard]] Eigen::Isometry3d transform() const {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translate(position());
-    t.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-    return t;
-  }
-};
-
-/// The angle wrapped into (-pi, pi].
-[[nodiscard]] inline double wrap_angle(double a) noexcept {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
+using world::wrap_angle;
 
 }  // namespace mrmha::crawl

@@ -6,44 +6,36 @@
 // A primitive is written for the LEFT foot stepping relative to the stance
 // (right) foot's sole frame: (dx forward, dy to the left, dtheta
 // counter-clockwise). The right foot uses the mirror image (dx, -dy, -dtheta).
+// The YAML file format, with every key and its meaning: docs/footsteps.md,
+// "The footstep set file".
 //
-// File format (YAML; every key optional except steps; units metres, radians):
-//
-//   name: atlas_v3_default
-//   steps:                       # [dx, dy, dtheta] of the left foot in the right foot's frame
-//     - [0.20, 0.22, 0.0]
-//   limits:                      # the controller constraints Q on every step (after snapping)
-//     max_length: 0.40           # |dx| of the target foot in the stance frame
-//     min_width: 0.14            # dy (towards the target foot's side), lower bound
-//     max_width: 0.40            # dy upper bound
-//     max_rotation: 0.45         # |dtheta|
-//     max_toe_in: 0.32           # the moving foot turned towards the stance foot (dtheta < 0) by at most this
-//     max_step_up: 0.22          # target surface at most this above the stance surface
-//     max_step_down: 0.22        # ... and at most this below it
-//     foot_gap: 0.01             # the two soles never come closer than this (no overlap)
-//   costs:
-//     step: 0.2                  # per step (must be >= the anchor field's quantisation)
-//     up: 1.0                    # per metre climbed, on top of the 3D distance the foot moves
-//     down: 0.5                  # per metre descended
-//   snap:
-//     window: 0.04               # a target off every surface is moved along the stance
-//                                # heading by up to this (lattice steps) to find support
-//   swing:
-//     height: 0.15               # the swing foot clears the higher of the two surfaces by this
-//
-// Errors: mrmha::InputError "FILE:LINE: what is wrong" (unknown keys,
-// non-numbers, values out of range, steps outside the limits, no steps).
+// Errors: mrmha::InputError "FILE:LINE: what is wrong", at the line of the value
+// that is wrong (unknown keys, non-numbers, values out of range, steps outside
+// the limits, no steps, more than kMaxFootstepSteps steps, a name that is not
+// valid UTF-8 or holds control characters). Every length limit (limits.*,
+// snap.window, swing.height) is at most kMaxStepLength metres, costs at most
+// kMaxStepCost: the goal's fields are sized by them.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace mrmha::humanoid {
+namespace mrmha::robot {
 class Robot;
 }
 
 namespace mrmha::footstep {
+
+/// At most this many steps in a set (each is tried at every expansion).
+inline constexpr std::size_t kMaxFootstepSteps = 256;
+/// Every length of a set (limits, snap window, swing height) is at most this many metres.
+inline constexpr double kMaxStepLength = 5.0;
+/// Every cost of a set is at most this.
+inline constexpr double kMaxStepCost = 1e6;
+/// Footstep set files are at most 1 MiB.
+inline constexpr std::uintmax_t kMaxFootstepFileBytes = std::uintmax_t{1} << 20;
 
 struct StepPrimitive {
   double dx = 0.0;
@@ -89,7 +81,7 @@ struct FootstepSet {
 [[nodiscard]] FootstepSet load_footstep_set(const std::filesystem::path& file);
 /// Parses YAML text; `file` names it in errors.
 [[nodiscard]] FootstepSet parse_footstep_set(const std::string& yaml, const std::string& file);
-/// The set as YAML text in the format above (parse_footstep_set reads it back exactly).
+/// The set as YAML text in the file format (parse_footstep_set reads it back exactly).
 [[nodiscard]] std::string to_yaml(const FootstepSet& set);
 
 /// The default set of a robot, derived from its leg geometry at the
@@ -99,6 +91,6 @@ struct FootstepSet {
 /// 0.02 (Atlas: 0.32: no 22.5 deg toe-in step, so none is in the set); max_length = 0.45 l, widths [max(w - 0.08, sole
 /// width + gap), w + 0.16], steps forward 0.1 .. max_length in 0.1 m, back 0.1, sideways at w +- 0.08, turns of +-22.5
 /// deg; max step up/down 0.25 l.
-[[nodiscard]] FootstepSet default_footstep_set(const humanoid::Robot& robot);
+[[nodiscard]] FootstepSet default_footstep_set(const robot::Robot& robot);
 
 }  // namespace mrmha::footstep

@@ -1,22 +1,16 @@
 #pragma once
 // The heuristics of the bipedal representation (thesis 2.5.3) over a
-// FootstepGraph, for one goal:
-//
-//  anchor  (consistent):  sum over both feet of max(0, A(p_f) - K), with A the
-//          AnchorField of the goal and K = goal radius + A's quantisation.
-//          Proof: a step moves one foot from p to p' (|p - p'| <= max_hop,
-//          |dz| <= max_rise by the step limits), so A(p) - A(p') <= |p - p'| +
-//          q <= c(s, s') because the step cost is >= q (checked); max(0, . - K)
-//          keeps that, and the other foot's term does not change. Every foot of
-//          a goal state is within the goal radius R of the goal point, so A <=
-//          R + q = K there and h(goal) = 0. A = +inf only where no sequence
-//          of steps can reach the goal (the field's graph has an edge for every
-//          possible step), so pruning those states is sound.
-//  walk    (inadmissible): sum over both feet of W(p_f), W the WalkField (3D
-//          grid Dijkstra over the voxel grid, around obstacles).
-//  stairs  (inadmissible): sum of StairInflation(p_f) * W(p_f).
-//  ladder  (inadmissible): sum of LadderPlatformInflation(p_f) * W(p_f).
-//
+// FootstepGraph, for one goal (GoalFields: built once, shared by every
+// heuristic and thread):
+//  anchor (consistent, admissible): sum over both feet of max(0, A(p_f) - K),
+//         A the heuristics::AnchorField of the goal, K = goal radius + A's
+//         quantisation; +inf only where no sequence of steps reaches the goal,
+//         so pruning those states is sound (the proof: docs/footsteps.md,
+//         "Heuristics"; make_goal_fields() refuses a set whose step cost is
+//         below the quantisation).
+//  walk   (inadmissible): sum over both feet of W(p_f), W the heuristics::WalkField.
+//  stairs (inadmissible): sum of heuristics::StairInflation(p_f) * W(p_f).
+//  ladder (inadmissible): sum of heuristics::LadderPlatformInflation(p_f) * W(p_f).
 // All are immutable after construction; evaluate() is thread-safe (the
 // graph's state() takes its shared lock).
 
@@ -24,9 +18,9 @@
 #include <string>
 
 #include "mrmha/engine/heuristic.h"
-#include "mrmha/footstep/distance_field.h"
 #include "mrmha/footstep/footstep_graph.h"
-#include "mrmha/footstep/inflation.h"
+#include "mrmha/heuristics/distance_field.h"
+#include "mrmha/heuristics/inflation.h"
 
 namespace mrmha::footstep {
 
@@ -34,15 +28,15 @@ namespace mrmha::footstep {
 struct GoalFields {
   Eigen::Vector3d goal{0.0, 0.0, 0.0};
   double goal_radius = 0.0;  // every foot of a goal state is within this of `goal`
-  std::unique_ptr<AnchorField> anchor;
-  std::unique_ptr<WalkField> walk;
-  std::unique_ptr<StairInflation> stairs;
-  std::unique_ptr<LadderPlatformInflation> ladder;
+  std::unique_ptr<heuristics::AnchorField> anchor;
+  std::unique_ptr<heuristics::WalkField> walk;
+  std::unique_ptr<heuristics::StairInflation> stairs;
+  std::unique_ptr<heuristics::LadderPlatformInflation> ladder;
 };
 
 struct FieldOptions {
-  AnchorFieldOptions anchor;  // max_hop and max_rise are set from the footstep set
-  WalkFieldOptions walk;
+  heuristics::AnchorFieldOptions anchor;  // max_hop and max_rise are set from the footstep set
+  heuristics::WalkFieldOptions walk;
   double stair_gain = 4.0;
   double ladder_gain = 4.0;
 };

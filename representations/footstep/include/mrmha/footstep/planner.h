@@ -1,7 +1,8 @@
 #pragma once
-// FootstepPlanner: footstep planning on a scene for a robot with weighted A*
-// or MR-MHA* (the bipedal representation alone; thesis Fig. 2.11), the entry
-// point of `mrmha plan` and of the footstep experiment.
+// FootstepPlanner: footstep planning on a scene for a robot with any planner
+// of make_planner() (weighted A* or MR-MHA* in the thesis: the bipedal
+// representation alone, Fig. 2.11), the entry point of
+// `mrmha plan --representations bipedal` and of the footstep experiment.
 //
 // A goal is a named goal of the scene (world::Goal): reached when the point
 // midway between the soles is within tolerance_xy of the goal's position, both
@@ -13,7 +14,8 @@
 // ids of an earlier plan's states are invalid after the next plan.
 //
 // Threads: one FootstepPlanner per thread of the caller; inside a plan the
-// search uses `threads` workers (edge-level and queue-level parallelism).
+// search uses request.search.parallel.threads workers (edge-level and
+// queue-level parallelism).
 
 #include <cstdint>
 #include <map>
@@ -22,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "mrmha/engine/planners/mr_mha_star.h"
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/engine/search_result.h"
 #include "mrmha/engine/termination.h"
@@ -38,25 +40,17 @@ inline constexpr double kGoalHeightTolerance = 0.05;
 /// The goal rule of the header comment for a stance.
 [[nodiscard]] bool stance_at_goal(const FootstepState& st, const world::Goal& goal);
 
-enum class PlannerKind { WeightedAStar, MrMha };
-[[nodiscard]] const char* to_string(PlannerKind k) noexcept;
-/// "wastar" or "mrmha"; throws std::invalid_argument otherwise.
-[[nodiscard]] PlannerKind parse_planner_kind(const std::string& s);
-
 struct PlanRequest {
   std::string goal;         // name of a goal of the scene
   double x = 0.0, y = 0.0;  // where the robot stands (midway between its feet), facing yaw
   double z = 0.0;           // height hint: the feet go onto the highest surface within +-0.3 of it
   double yaw = 0.0;
-  PlannerKind planner = PlannerKind::MrMha;
-  SharingMode sharing = SharingMode::Always;
-  QueueScheduler scheduler = QueueScheduler::RoundRobin;
-  double w = 2.0;   // weighted A*
-  double w1 = 2.0;  // MR-MHA*
-  double w2 = 2.0;
-  int threads = 1;
-  /// Inadmissible heuristics of MR-MHA*, in queue order (default: walk,
-  /// stairs, and ladder when the scene has a ladder).
+  /// The planner (make_planner(): astar and wastar search with the anchor;
+  /// imha, smha and mrmha with the anchor and the inadmissible heuristics),
+  /// its weights and threads; checked by PlannerConfig::validate().
+  PlannerConfig search;
+  /// Inadmissible heuristics of the MHA* planners, in queue order (default:
+  /// walk, stairs, and ladder when the scene has a ladder).
   std::vector<FootHeuristicKind> inadmissible;
   std::uint64_t max_expansions = 200000;
   double time_limit = 60.0;        // seconds
@@ -73,21 +67,6 @@ enum class PlanStatus {
   Cancelled,
 };
 [[nodiscard]] const char* to_string(PlanStatus s) noexcept;
-/// How to search: the planner, its weights and threads (the fields of PlanRequest).
-struct SearchSettings {
-  PlannerKind planner = PlannerKind::MrMha;
-  SharingMode sharing = SharingMode::Always;
-  QueueScheduler scheduler = QueueScheduler::RoundRobin;
-  double w = 2.0;
-  double w1 = 2.0;
-  double w2 = 2.0;
-  int threads = 1;
-};
-/// Weighted A* on lists.anchor, or MR-MHA* on the lists, on `graph`; `name`
-/// gets "wastar" or "mrmha (sharing MODE)". Shared by FootstepPlanner and
-/// multirep::MultiPlanner.
-[[nodiscard]] SearchResult run_search(const Graph& graph, const HeuristicLists& lists, const SearchSettings& settings,
-                                      const Problem& problem, const Termination& termination, std::string& name);
 /// The plan status of a search's status (InvalidStart: StartUnsupported; InvalidGoal: NoSolution).
 [[nodiscard]] PlanStatus plan_status(SearchStatus s) noexcept;
 
@@ -103,7 +82,7 @@ struct PlannedStep {
 struct PlanReport {
   PlanStatus status = PlanStatus::NoSolution;
   std::string message;
-  std::string planner;  // "wastar" / "mrmha (sharing on_demand)"
+  std::string planner;  // Planner::name() of the planner that ran
   FootstepState start;
   std::vector<PlannedStep> steps;
   std::vector<FootstepState> states;  // start ... goal
@@ -113,16 +92,20 @@ struct PlanReport {
   double field_seconds = 0.0;           // building the goal's fields (0 when cached)
   double plan_seconds = 0.0;            // the search
   SearchResult search;                  // statistics
-  std::vector<FootPose> expanded_feet;  // moving foot of each expanded state (record_expansions)
+  std::vector<FootPose> expanded_feet;  // the foot that moved into each expanded state (record_expansions)
 };
 
 class FootstepPlanner {
  public:
-  FootstepPlanner(const world::Scene& scene, const humanoid::Robot& robot, FootstepSet steps,
-                  FootstepParams params = {}, FieldOptions fields = {});
-  /// Plans; throws std::invalid_argument for an unknown goal name or bad options.
+  /// The graph over `world`: a world::World to borrow or a Scene to build one from (world::WorldHolder);
+  /// `robot` (and a borrowed world) must outlive the planner.
+  FootstepPlanner(world::WorldHolder world, const robot::Robot& robot, FootstepSet steps, FootstepParams params = {},
+                  FieldOptions fields = {});
+  /// Plans; throws std::invalid_argument for an unknown goal name or a bad
+  /// request.search (PlannerConfig::validate()).
   [[nodiscard]] PlanReport plan(const PlanRequest& request);
 
+  [[nodiscard]] const world::World& world() const noexcept { return world_.get(); }
   [[nodiscard]] FootstepGraph& graph() noexcept { return *graph_; }
   [[nodiscard]] const FootstepGraph& graph() const noexcept { return *graph_; }
   /// The fields of a goal (built on first use).
@@ -131,6 +114,7 @@ class FootstepPlanner {
   [[nodiscard]] bool at_goal(const FootstepState& st, const world::Goal& goal) const;
 
  private:
+  world::WorldHolder world_;
   std::unique_ptr<FootstepGraph> graph_;
   FieldOptions field_options_;
   std::map<std::string, GoalFields> fields_;

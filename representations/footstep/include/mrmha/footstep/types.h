@@ -15,6 +15,8 @@
 
 #include <Eigen/Geometry>
 
+#include "mrmha/world/surface_pose.h"
+
 namespace mrmha::footstep {
 
 enum class Foot : std::uint8_t { Left = 0, Right = 1 };
@@ -22,22 +24,8 @@ enum class Foot : std::uint8_t { Left = 0, Right = 1 };
 [[nodiscard]] constexpr Foot other(Foot f) noexcept { return f == Foot::Left ? Foot::Right : Foot::Left; }
 [[nodiscard]] constexpr const char* to_string(Foot f) noexcept { return f == Foot::Left ? "left" : "right"; }
 
-struct FootPose {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;    // height of the supporting surface
-  double yaw = 0.0;  // heading of the foot (its x axis), radians
-
-  [[nodiscard]] Eigen::Vector3d position() const { return {x, y, z}; }
-  [[nodiscard]] Eigen::Vector2d planar() const { return {x, y}; }
-  /// The sole frame in the world: Rz(yaw), translated to the position.
-  [[nodiscard]] Eigen::Isometry3d transform() const {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translate(position());
-    t.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-    return t;
-  }
-};
+/// The sole frame of a foot (see above); a world::SurfacePose of its own type.
+struct FootPose : world::SurfacePose {};
 
 /// The sole polygon (local x-y, counter-clockwise) placed at `pose`, in world x-y.
 [[nodiscard]] inline std::vector<Eigen::Vector2d> sole_in_world(const FootPose& pose,
@@ -51,10 +39,6 @@ struct FootPose {
   return out;
 }
 
-/// The angle wrapped into (-pi, pi].
-[[nodiscard]] inline double wrap_angle(double a) noexcept {
-  a = std::remainder(a, 2.0 * 3.14159265358979323846);
-  return a <= -3.14159265358979323846 ? a + 2.0 * 3.14159265358979323846 : a;
-}
+using world::wrap_angle;
 
 }  // namespace mrmha::footstep

@@ -1,38 +1,27 @@
 #pragma once
 // LadderGraph: the ladder representation of thesis 2.5.3 as a search graph
 // over the contact lattice of one ladder (LadderSpace).
-//
-// State: the (rung, slot) contact of each of the four limbs (types.h). Any
-// limb may move next (free order, docs/ladder.md "Gait"), so a state holds no
-// "next limb" and every configuration of contacts has exactly one id.
-//
-// Successors: candidate k (0 .. 4 * moves_per_limb() - 1) moves limb k /
-// moves_per_limb() (left leg, right leg, left arm, right arm) by drung =
-// (k % moves_per_limb()) / 3 - max_rung_step rungs to slot (k % 3) - 1, the
-// other three limbs keeping their contacts; it is an edge when
-// LadderSpace::check_move() accepts it (the no-op candidate never is). Cost:
-// LadderParams::move_cost + the 3D travel of the moving contact. Every move is
-// executable by the ladder controller (LadderMove::executable is always true:
-// the tracking phase of thesis 2.5 runs the controller, no full-body search).
-//
-// Threads: successors()/evaluate_candidate() may run on several threads at
-// once, each with its own context (make_context(): a LadderCheckContext, a
-// world query context and a robot context).
-// New states are registered under a std::shared_mutex (lookups shared,
-// insertions exclusive); state() copies under the shared lock.
+// State: the (rung, slot) contact of each of the four limbs (types.h); any limb
+// may move next (docs/ladder.md, "Gait"), so every configuration of contacts
+// has exactly one id. Candidate k (0 .. 4 moves_per_limb() - 1) moves limb k /
+// moves_per_limb() by (k % moves_per_limb()) / 3 - max_rung_step rungs to slot
+// (k % 3) - 1; it is an edge when LadderSpace::check_move() accepts it. Cost:
+// move_cost + the moving contact's 3D travel. Every move is executable by the
+// ladder controller (LadderMove::executable).
+// Threads: successors()/evaluate_candidate() may run on several threads, each
+// with its own context (make_context(): a LadderCheckContext); states are
+// registered in a ConcurrentStateRegistry (ids dense, thread-safe).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <shared_mutex>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
-#include "mrmha/engine/graph.h"
+#include "mrmha/engine/lazy_graph.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/ladder/ladder_space.h"
 #include "mrmha/ladder/types.h"
@@ -52,8 +41,8 @@ struct LadderMove {
 
 /// A goal region: each limb's rung within [min_rung, max_rung].
 struct LadderGoal {
-  std::array<int, humanoid::kLimbCount> min_rung{1, 1, 1, 1};
-  std::array<int, humanoid::kLimbCount> max_rung{1000, 1000, 1000, 1000};
+  std::array<int, robot::kLimbCount> min_rung{1, 1, 1, 1};
+  std::array<int, robot::kLimbCount> max_rung{1000, 1000, 1000, 1000};
 
   /// Both hands on the top `count` rungs of a ladder of `rungs` rungs (feet anywhere).
   [[nodiscard]] static LadderGoal hands_on_top(int rungs, int count = 2);
@@ -61,11 +50,17 @@ struct LadderGoal {
   [[nodiscard]] std::string describe() const;
 };
 
-class LadderGraph final : public Graph {
+/// A ladder state as the registry keeps it: rung and slot per limb.
+using PackedLadderState = std::array<std::int16_t, 2 * robot::kLimbCount>;
+struct PackedLadderStateHash {
+  std::size_t operator()(const PackedLadderState& p) const noexcept;
+};
+
+class LadderGraph final : public LazyGraph<PackedLadderState, PackedLadderStateHash> {
  public:
-  /// Builds the LadderSpace of ladder `ladder` of `scene`; `robot` must outlive the graph.
-  LadderGraph(const world::Scene& scene, std::string_view ladder, const humanoid::Robot& robot,
-              LadderParams params = {});
+  /// Builds the LadderSpace of ladder `ladder` of `world`; `world` and `robot` must outlive the graph.
+  LadderGraph(const world::World& world, std::string_view ladder, const robot::Robot& robot, LadderParams params = {});
+  LadderGraph(const world::World&&, std::string_view, const robot::Robot&, LadderParams = {}) = delete;  // would dangle
   ~LadderGraph() override;
 
   struct AddResult {
@@ -78,9 +73,7 @@ class LadderGraph final : public Graph {
   [[nodiscard]] AddResult add_state(const LadderState& s);
 
   [[nodiscard]] LadderState state(StateId s) const;
-  [[nodiscard]] std::size_t state_count() const;
   /// Forgets every registered state (their ids become invalid). Not during a search.
-  void clear_states();
 
   /// Moves per limb: (2 max_rung_step + 1) rung changes x 3 slots (one of them the no-op).
   [[nodiscard]] std::size_t moves_per_limb() const noexcept { return moves_per_limb_; }
@@ -90,12 +83,8 @@ class LadderGraph final : public Graph {
   [[nodiscard]] std::vector<LadderMove> moves(const std::vector<StateId>& path) const;
 
   // Graph
-  void successors(StateId s, GraphContext& ctx, std::vector<Edge>& out) const override;
   [[nodiscard]] std::unique_ptr<GraphContext> make_context() const override;
-  [[nodiscard]] std::size_t state_capacity() const override { return state_count(); }
-  [[nodiscard]] bool is_valid_state(StateId s) const override;
   [[nodiscard]] double min_edge_cost() const override { return space_.params().move_cost; }
-  [[nodiscard]] bool costly_edges() const override { return true; }
   [[nodiscard]] std::size_t candidate_count(StateId s) const override;
   [[nodiscard]] bool evaluate_candidate(StateId s, std::size_t k, GraphContext& ctx, Edge& out) const override;
   [[nodiscard]] std::string representation_name(RepresentationId r) const override;
@@ -105,19 +94,11 @@ class LadderGraph final : public Graph {
   /// The check context inside a GraphContext made by make_context().
   [[nodiscard]] static LadderCheckContext& check_context(GraphContext& ctx);
 
-  using Packed = std::array<std::int16_t, 2 * humanoid::kLimbCount>;  // rung, slot per limb
-  struct PackedHash {
-    std::size_t operator()(const Packed& p) const noexcept;
-  };
-
  private:
-  [[nodiscard]] StateId intern(const LadderState& s) const;  // registers under the lock (logically const)
+  [[nodiscard]] StateId intern_state(const LadderState& s) const;  // registers it (thread-safe, logically const)
 
   LadderSpace space_;
   std::size_t moves_per_limb_ = 0;
-  mutable std::shared_mutex registry_mutex_;
-  mutable std::vector<Packed> states_;
-  mutable std::unordered_map<Packed, std::uint32_t, PackedHash> index_;
 };
 
 /// The goal test of a LadderGoal on a graph's states (mrmha::Goal, thread-safe).

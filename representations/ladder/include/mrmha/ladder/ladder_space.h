@@ -1,55 +1,19 @@
 #pragma once
-// LadderSpace: the contact lattice of one ladder of a scene for one robot,
-// and the controller constraints on ladder states and moves (thesis 2.5.3).
-//
-// Contacts (types.h): rung k (1..n) and slot s in {-1, 0, +1}. With the
-// ladder frame L (origin at the ladder's foot, x along yaw, z up), rung k's
-// axis point at slot s is L * (h tan(incline), s * slot_spacing, h), h =
-// Ladder::rung_height(k). A hand's contact pose is that point; a foot's is its
-// sole frame on the rung's top line, L * (h tan(incline) - foot_setback,
-// s * slot_spacing, h + rung_radius) (foot_setback 0.08: the ball of the foot
-// on the rung, the heel behind it); both head along the ladder's yaw
-// (theta = yaw, roll = pitch = 0: the sole lies flat on the rung).
-//
-// Limits (check_limits(), in this order; LadderCheck names each):
-//   * ranges: 1 <= rung <= n, -1 <= slot <= 1;
-//   * partners (both feet, both hands): not on the same rung and slot; the
-//     left limb's slot strictly greater than the right one's (no crossing,
-//     no stacking: measured on Atlas, feet or hands at one slot on adjacent
-//     rungs collide or leave the arm's workspace); on one rung at least
-//     foot_spacing (feet: 0.7 * the nominal stance width, 0.24 m for Atlas) or
-//     hand_spacing (hands, 0.12 m) apart laterally;
-//   * no foot on a rung a hand holds;
-//   * every hand at least min_hand_foot_rungs (2) rungs above every foot;
-//   * the feet at most max_pair_spread (2) rungs apart, the hands too;
-//   * reach: a body placement exists (posture.h, place_body()) from which
-//     every limb's root joint (hip, shoulder) is within its reach shell of its
-//     contact: max reach = max fraction * the summed segment lengths of the
-//     limb at the nominal pose (Atlas: legs 0.97 * 0.964 = 0.935 m, arms 0.82
-//     * 0.955 = 0.783 m), min reach likewise (legs 0.636 m, arms 0.621 m).
-// check_state() adds, in this order:
-//   * fast collision: the torso box (the capsules of the pelvis and torso
-//     links at the nominal pose, + torso_margin) at the body placement, behind
-//     the rung plane and leaning with the posture, against the world
-//     (world::CollisionWorld::box_collides) -> BodyCollision;
-//   * the kinematic check (kinematic_check, on by default): one attempt of
-//     the lift (lift.h, lift_ladder_state_at) at exactly that placement, with
-//     `lift` (exact collision geometry by default): the four limb IKs, self-
-//     and world collision (hands and feet as the lift treats them), the
-//     stability criterion -> IkFailure, SelfCollision, WorldCollision,
-//     Unstable. Why: the reach shells are necessary, not sufficient (Atlas's
-//     shins meet the rung above a foot, an arm reaching across to the middle
-//     slot leaves the workspace; docs/ladder.md has the census). A state that
-//     passes lifts: lift_ladder_state() with the same options tries exactly
-//     this placement first (deterministic IK), so the validator's lift of a
-//     planned state cannot fail.
-// check_move(): exactly one contact changes, by at most max_rung_step rungs
-// (any slot), and the new state passes check_state(). The three other limbs
-// keep their contacts during the move.
-// Cost of a move: move_cost + the 3D distance the moving contact travels.
-//
-// Thread safety: immutable after construction; const members may be called
-// from any number of threads, each passing its own LadderCheckContext.
+// LadderSpace: the contact lattice of one ladder of a world (world::World,
+// borrowed) for one robot, and the controller constraints on ladder states and
+// moves (thesis 2.5.3). Contacts (types.h) are (rung, slot); contact_pose()
+// puts a hand on the rung's axis and a foot's sole frame on its top line,
+// foot_setback behind it, both heading the ladder's yaw.
+// check_limits(): ranges, partners (not stacked or crossed, spaced on one
+// rung), no foot on a hand's rung, hands min_hand_foot_rungs above the feet,
+// the pairs at most max_pair_spread apart, and reach (a body placement,
+// posture.h). check_state() adds the torso box against the world and, with
+// kinematic_check, one lift at that placement (so a state it accepts lifts).
+// check_move(): exactly one contact changes, by at most max_rung_step rungs.
+// Cost: move_cost + the moving contact's 3D travel. Every rule with its
+// LadderCheck and its numbers: docs/ladder.md, "Limits" and "Fast collision".
+// Threads: immutable after construction; const members may be called from any
+// number of threads, each passing its own LadderCheckContext.
 
 #include <array>
 #include <cstddef>
@@ -60,20 +24,18 @@
 
 #include <Eigen/Geometry>
 
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/ladder/lift.h"
 #include "mrmha/ladder/posture.h"
 #include "mrmha/ladder/types.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 namespace mrmha::ladder {
 
-/// The lift options of the graph's kinematic check: LadderLiftOptions{} (exact collision geometry).
-/// Measured on Atlas over every limit-passing state of both test ladders:
-/// fast capsules reject 119 of 312 for self-collision (the thigh capsules of
-/// feet 0.30 m apart touch, the upper-arm capsules the torso's) that exact
-/// geometry accepts; exact costs 0.36 ms per check against 0.27 ms.
+/// The lift options of the graph's kinematic check: LadderLiftOptions{} (exact collision geometry;
+/// fast capsules reject a third of the valid states: docs/ladder.md, "Fast collision").
 [[nodiscard]] inline LadderLiftOptions default_kinematic_check() { return LadderLiftOptions{}; }
 
 struct LadderParams {
@@ -93,25 +55,24 @@ struct LadderParams {
 /// Per-thread scratch of the checks: a world query context and a robot context over the space's world.
 struct LadderCheckContext {
   std::unique_ptr<world::WorldQueryContext> world;
-  std::unique_ptr<humanoid::RobotContext> robot;
+  std::unique_ptr<robot::RobotContext> robot;
 };
 
 class LadderSpace {
  public:
-  /// The ladder named `ladder` of `scene` (validated; std::invalid_argument
-  /// for an invalid scene, an unknown ladder or invalid params). `robot` must
-  /// outlive the space.
-  LadderSpace(const world::Scene& scene, std::string_view ladder, const humanoid::Robot& robot,
-              LadderParams params = {});
+  /// The ladder named `ladder` of `world` (std::invalid_argument for an
+  /// unknown ladder or invalid params). `world` and `robot` must outlive the space.
+  LadderSpace(const world::World& world, std::string_view ladder, const robot::Robot& robot, LadderParams params = {});
+  LadderSpace(const world::World&&, std::string_view, const robot::Robot&, LadderParams = {}) = delete;  // would dangle
   ~LadderSpace();
   LadderSpace(const LadderSpace&) = delete;
   LadderSpace& operator=(const LadderSpace&) = delete;
 
-  [[nodiscard]] const world::Scene& scene() const noexcept { return scene_; }
-  [[nodiscard]] const world::Ladder& ladder() const noexcept { return scene_.ladders[ladder_index_]; }
+  [[nodiscard]] const world::World& world() const noexcept { return world_; }
+  [[nodiscard]] const world::Scene& scene() const noexcept { return world_.scene(); }
+  [[nodiscard]] const world::Ladder& ladder() const noexcept { return scene().ladders[ladder_index_]; }
   [[nodiscard]] std::size_t ladder_index() const noexcept { return ladder_index_; }
-  [[nodiscard]] const world::CollisionWorld& world() const noexcept { return *world_; }
-  [[nodiscard]] const humanoid::Robot& robot() const noexcept { return robot_; }
+  [[nodiscard]] const robot::Robot& robot() const noexcept { return robot_; }
   [[nodiscard]] const LadderParams& params() const noexcept { return params_; }
   [[nodiscard]] const ClimbFrame& frame() const noexcept { return frame_; }
   [[nodiscard]] const ClimbingBody& body() const noexcept { return body_; }
@@ -120,13 +81,17 @@ class LadderSpace {
   /// Feet on one rung at least this far apart laterally (LadderParams::foot_spacing, resolved).
   [[nodiscard]] double foot_spacing() const noexcept { return foot_spacing_; }
   [[nodiscard]] std::unique_ptr<LadderCheckContext> make_check_context() const;
-  [[nodiscard]] std::unique_ptr<world::WorldQueryContext> make_world_context() const { return world_->make_context(); }
+  [[nodiscard]] std::unique_ptr<world::WorldQueryContext> make_world_context() const {
+    return world_.collision().make_context();
+  }
 
   /// The world pose of a limb's contact (the contact need not be in range).
   [[nodiscard]] ContactPose contact_pose(Limb limb, Contact c) const;
   [[nodiscard]] Eigen::Vector3d contact_point(Limb limb, Contact c) const { return contact_pose(limb, c).position(); }
-  /// Index into world().solids() of rung k (1..n).
-  [[nodiscard]] std::size_t rung_solid(int rung) const { return rung_solids_.at(static_cast<std::size_t>(rung - 1)); }
+  /// Index into world().collision().solids() of rung k (1..n).
+  [[nodiscard]] std::size_t rung_solid(int rung) const {
+    return world_.rung_solids(ladder_index_).at(static_cast<std::size_t>(rung - 1));
+  }
   /// The input of lift_ladder_state() for a state.
   [[nodiscard]] LadderContacts contacts(const LadderState& s) const;
   /// The body placement of posture.h for a state.
@@ -148,16 +113,14 @@ class LadderSpace {
  private:
   [[nodiscard]] LadderCheck check_limits(const LadderState& s, BodyPlacement* placement) const;
 
-  world::Scene scene_;
+  const world::World& world_;
   std::size_t ladder_index_ = 0;
-  std::unique_ptr<world::CollisionWorld> world_;
-  const humanoid::Robot& robot_;
+  const robot::Robot& robot_;
   LadderParams params_;
   ClimbFrame frame_;
   ClimbingBody body_;
   double slot_spacing_ = 0.0;
   double foot_spacing_ = 0.0;
-  std::vector<std::size_t> rung_solids_;
 };
 
 }  // namespace mrmha::ladder

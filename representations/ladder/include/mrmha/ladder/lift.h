@@ -1,53 +1,19 @@
 #pragma once
 // Lifting a ladder state (four contacts) to a full-body configuration of the
-// robot: the ladder graph searches over where the hands hold and the feet
-// stand (types.h); before a plan is accepted (validator.h) or turned into a
-// motion, each state needs a whole-body configuration that holds those
-// contacts and hits nothing. lift_ladder_state() finds one.
-//
-// Method:
-//  1. Start from Robot::nominal_configuration(): torso joints nominal, limbs
-//     as seeds for the IK. The base gets the climbing posture of posture.h
-//     (LadderLiftOptions::posture, the same defaults as the graph's): facing
-//     the rungs and leaning back from the ladder's axis, lateral position =
-//     the mean of the four contacts, distance behind the rung plane =
-//     body_distance() + an offset (distance_offsets, in order), position along
-//     the ladder = the middle of the reach intervals (place_body()) + an offset
-//     (along_offsets, in order, each kept inside the intervals), for each lean
-//     offset (lean_offsets). A distance and lean at which no position along
-//     the ladder lets every limb reach: the next one.
-//  2. Four limb IKs (humanoid::solve_limb_ik, seeded, deterministic): the legs
-//     to their sole frames (6-D: the sole flat on the rung's top, heading the
-//     ladder's yaw), then the arms to the grasp points on the rung axes
-//     (position only, IkOptions::orientation_weight = 0 by default: the model
-//     has no hand to close, so the wrist keeps whatever orientation reaches).
-//  3. Collisions: self-collision and the world with options.mode, all four
-//     end-effector links exempt from the world; then the feet alone against
-//     the world, the configuration raised by sole_clearance, in EXACT mode (a
-//     foot rests on its rung: as in footstep/lift.cpp); then each hand link
-//     alone (exact mode): it may intersect only the rung it holds (its palm
-//     surrounds the rung's axis), any other solid is a collision.
-//  4. Stability. A climber holding on with its hands is not balanced on its
-//     feet alone, and static_stability()'s ground polygon (x-y) is meaningless
-//     on a ladder. The criterion used: project the centre of mass and the
-//     contacts onto the rung plane (plane coordinates lateral and along, see
-//     posture.h); the COM must lie inside the convex hull of the contacts'
-//     projections (the feet's sole polygons' corners and the hands' grasp
-//     points) by stability_margin. It says the weight line along the ladder's
-//     normal passes between the holds, the quasi-static condition for a body
-//     hanging on rigid grasps and standing on rungs with friction; it does
-//     not model grip forces. `require_stability = false` only reports it.
-//  The first attempt that passes everything is returned; otherwise the one
-//  that got furthest (stability > collision > IK > unreachable; among IK
-//  failures the smallest end-effector error), with its reason in `message`.
-//
-// Targets: LadderSpace::contacts() builds the input from a state; the
-// validator builds it independently. LadderContacts::touching indexes the
-// solids of ctx.world(), which must be the scene's CollisionWorld (or none:
-// then only self-collision is checked, and stability).
-//
+// robot: lift_ladder_state() finds a configuration that holds the contacts
+// (the legs' IK to their sole frames, the arms' to the grasp points), collides
+// with nothing (exact geometry; the feet and hands may touch only their rungs)
+// and satisfies the ladder stability criterion (the COM projected on the rung
+// plane inside the contacts' hull by stability_margin). The base is placed by
+// the climbing posture (posture.h) and, when that fails, at the offsets of
+// LadderLiftOptions. Result: the first attempt that passes everything, else the
+// one that got furthest (stability > collision > IK > unreachable), its reason
+// in `message`. The method in full: docs/ladder.md, "Lifting to the full body".
+// Targets: LadderSpace::contacts() (or the validator) builds the input;
+// LadderContacts::touching indexes the solids of ctx.world(), which must be the
+// scene's CollisionWorld (or none: then only self-collision and stability).
 // Threads: a pure function of its arguments plus the caller's context (see
-// humanoid/robot.h): several threads may lift at once with their own contexts.
+// robot/robot.h): several threads may lift at once with their own contexts.
 
 #include <array>
 #include <cstddef>
@@ -56,29 +22,29 @@
 
 #include <Eigen/Geometry>
 
-#include "mrmha/humanoid/configuration.h"
-#include "mrmha/humanoid/inverse_kinematics.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/ladder/posture.h"
 #include "mrmha/ladder/types.h"
+#include "mrmha/robot/configuration.h"
+#include "mrmha/robot/inverse_kinematics.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::ladder {
 
 /// What a lift needs to know about a ladder state.
 struct LadderContacts {
-  world::Ladder ladder;                                           // the ladder climbed
-  std::array<Eigen::Isometry3d, humanoid::kLimbCount> targets{};  // end-effector frames, by limb
-  std::array<std::size_t, humanoid::kLimbCount> touching{};       // solid (CollisionWorld::solids()) each limb touches
+  world::Ladder ladder;                                        // the ladder climbed
+  std::array<Eigen::Isometry3d, robot::kLimbCount> targets{};  // end-effector frames, by limb
+  std::array<std::size_t, robot::kLimbCount> touching{};       // solid (CollisionWorld::solids()) each limb touches
 };
 
-[[nodiscard]] inline humanoid::IkOptions default_ladder_leg_ik() {
-  humanoid::IkOptions o;
+[[nodiscard]] inline robot::IkOptions default_ladder_leg_ik() {
+  robot::IkOptions o;
   o.max_restarts = 2;
   return o;
 }
-[[nodiscard]] inline humanoid::IkOptions default_ladder_arm_ik() {
-  humanoid::IkOptions o;
+[[nodiscard]] inline robot::IkOptions default_ladder_arm_ik() {
+  robot::IkOptions o;
   o.orientation_weight = 0.0;
   o.max_restarts = 4;
   o.seed = 3;
@@ -86,7 +52,7 @@ struct LadderContacts {
 }
 
 struct LadderLiftOptions {
-  humanoid::CollisionMode mode = humanoid::CollisionMode::Exact;
+  robot::CollisionMode mode = robot::CollisionMode::Exact;
   /// Metres: the feet are checked against the world raised by this much.
   double sole_clearance = 0.002;
   /// Metres: the COM projection at least this far inside the contacts' hull (plane coordinates).
@@ -95,8 +61,8 @@ struct LadderLiftOptions {
   bool require_stability = true;
   /// The posture model (posture.h); the same defaults as LadderParams::posture.
   PostureParams posture;
-  humanoid::IkOptions leg_ik = default_ladder_leg_ik();
-  humanoid::IkOptions arm_ik = default_ladder_arm_ik();
+  robot::IkOptions leg_ik = default_ladder_leg_ik();
+  robot::IkOptions arm_ik = default_ladder_arm_ik();
   /// Leans tried (radians, added to posture.lean), in order (at least one).
   std::vector<double> lean_offsets = {0.0};
   /// Body distances tried at each lean (metres, added to body_distance()), in order (at least one).
@@ -116,7 +82,7 @@ enum class LadderLiftFailure { None, Unreachable, Ik, SelfCollision, WorldCollis
 [[nodiscard]] const char* to_string(LadderLiftFailure f) noexcept;
 
 struct LadderLiftResult {
-  humanoid::Configuration q;  // the best configuration found (valid only if ok())
+  robot::Configuration q;  // the best configuration found (valid only if ok())
   LadderLiftFailure failure = LadderLiftFailure::None;
   /// Signed distance of the COM's projection to the contacts' hull boundary (plane coordinates; positive inside).
   double stability_margin = 0.0;
@@ -138,20 +104,20 @@ struct LadderLiftResult {
 
 /// See the header comment. Throws std::invalid_argument for invalid options,
 /// non-finite targets, or a robot without foot end effectors on its legs.
-[[nodiscard]] LadderLiftResult lift_ladder_state(const humanoid::Robot& robot, const LadderContacts& contacts,
-                                                 humanoid::RobotContext& ctx, const LadderLiftOptions& options = {});
+[[nodiscard]] LadderLiftResult lift_ladder_state(const robot::Robot& robot, const LadderContacts& contacts,
+                                                 robot::RobotContext& ctx, const LadderLiftOptions& options = {});
 
 /// Steps 2-4 for one given base pose (no placement search): IK, collisions, stability.
-[[nodiscard]] LadderLiftResult lift_ladder_state_at(const humanoid::Robot& robot, const LadderContacts& contacts,
-                                                    const Eigen::Isometry3d& base, humanoid::RobotContext& ctx,
+[[nodiscard]] LadderLiftResult lift_ladder_state_at(const robot::Robot& robot, const LadderContacts& contacts,
+                                                    const Eigen::Isometry3d& base, robot::RobotContext& ctx,
                                                     const LadderLiftOptions& options = {});
 
 /// The stability criterion of lift_ladder_state() for a configuration: the
 /// signed distance (plane coordinates) of the COM's projection to the hull of
 /// the contacts' projections (feet: sole corners at the targets; hands: the
 /// grasp points). Fills `com` when given.
-[[nodiscard]] double ladder_stability_margin(const humanoid::Robot& robot, const humanoid::Configuration& q,
-                                             const LadderContacts& contacts, humanoid::RobotContext& ctx,
+[[nodiscard]] double ladder_stability_margin(const robot::Robot& robot, const robot::Configuration& q,
+                                             const LadderContacts& contacts, robot::RobotContext& ctx,
                                              Eigen::Vector3d* com = nullptr);
 
 }  // namespace mrmha::ladder

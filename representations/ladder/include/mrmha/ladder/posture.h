@@ -1,45 +1,15 @@
 #pragma once
 // The climbing posture model shared by the ladder graph (reach limits, torso
-// box) and the full-body lift (where the pelvis goes): the ladder's frame, the
-// robot's limb roots, reaches and torso measured at its nominal pose, and the
-// placement of the body for given contacts.
-//
-// Ladder frame (ClimbFrame): origin at the ladder's foot (world::Ladder::pose),
-// `forward` = the horizontal direction the climber faces (yaw), `left` =
-// +90 degrees from it, `axis` u = the ladder's axis (up, leaning forward by
-// the incline: sin i forward + cos i up), `normal` n = cos i forward - sin i
-// up, the normal of the rung plane (the plane of all rung axes, through the
-// foot) pointing away from the climber. Plane coordinates of a point p:
-// lateral = (p - foot).left, along = (p - foot).u, depth = (p - foot).n
-// (negative: behind the rungs, on the climber's side).
-//
-// Body frame (the robot's base, the root link): rotation Rz(yaw)
-// Ry(incline + lean): facing the rungs, leaning back from the ladder's axis by
-// -lean (PostureParams::lean, -0.3 rad: Atlas's hips then flex enough for a
-// foot one rung above the other); origin = foot + along u + lateral left -
-// distance n. For the four end-effector targets of a state (place_body()):
-//  * lateral = the mean lateral coordinate of the four targets;
-//  * distance = the mean depth of the two sole targets behind the rung plane
-//    + hip_fraction * the legs' summed segment length (0.5: Atlas's pelvis
-//    0.56 m behind the rungs with the balls of the feet on them);
-//  * along: limb l's root joint (its first joint's origin, fixed in the body
-//    frame at nominal torso joints) is root_l(along) = root_l(0) + along u.
-//    It reaches its contact c_l when r_min,l <= |root_l - c_l| <= r_max,l,
-//    with the root above the contact for a leg (the hip above its sole) and
-//    below it for an arm (the shoulder below its hand): one interval of
-//    `along` per limb (a line through a spherical shell). The body can be
-//    placed when the four intervals meet; `along` is the middle of their
-//    intersection (the most slack for every limb).
-// r_max = max fraction * the sum of the distances between consecutive joint
-// origins of the limb, root joint to end-effector frame, at the nominal pose
-// ("segment length"; Atlas: legs 0.964 m, arms 0.955 m, which random sampling
-// of the joint limits confirms as the true maxima: 0.964 / 0.954 m); r_min =
-// min fraction * the same. The fractions are measured (docs/ladder.md): at the
-// posture above, Atlas's leg IK with the sole flat on a rung succeeds for
-// hip-sole distances of 0.65..0.98 of the segment length (closer: the hip's
-// flexion limit; farther: straight), its arm IK for 0.64..0.82 (closer: the
-// elbow cannot fold the hand onto a rung beside the shoulder).
-//
+// box) and the full-body lift (where the pelvis goes): the ladder's frame
+// (ClimbFrame: foot, forward, left, the ladder's axis and the rung plane's
+// normal), the robot's limb roots, reaches and torso measured at its nominal
+// pose (ClimbingBody), and the placement of the body for given contacts
+// (place_body()): facing the rungs and leaning back by PostureParams::lean, at
+// the contacts' mean lateral position, body_distance() behind the rung plane,
+// and in the middle of the positions along the ladder from which every limb's
+// root joint is within its reach shell of its contact (`reachable` false when
+// there is none). The frames, the placement and the measured reach fractions in
+// full: docs/ladder.md, "Reach and the climbing posture".
 // Everything here is immutable after construction and thread-safe.
 
 #include <array>
@@ -48,8 +18,8 @@
 
 #include <Eigen/Geometry>
 
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/ladder/types.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::ladder {
@@ -91,10 +61,10 @@ struct ClimbFrame {
 /// The robot's dimensions the posture needs, from its nominal configuration.
 struct ClimbingBody {
   PostureParams posture;
-  std::array<Eigen::Vector3d, humanoid::kLimbCount> root{};   // first joint's origin, body (base) frame
-  std::array<double, humanoid::kLimbCount> segment_length{};  // root joint .. end-effector frame, summed
-  std::array<double, humanoid::kLimbCount> min_reach{};       // min fraction * segment_length
-  std::array<double, humanoid::kLimbCount> max_reach{};       // max fraction * segment_length
+  std::array<Eigen::Vector3d, robot::kLimbCount> root{};   // first joint's origin, body (base) frame
+  std::array<double, robot::kLimbCount> segment_length{};  // root joint .. end-effector frame, summed
+  std::array<double, robot::kLimbCount> min_reach{};       // min fraction * segment_length
+  std::array<double, robot::kLimbCount> max_reach{};       // max fraction * segment_length
   /// Box around the capsules of the links of no limb (pelvis, torso) at the
   /// nominal pose, body frame, grown by the margin.
   Eigen::Vector3d torso_min{0.0, 0.0, 0.0};
@@ -105,9 +75,9 @@ struct ClimbingBody {
 
 /// Measures `robot` at its nominal configuration (std::invalid_argument for
 /// invalid posture params or a limb without joints).
-[[nodiscard]] ClimbingBody measure_climbing_body(const humanoid::Robot& robot, const PostureParams& posture);
+[[nodiscard]] ClimbingBody measure_climbing_body(const robot::Robot& robot, const PostureParams& posture);
 /// The same with the caller's context (for forward kinematics; its last poses are overwritten).
-[[nodiscard]] ClimbingBody measure_climbing_body(const humanoid::Robot& robot, humanoid::RobotContext& ctx,
+[[nodiscard]] ClimbingBody measure_climbing_body(const robot::Robot& robot, robot::RobotContext& ctx,
                                                  const PostureParams& posture);
 
 struct BodyPlacement {
@@ -120,9 +90,9 @@ struct BodyPlacement {
   double lean = 0.0;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   /// Per limb |root - contact| at the chosen placement, and its interval of `along` (empty: lo > hi).
-  std::array<double, humanoid::kLimbCount> reach{};
-  std::array<double, humanoid::kLimbCount> limb_lo{};
-  std::array<double, humanoid::kLimbCount> limb_hi{};
+  std::array<double, robot::kLimbCount> reach{};
+  std::array<double, robot::kLimbCount> limb_lo{};
+  std::array<double, robot::kLimbCount> limb_hi{};
   /// Who is out of reach when !reachable: a leg when the legs' own intervals do
   /// not meet (the feet too far apart for one hip height), else an arm (the
   /// hands' intervals do not meet, or the hands need the body higher or lower
@@ -132,12 +102,12 @@ struct BodyPlacement {
 
 /// The distance of the posture for these targets (mean sole depth + hip_fraction * leg length).
 [[nodiscard]] double body_distance(const ClimbFrame& frame, const ClimbingBody& body,
-                                   const std::array<Eigen::Vector3d, humanoid::kLimbCount>& contacts);
+                                   const std::array<Eigen::Vector3d, robot::kLimbCount>& contacts);
 
 /// Places the body for the four end-effector target positions (see the header
 /// comment) at `distance` behind the rung plane, leaning by `lean`.
 [[nodiscard]] BodyPlacement place_body(const ClimbFrame& frame, const ClimbingBody& body,
-                                       const std::array<Eigen::Vector3d, humanoid::kLimbCount>& contacts,
-                                       double distance, double lean);
+                                       const std::array<Eigen::Vector3d, robot::kLimbCount>& contacts, double distance,
+                                       double lean);
 
 }  // namespace mrmha::ladder

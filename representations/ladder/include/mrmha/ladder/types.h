@@ -10,7 +10,7 @@
 // frame: for a hand the grasp point on the rung's axis, for a foot the sole
 // frame on the rung's top surface, both heading along the ladder's yaw.
 //
-// A LadderState is the contacts of the four limbs, indexed by humanoid::Limb
+// A LadderState is the contacts of the four limbs, indexed by robot::Limb
 // (left leg, right leg, left arm, right arm). Which limb moves next is NOT
 // part of the state: any limb may move (docs/ladder.md, "Gait").
 
@@ -21,12 +21,12 @@
 
 #include <Eigen/Geometry>
 
-#include "mrmha/humanoid/robot_description.h"
+#include "mrmha/robot/robot_description.h"
 
 namespace mrmha::ladder {
 
-using humanoid::kAllLimbs;
-using humanoid::Limb;
+using robot::kAllLimbs;
+using robot::Limb;
 
 [[nodiscard]] constexpr std::size_t index(Limb l) noexcept { return static_cast<std::size_t>(l); }
 [[nodiscard]] constexpr bool is_arm(Limb l) noexcept { return l == Limb::LeftArm || l == Limb::RightArm; }
@@ -64,7 +64,7 @@ struct Contact {
 };
 
 struct LadderState {
-  std::array<Contact, humanoid::kLimbCount> contacts{};  // indexed by humanoid::Limb
+  std::array<Contact, robot::kLimbCount> contacts{};  // indexed by robot::Limb
 
   [[nodiscard]] Contact& operator[](Limb l) { return contacts[index(l)]; }
   [[nodiscard]] const Contact& operator[](Limb l) const { return contacts[index(l)]; }

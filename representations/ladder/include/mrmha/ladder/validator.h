@@ -1,34 +1,16 @@
 #pragma once
 // An independent check of ladder plans: every state and move re-checked
 // against the controller constraints from their definitions (ladder_space.h),
-// and every state lifted to a whole-body configuration (lift.h) that must
-// hold the four contacts, be collision-free (exact geometry) and satisfy the
+// and every state lifted to a whole-body configuration (lift.h) that must hold
+// the four contacts, be collision-free (exact geometry) and satisfy the
 // stability criterion. It shares no code with LadderSpace or LadderGraph: the
 // contact poses are computed here from world::Ladder, the reach shells from
-// the robot model, and the reach is checked on the LIFTED configuration (the
-// distances of its actual hip and shoulder joints to the contacts), not on a
-// body placement model. Only the tested layers are used: world
-// (CollisionWorld through the robot), humanoid (FK, limits) and
-// lift_ladder_state().
-//
-// For a plan states[0] (the start) ... states[n], step i (1..n) goes from
-// states[i-1] to states[i]. Per state:
-//  * ranges: rungs 1..rungs, slots -1..+1;
-//  * partners: not on one contact; left slot > right slot; on one rung at
-//    least foot_spacing / hand_spacing apart (metres, from the contact points);
-//  * no foot on a hand's rung; every hand >= min_hand_foot_rungs above every
-//    foot; feet and hands each at most max_pair_spread rungs apart;
-//  * with options.lift: lift_ladder_state(options.lift_options) is ok(); the
-//    configuration is within the joint limits, puts each end-effector frame
-//    within contact_tolerance of its contact (position; feet also flat and
-//    heading the ladder's yaw within 0.01 rad), has each limb's root joint
-//    between min and max reach of its contact (posture fractions times the
-//    limb's summed segment lengths, recomputed here), and the stability
-//    margin recomputed from it is >= the required margin.
-// Per step: exactly one limb's contact changes, by at most max_rung_step rungs.
-//
+// the robot model, and the reach is checked on the LIFTED configuration's
+// joints, not on a body placement model. The rules in full: docs/ladder.md,
+// "The validator".
 // Each violation names the state and the constraint with its numbers, e.g.
 // "state 3: left_arm rung 2 is less than 2 rungs above right_leg rung 1".
+// Threads: a LadderValidator validates on one thread at a time (one robot context).
 
 #include <cstddef>
 #include <memory>
@@ -36,12 +18,13 @@
 #include <string_view>
 #include <vector>
 
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/ladder/ladder_space.h"
 #include "mrmha/ladder/lift.h"
 #include "mrmha/ladder/types.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 namespace mrmha::ladder {
 
@@ -70,20 +53,20 @@ struct LadderValidationReport {
   std::size_t steps = 0;   // states - 1
   std::size_t lifted = 0;  // states lifted successfully
   /// The lifted configurations (one per state; nominal where the lift failed), with options.lift.
-  std::vector<humanoid::Configuration> configurations;
+  std::vector<robot::Configuration> configurations;
   /// The smallest stability margin of the successful lifts (+inf when none).
   double min_stability_margin = 0.0;
   /// Every violation, one per line ("" when ok).
   [[nodiscard]] std::string summary() const;
 };
 
-/// Holds the collision world of one scene and the robot's reach numbers.
-/// validate() may be called from one thread at a time (one robot context).
+/// Holds the world of one scene (borrowed, or built from a Scene: world::WorldHolder) and the
+/// robot's reach numbers. validate() may be called from one thread at a time (one robot context).
 class LadderValidator {
  public:
-  /// The ladder named `ladder` of `scene`; `robot` must outlive the validator.
+  /// The ladder named `ladder` of `world`; `robot` (and a borrowed world) must outlive the validator.
   /// Throws std::invalid_argument for an invalid scene or an unknown ladder.
-  LadderValidator(const world::Scene& scene, std::string_view ladder, const humanoid::Robot& robot,
+  LadderValidator(world::WorldHolder world, std::string_view ladder, const robot::Robot& robot,
                   LadderValidateOptions options = {});
   ~LadderValidator();
   LadderValidator(const LadderValidator&) = delete;
@@ -100,17 +83,16 @@ class LadderValidator {
   void check_state(const LadderState& s, std::size_t i, LadderValidationReport& rep) const;
   void check_lift(const LadderState& s, std::size_t i, LadderValidationReport& rep) const;
 
-  world::Scene scene_;
+  world::WorldHolder world_;
   world::Ladder ladder_;
-  std::unique_ptr<world::CollisionWorld> world_;
-  const humanoid::Robot& robot_;
+  const robot::Robot& robot_;
   LadderValidateOptions options_;
   double slot_spacing_ = 0.0;
   double foot_spacing_ = 0.0;
   std::vector<std::size_t> rung_solids_;
-  std::array<double, humanoid::kLimbCount> min_reach_{};
-  std::array<double, humanoid::kLimbCount> max_reach_{};
-  std::unique_ptr<humanoid::RobotContext> ctx_;
+  std::array<double, robot::kLimbCount> min_reach_{};
+  std::array<double, robot::kLimbCount> max_reach_{};
+  std::unique_ptr<robot::RobotContext> ctx_;
 };
 
 }  // namespace mrmha::ladder

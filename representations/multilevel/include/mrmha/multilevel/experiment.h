@@ -4,14 +4,13 @@
 // optimal cost of each pair (ExactDistance, a backward Dijkstra), and one
 // record per run.
 //
-// Planners ("planner" field):
-//  * "wastar": weighted A* with the anchor heuristic alone, w = w1 (w2, the
-//    sharing and the scheduler are ignored). Bound w1.
-//  * "smha":   SMHA* in the only form a multi-representation graph admits:
-//    MR-MHA* with every inadmissible heuristic of the scene, sharing always,
-//    round robin (the sharing and scheduler fields are ignored). Bound w1*w2.
-//  * "mrmha":  MR-MHA* with the configured sharing and scheduler. Bound w1*w2.
-// Heuristics: make_scene_heuristics(graph, goal, anchor).
+// Planner: make_planner(graph, lists, config.search) with the scene's
+// heuristics (make_scene_heuristics(graph, goal, anchor)): astar and wastar
+// search with the anchor alone (bound w), mrmha with every inadmissible
+// heuristic of the scene (bound w1*w2). SMHA* in the only form a
+// multi-representation graph admits is mrmha with sharing always and round
+// robin; kinds imha and smha need a single-representation graph and are
+// refused (std::invalid_argument from make_planner).
 //
 // Start/goal pairs: with a goal point (default "goal"), every run uses it and
 // the starts are random walk states of the start level (default: the first
@@ -27,9 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include "mrmha/engine/planners/mr_mha_star.h"
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/search_result.h"
-#include "mrmha/engine/sharing/sharing_policy.h"
 #include "mrmha/engine/termination.h"
 #include "mrmha/multilevel/heuristics.h"
 #include "mrmha/multilevel/multilevel_graph.h"
@@ -37,14 +35,9 @@
 namespace mrmha::multilevel {
 
 struct MultiRunConfig {
-  std::string planner = "mrmha";  // "wastar", "smha" or "mrmha"
-  SharingMode sharing = SharingMode::OnDemand;
-  QueueScheduler scheduler = QueueScheduler::RoundRobin;
-  double w1 = 2.0;
-  double w2 = 2.0;
-  double on_demand_threshold = 0.5;
+  PlannerConfig search;  // the planner of every run (its seed: the dts scheduler's)
   std::size_t starts = 50;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  // of the start/goal pairs
   AnchorKind anchor = AnchorKind::Euclidean3D;
   std::string goal_point = "goal";  // used unless random_goals
   bool random_goals = false;
@@ -52,8 +45,6 @@ struct MultiRunConfig {
   std::string goal_level;                                    // random goals only; empty: the top level
   std::uint64_t expansion_budget = Termination::kUnlimited;  // per run
   double timeout_seconds = 0.0;                              // per run; <= 0: none
-  unsigned threads = 1;                                      // the planners' parallel.threads
-  ParallelMode parallel_mode = ParallelMode::Auto;           // the planners' parallel.mode
 };
 
 struct RunRecord {
@@ -79,8 +70,9 @@ struct RunRecord {
                                                                                const MultiRunConfig& config);
 
 /// Runs the configured planner on every pair. Throws std::invalid_argument for
-/// an unknown planner, a missing point or level, bad weights (from the
-/// planners), and std::runtime_error when no reachable pair can be drawn.
+/// a planner the graph cannot run, a missing point or level, a bad
+/// config.search (from make_planner), and std::runtime_error when no reachable
+/// pair can be drawn.
 [[nodiscard]] std::vector<RunRecord> run_random_starts(const MultiLevelGraph& graph, const MultiRunConfig& config);
 
 struct RunSummary {

@@ -128,6 +128,8 @@ inline constexpr std::int32_t kMaxSceneSide = 4096;
 inline constexpr std::size_t kMaxSceneCells = std::size_t{1} << 24;  // width * height * levels
 inline constexpr std::int32_t kMaxLadderRungs = 100000;
 inline constexpr std::size_t kMaxStairSteps = 100000;
+/// Steps of all staircases and rungs of all ladders together (each is a state of the graph).
+inline constexpr std::size_t kMaxConnectorStates = std::size_t{1} << 24;
 
 /// Reads a scene file; errors name `path` as given.
 [[nodiscard]] Scene parse_scene(const std::filesystem::path& path);

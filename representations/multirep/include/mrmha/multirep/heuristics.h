@@ -2,58 +2,17 @@
 // The heuristics of the multi-representation graph (thesis Fig. 2.5 and
 // section 2.5.3): one consistent anchor over all representations (h_0^ld)
 // and per-representation lists of inadmissible heuristics.
-//
-//  JointAnchor (consistent, admissible, every representation):
-//      h(s) = 2 max(0, |p(s) - g| - r),
-//    p(s) = MultiGraph::anchor_point(s), g the goal point (the stance
-//    midpoint of the goal on its surface), r = sqrt(tolerance_xy^2 + 0.05^2).
-//    Proof, edge by edge (c = the edge's cost):
-//      * bipedal step: one foot moves by d (3D), so the midpoint p moves by
-//        d / 2, and c >= step + d > 2 |dp|;
-//      * ladder move: a hand's move leaves p unchanged; a foot's move by d
-//        moves p by d / 2, and c = move_cost + d > 2 |dp|;
-//      * crawl move: c >= move + costs.distance |dp| >= 2 |dp| (the graph
-//        refuses costs.distance < 2);
-//      * transition: c = base + 2 |dp| by definition (multi_graph.h).
-//    x -> 2 max(0, |x - g| - r) is 2-Lipschitz, so h(s) <= 2 |dp| + h(s') <=
-//    c(s, s') + h(s'). A goal state (bipedal, midpoint within tolerance_xy,
-//    both feet within 0.05 m of the goal's height) has |p - g| <= r: h = 0.
-//    Hence consistent and admissible. Never infinite. (Weaker than the
-//    footstep anchor field, which knows where the stairs are; that field is
-//    not a lower bound across a ladder or a passage, so it cannot be the
-//    joint anchor: docs/multirep.md.)
-//
-//  Inadmissible, per representation (RouteFields: goal-independent fields
-//  built once per graph; JointGoalFields: per goal):
-//    bipedal:
-//      "walk": footstep FootHeuristic Walk (sum over the feet of the walk
-//          field to the goal: a 3D grid Dijkstra around obstacles);
-//      "walk_heading": walk + kTurnCostPerRadian x the angle between the
-//          stance's heading (the feet's mean yaw) and the direction in which
-//          the walk field falls fastest around the stance midpoint (the best of
-//          16 directions, 0.3 m out): a stance facing away from its way pays
-//          for the turn it has to make (no penalty where no direction falls);
-//      "walk_stairs": footstep FootHeuristic Stairs (sum over the feet of the
-//          walk field to the goal, inflated at the sides of stairs);
-//      "via_ladder" (scenes with a ladder): min over ladders of
-//          sum over the feet of W_app(p_f) + R_ladder, W_app a walk field to
-//          the ladder's approach point and R_ladder = mount + ladder
-//          heuristic at the first mount state + the rest after the ladder;
-//      "via_passage" (scenes with a low passage): min over passage ends e of
-//          sum over the feet of W_e(p_f) + R_e (kneel + crawl to the far end
-//          + the rest after standing up there).
-//    ladder: "ladder_dijkstra": ladder::LadderHeuristic Dijkstra towards the
-//          top region + dismount + the rest after the ladder (walk field to
-//          the goal at the dismount stance).
-//    crawl:  "crawl_dijkstra": min over passage ends e of costs.distance x
-//          C_e(p) + stand + the rest after standing up at e, C_e a crawl walk
-//          field (headroom of the crawling posture) to e's crawl point.
-//    "The rest" after a portal is the walk heuristic of the goal at the
-//    portal's target stance (+inf where walking cannot reach the goal: that
-//    route then gives +inf). Routes through two portals (a passage, then a
-//    ladder) are not estimated: such a state keys on the heuristics that stay
-//    finite (documented limitation).
-//
+//  JointAnchor (consistent, admissible, never infinite, every representation):
+//    h(s) = 2 max(0, |p(s) - g| - r), p = MultiGraph::anchor_point(), g the
+//    goal's stance midpoint, r = sqrt(tolerance_xy^2 + 0.05^2); every edge
+//    costs at least 2 |dp| (each representation's costs, the transitions' by
+//    definition) and x -> 2 max(0, |x - g| - r) is 2-Lipschitz.
+//  Inadmissible (JointHeuristicKind): bipedal walk, walk_heading, walk_stairs,
+//    via_ladder, via_passage; ladder ladder_dijkstra; crawl crawl_dijkstra;
+//    goal-independent fields in RouteFields (built once per graph), the goal's
+//    in JointGoalFields. Routes through two portals are not estimated.
+// The proof edge by edge and every heuristic's definition: docs/multirep.md,
+// "Heuristics".
 // Thread safety: immutable after construction; evaluate() is thread-safe.
 
 #include <limits>
@@ -73,11 +32,11 @@ namespace mrmha::multirep {
 
 /// Fields that do not depend on the goal: built once per graph.
 struct RouteFields {
-  std::vector<std::unique_ptr<footstep::WalkField>> approach;  // [ladder portal] walk field to its approach point
+  std::vector<std::unique_ptr<heuristics::WalkField>> approach;  // [ladder portal] walk field to its approach point
   std::vector<std::unique_ptr<ladder::LadderGoalFields>> ladder_top;  // [ladder portal] ladder fields to the top region
-  std::vector<double> ladder_climb;                         // [ladder portal] mount + dijkstra at the first mount state
-  std::vector<std::unique_ptr<footstep::WalkField>> stand;  // [passage portal] walk field to its standing point
-  std::vector<crawl::CrawlGoalFields> crawl_to;             // [passage portal] crawl field to its crawl point
+  std::vector<double> ladder_climb;  // [ladder portal] mount + dijkstra at the first mount state
+  std::vector<std::unique_ptr<heuristics::WalkField>> stand;  // [passage portal] walk field to its standing point
+  std::vector<crawl::CrawlGoalFields> crawl_to;               // [passage portal] crawl field to its crawl point
   double build_seconds = 0.0;
 };
 [[nodiscard]] RouteFields make_route_fields(const MultiGraph& graph);

@@ -2,57 +2,23 @@
 // MultiGraph: the low-dimensional representations of thesis 2.5.3 joined into
 // one search graph for MR-MHA* (Fig. 2.5): bipedal footsteps (FootstepGraph),
 // one ladder representation per ladder of the scene (LadderGraph) and the
-// crawl representation (CrawlGraph), connected by transitions.
-//
-// State ids. A joint id is local * slots() + slot, where slot 0 is the
-// bipedal graph, slot 1 the crawl graph and slot 2 + i ladder i, and local is
-// the id inside that graph. No lock is needed to map ids either way; the side
-// tables of a planner are at most slots() times the largest sub-graph
-// (state_capacity()). representation_of() gives Rep (bipedal 0, ladder 1,
-// crawl 2): all ladders form one representation (one set of queues).
-//
-// Transitions (docs/multirep.md has the numbers): each connects a region of
-// one representation to fixed target states of another, computed once per
-// graph (portals, below) and registered again after every clear_states().
-//   * MountLadder (bipedal -> ladder i): from a stance whose midpoint is within
-//     TransitionParams::region_xy of the ladder's approach point (in front of
-//     its foot, on the ground surface there), both headings within region_yaw
-//     of the ladder's yaw, to each of the ladder's mount states (valid ladder
-//     states with the lower foot on rung 1, the feet at most one rung apart
-//     and the hands as low as the limits allow).
-//   * DismountLadder (ladder i -> bipedal): from a ladder state with both hands
-//     on the top two rungs (LadderGoal::hands_on_top) and both feet on rungs
-//     n - 3 or higher (with n rungs; the hand-above-foot limit keeps them at or
-//     below n - 2) to the stance on the platform beyond the ladder's top.
-//   * KneelDown (bipedal -> crawl) and StandUp (crawl -> bipedal) at both ends
-//     of each low passage: a stance within the region of an end's standing
-//     point facing into the passage goes down to the crawl state there facing
-//     in; a crawl state within the region of an end's crawl point facing out
-//     of the passage stands up to the stance there facing out. The standing
-//     points are where the ceiling allows standing: the stance passes the
-//     footstep checks and lifts.
-// Validity check of a transition (check_transition()): the source state is in
-// the region, and it lifts to a full-body configuration (exact mode) that is
-// collision-free and stable (footstep::lift_stance, crawl::lift_crawl_state,
-// ladder::lift_ladder_state); the target was checked in its representation
-// and lifted when the portal was built (a portal whose target does not lift
-// is not built, with its reason in portal_log()).
-// Cost of a transition: TransitionParams' base cost + 2 |p(s) - p(s')|, p the
-// anchor point of a state (anchor_point(): the joint anchor's consistency
-// rests on it, heuristics.h).
-//
-// Candidates (Graph::costly_edges): candidate k < n_sub(s) is candidate k of
-// the state's own graph; the next ones are the transitions that leave the
-// state's representation (one per target), each checked on its own.
-//
-// Threads: successors()/evaluate_candidate() may run on several threads at
-// once, each with its own context (make_context()); the sub-graphs register
-// their states under their own locks. prepare() and clear_states() must not
-// run during a search.
+// crawl representation (CrawlGraph), all over one borrowed world::World,
+// connected by transitions (mount and dismount a ladder, kneel down and stand
+// up at the ends of a low passage) at portals built once per graph.
+// Ids: local * slots() + slot (slot 0 bipedal, 1 crawl, 2 + i ladder i), no
+// lock needed; representation_of() is Rep (all ladders one representation).
+// Candidates: the state's own graph's, then one per transition leaving its
+// representation. A transition is valid when its source is in the portal's
+// region and lifts (check_transition()); its cost is a base cost + 2 |p(s) -
+// p(s')|, p = anchor_point() (the joint anchor's proof rests on it).
+// The ids, the portals and the transitions with their numbers: docs/multirep.md.
+// Threads: successors()/evaluate_candidate() may run on several threads, each
+// with its own context (make_context()); clear_states() must not run during a search.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,11 +32,12 @@
 #include "mrmha/footstep/footstep_graph.h"
 #include "mrmha/ladder/ladder_graph.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
-namespace mrmha::humanoid {
+namespace mrmha::robot {
 class Robot;
 class RobotContext;
-}  // namespace mrmha::humanoid
+}  // namespace mrmha::robot
 
 namespace mrmha::multirep {
 
@@ -150,11 +117,12 @@ struct MultiGraphParams {
 
 class MultiGraph final : public Graph {
  public:
-  /// Builds the three representations for `scene` and `robot` (which must
-  /// outlive the graph) and the portals; throws std::invalid_argument for an
-  /// invalid scene, set or params (crawl costs.distance must be >= 2).
-  MultiGraph(const world::Scene& scene, const humanoid::Robot& robot, footstep::FootstepSet steps,
+  /// Builds the three representations over `world` (all of them borrow it) for
+  /// `robot`, and the portals; `world` and `robot` must outlive the graph.
+  /// Throws std::invalid_argument for an invalid set or params (crawl costs.distance must be >= 2).
+  MultiGraph(const world::World& world, const robot::Robot& robot, footstep::FootstepSet steps,
              MultiGraphParams params = {});
+  MultiGraph(const world::World&&, const robot::Robot&, footstep::FootstepSet, MultiGraphParams = {}) = delete;
   ~MultiGraph() override;
 
   // --- the parts
@@ -172,8 +140,9 @@ class MultiGraph final : public Graph {
   [[nodiscard]] const std::vector<PassagePortal>& passage_portals() const noexcept { return passage_portals_; }
   /// One line per portal side tried: built, or why not.
   [[nodiscard]] const std::vector<std::string>& portal_log() const noexcept { return portal_log_; }
-  [[nodiscard]] const world::Scene& scene() const noexcept { return bipedal_->scene(); }
-  [[nodiscard]] const humanoid::Robot& robot() const noexcept { return robot_; }
+  [[nodiscard]] const world::World& world() const noexcept { return world_; }
+  [[nodiscard]] const world::Scene& scene() const noexcept { return world_.scene(); }
+  [[nodiscard]] const robot::Robot& robot() const noexcept { return robot_; }
   [[nodiscard]] const MultiGraphParams& params() const noexcept { return params_; }
 
   // --- ids
@@ -236,13 +205,20 @@ class MultiGraph final : public Graph {
   /// A stance standing at `at` (its height: the surface's) facing yaw that
   /// passes the footstep checks and lifts; nullopt with `why` otherwise.
   [[nodiscard]] std::optional<footstep::FootstepState> level_stance(const Eigen::Vector3d& at, double yaw,
-                                                                    humanoid::RobotContext& ctx, std::string& why,
+                                                                    robot::RobotContext& ctx, std::string& why,
                                                                     const std::string& what);
+  /// level_stance() at point(d) for the first d of `distances` where it passes ("standing point <d><where>").
+  [[nodiscard]] std::optional<footstep::FootstepState> first_level_stance(
+      const std::vector<double>& distances, const std::function<Eigen::Vector3d(double)>& point, double yaw,
+      robot::RobotContext& ctx, std::string& why, const std::string& where);
+  /// The mount states of a ladder portal whose approach stance is set (cheapest transition first, at most 4).
+  [[nodiscard]] std::vector<ladder::LadderState> find_mount_states(const LadderPortal& p) const;
   void build_ladder_portal(std::size_t i);
   void build_passage_portals(std::size_t i);
   void register_targets();
 
-  const humanoid::Robot& robot_;
+  const world::World& world_;
+  const robot::Robot& robot_;
   MultiGraphParams params_;
   std::unique_ptr<footstep::FootstepGraph> bipedal_;
   crawl::CrawlPosture posture_;

@@ -16,7 +16,7 @@
 // the transitions between them.
 //
 // Threads: one MultiPlanner per caller thread; inside a plan the search uses
-// `threads` workers.
+// request.search.parallel.threads workers.
 
 #include <cstdint>
 #include <map>
@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "mrmha/engine/planners/mr_mha_star.h"
+#include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/search_result.h"
 #include "mrmha/footstep/planner.h"
 #include "mrmha/multirep/heuristics.h"
@@ -32,24 +32,21 @@
 
 namespace mrmha::multirep {
 
-using footstep::PlannerKind;
 using footstep::PlanStatus;
 
 struct MultiPlanRequest {
   std::string goal;
   double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;  // the start stance (footstep::FootstepGraph::add_start)
-  PlannerKind planner = PlannerKind::MrMha;
-  SharingMode sharing = SharingMode::Always;
-  QueueScheduler scheduler = QueueScheduler::RoundRobin;
-  double w = 100.0;  // weighted A* (thesis Table 2.1)
-  double w1 = 10.0;  // MR-MHA*
-  double w2 = 100.0;
-  int threads = 2;
+  /// The planner (make_planner(): astar and wastar search with the joint
+  /// anchor, mrmha with every list; imha and smha need one representation and
+  /// are refused), its weights and threads; checked by PlannerConfig::validate().
+  /// Thesis Table 2.1 runs mrmha with w1 10, w2 100 and wastar with w 100.
+  PlannerConfig search;
   /// Inadmissible heuristics per representation (default: default_heuristic_kinds()).
   std::vector<std::vector<JointHeuristicKind>> inadmissible;
   std::uint64_t max_expansions = 100000;
   double time_limit = 60.0;        // seconds
-  bool record_expansions = false;  // keep the expanded states' anchor points (for drawings)
+  bool record_expansions = false;  // keep the expanded states' anchor points and representations (drawings)
 };
 
 /// A maximal run of edges in one representation with one executable flag.
@@ -73,7 +70,7 @@ struct TransitionRecord {
 struct MultiPlanReport {
   PlanStatus status = PlanStatus::NoSolution;
   std::string message;
-  std::string planner;             // "wastar" / "mrmha (sharing always)"
+  std::string planner;             // Planner::name() of the planner that ran
   std::vector<JointState> states;  // start ... goal
   std::vector<double> edge_costs;  // states.size() - 1
   std::vector<Segment> segments;
@@ -85,8 +82,8 @@ struct MultiPlanReport {
   double field_seconds = 0.0;  // building the goal's fields (0 when cached)
   double plan_seconds = 0.0;
   SearchResult search;
-  std::vector<Eigen::Vector3d> expanded;  // anchor points of the expanded states (record_expansions)
-  std::vector<Rep> expanded_rep;
+  std::vector<Eigen::Vector3d> expanded;  // anchor points of the expanded states, every representation's
+  std::vector<Rep> expanded_rep;          // ... and their representations (record_expansions)
 };
 
 /// Whether the walking controller executes a step (flat, on and off no stairs).
@@ -97,12 +94,15 @@ void describe_plan(const MultiGraph& graph, MultiPlanReport& report);
 
 class MultiPlanner {
  public:
-  /// Builds the graph and the route fields (seconds: see route_seconds()).
-  MultiPlanner(const world::Scene& scene, const humanoid::Robot& robot, footstep::FootstepSet steps,
+  /// Builds the graph over `world` (a world::World to borrow or a Scene to build one from: world::WorldHolder)
+  /// and the route fields (seconds: see route_seconds()); `robot` (and a borrowed world) must outlive the planner.
+  MultiPlanner(world::WorldHolder world, const robot::Robot& robot, footstep::FootstepSet steps,
                MultiGraphParams params = {});
-  /// Plans; throws std::invalid_argument for an unknown goal or bad options.
+  /// Plans; throws std::invalid_argument for an unknown goal, bad heuristic
+  /// lists or a bad request.search (PlannerConfig::validate(), make_planner()).
   [[nodiscard]] MultiPlanReport plan(const MultiPlanRequest& request);
 
+  [[nodiscard]] const world::World& world() const noexcept { return world_.get(); }
   [[nodiscard]] MultiGraph& graph() noexcept { return *graph_; }
   [[nodiscard]] const MultiGraph& graph() const noexcept { return *graph_; }
   [[nodiscard]] const RouteFields& routes() const noexcept { return routes_; }
@@ -111,6 +111,7 @@ class MultiPlanner {
   [[nodiscard]] double route_seconds() const noexcept { return routes_.build_seconds; }
 
  private:
+  world::WorldHolder world_;
   std::unique_ptr<MultiGraph> graph_;
   RouteFields routes_;
   std::map<std::string, std::unique_ptr<JointGoalFields>> fields_;

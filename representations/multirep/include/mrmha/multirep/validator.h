@@ -1,65 +1,17 @@
 #pragma once
 // An independent check of multi-representation plans (MultiPlanReport of
-// planner.h). It shares no code with MultiGraph or MultiPlanner (no portals,
-// no check_transition(), no anchor_point(), no transition_cost()): the
-// segments are re-checked by the per-representation validators
-// (footstep::PlanValidator, ladder::LadderValidator, crawl::CrawlPlanValidator),
-// the transitions from the scene's definitions (world::Ladder, world::LowPassage)
-// and the lift functions of the representations (exact collision geometry).
-//
-// For a plan states[0] (the start stance) ... states[n] (the goal stance),
-// edge i goes from states[i] to states[i + 1] (edge_costs[i]). The rules:
-//  1. structure: edge_costs has n entries; every state names a ladder of the
-//     scene when on a ladder; the segments are in order, each first < last
-//     <= n, all of its states in its representation (a ladder segment: one
-//     ladder, element = its name), its cost the sum of its edges' costs;
-//     every edge is in exactly one segment or is a transition, never both;
-//     there is exactly one TransitionRecord per edge whose states' reps (or
-//     ladders) differ and none elsewhere, in order; its kind matches the pair
-//     (bipedal -> ladder mount_ladder, ladder -> bipedal dismount_ladder,
-//     bipedal -> crawl kneel_down, crawl -> bipedal stand_up; ladder <-> crawl
-//     and ladder -> another ladder are no transition); its portal names the
-//     ladder or the passage end; its cost is the edge's cost.
-//  2. representations: every segment's run of states is validated by its
-//     representation's validator (limits, support, every state lifted, exact
-//     mode) and every state in no segment alone, and each edge of a segment
-//     costs what its representation's definition says (footstep::plan_cost,
-//     LadderValidator::plan_cost, crawl::crawl_plan_cost on the 2-state plan)
-//     within cost_tolerance.
-//  3. transitions, from the scene's definitions (numbers of MultiValidateOptions):
-//     * mount_ladder (stance s -> ladder state t on ladder L): the stance
-//       midpoint d = mount_min..mount_max behind L's foot (world::Ladder pose)
-//       along -axis (axis: the ladder's yaw) and within mount_lateral of the
-//       axis; both feet heading L's yaw within mount_yaw and at L's foot height
-//       within height_tolerance; t's lower foot on rung 1;
-//     * dismount_ladder (ladder state s on L -> stance t): both hands of s on
-//       the top two rungs (rungs - 1 .. rungs); t's midpoint beyond the top
-//       rung's axis point along the axis by at most dismount_along and within
-//       dismount_lateral of the axis, both feet at the top rung's height
-//       within height_tolerance and heading L's yaw within mount_yaw;
-//     * kneel_down / stand_up (stance and crawl state, either order): the
-//       stance midpoint and the crawl COM within passage_xy (x-y) of each other
-//       and within passage_end_distance of the end of the low passage the
-//       portal names ("<passage> end -1" / "<passage> end +1": the passage's
-//       pose -/+ length / 2 along its yaw); the stance heading (circular mean
-//       of the feet's yaws) and the crawl heading within passage_yaw;
-//     * both sides lift (footstep::lift_stance, ladder::lift_ladder_state,
-//       crawl::lift_crawl_state, exact mode) collision-free and stable;
-//     * cost = TransitionParams base cost (params.transitions) + 2 |p(s) - p(t)|,
-//       p the anchor point recomputed here: bipedal the midpoint of the soles
-//       (mean height), ladder the midpoint of the two foot contacts
-//       (LadderValidator::contact_pose), crawl the COM frame's origin.
-//  4. the first state is bipedal (with a request: its stance midpoint within
-//     start_xy of the requested (x, y), both headings within start_yaw of its
-//     yaw); the last is bipedal and satisfies the goal (planner.h: midpoint
-//     within tolerance_xy, both feet within footstep::kGoalHeightTolerance of
-//     its height, both headings within tolerance_yaw); the plan is Solved; the
-//     edge costs sum to the report's cost, and so does the recomputed cost
-//     (cost_tolerance).
-// Each violation names the state and the rule with its numbers, e.g.
-// "state 12: mount_ladder: stance midpoint 0.912 m behind the foot of ladder
+// planner.h). It shares no checking code with MultiGraph or MultiPlanner (only
+// the enums' names): the segments are re-checked by the per-representation
+// validators (footstep::PlanValidator, ladder::LadderValidator,
+// crawl::CrawlPlanValidator), the transitions from the scene's definitions
+// (world::Ladder, world::LowPassage) and the lifts (exact geometry), every
+// edge's cost from its definition. The rules, by family (run() calls them in
+// this order): 1 structure (sizes, states, transition records, segments),
+// 2 representations, 3 transitions, 4 start, goal and totals; in full, with
+// their numbers (MultiValidateOptions): docs/multirep.md, "The validator".
+// Each violation names the state and the rule with its numbers, e.g. "state
+// 12: mount_ladder: stance midpoint 0.912 m behind the foot of ladder
 // 'ladder_v', outside 0.200..0.800".
-//
 // Threads: validate() may be called from one thread at a time (the validators
 // own robot contexts).
 
@@ -76,12 +28,13 @@
 #include "mrmha/crawl/validator.h"
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/footstep/validator.h"
-#include "mrmha/humanoid/robot.h"
 #include "mrmha/ladder/validator.h"
 #include "mrmha/multirep/multi_graph.h"
 #include "mrmha/multirep/planner.h"
+#include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 namespace mrmha::multirep {
 
@@ -149,12 +102,13 @@ struct MultiValidationReport {
   [[nodiscard]] bool has(std::size_t state, const std::string& text) const;
 };
 
-/// Holds the per-representation validators of one scene (one per ladder).
+/// Holds the per-representation validators of one scene (one per ladder), all over one world
+/// (borrowed, or built from a Scene: world::WorldHolder).
 class MultiPlanValidator {
  public:
-  /// `robot` must outlive the validator; throws std::invalid_argument for an
+  /// `robot` (and a borrowed world) must outlive the validator; throws std::invalid_argument for an
   /// invalid scene or set (as the representations' validators do).
-  MultiPlanValidator(world::Scene scene, const humanoid::Robot& robot, footstep::FootstepSet steps,
+  MultiPlanValidator(world::WorldHolder world, const robot::Robot& robot, footstep::FootstepSet steps,
                      MultiValidateOptions options = {});
   ~MultiPlanValidator();
   MultiPlanValidator(const MultiPlanValidator&) = delete;
@@ -173,20 +127,38 @@ class MultiPlanValidator {
   struct Start {
     double x, y, yaw;
   };
+  struct Pass;      // the working state of one validation (validator.cpp)
+  struct StateRun;  // a run of states for one representation's validator
   [[nodiscard]] MultiValidationReport run(const MultiPlanReport& plan, const std::string& goal,
                                           const std::optional<Start>& start) const;
+  // The families of checks, in the order run() calls them (the header comment's rules).
+  void check_states(Pass& p) const;           // rule 1: sizes, representations
+  void check_records(Pass& p) const;          // rule 1: transition records
+  void check_segments(Pass& p) const;         // rule 1: segments
+  void check_representations(Pass& p) const;  // rule 2
+  [[nodiscard]] SegmentCheck check_run(Pass& p, const StateRun& r) const;
+  void check_transitions(Pass& p) const;  // rule 3
+  void check_mount(Pass& p, std::size_t i, const TransitionRecord* record) const;
+  void check_dismount(Pass& p, std::size_t i, const TransitionRecord* record) const;
+  void check_passage(Pass& p, std::size_t i, TransitionKind kind, const TransitionRecord* record) const;
+  void check_feet(Pass& p, std::size_t j, const std::string& kind, const footstep::FootstepState& st, double height,
+                  double yaw, const std::string& where) const;
+  void lift_side(Pass& p, std::size_t j, const std::string& kind) const;
+  void check_edge_costs(Pass& p) const;                                // rules 2 and 3: costs
+  void check_start(Pass& p, const std::optional<Start>& start) const;  // rule 4
+  void check_goal(Pass& p, const world::Goal& goal) const;             // rule 4
+  void check_totals(Pass& p) const;                                    // rule 4
 
-  world::Scene scene_;
-  const humanoid::Robot& robot_;
+  world::WorldHolder world_;
+  const world::Scene& scene_;  // world_.get().scene()
+  const robot::Robot& robot_;
   footstep::FootstepSet steps_;
   MultiValidateOptions options_;
   std::unique_ptr<footstep::PlanValidator> bipedal_;
   std::vector<std::unique_ptr<ladder::LadderValidator>> ladders_;  // [scene ladder]
   std::unique_ptr<crawl::CrawlPlanValidator> crawl_;               // null without a low passage
   std::optional<crawl::CrawlPosture> posture_;
-  std::unique_ptr<world::CollisionWorld> world_;
-  std::vector<std::vector<std::size_t>> rung_solids_;  // [scene ladder][rung - 1]: index into world_->solids()
-  std::unique_ptr<humanoid::RobotContext> ctx_;
+  std::unique_ptr<robot::RobotContext> ctx_;
 };
 
 }  // namespace mrmha::multirep

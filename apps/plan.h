@@ -1,0 +1,69 @@
+#pragma once
+// `mrmha plan` inside the tool: what plan_command.cpp parses and loads, and the
+// two modes that run it (docs/plan.md): plan_bipedal() (footsteps only,
+// footstep::FootstepPlanner) and plan_multi() (bipedal, ladder and crawl with
+// transitions, multirep::MultiPlanner), plus the drawing pieces they share.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrmha/cli/humanoid.h"
+#include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/starts.h"
+#include "mrmha/engine/planner_config.h"
+#include "mrmha/engine/search_result.h"
+#include "mrmha/footstep/footstep_set.h"
+#include "mrmha/footstep/types.h"
+#include "mrmha/robot/robot.h"
+#include "mrmha/world/scene.h"
+#include "mrmha/world/svg.h"
+
+namespace mrmha::cli {
+
+/// At most this many expanded states are drawn in the SVG (evenly thinned beyond).
+constexpr std::size_t kMaxDrawnExpansions = 20000;
+
+/// The options of one `mrmha plan`, parsed and checked.
+struct PlanSetup {
+  std::string goal;
+  std::optional<Start> given;       // --start
+  std::uint64_t random_starts = 0;  // --random-starts (0: --start)
+  std::uint64_t seed = 1;
+  PlannerConfig search;             // the planner of every plan
+  Budget budget;                    // of each plan
+  std::optional<std::string> json;  // "-": standard output (and no text)
+  std::optional<std::string> svg;
+  double ppm = 50.0;
+  bool quiet = false;
+  [[nodiscard]] bool text() const { return !(json && *json == "-"); }
+};
+
+/// `mrmha plan --representations bipedal`; returns the exit code (0 all solved, 3 some not).
+int plan_bipedal(const PlanSetup& setup, const HumanoidInputs& in);
+/// `mrmha plan --representations all`; returns the exit code (0 all solved, 3 some not).
+int plan_multi(const PlanSetup& setup, const HumanoidInputs& in);
+
+/// The seeded starts of `setup` (one given, or N random ones), `valid` telling a valid start.
+[[nodiscard]] Starts plan_starts(const PlanSetup& setup, const world::Scene& scene,
+                                 const std::function<bool(const Start&)>& valid);
+/// The header lines every plan prints: scene and robot.
+void print_scene_and_robot(const HumanoidInputs& in);
+
+/// The robot's capsules at configuration q, drawn thin and grey.
+void draw_robot(world::SvgOverlay& overlay, const robot::Robot& robot, const robot::Configuration& q,
+                robot::RobotContext& ctx);
+/// A sole polygon at a foot pose.
+[[nodiscard]] world::OverlayPolyline sole_outline(const footstep::FootPose& pose,
+                                                  const std::vector<Eigen::Vector2d>& sole, const std::string& colour,
+                                                  const std::string& label = "");
+/// Small red dots at the expanded states, at most kMaxDrawnExpansions (evenly thinned); returns how many.
+std::size_t draw_expanded(world::SvgOverlay& overlay, const std::vector<Eigen::Vector3d>& points);
+/// The search's queues as a JSON array (name, expansions, generated, insertions, skipped_by_sharing[, seconds]).
+void write_queues(JsonWriter& w, const SearchResult& search, bool with_seconds);
+/// "queue NAME N expansions M generated" lines.
+void print_queues(const SearchResult& search);
+/// The JSON fields of the planner configuration (planner, sharing, scheduler, w, w1, w2, threads) and the budgets.
+void write_planner_fields(JsonWriter& w, const PlanSetup& setup);
+
+}  // namespace mrmha::cli

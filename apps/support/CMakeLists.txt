@@ -1,0 +1,14 @@
+# mrmha_cli_support (namespace mrmha::cli): what the mrmha tool and the
+# experiment programs share: the option parser, the planner options with the one
+# table of their defaults, the data-file lookup, seeded starts, summaries, the
+# JSON writer and the seeded-starts experiment harness. Not installed.
+add_library(mrmha_cli_support STATIC
+  src/args.cpp
+  src/data_files.cpp
+  src/experiment.cpp
+  src/humanoid.cpp
+  src/planner_options.cpp
+  src/starts.cpp
+  src/stats.cpp)
+target_include_directories(mrmha_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrmha_cli_support PUBLIC mrmha::engine mrmha::world mrmha::footstep PRIVATE mrmha_warnings)

@@ -1,0 +1,286 @@
+#include "mrmha/robot/mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "mrmha/robot/robot_error.h"
+#include "mrmha/world/input_text.h"
+
+#include "xml_scan.h"
+
+namespace mrmha::robot {
+
+namespace {
+
+std::string vertex_text(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, bool is_root,
+                 const Eigen::Vector3d& scale, TriangleMesh& out) {
+  aiMatrix4x4 own = node.mTransformation;
+  if (is_root) {
+    // Keep the root's scale (a Collada file's unit), drop its rotation and
+    // translation (assimp's Z-up to Y-up conversion).
+    aiVector3D scaling;
+    aiQuaternion rotation;
+    aiVector3D position;
+    own.Decompose(scaling, rotation, position);
+    aiMatrix4x4::Scaling(scaling, own);
+  }
+  const aiMatrix4x4 transform = parent * own;
+  for (unsigned int m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned int v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.vertices.emplace_back(static_cast<double>(p.x) * scale.x(), static_cast<double>(p.y) * scale.y(),
+                                static_cast<double>(p.z) * scale.z());
+    }
+    for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines are not collision geometry
+      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  for (unsigned int c = 0; c < node.mNumChildren; ++c) {
+    append_node(scene, *node.mChildren[c], transform, false, scale, out);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Collada pre-scan. assimp builds a Collada file's node hierarchy recursively,
+// following <instance_node> references into copies of the instanced subtrees:
+// a node that instances itself (directly or through others) recurses until the
+// stack overflows, a chain of nodes each instancing the next twice doubles the
+// copies per level. So before assimp sees the file: XML elements nest at most
+// kMaxMeshXmlDepth deep, and the node hierarchy with every instance expanded is
+// free of cycles, at most kMaxMeshNodeDepth deep and at most kMaxMeshNodes big.
+// ---------------------------------------------------------------------------
+
+struct ColladaNode {
+  std::string id;
+  std::string name;
+  std::size_t line = 0;
+  std::vector<std::size_t> children;   // nested <node> elements
+  std::vector<std::string> instances;  // <instance_node url="#..."> targets
+  std::size_t parts = 0;               // instance_geometry / instance_controller elements
+};
+
+class ColladaCheck {
+ public:
+  explicit ColladaCheck(const std::string& file) : file_(file) {}
+
+  void run(std::string_view xml) {
+    std::vector<std::size_t> open;  // enclosing <node> elements (indices), kNoNode outside any
+    std::vector<bool> is_node;      // per open element: is it a <node>
+    detail::for_each_tag(xml, [&](const detail::XmlTag& t) {
+      if (t.declaration) return;
+      if (t.closing) {
+        if (!is_node.empty()) {
+          if (is_node.back()) open.pop_back();
+          is_node.pop_back();
+        }
+        return;
+      }
+      if (!t.self_closing && is_node.size() >= kMaxMeshXmlDepth) {
+        throw RobotError(file_, t.line, "XML elements nested more than " + std::to_string(kMaxMeshXmlDepth) + " deep");
+      }
+      const bool node = t.name == "node";
+      if (node) {
+        ColladaNode n;
+        n.id = std::string(detail::attribute(t.body, "id").value_or(""));
+        n.name = std::string(detail::attribute(t.body, "name").value_or(""));
+        n.line = t.line;
+        nodes_.push_back(std::move(n));
+        const std::size_t index = nodes_.size() - 1;
+        if (open.empty()) {
+          roots_.push_back(index);
+        } else {
+          nodes_[open.back()].children.push_back(index);
+        }
+        if (!t.self_closing) open.push_back(index);
+      } else if (!open.empty() && t.name == "instance_node") {
+        std::string url(detail::attribute(t.body, "url").value_or(""));
+        if (!url.empty() && url[0] == '#') url.erase(0, 1);
+        nodes_[open.back()].instances.push_back(std::move(url));
+      } else if (!open.empty() && (t.name == "instance_geometry" || t.name == "instance_controller")) {
+        ++nodes_[open.back()].parts;
+      }
+      if (!t.self_closing) is_node.push_back(node);
+    });
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      if (!nodes_[i].id.empty()) by_key_.emplace(nodes_[i].id, i);
+      if (!nodes_[i].name.empty()) by_key_.emplace(nodes_[i].name, i);
+    }
+    state_.assign(nodes_.size(), 0);
+    size_.assign(nodes_.size(), 0);
+    depth_.assign(nodes_.size(), 0);
+    std::size_t total = 0;
+    for (const std::size_t r : roots_) {
+      visit(r, 1);
+      total += size_[r];
+      if (total > kMaxMeshNodes) too_many(nodes_[r]);
+    }
+  }
+
+ private:
+  std::string what(const ColladaNode& n) const {
+    return "node '" + world::printable(n.id.empty() ? n.name : n.id) + "'";
+  }
+  [[noreturn]] void too_many(const ColladaNode& n) const {
+    throw RobotError(file_, n.line,
+                     what(n) + ": the node hierarchy with every <instance_node> expanded has more than " +
+                         std::to_string(kMaxMeshNodes) + " nodes and instances");
+  }
+
+  /// Size and depth of the expanded subtree of node i; `level` is the depth it is reached at.
+  void visit(std::size_t i, std::size_t level) {
+    const ColladaNode& n = nodes_[i];
+    if (level > kMaxMeshNodeDepth) {
+      throw RobotError(file_, n.line,
+                       what(n) + ": nodes and <instance_node> references nest more than " +
+                           std::to_string(kMaxMeshNodeDepth) + " deep");
+    }
+    if (state_[i] == 2) {
+      if (level + depth_[i] - 1 > kMaxMeshNodeDepth) visit_again(i);
+      return;
+    }
+    if (state_[i] == 1) {
+      throw RobotError(file_, n.line, what(n) + " instances itself (a cycle of <node> and <instance_node>)");
+    }
+    state_[i] = 1;
+    std::size_t size = 1 + n.parts;
+    std::size_t depth = 1;
+    const auto add = [&](std::size_t c) {
+      visit(c, level + 1);
+      size += size_[c];
+      depth = std::max(depth, depth_[c] + 1);
+      if (size > kMaxMeshNodes) too_many(n);
+    };
+    for (const std::size_t c : n.children) add(c);
+    for (const std::string& url : n.instances) {
+      const auto [b, e] = by_key_.equal_range(url);
+      for (auto it = b; it != e; ++it) add(it->second);
+    }
+    state_[i] = 2;
+    size_[i] = size;
+    depth_[i] = depth;
+  }
+
+  /// A finished node reached deep enough that its subtree passes the depth limit.
+  [[noreturn]] void visit_again(std::size_t i) const {
+    throw RobotError(file_, nodes_[i].line,
+                     what(nodes_[i]) + ": nodes and <instance_node> references nest more than " +
+                         std::to_string(kMaxMeshNodeDepth) + " deep");
+  }
+
+  const std::string& file_;
+  std::vector<ColladaNode> nodes_;
+  std::vector<std::size_t> roots_;
+  std::multimap<std::string, std::size_t> by_key_;
+  std::vector<int> state_;
+  std::vector<std::size_t> size_;
+  std::vector<std::size_t> depth_;
+};
+
+/// ASCII STL: only text. assimp's ASCII STL reader leaks the mesh it was building when it gives
+/// up on a line with other bytes (found by fuzz_mesh), so such files are refused before it runs.
+void check_ascii_stl(std::string_view text, const std::string& file) {
+  if (text.size() >= 84) {
+    std::uint32_t count = 0;
+    for (std::size_t k = 0; k < 4; ++k)
+      count |= static_cast<std::uint32_t>(static_cast<unsigned char>(text[80 + k])) << (8 * k);
+    if (text.size() == 84 + 50 * static_cast<std::uint64_t>(count)) return;  // binary STL
+  }
+  std::size_t b = text.find_first_not_of(" \t\r\n");
+  if (b == std::string_view::npos || text.compare(b, 5, "solid") != 0) return;  // binary STL
+  std::size_t line = 1;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') ++line;
+    if ((u < 0x20 && c != '\n' && c != '\r' && c != '\t') || u >= 0x7F) {
+      std::string byte = "\\x";
+      static constexpr char kHex[] = "0123456789abcdef";
+      byte += kHex[u >> 4];
+      byte += kHex[u & 0xF];
+      throw RobotError(file, line, "ASCII STL holds the byte " + byte + " (only text may follow 'solid')");
+    }
+  }
+}
+
+std::string lower_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+  return ext;
+}
+
+}  // namespace
+
+void validate_mesh(const TriangleMesh& mesh, const std::string& what) {
+  if (mesh.triangles.empty()) throw RobotError(what, 0, "mesh has no triangles");
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      throw RobotError(what, 0, "vertex " + std::to_string(i) + " is not finite " + vertex_text(mesh.vertices[i]));
+    }
+  }
+  const std::size_t n = mesh.vertices.size();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (const std::uint32_t idx : mesh.triangles[t]) {
+      if (idx >= n) {
+        throw RobotError(
+            what, 0,
+            "triangle " + std::to_string(t) + " refers to vertex " + std::to_string(idx) + " of " + std::to_string(n));
+      }
+    }
+  }
+}
+
+TriangleMesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
+  const std::string name = file.string();
+  // Regular files of at most world::kMaxInputFileBytes only; then the formats robot meshes come in.
+  const std::string text = world::read_input_file(file, "mesh file");
+  const std::string ext = lower_extension(file);
+  if (ext != ".stl" && ext != ".dae" && ext != ".obj" && ext != ".ply") {
+    throw RobotError(
+        name, 0, "mesh format '" + world::printable(ext) + "' is not supported (expected .stl, .dae, .obj or .ply)");
+  }
+  if (ext == ".dae") ColladaCheck(name).run(text);
+  if (ext == ".stl") check_ascii_stl(text, name);
+  if (!scale.allFinite() || (scale.array() == 0.0).any()) {
+    throw RobotError(name, 0, "mesh scale " + vertex_text(scale) + " is not finite and non-zero");
+  }
+  Assimp::Importer importer;
+  // Triangulate polygons; drop points and lines; keep the file's own vertices
+  // (no smoothing, no merging: the hull is what matters).
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    const std::string why = importer.GetErrorString();
+    throw RobotError(name, 0, "cannot read mesh" + (why.empty() ? std::string() : ": " + why));
+  }
+  TriangleMesh mesh;
+  append_node(*scene, *scene->mRootNode, aiMatrix4x4(), true, scale, mesh);
+  validate_mesh(mesh, name);
+  if (mesh.triangles.size() > kMaxMeshTriangles) {
+    throw RobotError(name, 0,
+                     "mesh has " + std::to_string(mesh.triangles.size()) + " triangles (at most " +
+                         std::to_string(kMaxMeshTriangles) + ")");
+  }
+  return mesh;
+}
+
+}  // namespace mrmha::robot

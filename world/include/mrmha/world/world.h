@@ -1,0 +1,69 @@
+#pragma once
+// World: one scene and what every representation derives from it in the same
+// way, built once: the scene, its CollisionWorld (the FCL broadphase over the
+// scene's solids), its SupportSurfaces and the solid of every ladder rung.
+// Graphs, spaces, validators and heuristics borrow it (`const World&`) instead
+// of each copying the scene and building their own collision world.
+//
+// Guarantees: the constructor validates the scene once (validate_scene(),
+// std::invalid_argument naming the broken rule); afterwards nothing changes.
+// Lifetime: whoever borrows a World keeps a reference into it, so the World
+// must outlive every graph, space, validator and heuristic built over it; it
+// is neither copyable nor movable.
+// Threads: all members are const; any number of threads may use one World at
+// once, each collision query with its own context (collision().make_context()).
+// WorldHolder: the parameter type of classes that take either a World to
+// borrow or a Scene to build (and own) their World from (validators, planners).
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "mrmha/world/collision_world.h"
+#include "mrmha/world/scene.h"
+#include "mrmha/world/support.h"
+
+namespace mrmha::world {
+
+class World {
+ public:
+  /// Validates `scene` (std::invalid_argument) and builds its collision world and support surfaces.
+  explicit World(const Scene& scene);
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  ~World();
+
+  [[nodiscard]] const Scene& scene() const noexcept { return scene_; }
+  [[nodiscard]] const CollisionWorld& collision() const noexcept { return collision_; }
+  [[nodiscard]] const SupportSurfaces& surfaces() const noexcept { return surfaces_; }
+  /// Indices into collision().solids() of the rungs of scene().ladders[ladder], rung k (1..rungs) at k - 1.
+  /// Throws std::out_of_range for a ladder index out of range.
+  [[nodiscard]] const std::vector<std::size_t>& rung_solids(std::size_t ladder) const {
+    return rung_solids_.at(ladder);
+  }
+
+ private:
+  CollisionWorld collision_;  // validates the scene and keeps the one copy of it
+  const Scene& scene_;        // collision_.scene()
+  SupportSurfaces surfaces_;
+  std::vector<std::vector<std::size_t>> rung_solids_;  // [ladder][rung - 1]
+};
+
+/// A World either borrowed (from a World, which must outlive the holder) or
+/// built from a Scene and owned. Both conversions are implicit: a class that
+/// takes a WorldHolder accepts either. Movable (the World stays where it is).
+class WorldHolder {
+ public:
+  WorldHolder(const World& world) noexcept : world_(&world) {}
+  WorldHolder(const World&&) = delete;  // a temporary World would dangle
+  WorldHolder(const Scene& scene) : owned_(std::make_unique<const World>(scene)), world_(owned_.get()) {}
+
+  [[nodiscard]] const World& get() const noexcept { return *world_; }
+  [[nodiscard]] bool owned() const noexcept { return owned_ != nullptr; }
+
+ private:
+  std::unique_ptr<const World> owned_;
+  const World* world_;
+};
+
+}  // namespace mrmha::world

@@ -1,0 +1,25 @@
+#include "mrmha/world/world.h"
+
+#include <stdexcept>
+
+#include "mrmha/world/geometry.h"
+
+namespace mrmha::world {
+
+World::World(const Scene& scene) : collision_(scene), scene_(collision_.scene()), surfaces_(collision_.scene(), false) {
+  rung_solids_.resize(scene_.ladders.size());
+  for (std::size_t i = 0; i < scene_.ladders.size(); ++i)
+    rung_solids_[i].assign(static_cast<std::size_t>(scene_.ladders[i].rungs), collision_.solids().size());
+  for (std::size_t i = 0; i < collision_.solids().size(); ++i) {
+    const Solid& s = collision_.solids()[i];
+    if (s.element.kind == ElementKind::Ladder && s.role == SolidRole::Rung)
+      rung_solids_.at(s.element.index).at(s.part) = i;
+  }
+  for (const std::vector<std::size_t>& rungs : rung_solids_)
+    for (const std::size_t r : rungs)
+      if (r == collision_.solids().size()) throw std::logic_error("World: a ladder rung has no solid");
+}
+
+World::~World() = default;
+
+}  // namespace mrmha::world
