@@ -1,6 +1,10 @@
 // Planner behaviour on small explicit graphs: configuration errors, statuses,
 // optimality on hand-made graphs, the sharing and DTS components.
+#include <chrono>
 #include <future>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -139,6 +143,25 @@ TEST(Termination, DeadlineInThePast) {
                                      Termination().with_deadline(Termination::Clock::now() - std::chrono::seconds(1)));
   EXPECT_EQ(r.status, SearchStatus::Timeout);
   EXPECT_EQ(r.expansions, 0U);
+}
+
+// Request fields give the time limit as a double: +infinity (and anything past a year) means no
+// deadline; NaN, zero and negative values are refused by name (never a cast of NaN to the clock).
+TEST(Termination, TimeLimitInSeconds) {
+  EXPECT_FALSE(Termination().with_time_limit(std::numeric_limits<double>::infinity()).has_deadline());
+  EXPECT_FALSE(Termination().with_time_limit(1e300).has_deadline());
+  const Termination t = Termination().with_time_limit(30.0);
+  ASSERT_TRUE(t.has_deadline());
+  EXPECT_GT(t.deadline(), Termination::Clock::now() + std::chrono::seconds(29));
+  EXPECT_LE(t.deadline(), Termination::Clock::now() + std::chrono::seconds(30));
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    try {
+      (void)Termination().with_time_limit(bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("time limit must be a positive number of seconds"), std::string::npos);
+    }
+  }
 }
 
 TEST(Termination, DeadlineHonouredMidSearch) {

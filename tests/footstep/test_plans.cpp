@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -30,24 +31,18 @@
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
+#include "footstep/footstep_test_support.h"
 #include "humanoid_test_support.h"
 
 namespace mrmha::footstep {
 namespace {
 
-using test::atlas;
-using test::kRobots;
-using test::kScenes;
-
-const FootstepSet& steps() {
-  static const FootstepSet set = default_footstep_set(atlas());
-  return set;
-}
-
-const world::Scene& stairs() {
-  static const world::Scene scene = world::load_scene(kScenes / "stairs.yaml");
-  return scene;
-}
+using mrmha::footstep::test::pose;
+using mrmha::footstep::test::stairs;
+using mrmha::footstep::test::steps;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 
 struct Start {
   double x, y, yaw;
@@ -83,7 +78,8 @@ PlanRequest request(const std::string& goal, const Start& s, const Config& c, st
   r.search.w = c.w;
   r.search.parallel.threads = static_cast<unsigned>(c.threads);
   r.max_expansions = budget;
-  r.time_limit = 30.0;
+  // Budgets in expansions only: no wall-clock deadline (sanitizer builds run several times slower).
+  r.time_limit = std::numeric_limits<double>::infinity();
   return r;
 }
 

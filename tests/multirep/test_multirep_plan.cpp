@@ -62,6 +62,8 @@ MultiPlanRequest request(const std::string& goal, double x, double y, double yaw
   q.search.w2 = 100.0;
   q.search.parallel.threads = 1;
   q.max_expansions = 20000;
+  // Budgets in expansions only: no wall-clock deadline (sanitizer builds run several times slower).
+  q.time_limit = std::numeric_limits<double>::infinity();
   return q;
 }
 

@@ -65,7 +65,8 @@ MultiPlanRequest mrmha_request(const std::string& goal, double x, double y, doub
   q.search.w2 = 100.0;
   q.search.parallel.threads = 1;
   q.max_expansions = 20000;
-  q.time_limit = 120.0;
+  // Budgets in expansions only: no wall-clock deadline (sanitizer builds run several times slower).
+  q.time_limit = std::numeric_limits<double>::infinity();
   return q;
 }
 

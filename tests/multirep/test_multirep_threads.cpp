@@ -5,6 +5,7 @@
 // crawl-only scenes through their routes, and the independent validator
 // accepts the plans.
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <thread>
@@ -48,6 +49,8 @@ MultiPlanRequest request(const Case& c, int threads) {
   q.search.w2 = 100.0;
   q.search.parallel.threads = static_cast<unsigned>(threads);
   q.max_expansions = 20000;
+  // Budgets in expansions only: no wall-clock deadline (sanitizer builds run several times slower).
+  q.time_limit = std::numeric_limits<double>::infinity();
   return q;
 }
 

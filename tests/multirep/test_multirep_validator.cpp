@@ -20,6 +20,7 @@
 // Each plan is made once (small budget) and shared by the tests.
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,7 +65,8 @@ MultiPlanRequest ladder_request() {
   r.search.w2 = 100.0;
   r.search.parallel.threads = 1;
   r.max_expansions = 20000;
-  r.time_limit = 30.0;
+  // Budgets in expansions only: no wall-clock deadline (sanitizer builds run several times slower).
+  r.time_limit = std::numeric_limits<double>::infinity();
   return r;
 }
 
@@ -108,7 +110,7 @@ const Solved& crawl_plan() {
   return kSolved;
 }
 
-const MultiPlanValidator& validator() {
+const MultiPlanValidator& ladder_validator() {
   static const MultiPlanValidator kValidator = [] {
     MultiValidateOptions o;
     o.params = ladder_plan().params;
@@ -153,7 +155,7 @@ TEST(MultiPlanValidator, LadderOnlyPlanIsValid) {
   EXPECT_EQ(p.transitions[1].kind, TransitionKind::DismountLadder);
   EXPECT_EQ(p.transitions[0].portal, "ladder_v");
 
-  const MultiValidationReport r = validator().validate(p, s.request);
+  const MultiValidationReport r = ladder_validator().validate(p, s.request);
   EXPECT_TRUE(r.ok) << r.violations.size() << " violations:\n" << r.summary();
   EXPECT_EQ(r.transitions, 2U);
   EXPECT_EQ(r.transition_lifts, 4U);  // both sides of both transitions
@@ -172,7 +174,7 @@ TEST(MultiPlanValidator, LadderOnlyPlanIsValid) {
   }
   EXPECT_EQ(in_plan, p.segments.size());
   // The goal-only overload agrees.
-  EXPECT_TRUE(validator().validate(p, s.request.goal).ok);
+  EXPECT_TRUE(ladder_validator().validate(p, s.request.goal).ok);
 }
 
 TEST(MultiPlanValidator, CatchesWrongEdgeCost) {
@@ -180,7 +182,7 @@ TEST(MultiPlanValidator, CatchesWrongEdgeCost) {
   ASSERT_EQ(p.status, PlanStatus::Solved);
   ASSERT_FALSE(p.edge_costs.empty());
   p.edge_costs[0] += 0.5;
-  const MultiValidationReport r = validator().validate(p, "deck_goal");
+  const MultiValidationReport r = ladder_validator().validate(p, "deck_goal");
   expect_caught(r, 0, "edge cost");
   expect_caught(r, 0, "from the definition (bipedal step)");
 }
@@ -191,7 +193,7 @@ TEST(MultiPlanValidator, CatchesRemovedTransitionRecord) {
   const std::size_t k = record_of(p, TransitionKind::MountLadder);
   const std::size_t at = p.transitions[k].from;
   p.transitions.erase(p.transitions.begin() + static_cast<std::ptrdiff_t>(k));
-  expect_caught(validator().validate(p, "deck_goal"), at,
+  expect_caught(ladder_validator().validate(p, "deck_goal"), at,
                 "representation change bipedal -> ladder 'ladder_v' without a transition record (want mount_ladder)");
 }
 
@@ -200,7 +202,7 @@ TEST(MultiPlanValidator, CatchesSwappedTransitionKind) {
   ASSERT_EQ(p.status, PlanStatus::Solved);
   const std::size_t k = record_of(p, TransitionKind::MountLadder);
   p.transitions[k].kind = TransitionKind::DismountLadder;
-  expect_caught(validator().validate(p, "deck_goal"), p.transitions[k].from,
+  expect_caught(ladder_validator().validate(p, "deck_goal"), p.transitions[k].from,
                 "transition kind dismount_ladder, but bipedal -> ladder 'ladder_v' is mount_ladder");
 }
 
@@ -212,7 +214,7 @@ TEST(MultiPlanValidator, CatchesStanceAwayFromMountPoint) {
   // 0.5 m to the ladder's left (ladder_v faces +x).
   p.states[at].bipedal.left.y += 0.5;
   p.states[at].bipedal.right.y += 0.5;
-  const MultiValidationReport r = validator().validate(p, "deck_goal");
+  const MultiValidationReport r = ladder_validator().validate(p, "deck_goal");
   expect_caught(r, at, "mount_ladder: stance midpoint");
   expect_caught(r, at, "m from the axis of ladder 'ladder_v', more than 0.200");
 }
@@ -224,7 +226,7 @@ TEST(MultiPlanValidator, CatchesHandsOffTopRungsAtDismount) {
   ASSERT_EQ(p.states[at].rep, Rep::Ladder);
   const int rungs = ladder_only().ladders.at(p.states[at].ladder).rungs;
   p.states[at].climb[robot::Limb::LeftArm].rung = rungs - 2;
-  const MultiValidationReport r = validator().validate(p, "deck_goal");
+  const MultiValidationReport r = ladder_validator().validate(p, "deck_goal");
   expect_caught(r, at,
                 "dismount_ladder: left_arm on rung " + std::to_string(rungs - 2) + ", not on the top two rungs (" +
                     std::to_string(rungs - 1) + ".." + std::to_string(rungs) + ") of ladder 'ladder_v'");
@@ -238,7 +240,7 @@ TEST(MultiPlanValidator, CatchesSegmentWithWrongRep) {
     if (p.segments[i].rep == Rep::Ladder) k = i;
   ASSERT_LT(k, p.segments.size()) << "no ladder segment";
   p.segments[k].rep = Rep::Bipedal;
-  const MultiValidationReport r = validator().validate(p, "deck_goal");
+  const MultiValidationReport r = ladder_validator().validate(p, "deck_goal");
   expect_caught(r, p.segments[k].first, "segment " + std::to_string(k) + " (bipedal) holds a ladder 'ladder_v' state");
   // Its states are still checked, by the ladder validator, as states outside the segments.
   bool outside = false;
@@ -250,10 +252,10 @@ TEST(MultiPlanValidator, CatchesWrongTotalCostAndStart) {
   MultiPlanReport p = ladder_plan().plan;
   ASSERT_EQ(p.status, PlanStatus::Solved);
   p.cost += 1.0;
-  expect_caught(validator().validate(p, "deck_goal"), 0, "the report's cost is");
+  expect_caught(ladder_validator().validate(p, "deck_goal"), 0, "the report's cost is");
   MultiPlanRequest far = ladder_plan().request;
   far.x += 0.5;
-  expect_caught(validator().validate(ladder_plan().plan, far), 0, "from the requested start");
+  expect_caught(ladder_validator().validate(ladder_plan().plan, far), 0, "from the requested start");
 }
 
 TEST(MultiPlanValidator, CrawlOnlyPlanIsValid) {
@@ -291,7 +293,7 @@ TEST(MultiPlanValidator, CatchesPortalNamingNoPassageEnd) {
 }
 
 TEST(MultiPlanValidator, UnknownGoalThrows) {
-  EXPECT_THROW((void)validator().validate(ladder_plan().plan, "nowhere"), std::invalid_argument);
+  EXPECT_THROW((void)ladder_validator().validate(ladder_plan().plan, "nowhere"), std::invalid_argument);
 }
 
 }  // namespace

@@ -119,7 +119,7 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
   const Problem problem{start.id, &pg};
   Termination term;
   term.with_expansion_budget(req.max_expansions);
-  term.with_timeout(std::chrono::duration<double>(req.time_limit));
+  term.with_time_limit(req.time_limit);
 
   std::vector<const Heuristic*> list;
   for (const auto& h : inad) list.push_back(h.get());

@@ -100,7 +100,7 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   const Problem problem{start.id, &pg};
   Termination term;
   term.with_expansion_budget(req.max_expansions);
-  term.with_timeout(std::chrono::duration<double>(req.time_limit));
+  term.with_time_limit(req.time_limit);
   const std::unique_ptr<Planner> planner = make_planner(*graph_, lists, req.search);
   rep.planner = planner->name();
   // For drawings: every expanded state's anchor point and representation (called under the parallel engine's lock).

@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace mrmha {
 
@@ -31,6 +33,7 @@ class Termination {
   using Clock = std::chrono::steady_clock;
   static constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max();
   static constexpr std::uint64_t kClockStride = 32;
+  static constexpr double kNoDeadlineBeyond = 365.0 * 24 * 3600;  // seconds: a year
 
   Termination() : cancel_(std::make_shared<std::atomic<bool>>(false)) {}
 
@@ -44,6 +47,15 @@ class Termination {
   template <class Rep, class Period>
   Termination& with_timeout(std::chrono::duration<Rep, Period> timeout) {
     return with_deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout));
+  }
+  /// Stop `seconds` from now, given as a double (the planners' request fields): +infinity, or
+  /// anything beyond a year, sets no deadline. Throws std::invalid_argument for NaN or a value <= 0.
+  Termination& with_time_limit(double seconds) {
+    if (!(seconds > 0.0)) {
+      throw std::invalid_argument("time limit must be a positive number of seconds, got " + std::to_string(seconds));
+    }
+    if (seconds > kNoDeadlineBeyond) return *this;
+    return with_timeout(std::chrono::duration<double>(seconds));
   }
   /// Stop after `n` expansions.
   Termination& with_expansion_budget(std::uint64_t n) {

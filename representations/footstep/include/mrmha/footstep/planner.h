@@ -53,7 +53,7 @@ struct PlanRequest {
   /// walk, stairs, and ladder when the scene has a ladder).
   std::vector<FootHeuristicKind> inadmissible;
   std::uint64_t max_expansions = 200000;
-  double time_limit = 60.0;        // seconds
+  double time_limit = 60.0;        // seconds; +infinity: none; NaN or <= 0 throws std::invalid_argument
   bool record_expansions = false;  // keep the expanded states (for drawings)
 };
 

@@ -45,7 +45,7 @@ struct MultiPlanRequest {
   /// Inadmissible heuristics per representation (default: default_heuristic_kinds()).
   std::vector<std::vector<JointHeuristicKind>> inadmissible;
   std::uint64_t max_expansions = 100000;
-  double time_limit = 60.0;        // seconds
+  double time_limit = 60.0;        // seconds; +infinity: none; NaN or <= 0 throws std::invalid_argument
   bool record_expansions = false;  // keep the expanded states' anchor points and representations (drawings)
 };
 
