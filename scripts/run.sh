@@ -16,7 +16,8 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 JOBS=${JOBS:-$(nproc)}
 bash scripts/setup.sh
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
+source scripts/build_common.sh
+mrmha_configure build/release -DCMAKE_BUILD_TYPE=Release
 cmake --build build/release -j"$JOBS" --target mrmha_cli >/dev/null
 if [[ ${1:-} == grid ]]; then
   shift

@@ -13,6 +13,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential     # g++, make, libc headers
   cmake
+  ninja-build         # Ninja, the generator scripts/run.sh and scripts/test.sh use
   git
   libtbb-dev          # oneTBB: task_arena, task_group, concurrent containers (engine)
   libeigen3-dev       # Eigen: linear algebra (representations, heuristics)

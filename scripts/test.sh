@@ -13,42 +13,63 @@
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
 #      input fails (docs/testing.md, "Fuzzing").
 #
+# New build trees use Ninja and a unity build (scripts/build_common.sh); each step prints its wall
+# time and the end lists them all.
+#
 # Usage: bash scripts/test.sh        (build trees under build/; reruns are incremental)
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 JOBS=${JOBS:-$(nproc)}
-step() { printf '\n==== %s ====\n' "$*"; }
+source scripts/build_common.sh  # mrmha_configure: Ninja and a unity build for new build trees
 start=$(date +%s)
+last=$start
+# Each step prints its wall time; the summary at the end lists them all.
+timings=()
+step_done() {
+  local now
+  now=$(date +%s)
+  timings+=("$(printf '%-44s %5d s' "$1" $((now - last)))")
+  last=$now
+}
+step() { printf '\n==== %s ====\n' "$*"; }
 
 bash scripts/setup.sh
+step_done "setup (Debian packages)"
 
 step "1/5 Release build (-Werror) and the whole suite"
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DMRMHA_WERROR=ON >/dev/null
+mrmha_configure build/release -DCMAKE_BUILD_TYPE=Release -DMRMHA_WERROR=ON
 cmake --build build/release -j"$JOBS"
+step_done "1 Release build"
 ctest --test-dir build/release -j"$JOBS" --output-on-failure --timeout 900
+step_done "1 Release tests"
 
 step "2/5 Formatting (clang-format)"
 bash scripts/lint.sh build/release
+step_done "2 formatting"
 
 step "3/5 Installed package consumer"
 bash scripts/consumer_check.sh build/release
+step_done "3 installed package consumer"
 
 step "4/5 AddressSanitizer + UndefinedBehaviorSanitizer"
 # Sanitizer builds at -O1 -g1 (the sanitizers' recommended level; half the compile time of -O2 -g,
 # measured 28.6 s -> 12.7 s on representations/multirep/src/multi_graph.cpp).
 SAN_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
-cmake -S . -B build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
-  -DMRMHA_BUILD_BENCH=OFF >/dev/null
+mrmha_configure build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
+  -DMRMHA_BUILD_BENCH=OFF
 cmake --build build/asan -j"$JOBS"
+step_done "4 ASan+UBSan build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=10 \
   ctest --test-dir build/asan -j"$JOBS" --output-on-failure --timeout 900
+step_done "4 ASan+UBSan tests"
 
 step "5/5 ThreadSanitizer (instrumented libtbb), threaded tests"
 TBB_TSAN_DIR=$(bash scripts/build_tbb_tsan.sh build/tsan | tail -n 1)
-cmake -S . -B build/tsan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=thread -DMRMHA_WERROR=ON \
-  -DTBB_DIR="$TBB_TSAN_DIR" -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF >/dev/null
+mrmha_configure build/tsan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=thread -DMRMHA_WERROR=ON \
+  -DTBB_DIR="$TBB_TSAN_DIR" -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/tsan -j"$JOBS" --target mrmha_threaded_tests
+step_done "5 TSan build (libtbb and threaded tests)"
 # The tests must load the instrumented libtbb, not Debian's.
 for exe in build/tsan/tests/test_*; do
   [[ -x $exe ]] || continue
@@ -63,11 +84,16 @@ for exe in build/tsan/tests/test_*; do
 done
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=10 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
+step_done "5 TSan threaded tests"
 
 step "+6 Fuzzing (libFuzzer, ASan + UBSan), 15 s per target"
-CC=clang CXX=clang++ cmake -S . -B build/fuzz "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined \
-  -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF >/dev/null
+CC=clang CXX=clang++ mrmha_configure build/fuzz "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined \
+  -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
+step_done "6 fuzz build (clang)"
 JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 15
+step_done "6 fuzzing (9 targets x 15 s, 2 at a time)"
 
+printf '\nscripts/test.sh: wall time per step\n'
+printf '  %s\n' "${timings[@]}"
 printf '\nscripts/test.sh: all steps passed in %d s\n' $(($(date +%s) - start))

@@ -18,6 +18,7 @@ add_executable(test_grid
   grid/test_heuristics.cpp
   grid/test_path_validation.cpp
 )
+target_include_directories(test_grid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_grid PRIVATE mrmha::grid GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_grid PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
 gtest_discover_tests(test_grid PROPERTIES LABELS "unit")

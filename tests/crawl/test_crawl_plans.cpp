@@ -25,20 +25,17 @@
 #include "mrmha/world/scene.h"
 #include "mrmha/world/world.h"
 
+#include "crawl/crawl_test_support.h"
 #include "humanoid_test_support.h"
 
 namespace mrmha::crawl {
 namespace {
 
-using test::atlas;
-using test::kRobots;
-using test::kScenes;
-constexpr double kPi = std::numbers::pi;
-
-const CrawlPosture& posture() {
-  static const CrawlPosture p = make_crawl_posture(atlas());
-  return p;
-}
+using mrmha::crawl::test::kPi;
+using mrmha::crawl::test::posture;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 
 struct Plan {
   SearchResult result;

@@ -23,6 +23,8 @@
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 
+#include "crawl/crawl_test_support.h"
+
 namespace mrmha::crawl {
 namespace {
 
@@ -30,18 +32,11 @@ using robot::CollisionMode;
 using robot::CollisionQuery;
 using robot::Robot;
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const std::filesystem::path kRobots{MRMHA_ROBOTS_DIR};
-
-const Robot& atlas() {
-  static const Robot robot = robot::load_robot(kRobots / "atlas_v3.yaml");
-  return robot;
-}
-
-const CrawlPosture& posture() {
-  static const CrawlPosture p = make_crawl_posture(atlas());
-  return p;
-}
+using mrmha::crawl::test::kPi;
+using mrmha::crawl::test::posture;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 
 /// A flat floor of 20 x 20 m at z = 0.
 world::Scene flat_floor() {

@@ -23,9 +23,9 @@
 namespace mrmha::footstep {
 namespace {
 
-using test::atlas;
-using test::kRobots;
-using test::kScenes;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 
 std::string error_of(const std::string& yaml) {
   try {

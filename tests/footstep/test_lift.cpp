@@ -21,6 +21,8 @@
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 
+#include "footstep/footstep_test_support.h"
+
 namespace mrmha::footstep {
 namespace {
 
@@ -28,10 +30,8 @@ using robot::CollisionMode;
 using robot::Limb;
 using robot::Robot;
 
-const Robot& atlas() {
-  static const Robot robot = robot::load_robot(MRMHA_ROBOTS_DIR "/atlas_v3.yaml");
-  return robot;
-}
+using mrmha::footstep::test::pose;
+using mrmha::test::atlas;
 
 const world::CollisionWorld& industrial() {
   static const world::CollisionWorld w(world::load_scene(MRMHA_SCENES_DIR "/industrial.yaml"));
@@ -39,15 +39,6 @@ const world::CollisionWorld& industrial() {
 }
 
 std::size_t foot_ee(Limb l) { return atlas().description().limb(l).end_effector; }
-
-FootPose pose(double x, double y, double z, double yaw) {
-  FootPose p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.yaw = yaw;
-  return p;
-}
 
 /// Distance of an end effector's frame from a target, and the angle between their orientations.
 double position_error(const robot::Configuration& q, Limb l, const Eigen::Isometry3d& target,

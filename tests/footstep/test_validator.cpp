@@ -15,37 +15,22 @@
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
+#include "footstep/footstep_test_support.h"
 #include "humanoid_test_support.h"
 
 namespace mrmha::footstep {
 namespace {
 
-using test::atlas;
-using test::kRobots;
-using test::kScenes;
-
-const world::Scene& stairs() {
-  static const world::Scene scene = world::load_scene(kScenes / "stairs.yaml");
-  return scene;
-}
-
-const FootstepSet& steps() {
-  static const FootstepSet set = default_footstep_set(atlas());
-  return set;
-}
+using mrmha::footstep::test::pose;
+using mrmha::footstep::test::stairs;
+using mrmha::footstep::test::steps;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 
 const PlanValidator& validator() {
   static const PlanValidator v(stairs(), atlas(), steps());
   return v;
-}
-
-FootPose pose(double x, double y, double z, double yaw = 0.0) {
-  FootPose p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.yaw = yaw;
-  return p;
 }
 
 /// The support surface under a point at height z (the test's own lookup).

@@ -13,6 +13,7 @@
 #include "mrmha/grid/grid_graph.h"
 #include "mrmha/grid/movingai.h"
 
+#include "support/test_constants.h"
 #include "test_support.h"
 
 namespace mrmha::grid {
@@ -35,7 +36,7 @@ std::vector<std::tuple<int, int, double>> succ(const GridGraph& g, int x, int y)
   return r;
 }
 
-constexpr double kD = std::numbers::sqrt2;
+using mrmha::test::kSqrt2;
 
 TEST(GridGraph, IdsAndValidity) {
   const GridGraph g(OccupancyGrid2D::from_rows({"...", ".@.", "..."}));
@@ -67,13 +68,14 @@ TEST(GridGraph, OpenGridEightAndFour) {
   const GridGraph g4(open, Connectivity::Four);
   EXPECT_EQ(g8.connectivity(), Connectivity::Eight);
   using S = std::vector<std::tuple<int, int, double>>;
-  EXPECT_EQ(succ(g8, 1, 1),
-            (S{{0, 0, kD}, {0, 1, 1}, {0, 2, kD}, {1, 0, 1}, {1, 2, 1}, {2, 0, kD}, {2, 1, 1}, {2, 2, kD}}));
+  EXPECT_EQ(
+      succ(g8, 1, 1),
+      (S{{0, 0, kSqrt2}, {0, 1, 1}, {0, 2, kSqrt2}, {1, 0, 1}, {1, 2, 1}, {2, 0, kSqrt2}, {2, 1, 1}, {2, 2, kSqrt2}}));
   EXPECT_EQ(succ(g4, 1, 1), (S{{0, 1, 1}, {1, 0, 1}, {1, 2, 1}, {2, 1, 1}}));
   // Borders: no wrap-around to the other side of the grid or the next row.
-  EXPECT_EQ(succ(g8, 0, 0), (S{{0, 1, 1}, {1, 0, 1}, {1, 1, kD}}));
-  EXPECT_EQ(succ(g8, 2, 0), (S{{1, 0, 1}, {1, 1, kD}, {2, 1, 1}}));
-  EXPECT_EQ(succ(g8, 2, 2), (S{{1, 1, kD}, {1, 2, 1}, {2, 1, 1}}));
+  EXPECT_EQ(succ(g8, 0, 0), (S{{0, 1, 1}, {1, 0, 1}, {1, 1, kSqrt2}}));
+  EXPECT_EQ(succ(g8, 2, 0), (S{{1, 0, 1}, {1, 1, kSqrt2}, {2, 1, 1}}));
+  EXPECT_EQ(succ(g8, 2, 2), (S{{1, 1, kSqrt2}, {1, 2, 1}, {2, 1, 1}}));
   EXPECT_EQ(succ(g4, 0, 2), (S{{0, 1, 1}, {1, 2, 1}}));
 }
 
@@ -96,7 +98,7 @@ TEST(GridGraph, NoCornerCutting) {
   EXPECT_EQ(succ(squeeze, 1, 1), S{});
   // Both orthogonal neighbours free: the diagonal is allowed.
   const GridGraph free2(OccupancyGrid2D::from_rows({"..", ".."}));
-  EXPECT_EQ(succ(free2, 0, 0), (S{{0, 1, 1}, {1, 0, 1}, {1, 1, kD}}));
+  EXPECT_EQ(succ(free2, 0, 0), (S{{0, 1, 1}, {1, 0, 1}, {1, 1, kSqrt2}}));
 }
 
 TEST(GridGraph, SuccessorsAppendAndForEachAgrees) {
@@ -201,7 +203,7 @@ TEST(OccupancyGrid, MoveBetween) {
   EXPECT_FALSE(heuristics::move_between(g, {0, 0}, {1, 1}, Connectivity::Eight));  // into a wall
   const OccupancyGrid2D open(2, 2);
   EXPECT_TRUE(heuristics::move_between(open, {0, 0}, {1, 1}, Connectivity::Eight, &c));
-  EXPECT_EQ(c, kD);
+  EXPECT_EQ(c, kSqrt2);
   EXPECT_FALSE(heuristics::move_between(open, {0, 0}, {1, 1}, Connectivity::Four));
 }
 

@@ -20,6 +20,7 @@
 #include "mrmha/heuristics/grid_dijkstra.h"
 #include "mrmha/heuristics/misleading.h"
 
+#include "support/test_constants.h"
 #include "test_support.h"
 
 namespace mrmha::grid {
@@ -35,7 +36,7 @@ using heuristics::OctileDistance;
 using heuristics::WellPlacement;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kD = std::numbers::sqrt2;
+using mrmha::test::kSqrt2;
 
 /// A projection that is not a grid graph (no dense fast path): states are
 /// cells of a grid of width w, but numbered from the bottom row up.
@@ -64,7 +65,7 @@ TEST(DistanceHeuristics, ValuesAndFlags) {
   const EuclideanDistance euc(g, goal);
   const ManhattanDistance man8(g, goal, Connectivity::Eight);
   const ManhattanDistance man4(g, goal, Connectivity::Four);
-  EXPECT_DOUBLE_EQ(oct.evaluate(s), 6.0 + 4.0 * (kD - 1.0));
+  EXPECT_DOUBLE_EQ(oct.evaluate(s), 6.0 + 4.0 * (kSqrt2 - 1.0));
   EXPECT_DOUBLE_EQ(euc.evaluate(s), std::sqrt(36.0 + 16.0));
   EXPECT_DOUBLE_EQ(man8.evaluate(s), 10.0);
   EXPECT_EQ(oct.evaluate(g.state_of(goal)), 0.0);
@@ -102,7 +103,7 @@ TEST(DistanceHeuristics, ValuesAndFlags) {
   const FlippedProjection flipped(10, 10);
   const OctileDistance oct_flipped(flipped, goal);
   // State 1 + 6*10 is (1, 6) in the graph and (1, 3) in the flipped projection.
-  EXPECT_DOUBLE_EQ(oct_flipped.evaluate(StateId{61}), 6.0 + 1.0 * (kD - 1.0));
+  EXPECT_DOUBLE_EQ(oct_flipped.evaluate(StateId{61}), 6.0 + 1.0 * (kSqrt2 - 1.0));
 }
 
 TEST(DistanceHeuristics, OctileIsExactOnEmptyGrid) {
@@ -132,8 +133,8 @@ TEST(ExactGridDistance, HandComputedField) {
   const GridGraph g(grid);
   const double expected8[3][6] = {
       {0, 1, 2, 3, kInf, kInf},
-      {1, kD, kInf, 4, kInf, kInf},             // (3,1): diagonal from (2,0) would cut (2,1)
-      {2, 1 + kD, 2 + kD, 3 + kD, kInf, kInf},  // (2,2): diagonal from (1,1) would cut (2,1)
+      {1, kSqrt2, kInf, 4, kInf, kInf},                     // (3,1): diagonal from (2,0) would cut (2,1)
+      {2, 1 + kSqrt2, 2 + kSqrt2, 3 + kSqrt2, kInf, kInf},  // (2,2): diagonal from (1,1) would cut (2,1)
   };
   const double expected4[3][6] = {
       {0, 1, 2, 3, kInf, kInf},
@@ -162,7 +163,7 @@ TEST(ExactGridDistance, HandComputedField) {
 
   // Weighted: scaled, infinity stays infinity, flags drop above 1.
   const ExactGridDistance w3(g, grid, Cell2{0, 0}, Connectivity::Eight, 3.0);
-  EXPECT_DOUBLE_EQ(w3.evaluate(g.state_of(3, 2)), 3.0 * (3 + kD));
+  EXPECT_DOUBLE_EQ(w3.evaluate(g.state_of(3, 2)), 3.0 * (3 + kSqrt2));
   EXPECT_EQ(w3.evaluate(g.state_of(5, 0)), kInf);
   EXPECT_FALSE(w3.admissible());
   EXPECT_FALSE(w3.consistent());
@@ -175,8 +176,8 @@ TEST(ExactGridDistance, HandComputedField) {
   // Through a projection without the fast path: state ids numbered bottom-up.
   const FlippedProjection flipped(6, 3);
   const ExactGridDistance hf(flipped, grid, Cell2{0, 0});
-  EXPECT_DOUBLE_EQ(hf.evaluate(StateId{3}), 3 + kD);  // (3, 0) in ids = (3, 2) in the grid
-  EXPECT_DOUBLE_EQ(hf.evaluate(StateId{13}), 1.0);    // (1, 2) in ids = (1, 0) in the grid
+  EXPECT_DOUBLE_EQ(hf.evaluate(StateId{3}), 3 + kSqrt2);  // (3, 0) in ids = (3, 2) in the grid
+  EXPECT_DOUBLE_EQ(hf.evaluate(StateId{13}), 1.0);        // (1, 2) in ids = (1, 0) in the grid
 }
 
 TEST(ExactGridDistance, BlockedOrOutsideGoalAndMultipleGoals) {

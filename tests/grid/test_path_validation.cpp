@@ -12,10 +12,12 @@
 #include "mrmha/grid/grid_graph.h"
 #include "mrmha/grid/path_validation.h"
 
+#include "support/test_constants.h"
+
 namespace mrmha::grid {
 namespace {
 
-constexpr double kD = std::numbers::sqrt2;
+using mrmha::test::kSqrt2;
 
 // x: 01234
 //    .....   y = 0
@@ -47,10 +49,10 @@ class ValidatePath : public ::testing::Test {
 TEST_F(ValidatePath, AcceptsValidPaths) {
   // (0,0) -> (4,3): along the top, then down the right side with a diagonal.
   const auto path = cells({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 1}, {4, 2}, {4, 3}});
-  const std::vector<double> costs = {1, 1, 1, kD, 1, 1};
-  EXPECT_EQ(check(g8_, s(0, 0), s(4, 3), path, costs, 5 + kD), std::nullopt);
+  const std::vector<double> costs = {1, 1, 1, kSqrt2, 1, 1};
+  EXPECT_EQ(check(g8_, s(0, 0), s(4, 3), path, costs, 5 + kSqrt2), std::nullopt);
   // Within the 1e-9 relative tolerance on the total.
-  EXPECT_EQ(check(g8_, s(0, 0), s(4, 3), path, costs, (5 + kD) * (1 + 5e-10)), std::nullopt);
+  EXPECT_EQ(check(g8_, s(0, 0), s(4, 3), path, costs, (5 + kSqrt2) * (1 + 5e-10)), std::nullopt);
   // A single-state path when start == goal, cost 0.
   EXPECT_EQ(check(g8_, s(0, 0), s(0, 0), {s(0, 0)}, {}, 0.0), std::nullopt);
   // 4-connected.
@@ -61,7 +63,7 @@ TEST_F(ValidatePath, AcceptsValidPaths) {
   r.status = SearchStatus::Solved;
   r.path = path;
   r.edge_costs = costs;
-  r.cost = 5 + kD;
+  r.cost = 5 + kSqrt2;
   EXPECT_EQ(validate_path(g8_, s(0, 0), s(4, 3), r), std::nullopt);
 }
 
@@ -90,15 +92,15 @@ TEST_F(ValidatePath, CatchesEveryKindOfBadPath) {
             Opt("edge 0 from state 4 (4, 0) to state 5 (0, 1) is not between adjacent cells"));
   EXPECT_EQ(check(g8_, a, a, {a, a}, {0}, 0.0), Opt("edge 0 from state 0 (0, 0) to state 0 (0, 0) does not move"));
   // Corner cutting: (1,0) -> (0,1) passes (1,1), which is blocked.
-  EXPECT_EQ(check(g8_, s(1, 0), s(0, 1), cells({{1, 0}, {0, 1}}), {kD}, kD),
+  EXPECT_EQ(check(g8_, s(1, 0), s(0, 1), cells({{1, 0}, {0, 1}}), {kSqrt2}, kSqrt2),
             Opt("edge 0 from state 1 (1, 0) to state 5 (0, 1) cuts a corner (a diagonal move needs both "
                 "orthogonal neighbours free)"));
   // (2,3) -> (3,2)? (3,2) is blocked; (4,2) -> (3,3) passes (3,2).
-  EXPECT_EQ(check(g8_, s(4, 2), s(3, 3), cells({{4, 2}, {3, 3}}), {kD}, kD),
+  EXPECT_EQ(check(g8_, s(4, 2), s(3, 3), cells({{4, 2}, {3, 3}}), {kSqrt2}, kSqrt2),
             Opt("edge 0 from state 14 (4, 2) to state 18 (3, 3) cuts a corner (a diagonal move needs both "
                 "orthogonal neighbours free)"));
   // A diagonal in a 4-connected grid.
-  EXPECT_EQ(check(g4_, s(3, 0), s(4, 1), cells({{3, 0}, {4, 1}}), {kD}, kD),
+  EXPECT_EQ(check(g4_, s(3, 0), s(4, 1), cells({{3, 0}, {4, 1}}), {kSqrt2}, kSqrt2),
             Opt("edge 0 from state 3 (3, 0) to state 9 (4, 1) is a diagonal move in a 4-connected grid"));
   // Edge cost mismatches.
   EXPECT_EQ(check(g8_, s(3, 0), s(4, 1), cells({{3, 0}, {4, 1}}), {1.0}, 1.0),

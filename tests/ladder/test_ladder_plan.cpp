@@ -33,31 +33,23 @@
 #include "mrmha/ladder/validator.h"
 
 #include "humanoid_test_support.h"
+#include "ladder/ladder_test_support.h"
 
 namespace mrmha::ladder {
 namespace {
 
-using test::atlas;
-using test::kRobots;
-using test::kScenes;
+using mrmha::ladder::test::bottom;
+using mrmha::ladder::test::industrial;
+using mrmha::ladder::test::state;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 const world::World& world_of(const std::string& file) {
   static const world::World industrial(world::load_scene(kScenes / "industrial.yaml"));
   static const world::World ladder_only(world::load_scene(kScenes / "ladder_only.yaml"));
   return file == "industrial.yaml" ? industrial : ladder_only;
 }
 const world::Scene& scene_of(const std::string& file) { return world_of(file).scene(); }
-
-LadderState state(Contact ll, Contact rl, Contact la, Contact ra) {
-  LadderState s;
-  s[Limb::LeftLeg] = ll;
-  s[Limb::RightLeg] = rl;
-  s[Limb::LeftArm] = la;
-  s[Limb::RightArm] = ra;
-  return s;
-}
-/// The bottom state: the left foot on rung 2, the right on rung 1, both hands on rung 5 (outer slots). With
-/// hands on rungs 4 and 5 instead, Atlas's arms leave their reach shells (HandOutOfReach; test below).
-LadderState bottom() { return state({2, 1}, {1, -1}, {5, 1}, {5, -1}); }
 
 struct Case {
   const char* file;

@@ -21,33 +21,21 @@
 #include "mrmha/world/world.h"
 
 #include "humanoid_test_support.h"
+#include "ladder/ladder_test_support.h"
 
 namespace mrmha::ladder {
 namespace {
 
-using test::atlas;
-using test::kRobots;
-using test::kScenes;
-const world::World& industrial() {
-  static const world::World world(world::load_scene(kScenes / "industrial.yaml"));
-  return world;
-}
+using mrmha::ladder::test::bottom;
+using mrmha::ladder::test::industrial;
+using mrmha::ladder::test::state;
+using mrmha::test::atlas;
+using mrmha::test::kRobots;
+using mrmha::test::kScenes;
 const world::World& ladder_only() {
   static const world::World world(world::load_scene(kScenes / "ladder_only.yaml"));
   return world;
 }
-
-LadderState state(Contact ll, Contact rl, Contact la, Contact ra) {
-  LadderState s;
-  s[Limb::LeftLeg] = ll;
-  s[Limb::RightLeg] = rl;
-  s[Limb::LeftArm] = la;
-  s[Limb::RightArm] = ra;
-  return s;
-}
-
-/// A valid state of ladder_a (feet on rungs 2 and 1, hands on 5): the start of the climb tests.
-LadderState bottom() { return state({2, 1}, {1, -1}, {5, 1}, {5, -1}); }
 
 TEST(LadderSpace, IndustrialLadderAContactGeometry) {
   LadderSpace sp(industrial(), "ladder_a", atlas());

@@ -12,15 +12,15 @@
 #include "mrmha/multilevel/heuristics.h"
 #include "mrmha/multilevel/multilevel_graph.h"
 
+#include "multilevel/multilevel_test_support.h"
 #include "multilevel/path_checker.h"
 
 namespace mrmha::multilevel {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
-const char* const kSceneFiles[] = {"two_level.txt", "three_level.txt", "local_minimum.txt"};
-
-MultiLevelGraph load(const char* name) { return MultiLevelGraph(parse_scene(kScenes / name)); }
+using test::kSceneFiles;
+using test::kScenes;
+using test::load;
 
 TEST(MultiLevelGraph, TwoLevelStatesAndNames) {
   const MultiLevelGraph g = load("two_level.txt");

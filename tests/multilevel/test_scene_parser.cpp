@@ -10,10 +10,12 @@
 #include "mrmha/multilevel/multilevel_graph.h"
 #include "mrmha/multilevel/scene.h"
 
+#include "multilevel/multilevel_test_support.h"
+
 namespace mrmha::multilevel {
 namespace {
 
-const std::filesystem::path kScenes{MRMHA_SCENES_DIR};
+using test::kScenes;
 
 // Line numbers matter: the error tests below refer to them.
 const std::vector<std::string> kBase = {

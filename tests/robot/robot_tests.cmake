@@ -14,6 +14,7 @@ add_executable(test_robot
   robot/test_collision.cpp
   robot/test_stability.cpp
   robot/test_hostile_robot.cpp)
+target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_robot PRIVATE mrmha::robot GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_robot PRIVATE ${_mrmha_robot_defs})
 gtest_discover_tests(test_robot PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)

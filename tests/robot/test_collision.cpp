@@ -18,13 +18,14 @@
 #include "mrmha/world/scene.h"
 
 #include "robot_test_support.h"
+#include "support/test_constants.h"
 
 namespace mrmha::robot {
 namespace {
 
 using testing::dof;
 
-constexpr double kPi = std::numbers::pi;
+using mrmha::test::kPi;
 
 CollisionQuery query(CollisionMode mode, bool all = true) {
   CollisionQuery q;

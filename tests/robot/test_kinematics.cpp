@@ -10,6 +10,7 @@
 #include "mrmha/robot/robot.h"
 
 #include "robot_test_support.h"
+#include "support/test_constants.h"
 
 namespace mrmha::robot {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 using testing::chain;
 using testing::isometry_near;
 
-constexpr double kPi = std::numbers::pi;
+using mrmha::test::kPi;
 
 Eigen::Isometry3d pose(const Eigen::Vector3d& t, const Eigen::Matrix3d& r) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();

@@ -19,6 +19,7 @@
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/scene.h"
 
+#include "support/test_constants.h"
 #include "world/world_test_support.h"
 
 namespace mrmha::world {
@@ -27,7 +28,7 @@ namespace {
 using test::at;
 using test::make_box;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using mrmha::test::kNaN;
 
 Scene cube_scene() {
   Scene s;

@@ -16,6 +16,7 @@
 #include "mrmha/world/svg.h"
 #include "mrmha/world/voxel_grid.h"
 
+#include "support/test_constants.h"
 #include "world/world_test_support.h"
 
 namespace mrmha::world {
@@ -26,7 +27,7 @@ using test::make_box;
 using test::parse_error;
 using test::validation_error;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using mrmha::test::kNaN;
 
 std::string deck_and(const std::string& more) {
   return join({"version: 1",                                                  // 1

@@ -133,7 +133,7 @@ struct LegTarget {
 };
 
 /// The problem, common to both entry points.
-struct Problem {
+struct LiftProblem {
   std::array<LegTarget, 2> legs;           // left, right
   std::vector<std::size_t> contacts;       // end effectors in support
   std::vector<std::size_t> support_links;  // their links: exempt from the world, checked raised
@@ -143,7 +143,7 @@ struct Problem {
 };
 
 /// Collision checks of a stable configuration; fills failure and message of `r`.
-void check_collisions(const Robot& robot, const Problem& p, RobotContext& ctx, const LiftOptions& options,
+void check_collisions(const Robot& robot, const LiftProblem& p, RobotContext& ctx, const LiftOptions& options,
                       LiftResult& r) {
   CollisionQuery body;
   body.mode = options.mode;
@@ -219,7 +219,7 @@ robot::AttemptRank rank(const LiftResult& r) {
 bool better(const LiftResult& a, const LiftResult& b) { return robot::better_attempt(rank(a), rank(b)); }
 
 /// One pelvis height and COM target: IK, COM placement, collisions.
-LiftResult attempt(const Robot& robot, const Problem& p, const NominalFrame& nominal, double height,
+LiftResult attempt(const Robot& robot, const LiftProblem& p, const NominalFrame& nominal, double height,
                    const Eigen::Vector2d& target, RobotContext& ctx, const LiftOptions& options) {
   LiftResult r;
   r.pelvis_height = height;
@@ -299,7 +299,7 @@ double room(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& 
   return lo;
 }
 
-LiftResult solve(const Robot& robot, const Problem& p, const NominalFrame& nominal, RobotContext& ctx,
+LiftResult solve(const Robot& robot, const LiftProblem& p, const NominalFrame& nominal, RobotContext& ctx,
                  const LiftOptions& options) {
   const Eigen::Vector2d centre = centroid(p.polygon);
   const Eigen::Rotation2Dd yaw(p.yaw);
@@ -359,7 +359,7 @@ LiftResult lift_stance(const Robot& robot, const FootPose& left, const FootPose&
   Leg l = leg_of(robot, Limb::LeftLeg);
   Leg r = leg_of(robot, Limb::RightLeg);
   const NominalFrame nominal = nominal_frame(robot, l, r, ctx);
-  Problem p;
+  LiftProblem p;
   p.legs[0].leg = l;
   p.legs[0].pose = left.transform();
   p.legs[1].leg = r;
@@ -388,7 +388,7 @@ LiftResult lift_single_support(const Robot& robot, Foot stance, const FootPose& 
   const NominalFrame nominal = nominal_frame(robot, l, r, ctx);
   const bool left_stance = stance == Foot::Left;
   const Leg& st = left_stance ? l : r;
-  Problem p;
+  LiftProblem p;
   p.legs[0].leg = l;
   p.legs[0].pose = left_stance ? stance_pose.transform() : swing_foot_pose;
   p.legs[1].leg = r;

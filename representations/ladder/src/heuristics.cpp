@@ -15,7 +15,7 @@ namespace mrmha::ladder {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
 using HeapEntry = std::pair<double, std::size_t>;
 struct HeapGreater {
@@ -46,7 +46,7 @@ FreeSpaceField::FreeSpaceField(const world::Scene& scene, const Eigen::AlignedBo
   const world::VoxelGrid grid = world::make_voxel_grid(scene, r, region);
   origin_ = grid.origin();
   dims_ = grid.dims();
-  dist_.assign(grid.size(), kInf);
+  dist_.assign(grid.size(), kUnreachable);
   std::vector<bool> free(grid.size(), false);
   for (int z = 0; z < dims_[2]; ++z) {
     for (int y = 0; y < dims_[1]; ++y) {
@@ -123,15 +123,15 @@ FreeSpaceField::FreeSpaceField(const world::Scene& scene, const Eigen::AlignedBo
 }
 
 double FreeSpaceField::at(const Eigen::Vector3d& p) const noexcept {
-  if (!p.allFinite()) return kInf;
+  if (!p.allFinite()) return kUnreachable;
   const double r = options_.resolution;
   const Eigen::Vector3d t = (p - origin_) / r;
   if ((t.array() < -3.0).any() || t.x() > dims_[0] + 3.0 || t.y() > dims_[1] + 3.0 || t.z() > dims_[2] + 3.0)
-    return kInf;
+    return kUnreachable;
   const int ix = static_cast<int>(std::floor(t.x()));
   const int iy = static_cast<int>(std::floor(t.y()));
   const int iz = static_cast<int>(std::floor(t.z()));
-  double best = kInf;
+  double best = kUnreachable;
   for (int z = iz - 2; z <= iz + 2; ++z) {
     for (int y = iy - 2; y <= iy + 2; ++y) {
       for (int x = ix - 2; x <= ix + 2; ++x) {
@@ -140,7 +140,7 @@ double FreeSpaceField::at(const Eigen::Vector3d& p) const noexcept {
             static_cast<std::size_t>(x) +
             static_cast<std::size_t>(dims_[0]) *
                 (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims_[1]) * static_cast<std::size_t>(z));
-        if (!(dist_[i] < kInf)) continue;
+        if (!(dist_[i] < kUnreachable)) continue;
         const Eigen::Vector3d c = origin_ + r * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
         best = std::min(best, dist_[i] + (p - c).norm());
       }
@@ -150,7 +150,7 @@ double FreeSpaceField::at(const Eigen::Vector3d& p) const noexcept {
 }
 
 std::size_t FreeSpaceField::reachable_count() const noexcept {
-  return static_cast<std::size_t>(std::count_if(dist_.begin(), dist_.end(), [](double d) { return d < kInf; }));
+  return static_cast<std::size_t>(std::count_if(dist_.begin(), dist_.end(), [](double d) { return d < kUnreachable; }));
 }
 
 LadderGoalFields make_ladder_goal_fields(const LadderGraph& graph, const LadderGoal& goal,
@@ -249,7 +249,7 @@ double LadderHeuristic::evaluate(const LadderState& s) const {
     }
     const auto& goals = fields_.contacts[index(l)];
     const auto& points = fields_.points[index(l)];
-    double best = kInf;
+    double best = kUnreachable;
     for (std::size_t i = 0; i < goals.size(); ++i) {
       const double v = space.params().move_cost * moves_between(s[l], goals[i], space.params().max_rung_step) +
                        (p - points[i]).norm();
