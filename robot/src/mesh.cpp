@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -197,8 +199,85 @@ class ColladaCheck {
   std::vector<std::size_t> depth_;
 };
 
-/// ASCII STL: only text. assimp's ASCII STL reader leaks the mesh it was building when it gives
-/// up on a line with other bytes (found by fuzz_mesh), so such files are refused before it runs.
+/// Whitespace-separated words of a text with the line each starts on.
+class WordReader {
+ public:
+  explicit WordReader(std::string_view text) : text_(text) {}
+  /// The next word (empty at the end); line() is then its line.
+  std::string_view next() {
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])) != 0) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    const std::size_t b = pos_;
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])) == 0) ++pos_;
+    return text_.substr(b, pos_ - b);
+  }
+  /// Skips the rest of the current line.
+  void skip_line() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+  }
+  [[nodiscard]] std::size_t line() const { return line_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 1;
+};
+
+/// ASCII STL grammar: solids of facets, each `facet normal X Y Z`, `outer loop`, three
+/// `vertex X Y Z`, `endloop`, `endfacet`; numbers are anything strtod reads whole (NaN and
+/// infinities included: validate_mesh names them later). The first error is thrown as FILE:LINE.
+void check_ascii_stl_grammar(std::string_view text, const std::string& file) {
+  WordReader r(text);
+  const auto fail = [&](std::string_view got, const std::string& expected) {
+    throw RobotError(file, r.line(),
+                     "ASCII STL: expected " + expected + ", got " +
+                         (got.empty() ? std::string("the end of the file") : "'" + world::printable(got) + "'"));
+  };
+  const auto keyword = [&](const char* k) {
+    const std::string_view w = r.next();
+    if (w != k) fail(w, std::string("'") + k + "'");
+  };
+  const auto numbers = [&](const char* what) {
+    for (int i = 0; i < 3; ++i) {
+      const std::string_view w = r.next();
+      const std::string word(w);
+      char* end = nullptr;
+      (void)std::strtod(word.c_str(), &end);
+      if (w.empty() || end != word.c_str() + word.size()) fail(w, std::string("three numbers after '") + what + "'");
+    }
+  };
+  std::string_view w = r.next();
+  if (w != "solid") fail(w, "'solid'");
+  r.skip_line();  // the solid's name
+  for (;;) {
+    w = r.next();
+    if (w == "endsolid") {
+      r.skip_line();
+      w = r.next();
+      if (w.empty()) return;
+      if (w != "solid") fail(w, "'solid' or the end of the file");
+      r.skip_line();
+      continue;
+    }
+    if (w != "facet") fail(w, "'facet' or 'endsolid'");
+    keyword("normal");
+    numbers("normal");
+    keyword("outer");
+    keyword("loop");
+    for (int v = 0; v < 3; ++v) {
+      keyword("vertex");
+      numbers("vertex");
+    }
+    keyword("endloop");
+    keyword("endfacet");
+  }
+}
+
+/// ASCII STL: only text, in the grammar above. assimp's ASCII STL reader leaks the mesh it was
+/// building when it gives up on a line (found by fuzz_mesh: bytes that are not text, then a
+/// misspelt keyword), so a file that is not well formed never reaches it.
 void check_ascii_stl(std::string_view text, const std::string& file) {
   if (text.size() >= 84) {
     std::uint32_t count = 0;
@@ -220,6 +299,7 @@ void check_ascii_stl(std::string_view text, const std::string& file) {
       throw RobotError(file, line, "ASCII STL holds the byte " + byte + " (only text may follow 'solid')");
     }
   }
+  check_ascii_stl_grammar(text, file);
 }
 
 std::string lower_extension(const std::filesystem::path& file) {

@@ -146,7 +146,13 @@ TEST(HostileMesh, ColladaInstanceCyclesAndExplosionsAreRefused) {
   const std::filesystem::path garbage = kHostile / "garbage_vertex.stl";
   EXPECT_EQ(error_of([&] { (void)load_mesh(garbage); }),
             garbage.string() + ":69: ASCII STL holds the byte \\x9e (only text may follow 'solid')");
-  // Still fine: the shipped Collada files.
+  // fuzz_mesh: text, but a misspelt keyword ('fac%t'); assimp's reader leaked its mesh there too, so
+  // the whole ASCII grammar is checked before assimp runs.
+  const std::filesystem::path misspelt = kHostile / "misspelt_keyword.stl";
+  EXPECT_EQ(error_of([&] { (void)load_mesh(misspelt); }),
+            misspelt.string() + ":2: ASCII STL: expected 'facet' or 'endsolid', got 'fac%t'");
+  // Still fine: the shipped meshes.
+  EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.stl"); }), "<no error>");
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.dae"); }), "<no error>");
 }
 
