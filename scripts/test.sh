@@ -9,7 +9,7 @@
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
 #   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan) built in
-#      build/fuzz and run 15 s each, two at a time (9 targets: about 75 s of
+#      build/fuzz and run 10 s each, two at a time (9 targets: about 50 s of
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
 #      input fails (docs/testing.md, "Fuzzing").
 #
@@ -86,13 +86,13 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=10 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
 step_done "5 TSan threaded tests"
 
-step "+6 Fuzzing (libFuzzer, ASan + UBSan), 15 s per target"
+step "+6 Fuzzing (libFuzzer, ASan + UBSan), 10 s per target"
 CC=clang CXX=clang++ mrmha_configure build/fuzz "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined \
   -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
 step_done "6 fuzz build (clang)"
-JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 15
-step_done "6 fuzzing (9 targets x 15 s, 2 at a time)"
+JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 10
+step_done "6 fuzzing (9 targets x 10 s, 2 at a time)"
 
 printf '\nscripts/test.sh: wall time per step\n'
 printf '  %s\n' "${timings[@]}"

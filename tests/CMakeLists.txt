@@ -1,6 +1,39 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Sanitizer builds compile the test programs at -O0 (the libraries they test stay at -O1): a third
+# less compile time for the test sources (measured on test_footstep's unity source under ASan+UBSan:
+# 20.9 s at -O1, 14.5 s at -O0), and their run time is spent in the libraries.
+if(MRMHA_SANITIZER)
+  add_compile_options(-O0)
+endif()
+
+# mrmha_register_gtest(target labels [DISCOVERY_TIMEOUT s]): every GoogleTest program is registered here.
+# Plain builds: one CTest test per test case (gtest_discover_tests). Sanitizer builds: one CTest test
+# per program, so the robot (Atlas: 29 BVHs and its capsules, about 4 s under ASan) and the scenes are
+# loaded once per program instead of once per test case (measured: 30 % of the ASan suite's CPU time
+# went into such reloads). Sharding the heavy programs was measured too and rejected: on 2 cores the
+# suite is bound by its total CPU time, and every shard pays the fixture again (test_multirep: 64 s
+# in one process, 97 s in four shards). The programs whose names are in MRMHA_HEAVY_TESTS (a minute
+# or so under ASan) get a COST, so a fresh `ctest -j2` starts them first instead of last.
+set(MRMHA_HEAVY_TESTS test_multirep test_planners test_ladder test_footstep test_robot test_multirep_threads
+                      test_parallel_bounds)
+function(mrmha_register_gtest target labels)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "DISCOVERY_TIMEOUT" "")
+  if(NOT arg_DISCOVERY_TIMEOUT)
+    set(arg_DISCOVERY_TIMEOUT 120)
+  endif()
+  if(NOT MRMHA_SANITIZER)
+    gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT ${arg_DISCOVERY_TIMEOUT})
+    return()
+  endif()
+  add_test(NAME ${target} COMMAND ${target})
+  set_tests_properties(${target} PROPERTIES LABELS "${labels}")
+  if(target IN_LIST MRMHA_HEAVY_TESTS)
+    set_tests_properties(${target} PROPERTIES COST 1000)
+  endif()
+endfunction()
+
 # Engine unit tests: no grid, no robot.
 add_executable(test_engine
   engine/test_indexed_heap.cpp
@@ -9,7 +42,7 @@ add_executable(test_engine
   engine/test_planners_basic.cpp)
 target_include_directories(test_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_engine PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
-gtest_discover_tests(test_engine PROPERTIES LABELS "unit")
+mrmha_register_gtest(test_engine unit)
 
 # --- test_grid: Moving AI parsing, GridGraph, grid heuristics, path validation ---
 add_executable(test_grid
@@ -21,14 +54,14 @@ add_executable(test_grid
 target_include_directories(test_grid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_grid PRIVATE mrmha::grid GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_grid PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
-gtest_discover_tests(test_grid PROPERTIES LABELS "unit")
+mrmha_register_gtest(test_grid unit)
 
 # Threaded engine tests: also built and run under ThreadSanitizer in CI.
 add_executable(test_parallel engine/test_parallel.cpp engine/test_concurrent_state_registry_threads.cpp
                              support/cpu_burning_graph.cpp)
 target_include_directories(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_parallel PRIVATE mrmha::engine GTest::gtest_main mrmha_warnings)
-gtest_discover_tests(test_parallel PROPERTIES LABELS "threaded")
+mrmha_register_gtest(test_parallel threaded)
 
 # --- test_multilevel: multi-level scenes (stairs, ladders), MR-MHA* bounds and sharing ---
 add_executable(test_multilevel
@@ -38,7 +71,7 @@ add_executable(test_multilevel
 target_include_directories(test_multilevel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_multilevel PRIVATE mrmha::multilevel GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_multilevel PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-gtest_discover_tests(test_multilevel PROPERTIES LABELS "unit")
+mrmha_register_gtest(test_multilevel unit)
 
 # Planners on the Moving AI benchmarks (ground truth from the data files).
 add_executable(test_planners
@@ -48,7 +81,7 @@ add_executable(test_planners
 target_include_directories(test_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_planners PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
 target_link_libraries(test_planners PRIVATE mrmha::grid GTest::gtest_main mrmha_warnings)
-gtest_discover_tests(test_planners PROPERTIES LABELS "planners" DISCOVERY_TIMEOUT 60)
+mrmha_register_gtest(test_planners planners DISCOVERY_TIMEOUT 60)
 
 # The parallel engine on the Moving AI sets and the multi-level scenes.
 add_executable(test_parallel_bounds planners/test_parallel_bounds.cpp)
@@ -56,7 +89,7 @@ target_include_directories(test_parallel_bounds PRIVATE ${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(test_parallel_bounds PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}"
                                                         MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(test_parallel_bounds PRIVATE mrmha::grid mrmha::multilevel GTest::gtest_main mrmha_warnings)
-gtest_discover_tests(test_parallel_bounds PROPERTIES LABELS "threaded" DISCOVERY_TIMEOUT 60)
+mrmha_register_gtest(test_parallel_bounds threaded DISCOVERY_TIMEOUT 60)
 
 # The graph conformance suite on the grids, multi-level scenes and test lattices (two walkers at once).
 add_executable(test_graph_conformance planners/test_graph_conformance.cpp)
@@ -64,7 +97,7 @@ target_include_directories(test_graph_conformance PRIVATE ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(test_graph_conformance PRIVATE MRMHA_DATA_DIR="${MRMHA_DATA_DIR}"
                                                           MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(test_graph_conformance PRIVATE mrmha::grid mrmha::multilevel GTest::gtest_main mrmha_warnings)
-gtest_discover_tests(test_graph_conformance PROPERTIES LABELS "threaded")
+mrmha_register_gtest(test_graph_conformance threaded)
 
 # The threaded tests, as one target the ThreadSanitizer build of scripts/test.sh builds.
 add_custom_target(mrmha_threaded_tests DEPENDS test_parallel test_parallel_bounds test_graph_conformance)
@@ -77,7 +110,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot/robot_tests.cmake)
 add_executable(test_heuristics heuristics/test_distance_field.cpp)
 target_link_libraries(test_heuristics PRIVATE mrmha::heuristics GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_heuristics PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-gtest_discover_tests(test_heuristics PROPERTIES LABELS "unit")
+mrmha_register_gtest(test_heuristics unit)
 # Representation packages (footstep, crawl, ladder, multirep): tests/representation_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/representation_tests.cmake)
 mrmha_representation_tests(footstep)

@@ -17,13 +17,13 @@ add_executable(test_robot
 target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_robot PRIVATE mrmha::robot GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_robot PRIVATE ${_mrmha_robot_defs})
-gtest_discover_tests(test_robot PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+mrmha_register_gtest(test_robot unit DISCOVERY_TIMEOUT 60)
 
 # Contexts per thread on one shared robot; also run under ThreadSanitizer (label "threaded").
 add_executable(test_robot_threads robot/test_threads.cpp)
 target_link_libraries(test_robot_threads PRIVATE mrmha::robot GTest::gtest_main Threads::Threads mrmha_warnings)
 target_compile_definitions(test_robot_threads PRIVATE ${_mrmha_robot_defs})
-gtest_discover_tests(test_robot_threads PROPERTIES LABELS "threaded" DISCOVERY_TIMEOUT 60)
+mrmha_register_gtest(test_robot_threads threaded DISCOVERY_TIMEOUT 60)
 if(TARGET mrmha_threaded_tests)
   add_dependencies(mrmha_threaded_tests test_robot_threads)
 endif()

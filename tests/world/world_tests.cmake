@@ -14,7 +14,7 @@ add_executable(test_world
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_world PRIVATE mrmha::world GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_world PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-gtest_discover_tests(test_world PROPERTIES LABELS "unit")
+mrmha_register_gtest(test_world unit)
 
 # Concurrent queries, one context per thread: also built and run under
 # ThreadSanitizer (scripts/test.sh builds the mrmha_threaded_tests target).
@@ -22,7 +22,7 @@ add_executable(test_world_threads ${CMAKE_CURRENT_SOURCE_DIR}/world/threads/test
 target_include_directories(test_world_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_world_threads PRIVATE mrmha::world GTest::gtest_main Threads::Threads mrmha_warnings)
 target_compile_definitions(test_world_threads PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
-gtest_discover_tests(test_world_threads PROPERTIES LABELS "threaded")
+mrmha_register_gtest(test_world_threads threaded)
 if(TARGET mrmha_threaded_tests)
   add_dependencies(mrmha_threaded_tests test_world_threads)
 endif()
