@@ -1,18 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Sanitizer builds compile the test programs at -O0 (the libraries they test stay at -O1): a third
-# less compile time for the test sources (measured on test_footstep's unity source under ASan+UBSan:
-# 20.9 s at -O1, 14.5 s at -O0), and their run time is spent in the libraries.
-if(MRMHA_SANITIZER)
-  add_compile_options(-O0)
-endif()
-
 # mrmha_register_gtest(target labels [DISCOVERY_TIMEOUT s]): every GoogleTest program is registered here.
 # Plain builds: one CTest test per test case (gtest_discover_tests). Sanitizer builds: one CTest test
 # per program, so the robot (Atlas: 29 BVHs and its capsules, about 4 s under ASan) and the scenes are
-# loaded once per program instead of once per test case (measured: 30 % of the ASan suite's CPU time
-# went into such reloads). Sharding the heavy programs was measured too and rejected: on 2 cores the
+# loaded once per program instead of once per test case (measured under ASan: the robot tests took
+# 109 of the suite's 503 CPU-s as one process per case, 23 s as one program). Sharding the heavy programs was measured too and rejected: on 2 cores the
 # suite is bound by its total CPU time, and every shard pays the fixture again (test_multirep: 64 s
 # in one process, 97 s in four shards). The programs whose names are in MRMHA_HEAVY_TESTS (a minute
 # or so under ASan) get a COST, so a fresh `ctest -j2` starts them first instead of last.
