@@ -101,6 +101,7 @@ class ColladaCheck {
       if (!t.self_closing && is_node.size() >= kMaxMeshXmlDepth) {
         throw RobotError(file_, t.line, "XML elements nested more than " + std::to_string(kMaxMeshXmlDepth) + " deep");
       }
+      if (!t.self_closing) check_number_list(xml, t);
       const bool node = t.name == "node";
       if (node) {
         ColladaNode n;
@@ -140,6 +141,32 @@ class ColladaCheck {
   }
 
  private:
+  /// The text of a number list (<p>, <v>, <vcount>, <h>, <int_array>: indices; <float_array>):
+  /// only what such a list may hold. assimp 5.2.5 read garbage bytes in a <p> as indices without
+  /// end until it ran out of memory (found by fuzz_mesh).
+  void check_number_list(std::string_view xml, const detail::XmlTag& t) const {
+    const bool ints = t.name == "p" || t.name == "v" || t.name == "vcount" || t.name == "h" || t.name == "int_array";
+    if (!ints && t.name != "float_array") return;
+    const auto begin = static_cast<std::size_t>(t.body.data() - xml.data()) + t.body.size() + 1;
+    if (begin >= xml.size()) return;
+    const std::size_t end = std::min(xml.find('<', begin), xml.size());
+    std::size_t line = t.line;
+    for (std::size_t i = static_cast<std::size_t>(t.body.data() - xml.data()); i < begin; ++i) line += xml[i] == '\n';
+    for (std::size_t i = begin; i < end; ++i) {
+      const char c = xml[i];
+      if (c == '\n') ++line;
+      const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+      const bool digit = c >= '0' && c <= '9';
+      const bool real = c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E' ||
+                        std::string_view("nNaAiIfFtTyY").find(c) != std::string_view::npos;  // nan, inf, infinity
+      if (space || digit || (!ints && real)) continue;
+      throw RobotError(file_, line,
+                       "<" + std::string(t.name) + "> holds '" + world::printable(xml.substr(i, 1)) + "' (a list of " +
+                           (ints ? "indices: only digits" : "numbers: only digits, signs, '.', exponents, nan, inf") +
+                           " and white space)");
+    }
+  }
+
   std::string what(const ColladaNode& n) const {
     return "node '" + world::printable(n.id.empty() ? n.name : n.id) + "'";
   }

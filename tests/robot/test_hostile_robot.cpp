@@ -151,6 +151,11 @@ TEST(HostileMesh, ColladaInstanceCyclesAndExplosionsAreRefused) {
   const std::filesystem::path misspelt = kHostile / "misspelt_keyword.stl";
   EXPECT_EQ(error_of([&] { (void)load_mesh(misspelt); }),
             misspelt.string() + ":2: ASCII STL: expected 'facet' or 'endsolid', got 'fac%t'");
+  // fuzz_mesh: bytes that are not digits in a <p> index list; assimp read indices without end until
+  // it ran out of memory.
+  const std::filesystem::path garbage_p = kHostile / "collada_garbage_indices.dae";
+  EXPECT_EQ(error_of([&] { (void)load_mesh(garbage_p); }),
+            garbage_p.string() + ":17: <p> holds '\\xff' (a list of indices: only digits and white space)");
   // Still fine: the shipped meshes.
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.stl"); }), "<no error>");
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.dae"); }), "<no error>");
