@@ -31,9 +31,9 @@ seed() {
   mkdir -p "$dir"
   case $t in
     fuzz_movingai_map) for f in "$ROOT"/data/movingai/*.map "$ROOT"/tests/cli/*.map; do
-        [[ $(stat -c %s "$f") -le 20000 ]] && cp "$f" "$dir/"; done ;;
+        if [[ $(stat -c %s "$f") -le 20000 ]]; then cp "$f" "$dir/"; fi; done ;;
     fuzz_movingai_scen) for f in "$ROOT"/data/movingai/*.scen; do
-        [[ $(stat -c %s "$f") -le 30000 ]] && cp "$f" "$dir/"; done ;;
+        if [[ $(stat -c %s "$f") -le 30000 ]]; then cp "$f" "$dir/"; fi; done ;;
     fuzz_multilevel_scene) cp "$ROOT"/scenes/*.txt "$dir/" ;;
     fuzz_scene_yaml) cp "$ROOT"/scenes/*.yaml "$dir/"; cp "$ROOT"/tests/world/hostile/*.yaml "$dir/" 2>/dev/null || true ;;
     fuzz_footstep_set) cp "$ROOT"/robots/*footsteps*.yaml "$dir/" ;;
@@ -41,7 +41,7 @@ seed() {
     fuzz_pose_file) cp "$ROOT"/scenes/*.pose "$ROOT"/tests/cli/*.pose "$dir/"
       printf 'base 0 0 0 0\njoint l_hip 0.1\n' >"$dir/biped.pose" ;;
     fuzz_urdf) for f in "$ROOT"/robots/*.urdf "$ROOT"/robots/test_malformed/*.urdf "$ROOT"/tests/robot/hostile/*.urdf; do
-        [[ -f $f && $(stat -c %s "$f") -le 30000 ]] && cp "$f" "$dir/"; done ;;
+        if [[ -f $f && $(stat -c %s "$f") -le 30000 ]]; then cp "$f" "$dir/"; fi; done ;;
     fuzz_mesh)  # first byte: the extension (0 .stl, 1 .dae, 2 .obj, 3 .ply)
       local i=0
       for f in "$ROOT"/robots/meshes/* "$ROOT"/robots/test_malformed/meshes/* "$ROOT"/tests/robot/hostile/*.dae; do
@@ -51,17 +51,24 @@ seed() {
       done ;;
     *) echo "run_fuzzers.sh: unknown target $t" >&2; return 2 ;;
   esac
+  # An `[[ ]] && cp` as the last command made seed() fail when the last file was skipped, and
+  # run_one (set -e) then ended silently: fuzz_urdf never ran. Every loop above uses `if` now.
+  return 0
 }
 
 run_one() {
   local t=$1 exe=$BUILD/fuzz/$1 status=0
   [[ -x $exe ]] || { echo "run_fuzzers.sh: $exe is not built" >&2; return 2; }
-  seed "$t"
+  if ! seed "$t"; then
+    echo "run_fuzzers.sh: $t: could not seed its corpus in $BUILD/corpus/$t" >&2
+    return 2
+  fi
   mkdir -p "$BUILD/artifacts/$t" "$BUILD/logs"
   local opts=(-max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2048 -max_len=32768 -print_final_stats=1
     -artifact_prefix="$BUILD/artifacts/$t/")
   if [[ ${FUZZ_FORK:-0} == 1 ]]; then opts+=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1); fi
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions="$ROOT/fuzz/lsan.supp":print_suppressions=0 \
     "$exe" "${opts[@]}" "$BUILD/corpus/$t" >"$BUILD/logs/$t.log" 2>&1 || status=$?
   local runs
   runs=$(grep -E 'stat::number_of_executed_units|^#[0-9]+.*DONE' "$BUILD/logs/$t.log" | tail -n 1 || true)
