@@ -11,7 +11,8 @@
 #   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan) built in
 #      build/fuzz and run 10 s each, two at a time (9 targets: about 50 s of
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
-#      input fails (docs/testing.md, "Fuzzing").
+#      input fails, except leaks allocated inside libassimp (fuzz/lsan.supp;
+#      docs/testing.md, "Fuzzing").
 #
 # New build trees use Ninja and a unity build (scripts/build_common.sh); each step prints its wall
 # time and the end lists them all.
