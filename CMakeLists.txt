@@ -15,6 +15,7 @@ option(MRMHA_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRMHA_BUILD_APPS "Build the mrmha command-line tool" ON)
 option(MRMHA_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only, own build tree; docs/testing.md)" OFF)
 set(MRMHA_SANITIZER "" CACHE STRING "Sanitizer for the whole build: address, undefined, address,undefined or thread")
+set(MRMHA_UBSAN_SKIP "" CACHE STRING "UBSan checks to leave out when MRMHA_SANITIZER has undefined, comma-separated (CI: null,alignment)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MrmhaWarnings)

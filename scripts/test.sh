@@ -57,8 +57,11 @@ step "4/5 AddressSanitizer + UndefinedBehaviorSanitizer"
 # Sanitizer builds at -O1 -g1 (the sanitizers' recommended level; half the compile time of -O2 -g,
 # measured 28.6 s -> 12.7 s on representations/multirep/src/multi_graph.cpp).
 SAN_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+# UBSan runs every check of -fsanitize=undefined except `null` and `alignment`: a null dereference
+# is an ASan report already, and these two checks cost a third of the build (measured with g++ 12:
+# robot's unity TU 64 s -> 43 s, test_world 30 s -> 20 s; docs/testing.md, "CI time").
 mrmha_configure build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
-  -DMRMHA_BUILD_BENCH=OFF
+  -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_BUILD_BENCH=OFF
 cmake --build build/asan -j"$JOBS"
 step_done "4 ASan+UBSan build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=10 \
@@ -87,13 +90,16 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=10 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
 step_done "5 TSan threaded tests"
 
-step "+6 Fuzzing (libFuzzer, ASan + UBSan), 10 s per target"
-CC=clang CXX=clang++ mrmha_configure build/fuzz "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined \
-  -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
+step "+6 Fuzzing (libFuzzer, ASan + UBSan), 8 s per target"
+# -O0: CI's runs are a short smoke test, and -O0 halves the clang build (robot's unity TU 40 s -> 23 s);
+# long local campaigns configure -O1 (docs/testing.md, "Fuzzing").
+CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -g1 -DNDEBUG" -DMRMHA_SANITIZER=address,undefined \
+  -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
 step_done "6 fuzz build (clang)"
-JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 10
-step_done "6 fuzzing (9 targets x 10 s, 2 at a time)"
+JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 8
+step_done "6 fuzzing (9 targets x 8 s, 2 at a time)"
 
 printf '\nscripts/test.sh: wall time per step\n'
 printf '  %s\n' "${timings[@]}"

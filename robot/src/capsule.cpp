@@ -1,8 +1,11 @@
 #include "mrmha/robot/capsule.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -130,14 +133,35 @@ Circle enclosing_circle(std::vector<Eigen::Vector2d> pts) {
   return c;
 }
 
-/// The capsule around `axis` (unit) with the smallest volume among a few radii.
-Capsule fit_along(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d& axis) {
+/// `points` without repeats (bit-for-bit equal coordinates). The minima and maxima fit_along()
+/// takes over the points are the same over the distinct ones, and a mesh's triangle list repeats
+/// every vertex (about six times on a closed mesh): the fit ran over six times the work it needs.
+std::vector<Eigen::Vector3d> distinct_points(std::span<const Eigen::Vector3d> points) {
+  const auto bits = [](const Eigen::Vector3d& p) {
+    return std::array{std::bit_cast<std::uint64_t>(p.x()), std::bit_cast<std::uint64_t>(p.y()),
+                      std::bit_cast<std::uint64_t>(p.z())};
+  };
+  std::vector<Eigen::Vector3d> out(points.begin(), points.end());
+  std::sort(out.begin(), out.end(), [&](const auto& a, const auto& b) { return bits(a) < bits(b); });
+  out.erase(std::unique(out.begin(), out.end(), [&](const auto& a, const auto& b) { return bits(a) == bits(b); }),
+            out.end());
+  return out;
+}
+
+/// The capsule around `axis` (unit) with the smallest volume among a few radii. `points` (in
+/// their order, with repeats) give the enclosing circle; `distinct` (the same points without
+/// repeats) the extents and the radius, which are minima and maxima over the points.
+Capsule fit_along(std::span<const Eigen::Vector3d> points, std::span<const Eigen::Vector3d> distinct,
+                  const Eigen::Vector3d& axis) {
   const Eigen::Vector3d u = axis.unitOrthogonal();
   const Eigen::Vector3d v = axis.cross(u);
+  std::vector<Eigen::Vector2d> all_flat;
+  all_flat.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) all_flat.emplace_back(p.dot(u), p.dot(v));
+  const Circle circle = enclosing_circle(std::move(all_flat));
   std::vector<Eigen::Vector2d> flat;
-  flat.reserve(points.size());
-  for (const Eigen::Vector3d& p : points) flat.emplace_back(p.dot(u), p.dot(v));
-  const Circle circle = enclosing_circle(flat);
+  flat.reserve(distinct.size());
+  for (const Eigen::Vector3d& p : distinct) flat.emplace_back(p.dot(u), p.dot(v));
   const double r0 = std::sqrt(std::max(circle.r2, 0.0));
   Capsule best;
   double best_volume = std::numeric_limits<double>::infinity();
@@ -145,8 +169,8 @@ Capsule fit_along(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d
     const double r = r0 * factor;
     double t_lo = std::numeric_limits<double>::infinity();   // min of t + s
     double t_hi = -std::numeric_limits<double>::infinity();  // max of t - s
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double t = points[i].dot(axis);
+    for (std::size_t i = 0; i < distinct.size(); ++i) {
+      const double t = distinct[i].dot(axis);
       const double d2 = (flat[i] - circle.c).squaredNorm();
       const double s = std::sqrt(std::max(r * r - d2, 0.0));
       t_lo = std::min(t_lo, t + s);
@@ -159,7 +183,7 @@ Capsule fit_along(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d
     Capsule c{centre + t0 * axis, centre + t1 * axis, r};
     // The exact radius this segment needs (rounding, the clamp above).
     double need2 = 0.0;
-    for (const Eigen::Vector3d& p : points) need2 = std::max(need2, point_segment_distance_squared(p, c.a, c.b));
+    for (const Eigen::Vector3d& p : distinct) need2 = std::max(need2, point_segment_distance_squared(p, c.a, c.b));
     c.radius = std::sqrt(need2);
     const double vol = c.volume();
     if (vol < best_volume) {
@@ -207,10 +231,11 @@ Capsule fit_capsule(std::span<const Eigen::Vector3d> points, std::span<const Eig
     if (!p.allFinite()) throw std::invalid_argument("fit_capsule: a point is not finite");
     extent = std::max(extent, p.cwiseAbs().maxCoeff());
   }
+  const std::vector<Eigen::Vector3d> distinct = distinct_points(points);
   Capsule best;
   double best_volume = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& axis : candidate_axes(points, extra_axes)) {
-    const Capsule c = fit_along(points, axis);
+    const Capsule c = fit_along(points, distinct, axis);
     const double vol = c.volume();
     if (vol < best_volume) {
       best_volume = vol;
