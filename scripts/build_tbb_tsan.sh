@@ -33,7 +33,7 @@ BUILD_DIR=$(cd "$1" && pwd)
 S=$BUILD_DIR/tbb-tsan
 INSTALL=$S/install
 STAMP=$INSTALL/.mrmha-tsan-stamp
-RECIPE_REV=1   # bump whenever the cmake flags below change: forces a rebuild
+RECIPE_REV=2   # bump whenever the cmake flags below change: forces a rebuild
 APT_ETC=${TBB_TSAN_APT_ETC:-/etc/apt}
 
 # One build at a time per BUILD_DIR.
@@ -169,8 +169,13 @@ rm -rf "$BLD" "$INSTALL"
 log "configuring with $CXX_PATH ($CXX_VERSION)"
 # TBB_STRICT=OFF: g++ 12 warns -Wtsan on atomic_thread_fence, which TBB_STRICT turns into an error.
 # No tbbmalloc (TSan must see every allocation) and no hwloc/tbbbind (not needed for tests).
-cmake -S "$SRC" -B "$BLD" \
+# -O1 -g1, as the project's sanitizer trees (scripts/test.sh), and Ninja when it is installed: the
+# whole script (apt lists, source, build) took 21 s instead of 26 s (-O2 -g, Make) on 2 cores.
+GEN=()
+command -v ninja >/dev/null 2>&1 && GEN=(-G Ninja)
+cmake -S "$SRC" -B "$BLD" "${GEN[@]}" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_COMPILER="$CXX_PATH" \
   -DCMAKE_INSTALL_PREFIX="$INSTALL" \
   -DCMAKE_INSTALL_LIBDIR=lib \

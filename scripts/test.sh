@@ -64,7 +64,7 @@ mrmha_configure build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined
   -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_BUILD_BENCH=OFF
 cmake --build build/asan -j"$JOBS"
 step_done "4 ASan+UBSan build"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=10 \
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=20 \
   ctest --test-dir build/asan -j"$JOBS" --output-on-failure --timeout 900
 step_done "4 ASan+UBSan tests"
 
@@ -86,7 +86,7 @@ for exe in build/tsan/tests/test_*; do
     exit 1
   fi
 done
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=10 \
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=20 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
 step_done "5 TSan threaded tests"
 

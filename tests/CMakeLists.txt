@@ -2,29 +2,39 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # mrmha_register_gtest(target labels [DISCOVERY_TIMEOUT s]): every GoogleTest program is registered here.
-# Plain builds: one CTest test per test case (gtest_discover_tests). Sanitizer builds: one CTest test
-# per program, so the robot (Atlas: 29 BVHs and its capsules, about 4 s under ASan) and the scenes are
-# loaded once per program instead of once per test case (measured under ASan: the robot tests took
-# 109 of the suite's 503 CPU-s as one process per case, 23 s as one program). Sharding the heavy programs was measured too and rejected: on 2 cores the
-# suite is bound by its total CPU time, and every shard pays the fixture again (test_multirep: 64 s
-# in one process, 97 s in four shards). The programs whose names are in MRMHA_HEAVY_TESTS (a minute
-# or so under ASan) get a COST, so a fresh `ctest -j2` starts them first instead of last.
+# Plain builds: one CTest test per test case (gtest_discover_tests), except the programs named in
+# MRMHA_ONE_PROCESS_TESTS. Those, and every program in sanitizer builds, are one CTest test per
+# program, so that the robot (Atlas: 29 BVHs and its capsules) and the scenes load once per program
+# instead of once per test case: measured in a Release build, the five listed programs took 49 CPU-s
+# as one process per case and 13 CPU-s as one process each; under ASan the robot tests took 109 of
+# the suite's 503 CPU-s as one process per case, 23 s as one program. `./tests/test_multirep
+# --gtest_filter=...` runs single cases of these. Sharding the heavy programs was measured too and
+# rejected: on 2 cores the suite is bound by its total CPU time, and every shard pays the fixture
+# again (test_multirep: 64 s in one process, 97 s in four shards under ASan). The programs named in
+# MRMHA_HEAVY_TESTS get a COST (every case of them, where cases are registered), so a fresh
+# `ctest -j2` (no cost data yet) starts them first instead of last.
+# Test sources compile at -O1 in Release builds: their own code is fixtures and assertions, the code
+# under test is in the libraries (at -O3); -O1 cuts the test programs' compile time by a third
+# (measured: test_world's unity TU 16.7 s at -O3, 11.2 s at -O1).
 set(MRMHA_HEAVY_TESTS test_multirep test_planners test_ladder test_footstep test_robot test_multirep_threads
                       test_parallel_bounds)
+set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl)
 function(mrmha_register_gtest target labels)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "DISCOVERY_TIMEOUT" "")
   if(NOT arg_DISCOVERY_TIMEOUT)
     set(arg_DISCOVERY_TIMEOUT 120)
   endif()
-  if(NOT MRMHA_SANITIZER)
-    gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT ${arg_DISCOVERY_TIMEOUT})
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  set(cost 0)
+  if(target IN_LIST MRMHA_HEAVY_TESTS)
+    set(cost 1000)
+  endif()
+  if(NOT MRMHA_SANITIZER AND NOT target IN_LIST MRMHA_ONE_PROCESS_TESTS)
+    gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" COST ${cost} DISCOVERY_TIMEOUT ${arg_DISCOVERY_TIMEOUT})
     return()
   endif()
   add_test(NAME ${target} COMMAND ${target})
-  set_tests_properties(${target} PROPERTIES LABELS "${labels}")
-  if(target IN_LIST MRMHA_HEAVY_TESTS)
-    set_tests_properties(${target} PROPERTIES COST 1000)
-  endif()
+  set_tests_properties(${target} PROPERTIES LABELS "${labels}" COST ${cost})
 endfunction()
 
 # Engine unit tests: no grid, no robot.
