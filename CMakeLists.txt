@@ -16,6 +16,7 @@ option(MRMHA_BUILD_APPS "Build the mrmha command-line tool" ON)
 option(MRMHA_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only, own build tree; docs/testing.md)" OFF)
 set(MRMHA_SANITIZER "" CACHE STRING "Sanitizer for the whole build: address, undefined, address,undefined or thread")
 set(MRMHA_UBSAN_SKIP "" CACHE STRING "UBSan checks to leave out when MRMHA_SANITIZER has undefined, comma-separated (CI: null,alignment)")
+option(MRMHA_ASAN_TEST_STACK "ASan stack instrumentation in the test programs' own sources (CI: OFF; tests/CMakeLists.txt)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MrmhaWarnings)

@@ -8,6 +8,8 @@
 # When ccache is installed (Debian's ccache; setup.sh does not install it, since a fresh CI machine
 # has no cache to reuse) every new tree compiles through it: a developer's second clone, or a
 # rebuild after `rm -rf build`, then compiles mostly from the cache. MRMHA_CCACHE=0 turns it off.
+# When LLVM's lld is installed (Debian's lld, which setup.sh installs) new trees link with it: a
+# fuzz target linked in 0.55 s instead of 3.05 s with ld.bfd. MRMHA_LLD=0 turns it off.
 mrmha_configure() {
   local dir=$1
   shift
@@ -19,5 +21,10 @@ mrmha_configure() {
   if [[ ! -f $dir/CMakeCache.txt && ${MRMHA_CCACHE:-1} != 0 ]] && command -v ccache >/dev/null 2>&1; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   fi
-  cmake -S . -B "$dir" "${generator[@]}" "${launcher[@]}" -DCMAKE_UNITY_BUILD=ON "$@" >/dev/null
+  local linker=()
+  if [[ ! -f $dir/CMakeCache.txt && ${MRMHA_LLD:-1} != 0 ]] && command -v ld.lld >/dev/null 2>&1; then
+    linker=(-DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld
+            -DCMAKE_MODULE_LINKER_FLAGS=-fuse-ld=lld)
+  fi
+  cmake -S . -B "$dir" "${generator[@]}" "${launcher[@]}" "${linker[@]}" -DCMAKE_UNITY_BUILD=ON "$@" >/dev/null
 }

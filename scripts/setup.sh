@@ -33,6 +33,7 @@ PACKAGES=(
   dart-doc            # ships the Atlas v3 URDF and meshes (BSD-2), the default robot
   clang               # clang++ 14 for the libFuzzer targets (fuzz/, scripts/test.sh step 6)
   libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for clang (-fsanitize=fuzzer)
+  lld                 # LLVM linker: every build tree links with it (scripts/build_common.sh)
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

@@ -3,13 +3,14 @@
 #   1. Release build with warnings as errors; every test (ctest).
 #   2. Formatting check (clang-format) of every project source.
 #   3. The installed CMake package: a consumer project builds and plans against it.
-#   4. AddressSanitizer + UndefinedBehaviorSanitizer build; every test, with the
-#      two big Moving AI scenarios thinned to every 10th problem (time budget).
+#   4. AddressSanitizer + UndefinedBehaviorSanitizer build (UBSan without its null
+#      and alignment checks, below); every test, with the Moving AI sweeps thinned
+#      to every 20th problem (MRMHA_SCEN_STRIDE; the Release run does all of them).
 #   5. ThreadSanitizer: libtbb rebuilt with TSan from Debian's own source
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
-#   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan) built in
-#      build/fuzz and run 10 s each, two at a time (9 targets: about 50 s of
+#   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan, -O0) built in
+#      build/fuzz and run 8 s each, two at a time (9 targets: about 40 s of
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
 #      input fails, except leaks allocated inside libassimp (fuzz/lsan.supp;
 #      docs/testing.md, "Fuzzing").
@@ -59,9 +60,10 @@ step "4/5 AddressSanitizer + UndefinedBehaviorSanitizer"
 SAN_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
 # UBSan runs every check of -fsanitize=undefined except `null` and `alignment`: a null dereference
 # is an ASan report already, and these two checks cost a third of the build (measured with g++ 12:
-# robot's unity TU 64 s -> 43 s, test_world 30 s -> 20 s; docs/testing.md, "CI time").
+# robot's unity TU 64 s -> 43 s, test_world 30 s -> 20 s; docs/testing.md, "CI time"). The test
+# programs' own sources get no ASan stack instrumentation (MRMHA_ASAN_TEST_STACK, tests/CMakeLists.txt).
 mrmha_configure build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
-  -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_BUILD_BENCH=OFF
+  -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_ASAN_TEST_STACK=OFF -DMRMHA_BUILD_BENCH=OFF
 cmake --build build/asan -j"$JOBS"
 step_done "4 ASan+UBSan build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=20 \

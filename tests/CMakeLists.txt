@@ -13,6 +13,11 @@ include(GoogleTest)
 # again (test_multirep: 64 s in one process, 97 s in four shards under ASan). The programs named in
 # MRMHA_HEAVY_TESTS get a COST (every case of them, where cases are registered), so a fresh
 # `ctest -j2` (no cost data yet) starts them first instead of last.
+# MRMHA_ASAN_TEST_STACK=OFF (scripts/test.sh sets it): in ASan builds the test programs' own sources
+# are compiled without ASan's stack instrumentation (redzones around stack objects, use after scope);
+# heap and global checks stay, and the libraries and apps keep all of it. gtest's assertions make many
+# stack temporaries: measured on test_world's unity TU, 20.5 s -> 16.0 s. (A header-inline library
+# function that a test also instantiates may link in the test's copy, without stack redzones.)
 # Test sources compile at -O1 in Release builds: their own code is fixtures and assertions, the code
 # under test is in the libraries (at -O3); -O1 cuts the test programs' compile time by a third
 # (measured: test_world's unity TU 16.7 s at -O3, 11.2 s at -O1).
@@ -25,6 +30,13 @@ function(mrmha_register_gtest target labels)
     set(arg_DISCOVERY_TIMEOUT 120)
   endif()
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  if(NOT MRMHA_ASAN_TEST_STACK AND MRMHA_SANITIZER MATCHES "address")
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE --param=asan-stack=0)
+    else()
+      target_compile_options(${target} PRIVATE "SHELL:-mllvm -asan-stack=0")
+    endif()
+  endif()
   set(cost 0)
   if(target IN_LIST MRMHA_HEAVY_TESTS)
     set(cost 1000)

@@ -325,7 +325,9 @@ TEST(Parallel, ObserverSeesEveryExpansionAndInsertionOfBothEngines) {
     const SearchResult r = p->solve({start, &goal});
     ASSERT_EQ(r.threads_used, arena_width(2));  // the parallel engine ran
     ASSERT_TRUE(r.solved()) << r.message;
-    EXPECT_GT(r.expansions, 50U);
+    // A search of some length; the parallel engines' count depends on the threads' timing (48 was
+    // seen under ThreadSanitizer, so the bar is well below it).
+    EXPECT_GT(r.expansions, 20U);
     EXPECT_EQ(rec.expanded.size(), r.expansions);
     std::vector<std::uint64_t> per_queue(r.queues.size(), 0);
     for (const auto& [s, q] : rec.expanded) {
