@@ -27,12 +27,12 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <tbb/concurrent_unordered_map.h>
-#include <tbb/concurrent_vector.h>
 
 #include "mrmha/engine/concurrent_state_registry.h"
 #include "mrmha/engine/open_lists/indexed_heap.h"
 #include "mrmha/engine/state_registry.h"
+
+#include "registry/tbb_state_registry.h"
 
 namespace {
 
@@ -223,44 +223,7 @@ void BM_StateRegistry_LookupMiss(benchmark::State& state) {
 
 // --- Thread-safe registries ---
 
-/// The TBB design measured against the registry (concurrent_state_registry.h,
-/// one std::shared_mutex) and not kept, because it was slower at 1 and 2
-/// threads (docs/engine.md): lock-free lookups in a tbb::concurrent_unordered_map,
-/// states in a tbb::concurrent_vector (never moved), registrations serialised
-/// by one mutex, the published size an atomic. Same interface and limit rule.
-template <class P, class Hash>
-class TbbRegistry {
- public:
-  [[nodiscard]] StateId intern(const P& p) const {
-    if (const auto it = index_.find(p); it != index_.end()) return StateId{it->second};
-    std::lock_guard<std::mutex> lk(insert_mutex_);
-    if (const auto it = index_.find(p); it != index_.end()) return StateId{it->second};
-    const std::size_t n = published_.load(std::memory_order_relaxed);
-    if (n >= kLimit) throw std::length_error("TbbRegistry: full");
-    if (states_.size() == n) {  // slot n is unpublished: no reader touches it
-      states_.push_back(p);
-    } else {
-      states_[n] = p;  // left by a registration whose indexing threw
-    }
-    const auto id = static_cast<std::uint32_t>(n);
-    index_.emplace(p, id);
-    published_.store(n + 1, std::memory_order_release);
-    return StateId{id};
-  }
-  [[nodiscard]] P get(StateId id) const {
-    if (id.valid() && id.value() < published_.load(std::memory_order_acquire)) return states_[id.value()];
-    std::lock_guard<std::mutex> lk(insert_mutex_);  // a registration of `id` may be finishing
-    if (id.valid() && id.value() < published_.load(std::memory_order_relaxed)) return states_[id.value()];
-    throw std::out_of_range("TbbRegistry: unknown id");
-  }
-
- private:
-  static constexpr std::size_t kLimit = (std::size_t{1} << 32U) - 2;
-  mutable std::mutex insert_mutex_;
-  mutable tbb::concurrent_vector<P> states_;
-  mutable tbb::concurrent_unordered_map<P, std::uint32_t, Hash> index_;
-  mutable std::atomic<std::size_t> published_{0};
-};
+// The TBB design (bench/registry/tbb_state_registry.h) against the engine's (one shared_mutex).
 
 constexpr std::uint64_t kKnownStates = 1 << 16;  // registered before the timing; the hits are among them
 constexpr int kSuccessors = 8;                   // interns per expansion
@@ -315,7 +278,7 @@ void BM_ConcurrentRegistry_SharedMutex(benchmark::State& state) {  // the kept d
   BM_ConcurrentRegistry<mrmha::ConcurrentStateRegistry<Packed, PackedHash>>(state);
 }
 void BM_ConcurrentRegistry_Tbb(benchmark::State& state) {
-  BM_ConcurrentRegistry<TbbRegistry<Packed, PackedHash>>(state);
+  BM_ConcurrentRegistry<mrmha::bench::TbbStateRegistry<Packed, PackedHash>>(state);
 }
 
 void sizes(benchmark::internal::Benchmark* b) { b->RangeMultiplier(4)->Range(1 << 10, 1 << 20); }

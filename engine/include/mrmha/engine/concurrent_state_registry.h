@@ -15,7 +15,8 @@
 // Design: one std::shared_mutex over an unordered_map index and a vector of
 // states; lookups and get() share it, a registration takes it exclusively for
 // the insert only; nothing blocks or spins under it. A TBB design (lock-free
-// lookups) was measured slower at 1 and 2 threads: docs/engine.md.
+// lookups) was measured no faster, in a micro-benchmark and on the industrial
+// plans at 1 and 2 threads (bench/registry/, docs/engine.md).
 
 #include <cstddef>
 #include <cstdint>
