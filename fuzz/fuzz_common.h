@@ -26,4 +26,13 @@ void expect_input_error_only(F&& parse) {
   }
 }
 
+/// The body of a text parser's target: the input as text, given to `parse`
+/// (InputError is the expected way to refuse it). Returns libFuzzer's 0.
+template <class F>
+int parse_text(const std::uint8_t* data, std::size_t size, F&& parse) {
+  const std::string text = text_of(data, size);
+  expect_input_error_only([&] { parse(text); });
+  return 0;
+}
+
 }  // namespace mrmha::fuzz

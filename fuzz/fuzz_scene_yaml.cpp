@@ -4,7 +4,6 @@
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text = mrmha::fuzz::text_of(data, size);
-  mrmha::fuzz::expect_input_error_only([&] { (void)mrmha::world::parse_scene_text(text, "fuzz.yaml"); });
-  return 0;
+  return mrmha::fuzz::parse_text(
+      data, size, [](const std::string& text) { (void)mrmha::world::parse_scene_text(text, "fuzz.yaml"); });
 }

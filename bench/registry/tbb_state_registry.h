@@ -32,14 +32,7 @@ namespace mrmha::bench {
 template <class Packed, class Hash = std::hash<Packed>, class Equal = std::equal_to<Packed>>
 class TbbStateRegistry : private NonCopyable<TbbStateRegistry<Packed, Hash, Equal>> {
  public:
-  static constexpr std::size_t kMaxLimit = std::numeric_limits<StateId::value_type>::max();
-  static constexpr std::size_t kDefaultLimit = kMaxLimit - 1;
-
-  explicit TbbStateRegistry(std::size_t limit = kDefaultLimit) : limit_(limit) {
-    if (limit > kMaxLimit) {
-      throw std::invalid_argument("ConcurrentStateRegistry: limit " + std::to_string(limit) + " exceeds 2^32 - 1");
-    }
-  }
+  explicit TbbStateRegistry(std::size_t limit = kDefaultLimit) : limit_(checked_limit(limit)) {}
 
   [[nodiscard]] StateId intern(const Packed& p) const {
     if (const auto it = index_.find(p); it != index_.end()) return StateId{it->second};
@@ -70,6 +63,8 @@ class TbbStateRegistry : private NonCopyable<TbbStateRegistry<Packed, Hash, Equa
 
   [[nodiscard]] std::size_t size() const { return published_.load(std::memory_order_acquire); }
   [[nodiscard]] std::size_t limit() const noexcept { return limit_; }
+  static constexpr std::size_t kMaxLimit = std::numeric_limits<StateId::value_type>::max();
+  static constexpr std::size_t kDefaultLimit = kMaxLimit - 1;
 
   void clear() {
     std::lock_guard<std::mutex> lk(insert_mutex_);
@@ -79,6 +74,13 @@ class TbbStateRegistry : private NonCopyable<TbbStateRegistry<Packed, Hash, Equa
   }
 
  private:
+  static std::size_t checked_limit(std::size_t limit) {
+    if (limit > kMaxLimit) {
+      throw std::invalid_argument("ConcurrentStateRegistry: limit " + std::to_string(limit) + " exceeds 2^32 - 1");
+    }
+    return limit;
+  }
+
   std::size_t limit_;
   mutable std::mutex insert_mutex_;  // registrations only
   mutable tbb::concurrent_vector<Packed> states_;
