@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -68,9 +69,12 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
 // following <instance_node> references into copies of the instanced subtrees:
 // a node that instances itself (directly or through others) recurses until the
 // stack overflows, a chain of nodes each instancing the next twice doubles the
-// copies per level. So before assimp sees the file: XML elements nest at most
-// kMaxMeshXmlDepth deep, and the node hierarchy with every instance expanded is
-// free of cycles, at most kMaxMeshNodeDepth deep and at most kMaxMeshNodes big.
+// copies per level, and an <instance_node> whose url names no node of the file
+// made assimp 5.2.5 dereference a null pointer (found by fuzz_mesh). So before
+// assimp sees the file: XML elements nest at most kMaxMeshXmlDepth deep, every
+// <instance_node> names the id of a <node> of the file ("#id"), and the node
+// hierarchy with every instance expanded is free of cycles, at most
+// kMaxMeshNodeDepth deep and at most kMaxMeshNodes big.
 // ---------------------------------------------------------------------------
 
 struct ColladaNode {
@@ -79,7 +83,8 @@ struct ColladaNode {
   std::size_t line = 0;
   std::vector<std::size_t> children;   // nested <node> elements
   std::vector<std::string> instances;  // <instance_node url="#..."> targets
-  std::size_t parts = 0;               // instance_geometry / instance_controller elements
+  std::vector<std::size_t> instance_lines;
+  std::size_t parts = 0;  // instance_geometry / instance_controller elements
 };
 
 class ColladaCheck {
@@ -117,17 +122,32 @@ class ColladaCheck {
         }
         if (!t.self_closing) open.push_back(index);
       } else if (!open.empty() && t.name == "instance_node") {
-        std::string url(detail::attribute(t.body, "url").value_or(""));
-        if (!url.empty() && url[0] == '#') url.erase(0, 1);
-        nodes_[open.back()].instances.push_back(std::move(url));
+        const std::string url(detail::attribute(t.body, "url").value_or(""));
+        if (url.size() < 2 || url[0] != '#') {
+          throw RobotError(file_, t.line,
+                           "<instance_node url=\"" + world::printable(url) +
+                               "\">: only a node of this file can be instanced (url=\"#id\")");
+        }
+        nodes_[open.back()].instances.push_back(url.substr(1));
+        nodes_[open.back()].instance_lines.push_back(t.line);
       } else if (!open.empty() && (t.name == "instance_geometry" || t.name == "instance_controller")) {
         ++nodes_[open.back()].parts;
       }
       if (!t.self_closing) is_node.push_back(node);
     });
+    std::set<std::string_view> ids;
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       if (!nodes_[i].id.empty()) by_key_.emplace(nodes_[i].id, i);
       if (!nodes_[i].name.empty()) by_key_.emplace(nodes_[i].name, i);
+      ids.insert(nodes_[i].id);
+    }
+    for (const ColladaNode& n : nodes_) {
+      for (std::size_t k = 0; k < n.instances.size(); ++k) {
+        if (ids.count(n.instances[k]) != 0) continue;
+        throw RobotError(
+            file_, n.instance_lines[k],
+            "<instance_node url=\"#" + world::printable(n.instances[k]) + "\"> names no <node id> of the file");
+      }
     }
     state_.assign(nodes_.size(), 0);
     size_.assign(nodes_.size(), 0);

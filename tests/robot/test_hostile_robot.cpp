@@ -156,6 +156,10 @@ TEST(HostileMesh, ColladaInstanceCyclesAndExplosionsAreRefused) {
   const std::filesystem::path garbage_p = kHostile / "collada_garbage_indices.dae";
   EXPECT_EQ(error_of([&] { (void)load_mesh(garbage_p); }),
             garbage_p.string() + ":17: <p> holds '\\xff' (a list of indices: only digits and white space)");
+  // fuzz_mesh: an <instance_node> naming a node the file does not have; assimp dereferenced null.
+  const std::filesystem::path unresolved = kHostile / "collada_unresolved_instance.dae";
+  EXPECT_EQ(error_of([&] { (void)load_mesh(unresolved); }),
+            unresolved.string() + ":24: <instance_node url=\"#loop-c\"> names no <node id> of the file");
   // Still fine: the shipped meshes.
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.stl"); }), "<no error>");
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.dae"); }), "<no error>");
