@@ -107,6 +107,7 @@ class ColladaCheck {
         throw RobotError(file_, t.line, "XML elements nested more than " + std::to_string(kMaxMeshXmlDepth) + " deep");
       }
       if (!t.self_closing) check_number_list(xml, t);
+      check_array_count(t);
       const bool node = t.name == "node";
       if (node) {
         ColladaNode n;
@@ -161,6 +162,20 @@ class ColladaCheck {
   }
 
  private:
+  /// A <float_array>, <int_array>, ... declares how many values it holds: assimp 5.2.5 allocated
+  /// nothing for a count of 0 or one that is not a number, and then dereferenced a null pointer
+  /// (found by fuzz_mesh). The count must be a whole number >= 1.
+  void check_array_count(const detail::XmlTag& t) const {
+    if (t.name.size() < 6 || t.name.substr(t.name.size() - 6) != "_array") return;
+    const std::string count(detail::attribute(t.body, "count").value_or(""));
+    const bool digits =
+        !count.empty() && count.size() <= 10 && count.find_first_not_of("0123456789") == std::string::npos;
+    if (digits && std::stoull(count) >= 1) return;
+    throw RobotError(file_, t.line,
+                     "<" + std::string(t.name) + " count=\"" + world::printable(count) +
+                         "\">: the count must be a whole number >= 1");
+  }
+
   /// The text of a number list (<p>, <v>, <vcount>, <h>, <int_array>: indices; <float_array>):
   /// only what such a list may hold. assimp 5.2.5 read garbage bytes in a <p> as indices without
   /// end until it ran out of memory (found by fuzz_mesh).

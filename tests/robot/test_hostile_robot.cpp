@@ -160,6 +160,10 @@ TEST(HostileMesh, ColladaInstanceCyclesAndExplosionsAreRefused) {
   const std::filesystem::path unresolved = kHostile / "collada_unresolved_instance.dae";
   EXPECT_EQ(error_of([&] { (void)load_mesh(unresolved); }),
             unresolved.string() + ":24: <instance_node url=\"#loop-c\"> names no <node id> of the file");
+  // fuzz_mesh: a <float_array> with a count of 0 (or not a number); assimp dereferenced null.
+  const std::filesystem::path zero = kHostile / "collada_zero_count.dae";
+  EXPECT_EQ(error_of([&] { (void)load_mesh(zero); }),
+            zero.string() + ":10: <float_array count=\"0\">: the count must be a whole number >= 1");
   // Still fine: the shipped meshes.
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.stl"); }), "<no error>");
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.dae"); }), "<no error>");
