@@ -129,41 +129,36 @@ TEST(HostileUrdf, NonRegularFilesAreRefused) {
 }
 
 TEST(HostileMesh, ColladaInstanceCyclesAndExplosionsAreRefused) {
-  // assimp recursed through loop-a -> loop-b -> loop-a until the stack overflowed.
-  const std::filesystem::path cycle = kHostile / "collada_cycle.dae";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(cycle); }),
-            cycle.string() + ":24: node 'loop-a' instances itself (a cycle of <node> and <instance_node>)");
-  // 40 levels, each instancing the next twice: 2^40 copies.
-  const std::filesystem::path doubling = kHostile / "collada_doubling.dae";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(doubling); }),
-            doubling.string() +
-                ":46: node 'n23': the node hierarchy with every <instance_node> expanded has more than "
-                "100000 nodes and instances");
-  const std::filesystem::path urdf = kHostile / "../../../robots/test_biped.urdf";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(urdf); }),
-            urdf.string() + ":0: mesh format '.urdf' is not supported (expected .stl, .dae, .obj or .ply)");
-  // fuzz_mesh: a vertex line with non-text bytes; assimp's ASCII STL reader leaked its mesh.
-  const std::filesystem::path garbage = kHostile / "garbage_vertex.stl";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(garbage); }),
-            garbage.string() + ":69: ASCII STL holds the byte \\x9e (only text may follow 'solid')");
-  // fuzz_mesh: text, but a misspelt keyword ('fac%t'); assimp's reader leaked its mesh there too, so
-  // the whole ASCII grammar is checked before assimp runs.
-  const std::filesystem::path misspelt = kHostile / "misspelt_keyword.stl";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(misspelt); }),
-            misspelt.string() + ":2: ASCII STL: expected 'facet' or 'endsolid', got 'fac%t'");
-  // fuzz_mesh: bytes that are not digits in a <p> index list; assimp read indices without end until
-  // it ran out of memory.
-  const std::filesystem::path garbage_p = kHostile / "collada_garbage_indices.dae";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(garbage_p); }),
-            garbage_p.string() + ":17: <p> holds '\\xff' (a list of indices: only digits and white space)");
-  // fuzz_mesh: an <instance_node> naming a node the file does not have; assimp dereferenced null.
-  const std::filesystem::path unresolved = kHostile / "collada_unresolved_instance.dae";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(unresolved); }),
-            unresolved.string() + ":24: <instance_node url=\"#loop-c\"> names no <node id> of the file");
-  // fuzz_mesh: a <float_array> with a count of 0 (or not a number); assimp dereferenced null.
-  const std::filesystem::path zero = kHostile / "collada_zero_count.dae";
-  EXPECT_EQ(error_of([&] { (void)load_mesh(zero); }),
-            zero.string() + ":10: <float_array count=\"0\">: the count must be a whole number >= 1");
+  struct Case {
+    const char* file;     // under tests/robot/hostile
+    const char* message;  // after "FILE"
+  };
+  const Case cases[] = {
+      // assimp recursed through loop-a -> loop-b -> loop-a until the stack overflowed.
+      {"collada_cycle.dae", ":24: node 'loop-a' instances itself (a cycle of <node> and <instance_node>)"},
+      // 40 levels, each instancing the next twice: 2^40 copies.
+      {"collada_doubling.dae",
+       ":46: node 'n23': the node hierarchy with every <instance_node> expanded has more than 100000 nodes and "
+       "instances"},
+      {"../../../robots/test_biped.urdf",
+       ":0: mesh format '.urdf' is not supported (expected .stl, .dae, .obj or .ply)"},
+      // fuzz_mesh: a vertex line with non-text bytes; assimp's ASCII STL reader leaked its mesh.
+      {"garbage_vertex.stl", ":69: ASCII STL holds the byte \\x9e (only text may follow 'solid')"},
+      // fuzz_mesh: text, but a misspelt keyword ('fac%t'); assimp's reader leaked its mesh there too, so
+      // the whole ASCII grammar is checked before assimp runs.
+      {"misspelt_keyword.stl", ":2: ASCII STL: expected 'facet' or 'endsolid', got 'fac%t'"},
+      // fuzz_mesh: bytes that are not digits in a <p> index list; assimp read indices without end until
+      // it ran out of memory.
+      {"collada_garbage_indices.dae", ":17: <p> holds '\\xff' (a list of indices: only digits and white space)"},
+      // fuzz_mesh: an <instance_node> naming a node the file does not have; assimp dereferenced null.
+      {"collada_unresolved_instance.dae", ":24: <instance_node url=\"#loop-c\"> names no <node id> of the file"},
+      // fuzz_mesh: a <float_array> with a count of 0 (or not a number); assimp dereferenced null.
+      {"collada_zero_count.dae", ":10: <float_array count=\"0\">: the count must be a whole number >= 1"},
+  };
+  for (const Case& c : cases) {
+    const std::filesystem::path file = kHostile / c.file;
+    EXPECT_EQ(error_of([&] { (void)load_mesh(file); }), file.string() + c.message);
+  }
   // Still fine: the shipped meshes.
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.stl"); }), "<no error>");
   EXPECT_EQ(error_of([] { (void)load_mesh(kRobots / "meshes" / "unit_cube.dae"); }), "<no error>");
