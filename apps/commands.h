@@ -8,5 +8,6 @@ int grid_command(int argc, char** argv);
 int multi_command(int argc, char** argv);
 int plan_command(int argc, char** argv);
 int scene_command(int argc, char** argv);
+int track_command(int argc, char** argv);
 
 }  // namespace mrmha::cli

@@ -335,7 +335,8 @@ void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep
   OutputStream out(*setup.json == "-" ? std::nullopt : setup.json);
   std::ostream& os = out.stream();
   JsonWriter w(os);
-  w.begin_object().field("scene", in.scene.file).field("goal", setup.goal).field("robot", in.robot_file);
+  w.begin_object().field("scene", in.scene.file).field("scene_digest", in.scene_digest);
+  w.field("goal", setup.goal).field("robot", in.robot_file);
   w.field("representations", "all").field("footsteps", in.steps_text());
   write_planner_fields(w, setup);
   w.key("portals").begin_array();

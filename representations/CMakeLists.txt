@@ -6,9 +6,11 @@
 #   ladder      ladder climbing (thesis 2.5.3)                     world, robot, heuristics
 #   crawl       crawling on hands and knees (thesis 2.5.3)         world, robot, heuristics
 #   multirep    bipedal, ladder and crawl joined by transitions    footstep, ladder, crawl
+#   fullbody    full-body states, tunnel tracking (thesis 2.3-2.5)  footstep
 add_subdirectory(grid)
 add_subdirectory(multilevel)
 add_subdirectory(footstep)
 add_subdirectory(ladder)
 add_subdirectory(crawl)
 add_subdirectory(multirep)
+add_subdirectory(fullbody)

@@ -73,6 +73,15 @@ nominal_joints:
   l_arm_elx: 0.5
   r_arm_elx: -0.5
 
+# The tracking phase (full-body search on stairs) starts with the elbows bent
+# further (forearms up): in the walking posture the hands hang in front of the
+# thighs, and a thigh raised by more than 0.85 rad (stepping up a tread) hits
+# its hand; with elx 1.5 it rises 1.55 rad free and the body is no wider
+# (measured with the fast geometry).
+tracking_joints:
+  l_arm_elx: 1.5
+  r_arm_elx: -1.5
+
 collision:
   max_capsules_per_mesh: 3
   capsule_padding: 0.0

@@ -34,6 +34,7 @@ PACKAGES=(
   clang               # clang++ 14 for the libFuzzer targets (fuzz/, scripts/test.sh step 6)
   libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for clang (-fsanitize=fuzzer)
   lld                 # LLVM linker: every build tree links with it (scripts/build_common.sh)
+  nlohmann-json3-dev  # nlohmann/json (header-only): `mrmha track` reads plan JSON (apps/plan_file.cpp)
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

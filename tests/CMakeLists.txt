@@ -132,6 +132,7 @@ mrmha_representation_tests(footstep)
 mrmha_representation_tests(crawl footstep)  # the crawl tests show where the walking robot cannot go
 mrmha_representation_tests(ladder)
 mrmha_representation_tests(multirep)
+mrmha_representation_tests(fullbody multirep)  # tracks segments of multirep plans
 
 # The command-line tool: exit codes and messages users see.
 if(TARGET mrmha_cli)
@@ -203,6 +204,61 @@ if(TARGET mrmha_cli)
                                                    --start -5,2.5,0)
   set_tests_properties(cli.plan_start_unsupported PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "status       start_unsupported\n")
+  # mrmha track (docs/plan.md): the plan of stairs.yaml is made at test time (fixture cli_stairs_plan, in the
+  # build tree): ground (executable), the flight (to track), the landing. Then the refusals and one real track.
+  set(_stairs_plan ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_plan.json)
+  set(_track mrmha_cli track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan})
+  add_test(NAME cli.track_make_plan COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
+                                            --json ${_stairs_plan})
+  set_tests_properties(cli.track_make_plan PROPERTIES LABELS "cli" FIXTURES_SETUP cli_stairs_plan
+                       PASS_REGULAR_EXPRESSION "bipedal  ground .* yes\n  bipedal  flight .* no \\(tracking\\)\n")
+  add_test(NAME cli.track_bad_segment COMMAND ${_track} --segment 5)
+  set_tests_properties(cli.track_bad_segment PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan
+                       PASS_REGULAR_EXPRESSION "--segment 5: the plan's run 0 has 3 segments \\(0..2\\)")
+  add_test(NAME cli.track_executable_segment COMMAND ${_track} --segment 0)
+  set_tests_properties(cli.track_executable_segment PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan
+                       PASS_REGULAR_EXPRESSION "segment 0 \\(bipedal on ground\\) is executable by the walking controller: nothing to track; the segments to track: 1 \\(flight\\)")
+  add_test(NAME cli.track_bad_run COMMAND ${_track} --segment 1 --run 1)
+  set_tests_properties(cli.track_bad_run PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan
+                       PASS_REGULAR_EXPRESSION "--run 1: the plan has 1 run \\(0..0\\)")
+  # The scene digest: a plan of stairs.yaml is no plan of industrial.yaml.
+  add_test(NAME cli.track_other_scene COMMAND mrmha_cli track --scene ${CMAKE_SOURCE_DIR}/scenes/industrial.yaml ${_atlas}
+                                              --plan ${_stairs_plan} --segment 1)
+  set_tests_properties(cli.track_other_scene PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan
+                       PASS_REGULAR_EXPRESSION "cli_stairs_plan.json was planned on scene '[^']*stairs.yaml' \\(digest [0-9a-f]+\\), not on [^ ]*industrial.yaml \\(digest [0-9a-f]+\\)")
+  add_test(NAME cli.track_no_digest COMMAND mrmha_cli track --scene ${_stairs} ${_atlas}
+                                            --plan ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_no_digest.json --segment 0)
+  set_tests_properties(cli.track_no_digest PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "plan_no_digest.json has no scene_digest .*: cannot check that it was planned on")
+  # Ladder and crawl segments are executed by their controllers: tracking them is refused by name.
+  set(_ladder_plan ${CMAKE_CURRENT_BINARY_DIR}/cli_ladder_plan.json)
+  add_test(NAME cli.track_make_ladder_plan COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
+                                                   ${_atlas} --goal deck_goal --start 1.5,2.0,0 --quiet --json ${_ladder_plan})
+  set_tests_properties(cli.track_make_ladder_plan PROPERTIES LABELS "cli" FIXTURES_SETUP cli_ladder_plan
+                       PASS_REGULAR_EXPRESSION "route        ladder_v\n")
+  add_test(NAME cli.track_ladder_segment COMMAND mrmha_cli track --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
+                                                 ${_atlas} --plan ${_ladder_plan} --segment 1)
+  set_tests_properties(cli.track_ladder_segment PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_ladder_plan
+                       PASS_REGULAR_EXPRESSION "segment 1 \\(ladder_v\\) is a ladder segment: tracking it is not built")
+  add_test(NAME cli.track_malformed_json COMMAND mrmha_cli track --scene ${_stairs} ${_atlas}
+                                                 --plan ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed_plan.json --segment 0)
+  set_tests_properties(cli.track_malformed_json PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "malformed_plan.json:4:18: malformed JSON: syntax error while parsing object")
+  add_test(NAME cli.track_bad_state COMMAND mrmha_cli track --scene ${_stairs} ${_atlas}
+                                            --plan ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_bad_state.json --segment 0)
+  set_tests_properties(cli.track_bad_state PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "plan_bad_state.json: runs\\[0\\].states\\[1\\].left: expected 4 numbers, got 3 values")
+  add_test(NAME cli.track_help COMMAND mrmha_cli track --help)
+  set_tests_properties(cli.track_help PROPERTIES LABELS "cli"
+                       PASS_REGULAR_EXPRESSION "--threads T +worker threads of the tracking search \\(edge-parallel\\) \\(default 1\\)")
+  # One real track: the flight of stairs, tracked in its tunnel and passed by the validator (exact mode). One thread
+  # (the default): the serial search is deterministic, the edge-parallel one is not.
+  # The whole flight is not yet tracked validly (docs/fullbody.md, "Known gaps"): the command's path from the plan file
+  # to the search and its report, on a budget.
+  add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 400
+                                         --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
+  set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       (tracked|expansion_limit)\n(.*\n)*furthest     stance [0-9]+ of 10")
 endif()
 
 if(TARGET mrmha_cli)

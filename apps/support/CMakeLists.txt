@@ -1,10 +1,11 @@
 # mrmha_cli_support (namespace mrmha::cli): what the mrmha tool and the
 # experiment programs share: the option parser, the planner options with the one
 # table of their defaults, the data-file lookup, seeded starts, summaries, the
-# JSON writer and the seeded-starts experiment harness. Not installed.
+# file digests, the JSON writer and the seeded-starts experiment harness. Not installed.
 add_library(mrmha_cli_support STATIC
   src/args.cpp
   src/data_files.cpp
+  src/digest.cpp
   src/experiment.cpp
   src/humanoid.cpp
   src/planner_options.cpp

@@ -240,7 +240,7 @@ void read_torso(const YAML::Node& root, const Reader& r, const RobotModel& model
   }
 }
 
-/// disabled_collisions, nominal_joints and collision.
+/// disabled_collisions, nominal_joints, tracking_joints and collision.
 void read_options(const YAML::Node& root, const Reader& r, const RobotModel& model, RobotDescription& d) {
   // Disabled collision pairs.
   if (const YAML::Node dc = root["disabled_collisions"]) {
@@ -254,21 +254,26 @@ void read_options(const YAML::Node& root, const Reader& r, const RobotModel& mod
     }
   }
 
-  // Nominal pose.
-  if (const YAML::Node nj = root["nominal_joints"]) {
-    r.expect_map(nj, "nominal_joints");
+  // Nominal pose, and the tracking phase's changes to it (both: joint -> value within the limits).
+  auto read_joints = [&](const char* key, std::vector<std::pair<std::size_t, double>>& out) {
+    const YAML::Node nj = root[key];
+    if (!nj) return;
+    r.expect_map(nj, key);
     for (auto it = nj.begin(); it != nj.end(); ++it) {
-      const std::size_t j = find_joint(model, it->first, r, "nominal_joints");
+      const std::size_t j = find_joint(model, it->first, r, key);
       const Joint& joint = model.joint(j);
-      if (!joint.active()) r.fail(it->first, "nominal_joints: joint '" + joint.name + "' is fixed");
-      const double v = r.number(it->second, "nominal_joints." + joint.name);
+      if (!joint.active()) r.fail(it->first, std::string(key) + ": joint '" + joint.name + "' is fixed");
+      const double v = r.number(it->second, std::string(key) + "." + joint.name);
       if (v < joint.lower || v > joint.upper) {
-        r.fail(it->second, "nominal_joints: " + joint.name + " = " + it->second.Scalar() + " is outside its limits [" +
-                               std::to_string(joint.lower) + ", " + std::to_string(joint.upper) + "]");
+        r.fail(it->second, std::string(key) + ": " + joint.name + " = " + it->second.Scalar() +
+                               " is outside its limits [" + std::to_string(joint.lower) + ", " +
+                               std::to_string(joint.upper) + "]");
       }
-      d.nominal_joints.emplace_back(joint.dof, v);
+      out.emplace_back(joint.dof, v);
     }
-  }
+  };
+  read_joints("nominal_joints", d.nominal_joints);
+  read_joints("tracking_joints", d.tracking_joints);
 
   // Fast collision geometry.
   if (const YAML::Node c = root["collision"]) {
@@ -307,10 +312,10 @@ RobotDescription parse_robot_description(const std::string& yaml, const std::fil
   const Reader r(file.string());
   const YAML::Node root = parse_yaml(yaml, file.string());
   if (!root.IsMap()) r.fail(root, "a robot description must be a mapping");
-  r.only_keys(
-      root,
-      {"name", "urdf", "torso_joints", "limbs", "end_effectors", "disabled_collisions", "nominal_joints", "collision"},
-      "robot description");
+  r.only_keys(root,
+              {"name", "urdf", "torso_joints", "limbs", "end_effectors", "disabled_collisions", "nominal_joints",
+               "tracking_joints", "collision"},
+              "robot description");
 
   RobotDescription d;
   d.file = file;

@@ -21,6 +21,8 @@
 //   disabled_collisions:                 besides adjacent links (always disabled)
 //     - [l_uleg, r_uleg]
 //   nominal_joints: {l_leg_kny: 0.5}     the rest stay at 0 (clamped into limits)
+//   tracking_joints: {l_arm_elx: 1.5}    optional: the full-body tracking phase starts from the
+//                                        nominal pose with these joints changed (docs/fullbody.md)
 //   collision: {max_capsules_per_mesh: 3, capsule_padding: 0.0}
 //
 // Every error names the file and line (yaml-cpp marks): unknown keys, missing
@@ -84,6 +86,7 @@ struct RobotDescription {
   std::vector<std::size_t> torso_joints;
   std::vector<std::pair<std::size_t, std::size_t>> disabled_collisions;  // link pairs as listed
   std::vector<std::pair<std::size_t, double>> nominal_joints;            // (dof, value)
+  std::vector<std::pair<std::size_t, double>> tracking_joints;           // (dof, value), may be empty
   CapsuleFitOptions capsule_fit;
 
   [[nodiscard]] const LimbChain& limb(Limb l) const { return limbs[static_cast<std::size_t>(l)]; }

@@ -1,7 +1,8 @@
 #pragma once
 // The humanoid inputs of `mrmha plan`, bench_footsteps and bench_industrial,
 // loaded from the options --scene, --robot and --footsteps (data_files.h finds
-// the defaults). Throws the loaders' errors (file and line).
+// the defaults), with the scene file's digest (digest.h). Throws the loaders'
+// errors (file and line).
 
 #include <string>
 
@@ -14,7 +15,8 @@ namespace mrmha::cli {
 
 struct HumanoidInputs {
   world::Scene scene;
-  std::string robot_file;  // as given, or the default found
+  std::string scene_digest;  // of the scene file's bytes (digest.h): written by `mrmha plan --json`, checked by track
+  std::string robot_file;    // as given, or the default found
   robot::Robot robot;
   footstep::FootstepSet steps;  // --footsteps, or derived from the robot's legs
 

@@ -1,0 +1,95 @@
+#pragma once
+// track_segment(): the tracking phase of thesis Fig. 2.2 for one segment of
+// a low-dimensional plan. It builds the segment's Tunnel and FullBodyGraph,
+// checks every foothold of the tunnel once in exact mode (a foothold whose
+// sole, raised by sole_clearance, hits the world, or that no surface
+// supports, ends the tunnel before it), lifts stance 0 to the start
+// configuration (footstep::lift_stance, exact mode), and runs the engine's
+// planner (make_planner, default MR-MHA* with the full-body anchor and the
+// six heuristics of heuristics.h) to double support at the last stance.
+//
+// Outcomes (TrackStatus): tracked; tunnel_exhausted when the tunnel holds no
+// solution - a blocked foothold (found before the search: the search then
+// runs to the stance before it, and that is X_end) or the search space of
+// the tunnel exhausted (X_end: the expanded state furthest along the tunnel,
+// fewest contact events left, then the lowest anchor value); timeout,
+// expansion_limit, cancelled (X_end as for an exhausted search); invalid_start
+// when stance 0 does not lift. Only `tracked` has a trajectory; every status
+// but invalid_start has `furthest` (X_end of Fig. 2.2, which adaptive
+// dimensionality needs).
+// Threads: one call per caller thread; inside, the search uses
+// request.search.parallel.threads workers (edge-parallel: the candidates of
+// one expansion, with their IK and collision checks, are checked
+// concurrently). threads = 1 is the serial search.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrmha/engine/planner_config.h"
+#include "mrmha/engine/search_result.h"
+#include "mrmha/engine/termination.h"
+#include "mrmha/fullbody/fullbody_graph.h"
+#include "mrmha/fullbody/heuristics.h"
+#include "mrmha/fullbody/trajectory.h"
+#include "mrmha/fullbody/tunnel.h"
+
+namespace mrmha::fullbody {
+
+enum class TrackStatus { Tracked, TunnelExhausted, Timeout, ExpansionLimit, Cancelled, InvalidStart };
+/// "tracked", "tunnel_exhausted", "timeout", "expansion_limit", "cancelled", "invalid_start".
+[[nodiscard]] const char* to_string(TrackStatus s) noexcept;
+
+/// The default search of the tracking phase: MR-MHA*, w1 10, w2 100, round robin, sharing always.
+[[nodiscard]] PlannerConfig default_tracking_search();
+
+struct TrackRequest {
+  PlannerConfig search = default_tracking_search();
+  std::vector<FullBodyHeuristicKind> heuristics = all_fullbody_heuristics();
+  FullBodyParams graph;
+  FullBodyHeuristicParams heuristic;
+  std::uint64_t max_expansions = 200000;
+  double time_limit = 60.0;  // seconds; +infinity: none
+  /// Nominal speeds for the time stamps: each waypoint follows the previous
+  /// one after the longest of base travel / base_speed, swing-foot travel /
+  /// foot_speed and largest joint change / joint_speed, at least min_dt.
+  double base_speed = 0.2;   // m/s
+  double foot_speed = 0.4;   // m/s
+  double joint_speed = 0.8;  // rad/s
+  double min_dt = 0.05;      // s
+  /// Optional: cancel from another thread (Termination::request_cancel on a copy).
+  std::optional<Termination> termination;
+};
+
+struct TrackedState {
+  std::size_t stance = 0;
+  bool swinging = false;
+  robot::Configuration q;
+  std::size_t events_left = 0;
+};
+
+struct TrackResult {
+  TrackStatus status = TrackStatus::InvalidStart;
+  std::string message;
+  FullBodyTrajectory trajectory;          // tracked only
+  std::vector<PrimitiveKind> edge_kinds;  // per edge of the trajectory
+  std::vector<double> edge_costs;
+  double cost = 0.0;
+  double bound = 0.0;
+  double start_h = 0.0;                  // the anchor at the start
+  std::optional<TrackedState> furthest;  // X_end (see above)
+  /// The first stance whose foothold failed the exact check (blocked tread), if any.
+  std::optional<std::size_t> blocked_stance;
+  double setup_seconds = 0.0;  // footholds, start lift, fields
+  double search_seconds = 0.0;
+  SearchResult search;  // expansions, per queue, per thread
+};
+
+/// Tracks `tunnel` (see above). Throws std::invalid_argument for bad
+/// parameters (FullBodyParams::validate, TunnelParams::validate,
+/// PlannerConfig::validate, time_limit NaN or <= 0).
+[[nodiscard]] TrackResult track_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
+                                        const TrackRequest& request = {});
+
+}  // namespace mrmha::fullbody

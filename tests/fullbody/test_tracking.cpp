@@ -1,0 +1,240 @@
+// Tracking stairs segments in their tunnels (tracker.h), checked by the
+// independent validator (validator.h):
+//  * the first steps of the stairs.yaml flight are tracked (threads 1) and the
+//    trajectory passes every rule of the validator; in Release builds the
+//    whole flight (10 steps) too;
+//  * the full-body anchor is consistent, h(s) <= c(s, s') + h(s'), on every
+//    edge out of every state of a tracked path, and 0 at its goal;
+//  * a blocked tread (a crate on a foothold of the flight) ends as
+//    tunnel_exhausted with X_end, the stance before it, not as a timeout;
+//  * a tunnel too narrow for the base to move over the stance foot is
+//    exhausted by the search (tunnel_exhausted, X_end = the start);
+//  * bad input: a tunnel with a foothold on no surface (a plan of another
+//    scene), a step that moves both feet.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "mrmha/fullbody/heuristics.h"
+#include "mrmha/fullbody/tracker.h"
+#include "mrmha/fullbody/validator.h"
+
+#include "fullbody_test_support.h"
+
+namespace mrmha::fullbody {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+const test::StairsSegment& flight() {
+  static const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
+  return s;
+}
+const world::World& stairs_world() { return test::planner_of("stairs.yaml").world(); }
+
+Tunnel first_steps(Tunnel t, std::size_t steps) {
+  t.stances.resize(steps + 1);
+  t.moving.resize(steps);
+  return t;
+}
+
+TrackRequest serial(std::uint64_t budget) {
+  TrackRequest q;
+  q.search.parallel.threads = 1;
+  q.max_expansions = budget;
+  q.time_limit = std::numeric_limits<double>::infinity();
+  return q;
+}
+
+TEST(Tracking, FlightSegmentIsTheStairs) {
+  EXPECT_EQ(flight().tunnel.element, "flight");
+  EXPECT_EQ(flight().tunnel.steps(), 10u);
+  EXPECT_EQ(flight().tunnel.stances.size(), 11u);
+}
+
+TEST(Tracking, FirstThreeStepsTrackedAndValid) {
+  const Tunnel t = first_steps(flight().tunnel, 3);
+  const TrackResult r = track_segment(stairs_world(), test::atlas(), t, serial(5000));
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  ASSERT_GE(r.trajectory.waypoints.size(), 8u);
+  EXPECT_EQ(r.edge_kinds.size() + 1, r.trajectory.waypoints.size());
+  // The contact events: one break and one make per step.
+  std::size_t breaks = 0, makes = 0;
+  for (const PrimitiveKind k : r.edge_kinds) {
+    breaks += k == PrimitiveKind::Break ? 1 : 0;
+    makes += k == PrimitiveKind::Make ? 1 : 0;
+  }
+  EXPECT_EQ(breaks, 3u);
+  EXPECT_EQ(makes, 3u);
+  double sum = 0.0;
+  for (const double c : r.edge_costs) {
+    EXPECT_GT(c, 0.0);
+    sum += c;
+  }
+  EXPECT_NEAR(sum, r.cost, 1e-9);
+  EXPECT_GE(r.cost, r.start_h - 1e-9);  // the anchor is admissible
+  EXPECT_EQ(r.trajectory.waypoints.back().stance, 3u);
+  for (std::size_t i = 1; i < r.trajectory.waypoints.size(); ++i)
+    EXPECT_GT(r.trajectory.waypoints[i].time, r.trajectory.waypoints[i - 1].time);
+  const TrajectoryReport v = validate_trajectory(stairs_world(), test::atlas(), t, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+  EXPECT_GT(v.interpolated_checked, r.trajectory.waypoints.size());
+  std::printf(
+      "3 steps: %llu expansions, %.2f s, cost %.3f, %zu waypoints, %.2f s of motion; validator: %zu configurations\n",
+      static_cast<unsigned long long>(r.search.expansions), r.search_seconds, r.cost, r.trajectory.waypoints.size(),
+      r.trajectory.waypoints.back().time, v.configurations_checked);
+}
+
+TEST(Tracking, WholeFlightTrackedAndValid) {
+  if (kSanitized) GTEST_SKIP() << "Release only: the 10-step flight takes minutes under a sanitizer";
+  const TrackResult r = track_segment(stairs_world(), test::atlas(), flight().tunnel, serial(20000));
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  const TrajectoryReport v = validate_trajectory(stairs_world(), test::atlas(), flight().tunnel, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+  std::printf("10 steps: %llu expansions, %.2f s, cost %.3f, %zu waypoints\n",
+              static_cast<unsigned long long>(r.search.expansions), r.search_seconds, r.cost,
+              r.trajectory.waypoints.size());
+}
+
+TEST(Tracking, AnchorConsistentOnEveryEdgeOfATrackedPath) {
+  const Tunnel t = first_steps(flight().tunnel, 2);
+  const TrackResult r = track_segment(stairs_world(), test::atlas(), t, serial(3000));
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  // Rebuild the graph and re-register the path's configurations: every edge out of each is checked.
+  FullBodyGraph g(stairs_world(), test::atlas(), t);
+  const FullBodyAnchor anchor(g);
+  auto ctx = g.make_context();
+  std::size_t edges = 0;
+  const FullBodyStart st = g.add_start(r.trajectory.waypoints.front().q);
+  ASSERT_TRUE(st.ok) << st.message;
+  std::vector<StateId> frontier = {st.id};
+  // The path's states are reached by edges from the start; follow the successors that the path takes.
+  for (std::size_t depth = 0; depth < 3 && !frontier.empty(); ++depth) {
+    std::vector<StateId> next;
+    for (const StateId s : frontier) {
+      std::vector<Edge> out;
+      g.successors(s, *ctx, out);
+      const double hs = anchor.evaluate(s);
+      for (const Edge& e : out) {
+        EXPECT_LE(hs, e.cost + anchor.evaluate(e.to) + 1e-9) << g.describe(s) << " -> " << g.describe(e.to);
+        ++edges;
+        if (next.size() < 6) next.push_back(e.to);
+      }
+    }
+    frontier = next;
+  }
+  // Along the whole path, with the edge costs the search used.
+  for (std::size_t i = 0; i + 1 < r.trajectory.waypoints.size(); ++i) {
+    const Waypoint& a = r.trajectory.waypoints[i];
+    const Waypoint& b = r.trajectory.waypoints[i + 1];
+    auto feats = [&](const Waypoint& w) {
+      auto rc = test::atlas().make_context();
+      StateFeatures f;
+      f.com = test::atlas().center_of_mass(w.q, *rc);
+      return f;
+    };
+    const bool sa = !(a.left_contact && a.right_contact), sb = !(b.left_contact && b.right_contact);
+    EXPECT_LE(anchor.value(a.stance, sa, feats(a)), r.edge_costs[i] + anchor.value(b.stance, sb, feats(b)) + 1e-9);
+    ++edges;
+  }
+  const Waypoint& last = r.trajectory.waypoints.back();
+  auto rc = test::atlas().make_context();
+  StateFeatures f;
+  f.com = test::atlas().center_of_mass(last.q, *rc);
+  EXPECT_EQ(anchor.value(last.stance, false, f), 0.0);
+  EXPECT_GT(edges, 100u);
+}
+
+TEST(Tracking, BlockedTreadEndsAsTunnelExhaustedWithXEnd) {
+  // A crate on the foothold of stance 3 (after the plan was made).
+  world::Scene scene = world::load_scene(test::kScenes / "stairs.yaml");
+  const footstep::FootPose hold = flight().tunnel.stances[3].foot(flight().tunnel.moving[2]);
+  world::Box crate;
+  crate.name = "dropped_crate";
+  crate.size = Eigen::Vector3d(0.2, 0.2, 0.1);
+  crate.pose.x = hold.x;
+  crate.pose.y = hold.y;
+  crate.pose.z = hold.z + 0.05;
+  scene.boxes.push_back(crate);
+  const world::World blocked(scene);
+  const TrackResult r = track_segment(blocked, test::atlas(), flight().tunnel, serial(5000));
+  ASSERT_EQ(r.status, TrackStatus::TunnelExhausted) << r.message;
+  ASSERT_TRUE(r.blocked_stance.has_value());
+  EXPECT_EQ(*r.blocked_stance, 3u);
+  ASSERT_TRUE(r.furthest.has_value());
+  EXPECT_EQ(r.furthest->stance, 2u);
+  EXPECT_FALSE(r.furthest->swinging);
+  EXPECT_EQ(r.furthest->events_left, 16u);  // 8 steps of the 10 untracked
+  EXPECT_NE(r.message.find("the tunnel holds no solution: plan state " +
+                           std::to_string(flight().tunnel.plan_first + 3) + " (stance 3): the "),
+            std::string::npos)
+      << r.message;
+  // The crate stands on the tread, so the tread no longer supports the sole there.
+  EXPECT_NE(r.message.find("foothold cannot hold the foot: no surface supports the whole sole"), std::string::npos)
+      << r.message;
+}
+
+TEST(Tracking, TooNarrowTunnelIsExhaustedBySearch) {
+  Tunnel t = first_steps(flight().tunnel, 1);
+  // The base may not leave the midline: the COM never gets over one foot, so no foot can lift.
+  t.params.base_radius = 0.03;
+  t.params.base_tilt = 0.01;
+  t.params.heading = 0.01;
+  TrackRequest q = serial(200000);
+  q.graph.arm_joint_deltas = false;
+  q.graph.torso_joint_deltas = false;
+  const TrackResult r = track_segment(stairs_world(), test::atlas(), t, q);
+  ASSERT_EQ(r.status, TrackStatus::TunnelExhausted) << r.message;
+  EXPECT_FALSE(r.blocked_stance.has_value());
+  ASSERT_TRUE(r.furthest.has_value());
+  EXPECT_EQ(r.furthest->stance, 0u);
+  EXPECT_EQ(r.furthest->events_left, 2u);
+  EXPECT_NE(r.message.find("every state of it was searched"), std::string::npos) << r.message;
+  EXPECT_LT(r.search.expansions, 2000u);
+}
+
+TEST(Tracking, BadTunnels) {
+  std::vector<footstep::FootstepState> states;
+  for (std::size_t i = 5; i <= 7; ++i) {
+    const TunnelStance& s = flight().tunnel.stances[i];
+    footstep::FootstepState f;
+    f.left = s.left;
+    f.right = s.right;
+    states.push_back(f);
+  }
+  // A plan of another scene: the footholds stand on nothing of the industrial hall.
+  try {
+    (void)make_bipedal_tunnel(test::planner_of("industrial.yaml").world(), states, {}, 40);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("plan state 40:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stands on no surface of scene 'industrial' (a plan of another scene?)"),
+              std::string::npos)
+        << e.what();
+  }
+  // Both feet move in one step.
+  states[1].left = states[2].left;
+  states[1].right = states[0].right;
+  states[1].right.x += 0.1;
+  try {
+    (void)make_bipedal_tunnel(stairs_world(), states, {}, 40);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("plan states 40 -> 41: both feet move (a bipedal step moves exactly one foot)"),
+        std::string::npos)
+        << e.what();
+  }
+  TunnelParams p;
+  p.base_height_max = p.base_height_min;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mrmha::fullbody

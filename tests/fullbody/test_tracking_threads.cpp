@@ -1,0 +1,39 @@
+// The tracking search on two workers (also run under ThreadSanitizer): the
+// candidates of one expansion (IK, collision checks) are checked
+// concurrently, and the parallel engine expands from several queues at once.
+// The first two steps of the stairs.yaml flight are tracked and the
+// trajectory passes the independent validator.
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "mrmha/fullbody/tracker.h"
+#include "mrmha/fullbody/validator.h"
+
+#include "fullbody_test_support.h"
+
+namespace mrmha::fullbody {
+namespace {
+
+TEST(TrackingThreads, TwoStepsOnTwoWorkersAreValid) {
+  const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
+  Tunnel t = s.tunnel;
+  t.stances.resize(3);
+  t.moving.resize(2);
+  TrackRequest q;
+  q.search.parallel.threads = 2;
+  q.max_expansions = 5000;
+  q.time_limit = std::numeric_limits<double>::infinity();
+  const world::World& w = test::planner_of("stairs.yaml").world();
+  const TrackResult r = track_segment(w, test::atlas(), t, q);
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  EXPECT_EQ(r.trajectory.waypoints.back().stance, 2u);
+  std::uint64_t by_threads = 0;
+  for (const ThreadStats& ts : r.search.thread_stats) by_threads += ts.expansions;
+  EXPECT_EQ(by_threads, r.search.expansions);
+  const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+}
+
+}  // namespace
+}  // namespace mrmha::fullbody
