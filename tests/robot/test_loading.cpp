@@ -385,7 +385,7 @@ TEST(Description, ErrorsNameFileAndLine) {
       {2, "torso_joint: [torso_yaw]",
        "d.yaml:2: robot description: unknown key 'torso_joint' (allowed: name, urdf, torso_joints, limbs, "
        "end_effectors, "
-       "disabled_collisions, nominal_joints, collision)"},
+       "disabled_collisions, nominal_joints, tracking_joints, collision)"},
       {14, "  - [l_thigh, r_thig]", "d.yaml:14: disabled_collisions: unknown link 'r_thig' (not in test_biped.urdf)"},
       {14, "  - [l_thigh]", "d.yaml:14: disabled_collisions: an entry must be [link, link]"},
       {15, "nominal_joints: {l_knee: 3.0}",
