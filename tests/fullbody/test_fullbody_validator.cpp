@@ -30,6 +30,7 @@
 #include "mrmha/world/text.h"
 #include "mrmha/world/world.h"
 
+#include "footstep/footstep_test_support.h"
 #include "humanoid_test_support.h"
 
 // A namespace of its own: the test sources of this package are compiled as one unity translation unit.
@@ -38,6 +39,7 @@ namespace {
 
 using footstep::Foot;
 using footstep::FootPose;
+using footstep::test::pose;
 using mrmha::test::atlas;
 using robot::Configuration;
 using robot::Limb;
@@ -52,15 +54,6 @@ constexpr double kTouch = 0.0005;  // the swinging sole just above its new footh
 constexpr double kDt = 0.1;        // seconds between waypoints
 
 std::string num(double v) { return world::fixed_text(v, 4); }
-
-FootPose pose(double x, double y, double z, double yaw = 0.0) {
-  FootPose p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.yaw = yaw;
-  return p;
-}
 
 /// Flat ground, 5 m x 5 m; `ground_max_x` cuts it short.
 world::Scene flat_scene(double ground_max_x = 5.0) {

@@ -174,11 +174,10 @@ FullBodyGraph::FullBodyGraph(const world::World& world, const robot::Robot& robo
       for (const double m : axis < 3 ? params_.base_steps : params_.base_turns)
         for (const double s : {1.0, -1.0}) t.push_back({PrimitiveKind::Base, axis, s * m, 0, -1});
   };
-  auto add_joints = [this, &d](std::vector<Primitive>& t, const std::vector<std::size_t>& dofs_, int leg) {
+  auto add_joints = [this](std::vector<Primitive>& t, const std::vector<std::size_t>& dofs_, int leg) {
     for (const std::size_t dof : dofs_)
       for (const double m : params_.joint_steps)
         for (const double s : {1.0, -1.0}) t.push_back({PrimitiveKind::Joint, 0, s * m, dof, leg});
-    (void)d;
   };
   std::vector<std::size_t> upper;
   if (params_.arm_joint_deltas)
@@ -345,7 +344,7 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
     }
   }
   // Stability.
-  const Eigen::Vector3d com = robot.center_of_mass(q, rc);
+  const Eigen::Vector3d com = robot.model().center_of_mass(poses);
   const std::vector<Eigen::Vector2d>& poly = ph.contact[0] && ph.contact[1]
                                                  ? g.stance_polygon(ph.stance)
                                                  : g.sole_polygon(ph.stance, ph.contact[0] ? Foot::Left : Foot::Right);
@@ -357,7 +356,6 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
     return false;
   }
   // Collision: fast mode, contact feet and a foot near its foothold exempt from the world.
-  robot.forward_kinematics(q, rc);  // center_of_mass may have reused the poses; keep them current
   exempt.clear();
   int swing = -1;
   for (const int f : {0, 1}) {
@@ -408,9 +406,9 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
       if (why != nullptr) *why = "the foot leaving or reaching its foothold hits the world";
       return false;
     }
-    robot.forward_kinematics(q, rc);
+    robot.forward_kinematics(q, rc);  // the raised query wrote its poses into rc: put q's back
   }
-  return true;
+  return true;  // rc holds q's link poses (every query above computed them for q)
 }
 
 }  // namespace detail_fb
@@ -683,12 +681,12 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
     if (!detail_fb::check_configuration(*this, qi, phi, rc, c.exempt, why != nullptr ? &w : nullptr))
       return fail("sub-step " + std::to_string(i) + "/" + std::to_string(n) + ": " + w);
   }
-  const std::vector<Eigen::Isometry3d>& poses = robot_.forward_kinematics(qe, rc);
+  const std::vector<Eigen::Isometry3d>& poses = rc.link_poses();  // qe's: the last configuration checked
   std::string tw;
   if (!in_tunnel(*this, qe, poses, end_stance, end_swinging, why != nullptr ? &tw : nullptr))
     return fail("tunnel: " + tw);
-  const Eigen::Vector3d com = robot_.center_of_mass(qe, rc);
-  np.features = features_from(*this, qe, robot_.forward_kinematics(qe, rc), com);
+  const Eigen::Vector3d com = robot_.model().center_of_mass(poses);
+  np.features = features_from(*this, qe, poses, com);
   out.to = intern(np);
   out.cost = prim_cost + params_.com_weight * (com - c.com).norm();
   return true;

@@ -23,12 +23,11 @@ double outside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& 
   return std::max(0.0, margin - robot::signed_distance_to_polygon(poly, p));
 }
 
-/// Distance from p to a polyline plus the polyline's length left after the nearest point.
-double along_curve(const std::vector<Eigen::Vector3d>& c, const Eigen::Vector3d& p) {
+/// Distance from p to a polyline plus the polyline's length left after the nearest point; tail[i] is the
+/// length from vertex i to the end.
+double along_curve(const std::vector<Eigen::Vector3d>& c, const std::vector<double>& tail, const Eigen::Vector3d& p) {
   double best = kInf;
   double rest = 0.0;
-  std::vector<double> tail(c.size(), 0.0);
-  for (std::size_t i = c.size() - 1; i-- > 0;) tail[i] = tail[i + 1] + (c[i + 1] - c[i]).norm();
   for (std::size_t i = 0; i + 1 < c.size(); ++i) {
     const Eigen::Vector3d ab = c[i + 1] - c[i];
     const double l2 = ab.squaredNorm();
@@ -115,8 +114,7 @@ world::VoxelGrid tunnel_grid(const FullBodyGraph& g, double voxel) {
 }  // namespace
 
 FullBodyFields::FullBodyFields(const FullBodyGraph& graph, FullBodyHeuristicParams params)
-    : params_(params), grid_(tunnel_grid(graph, params.voxel)) {
-  const auto t0 = std::chrono::steady_clock::now();
+    : t0_(std::chrono::steady_clock::now()), params_(params), grid_(tunnel_grid(graph, params.voxel)) {
   const Tunnel& t = graph.tunnel();
   const robot::Robot& robot = graph.robot();
   // The nominal COM height above the soles.
@@ -148,15 +146,16 @@ FullBodyFields::FullBodyFields(const FullBodyGraph& graph, FullBodyHeuristicPara
       p.z() += 4.0 * u * (1.0 - u) * (top - 0.5 * (a.z() + b.z()));
       c.push_back(p);
     }
+    std::vector<double> tail(c.size(), 0.0);
+    for (std::size_t k = c.size() - 1; k-- > 0;) tail[k] = tail[k + 1] + (c[k + 1] - c[k]).norm();
+    curve_tails_.push_back(std::move(tail));
     curves_.push_back(std::move(c));
   }
   // The phase estimates and their suffix sums (heuristics.h): phase 2 i is double support at stance i (the COM
   // shift from the previous target), 2 i + 1 the swing of step i (the curve's length), 2 n the end.
   std::vector<double> est(2 * n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    double len = 0.0;
-    for (std::size_t k = 0; k + 1 < curves_[i].size(); ++k) len += (curves_[i][k + 1] - curves_[i][k]).norm();
-    est[2 * i + 1] = params_.term_weight * len;
+    est[2 * i + 1] = params_.term_weight * curve_tails_[i].front();
     if (i > 0) est[2 * i] = params_.term_weight * (target_com_[i] - target_com_[i - 1]).head<2>().norm();
   }
   est[2 * n] = params_.term_weight * (target_com_[n] - target_com_[n - 1]).head<2>().norm();
@@ -180,7 +179,7 @@ FullBodyFields::FullBodyFields(const FullBodyGraph& graph, FullBodyHeuristicPara
       relax(static_cast<std::uint32_t>(grid_.linear(a, b, c)), h);
     }
   });
-  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
 double FullBodyFields::com_distance(const Eigen::Vector3d& p) const {
@@ -215,8 +214,8 @@ double FullBodyHeuristic::value(std::size_t stance, bool swinging, const StateFe
   // support, the COM's way into the single-support region (at the end: into the last stance's polygon).
   auto current = [&]() {
     if (swinging)
-      return P.term_weight *
-             along_curve(fields_.curve(stance), f.soles[static_cast<std::size_t>(t.moving[stance])].head<3>());
+      return P.term_weight * along_curve(fields_.curve(stance), fields_.curve_tail(stance),
+                                         f.soles[static_cast<std::size_t>(t.moving[stance])].head<3>());
     if (stance < n)
       return P.term_weight *
              outside(graph_.sole_polygon(stance, t.stance_foot(stance)), f.com.head<2>(), G.stability_margin + 0.005);

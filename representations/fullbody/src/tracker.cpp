@@ -211,7 +211,6 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     r.trajectory.interpolation = req.graph.interpolation;
     double time = 0.0;
     PackedBody prev;
-    Eigen::Vector4d prev_swing = Eigen::Vector4d::Zero();
     for (std::size_t i = 0; i < path.size(); ++i) {
       const PackedBody p = graph.lattice_point(path[i]);
       Waypoint w;
@@ -231,7 +230,6 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
         time += std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
         r.edge_kinds.push_back(edge_kind(prev, p));
       }
-      (void)prev_swing;
       w.time = time;
       r.trajectory.waypoints.push_back(std::move(w));
       prev = p;

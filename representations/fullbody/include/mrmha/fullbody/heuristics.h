@@ -44,6 +44,7 @@
 // Threads: evaluate() is const and thread-safe (tables built in the
 // constructor).
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -98,16 +99,20 @@ class FullBodyFields {
   [[nodiscard]] const Eigen::Vector3d& target_com(std::size_t stance) const { return target_com_.at(stance); }
   /// The guiding curve of step i sampled (x, y, z), old foothold to new.
   [[nodiscard]] const std::vector<Eigen::Vector3d>& curve(std::size_t step) const { return curves_.at(step); }
+  /// tail[k]: the curve's length from sample k to its end.
+  [[nodiscard]] const std::vector<double>& curve_tail(std::size_t step) const { return curve_tails_.at(step); }
   /// The estimates of the phases after phase j (2 i: double support at stance i, 2 i + 1: the swing of step i).
   [[nodiscard]] double after(std::size_t phase) const { return after_.at(phase); }
   [[nodiscard]] double seconds() const noexcept { return seconds_; }
 
  private:
+  std::chrono::steady_clock::time_point t0_;  // construction began (seconds())
   FullBodyHeuristicParams params_;
   world::VoxelGrid grid_;
   std::vector<double> distance_;
   std::vector<Eigen::Vector3d> target_com_;
   std::vector<std::vector<Eigen::Vector3d>> curves_;
+  std::vector<std::vector<double>> curve_tails_;
   std::vector<double> after_;
   double seconds_ = 0.0;
 };
