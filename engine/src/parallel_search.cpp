@@ -261,9 +261,9 @@ struct ParallelSearch::Impl {
   /// Starts one more worker when a slot is free, every active worker is busy
   /// expanding, and some queue has work nobody is taking.
   void spawn_locked() {
-    if (done || active_workers >= spec.config.parallel.threads || active_workers > expanding_now ||
-        !spare_work_locked())
-      return;
+    const unsigned most = spec.config.parallel.expansions_in_flight;
+    const unsigned limit = most == 0 ? spec.config.parallel.threads : most;
+    if (done || active_workers >= limit || active_workers > expanding_now || !spare_work_locked()) return;
     ++active_workers;
     group->run([this] { worker(); });
   }

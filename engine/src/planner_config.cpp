@@ -69,6 +69,11 @@ void PlannerConfig::validate() const {
     refuse(kind,
            "threads must lie in [1, " + std::to_string(kMaxThreads) + "], got " + std::to_string(parallel.threads));
   }
+  if (parallel.expansions_in_flight > parallel.threads) {
+    refuse(kind, "expansions_in_flight must lie in [0, threads " + std::to_string(parallel.threads) + "], got " +
+                     std::to_string(parallel.expansions_in_flight));
+  }
+
   if (kind == PlannerKind::AStar) return;
   if (kind == PlannerKind::WeightedAStar) {
     require_weight(kind, "w", w);
@@ -107,6 +112,9 @@ std::string PlannerConfig::describe() const {
   if (parallel.threads > 1 && parallel.mode != ParallelMode::Auto)
     os << " (parallel " << to_string(parallel.mode) << ")";
   if (parallel.threads > 1 && !parallel.edge_parallel) os << ", no edge parallelism";
+  if (parallel.threads > 1 && parallel.expansions_in_flight != 0)
+    os << ", " << parallel.expansions_in_flight << " expansion" << (parallel.expansions_in_flight == 1 ? "" : "s")
+       << " in flight";
   return os.str();
 }
 

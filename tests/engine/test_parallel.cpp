@@ -171,6 +171,34 @@ TEST(Parallel, TwoWorkersReallyExpandAtOnce) {
   EXPECT_GE(peak, 2U);
 }
 
+// expansions_in_flight = 1: one expansion at a time on two workers (its candidates on both), the serial
+// search's cost; with the same problem and 2 in flight, TwoWorkersReallyExpandAtOnce sees 2 at once.
+TEST(Parallel, OneExpansionInFlightNeverOverlaps) {
+  RandomLattice base(60, 60, 0.2, 3);
+  CpuBurningGraph g(base, 50.0);
+  std::mt19937_64 rng(11);
+  const StateId start = base.random_free(rng);
+  StateId goal_id = base.random_free(rng);
+  StateGoal goal(goal_id, true);
+  ManhattanTo h(base.width(), goal_id);
+  ManhattanTo h2(base.width(), goal_id, 2.0, "m2");
+  ManhattanTo h4(base.width(), goal_id, 4.0, "m4");
+  PlannerConfig one = mo(SharingMode::Always, QueueScheduler::RoundRobin, 2, 1.0, 10.0);
+  one.parallel.expansions_in_flight = 1;
+  MrMhaStar mha(g, HeuristicLists::single(h, {&h2, &h4}), one);
+  PlannerConfig serial = one;
+  serial.parallel.threads = 1;
+  serial.parallel.expansions_in_flight = 0;
+  MrMhaStar ref(g, HeuristicLists::single(h, {&h2, &h4}), serial);
+  const SearchResult rs = ref.solve({start, &goal});
+  for (int i = 0; i < 5; ++i) {
+    const SearchResult r = mha.solve({start, &goal});
+    ASSERT_TRUE(r.solved());
+    EXPECT_EQ(r.peak_concurrency, 1U);
+    EXPECT_EQ(r.cost, rs.cost);
+  }
+}
+
 TEST(Parallel, EdgeLevelParallelismUsedForCostlyEdges) {
   RandomLattice base(30, 30, 0.1, 4);
   CpuBurningGraph g(base, 10.0);

@@ -278,6 +278,10 @@ TEST(MhaConfig, RejectsBadConfigurations) {
   EXPECT_EQ(what_of([&] { o2.validate(); }), "MR-MHA*: threads must lie in [1, 256], got 0");
   o2.parallel.threads = 257;
   EXPECT_EQ(what_of([&] { WeightedAStar p(g, h0, o2); }), "MR-MHA*: threads must lie in [1, 256], got 257");
+  o2.parallel.threads = 2;
+  o2.parallel.expansions_in_flight = 3;
+  EXPECT_EQ(what_of([&] { o2.validate(); }), "MR-MHA*: expansions_in_flight must lie in [0, threads 2], got 3");
+  o2.parallel.expansions_in_flight = 0;
   EXPECT_EQ(what_of([&] { WeightedAStar p(g, h0, PlannerConfig{}); }),
             "weighted A*: planner kind 'mrmha' is not astar or wastar (make_planner builds every kind)");
   EXPECT_EQ(what_of([&] { MrMhaStar p(g, HeuristicLists::single(h0, {&inconsistent}), wopt(2.0)); }),

@@ -40,6 +40,10 @@ PlannerConfig default_tracking_search() {
   PlannerConfig c = PlannerConfig::defaults(PlannerKind::MrMha);
   c.w1 = 10.0;
   c.w2 = 100.0;
+  // One expansion at a time, its candidates (IK, collision checks) on every thread: a tracking expansion has
+  // 40-90 costly candidates, and expanding other queues' states at once was measured to cost more expansions
+  // than the second core saves (docs/fullbody.md).
+  c.parallel.expansions_in_flight = 1;
   return c;
 }
 

@@ -16,6 +16,11 @@ struct ParallelOptions {
   /// Check the candidate edges of one expansion concurrently when the graph
   /// offers candidates (Graph::candidate_count() > 0) and threads > 1.
   bool edge_parallel = true;
+  /// Most expansions in progress at once, 1..threads; 0: threads. 1 keeps the
+  /// expansions one at a time, in the serial search's order, their candidate
+  /// edges checked on all threads (edge_parallel): for graphs whose every
+  /// expansion has many costly candidates (the full-body tracking graph).
+  unsigned expansions_in_flight = 0;
 };
 
 }  // namespace mrmha

@@ -41,7 +41,8 @@ enum class TrackStatus { Tracked, TunnelExhausted, Timeout, ExpansionLimit, Canc
 /// "tracked", "tunnel_exhausted", "timeout", "expansion_limit", "cancelled", "invalid_start".
 [[nodiscard]] const char* to_string(TrackStatus s) noexcept;
 
-/// The default search of the tracking phase: MR-MHA*, w1 10, w2 100, round robin, sharing always.
+/// The default search of the tracking phase: MR-MHA*, w1 10, w2 100, round robin, sharing always, one
+/// expansion in flight (ParallelOptions::expansions_in_flight: threads check the candidates of that expansion).
 [[nodiscard]] PlannerConfig default_tracking_search();
 
 struct TrackRequest {
