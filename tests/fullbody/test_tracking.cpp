@@ -58,6 +58,20 @@ TEST(Tracking, FlightSegmentIsTheStairs) {
   EXPECT_EQ(flight().tunnel.stances.size(), 11u);
 }
 
+// A foothold is tight when the foot, moved by the slide tolerances, would touch the world: on the flight
+// (treads 0.28 m deep from x = 4.0, soles 0.263 m long) the right sole at x 4.425 on tread 2 ends 3.5 mm
+// before the riser of tread 3; the left at 4.135 on tread 1 keeps 13 mm; the ground has nothing near.
+TEST(Tracking, TightFootholdsAreTheOnesByARiser) {
+  const FullBodyGraph g(stairs_world(), test::atlas(), flight().tunnel);
+  const Tunnel& t = flight().tunnel;
+  ASSERT_NEAR(t.stances[2].right.x, 4.425, 1e-9);
+  ASSERT_NEAR(t.stances[1].left.x, 4.135, 1e-9);
+  EXPECT_FALSE(g.tight_foothold(0, footstep::Foot::Left));
+  EXPECT_FALSE(g.tight_foothold(0, footstep::Foot::Right));
+  EXPECT_FALSE(g.tight_foothold(1, footstep::Foot::Left));
+  EXPECT_TRUE(g.tight_foothold(2, footstep::Foot::Right));
+}
+
 TEST(Tracking, FirstThreeStepsTrackedAndValid) {
   const Tunnel t = first_steps(flight().tunnel, 3);
   const TrackResult r = track_segment(stairs_world(), test::atlas(), t, serial(5000));

@@ -8,8 +8,11 @@
 #include <string>
 #include <utility>
 
+#include <fcl/narrowphase/collision_object.h>
+
 #include "mrmha/robot/link_hits.h"
 #include "mrmha/robot/stability.h"
+#include "mrmha/world/geometry.h"
 #include "mrmha/world/text.h"
 
 namespace mrmha::fullbody {
@@ -122,6 +125,47 @@ std::size_t PackedBodyHash::operator()(const PackedBody& p) const noexcept {
   return static_cast<std::size_t>(h);
 }
 
+namespace {
+
+/// The world solid the foot's exact geometry hits with its sole frame at `sole`, raised by `clearance`
+/// ("staircase 'flight' step 3"), or empty.
+std::string foot_hits(const world::World& world, const robot::Robot& robot, const robot::EndEffector& ee,
+                      const Eigen::Isometry3d& sole, double clearance, world::WorldQueryContext& wctx) {
+  Eigen::Isometry3d link = sole * ee.frame.inverse();
+  link.translation().z() += clearance;
+  const robot::RobotCollisionModel& cm = robot.collision_model();
+  const auto [first, last] = cm.exact_range(ee.link);
+  for (std::size_t i = first; i < last; ++i) {
+    const robot::ExactShape& shape = cm.exact_shapes()[i];
+    const Eigen::Isometry3d tf = link * shape.origin;
+    fcl::CollisionObjectd obj(shape.geometry, tf.linear(), tf.translation());
+    obj.computeAABB();
+    if (world.collision().collides(obj, wctx)) {
+      const std::vector<std::size_t> hit = world.collision().colliding_solids(obj, wctx);
+      return hit.empty() ? std::string("the world")
+                         : world::describe(world.scene(), world.collision().solids()[hit.front()]);
+    }
+  }
+  return {};
+}
+
+const robot::EndEffector& foot_effector_of(const robot::Robot& robot, Foot foot) {
+  return robot.description().end_effector(foot == Foot::Left ? Limb::LeftLeg : Limb::RightLeg);
+}
+
+}  // namespace
+
+std::string foothold_problem(const world::World& world, const robot::Robot& robot, Foot foot,
+                             const footstep::FootPose& pose, double clearance, world::WorldQueryContext& wctx) {
+  const robot::EndEffector& ee = foot_effector_of(robot, foot);
+  const std::vector<Eigen::Vector2d> sole = footstep::sole_in_world(pose, ee.contact_polygon);
+  if (!world.surfaces().support(sole, pose.z - footstep::kGoalHeightTolerance, pose.z + footstep::kGoalHeightTolerance))
+    return "no surface supports the whole sole";
+  const std::string hit = foot_hits(world, robot, ee, pose.transform(), clearance, wctx);
+  if (!hit.empty()) return "the foot hits " + hit + " (exact geometry, " + num(clearance) + " m above its sole)";
+  return {};
+}
+
 robot::Configuration with_tracking_posture(const robot::Robot& robot, robot::Configuration q) {
   for (const auto& [dof, v] : robot.description().tracking_joints) q.joints[static_cast<Eigen::Index>(dof)] = v;
   return q;
@@ -168,6 +212,28 @@ FullBodyGraph::FullBodyGraph(const world::World& world, const robot::Robot& robo
     soles_.push_back(std::move(soles));
   }
 
+  // Tight footholds: the foot, moved by the slide tolerances (+ 2 mm) from its foothold, hits the world.
+  const auto wctx = world_.collision().make_context();
+  const double e = params_.slide_tolerance + 0.002;
+  for (std::size_t i = 0; i < tunnel_.stances.size(); ++i) {
+    std::array<bool, 2> tight{false, false};
+    for (const int f : {0, 1}) {
+      const Foot foot = static_cast<Foot>(f);
+      const Eigen::Isometry3d hold = tunnel_.stances[i].foot(foot).transform();
+      const robot::EndEffector& ee = foot_effector_of(robot_, foot);
+      for (const Eigen::Vector3d& shift :
+           {Eigen::Vector3d(e, 0, 0), Eigen::Vector3d(-e, 0, 0), Eigen::Vector3d(0, e, 0), Eigen::Vector3d(0, -e, 0)})
+        for (const double turn : {-params_.slide_angle, params_.slide_angle}) {
+          const Eigen::Isometry3d moved =
+              Eigen::Translation3d(shift) * hold * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ());
+          if (!tight[static_cast<std::size_t>(f)] &&
+              !foot_hits(world_, robot_, ee, moved, params_.sole_clearance, *wctx).empty())
+            tight[static_cast<std::size_t>(f)] = true;
+        }
+    }
+    tight_.push_back(tight);
+  }
+
   // The primitive tables.
   auto add_base = [this](std::vector<Primitive>& t) {
     for (int axis = 0; axis < 6; ++axis)
@@ -201,6 +267,8 @@ FullBodyGraph::FullBodyGraph(const world::World& world, const robot::Robot& robo
 }
 
 FullBodyGraph::~FullBodyGraph() = default;
+
+bool FullBodyGraph::tight_foothold(std::size_t i, Foot f) const { return tight_.at(i)[static_cast<std::size_t>(f)]; }
 
 const std::vector<Eigen::Vector2d>& FullBodyGraph::sole_polygon(std::size_t i, Foot f) const {
   return soles_.at(i)[static_cast<std::size_t>(f)];
@@ -303,8 +371,9 @@ namespace {
 struct Phase {
   std::size_t stance = 0;
   bool contact[2] = {true, true};  // feet in contact (held at stance's footholds)
-  int near = -1;                   // a foot leaving or reaching its foothold: checked exact, raised (-1: none)
-  std::size_t near_stance = 0;     // ... its foothold's stance
+  /// Feet checked alone in exact mode, raised by sole_clearance, instead of with the body: a swinging foot
+  /// leaving or reaching its foothold, a contact foot on a tight foothold (FullBodyGraph::tight_foothold()).
+  bool raised[2] = {false, false};
 };
 
 }  // namespace
@@ -355,11 +424,11 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
     if (why != nullptr) *why = "unstable: the COM is " + num(margin) + " m inside the support polygon";
     return false;
   }
-  // Collision: fast mode, contact feet and a foot near its foothold exempt from the world.
+  // Collision: fast mode, contact feet and feet checked raised exempt from the world.
   exempt.clear();
   int swing = -1;
   for (const int f : {0, 1}) {
-    if (ph.contact[f] || ph.near == f)
+    if (ph.contact[f] || ph.raised[f])
       exempt.push_back(g.foot_link(static_cast<Foot>(f)));
     else
       swing = f;
@@ -391,19 +460,19 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
       return false;
     }
   }
-  if (ph.near >= 0) {  // exact, raised by the sole clearance, that foot alone
-    Configuration raised = q;
-    raised.base.translation().z() += P.sole_clearance;
+  if (ph.raised[0] || ph.raised[1]) {  // exact, raised by the sole clearance, those feet alone
+    Configuration lifted = q;
+    lifted.base.translation().z() += P.sole_clearance;
     exempt.clear();
-    const std::size_t link = g.foot_link(static_cast<Foot>(ph.near));
     for (std::size_t l = 0; l < links; ++l)
-      if (l != link) exempt.push_back(l);
+      if (!(ph.raised[0] && l == g.foot_link(Foot::Left)) && !(ph.raised[1] && l == g.foot_link(Foot::Right)))
+        exempt.push_back(l);
     robot::CollisionQuery feet;
     feet.mode = robot::CollisionMode::Exact;
     feet.self = false;
     feet.world_exempt_links = exempt;
-    if (robot.in_collision(raised, rc, feet)) {
-      if (why != nullptr) *why = "the foot leaving or reaching its foothold hits the world";
+    if (robot.in_collision(lifted, rc, feet)) {
+      if (why != nullptr) *why = "a foot at or near its foothold hits the world (exact, raised by the sole clearance)";
       return false;
     }
     robot.forward_kinematics(q, rc);  // the raised query wrote its poses into rc: put q's back
@@ -481,10 +550,12 @@ StateFeatures features_from(const FullBodyGraph& g, const Configuration& q, cons
   return f;
 }
 
-/// Whether a foot's sole frame is near (leaving or reaching) a foothold: within 0.15 m in x-y, 0..0.12 m above.
-bool near_foothold(const Eigen::Isometry3d& sole, const footstep::FootPose& hold) {
-  const double dz = sole.translation().z() - hold.z;
-  return (sole.translation().head<2>() - hold.planar()).norm() <= 0.15 && dz >= -0.01 && dz <= 0.12;
+/// Whether a foot's sole frame is near (leaving or reaching) a foothold: its x-y inside the foothold's sole
+/// polygon `sole` (world x-y), at most 0.01 m below and 0.12 m above it (the validator's rule, validator.h).
+bool near_foothold(const Eigen::Isometry3d& frame, const footstep::FootPose& hold,
+                   const std::vector<Eigen::Vector2d>& sole) {
+  const double dz = frame.translation().z() - hold.z;
+  return dz >= -0.01 && dz <= 0.12 && robot::signed_distance_to_polygon(sole, frame.translation().head<2>()) >= 0.0;
 }
 
 }  // namespace
@@ -498,10 +569,12 @@ bool FullBodyGraph::check_end(const Configuration& q, std::size_t stance, bool s
     const Foot f = tunnel_.moving[stance];
     ph.contact[static_cast<int>(f)] = false;
     const Eigen::Isometry3d sole = robot_.end_effector_pose(q, foot_ee_[static_cast<std::size_t>(f)], rc);
-    if (near_foothold(sole, tunnel_.stances[stance].foot(f)) ||
-        near_foothold(sole, tunnel_.stances[stance + 1].foot(f)))
-      ph.near = static_cast<int>(f);
+    ph.raised[static_cast<int>(f)] =
+        near_foothold(sole, tunnel_.stances[stance].foot(f), sole_polygon(stance, f)) ||
+        near_foothold(sole, tunnel_.stances[stance + 1].foot(f), sole_polygon(stance + 1, f));
   }
+  for (const int f : {0, 1})
+    if (ph.contact[f] && tight_foothold(stance, static_cast<Foot>(f))) ph.raised[f] = true;
   if (!detail_fb::check_configuration(*this, q, ph, rc, exempt, why)) return false;
   return in_tunnel(*this, q, rc.link_poses(), stance, swinging, why);
 }
@@ -570,8 +643,8 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   double prim_cost = params_.primitive_cost;
   auto sole_of = [&](int f) { return robot_.end_effector_pose(c.poses, foot_ee_[static_cast<std::size_t>(f)]); };
   auto ik = [&](int f, const Eigen::Isometry3d& target) {
-    robot::IkOptions o = params_.ik;
-    const robot::IkResult r = robot::solve_limb_ik(robot_, leg_[static_cast<std::size_t>(f)], target, q, rc, o);
+    const robot::IkResult r =
+        robot::solve_limb_ik(robot_, leg_[static_cast<std::size_t>(f)], target, q, rc, params_.ik);
     if (!r.success && why != nullptr)
       *why = "IK " + std::to_string(f) + ": " + num(r.position_error) + " m, " + num(r.orientation_error) +
              " rad after " + std::to_string(r.iterations) + " iterations; ";
@@ -659,15 +732,17 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   ph.stance = stance;  // footholds of the contacts held through the edge (make: the stance foot only)
   if (swinging || end_swinging) ph.contact[mv] = false;
   if (pr.kind == PrimitiveKind::Break || pr.kind == PrimitiveKind::Make) {
-    ph.near = mv;
+    ph.raised[mv] = true;
   } else if (swinging) {
     const Eigen::Isometry3d a = sole_of(mv);
     const Eigen::Isometry3d b = robot_.end_effector_pose(qe, foot_ee_[static_cast<std::size_t>(mv)], rc);
     for (const Eigen::Isometry3d* t : {&a, &b})
-      if (near_foothold(*t, tunnel_.stances[stance].foot(mover)) ||
-          near_foothold(*t, tunnel_.stances[stance + 1].foot(mover)))
-        ph.near = mv;
+      if (near_foothold(*t, tunnel_.stances[stance].foot(mover), sole_polygon(stance, mover)) ||
+          near_foothold(*t, tunnel_.stances[stance + 1].foot(mover), sole_polygon(stance + 1, mover)))
+        ph.raised[mv] = true;
   }
+  for (const int f : {0, 1})
+    if (ph.contact[f] && tight_foothold(stance, static_cast<Foot>(f))) ph.raised[f] = true;
   const std::size_t n = substeps(c.q, qe, params_.interpolation);
   for (std::size_t i = 1; i <= n; ++i) {
     const Configuration qi = i == n ? qe : interpolate(c.q, qe, static_cast<double>(i) / static_cast<double>(n));
@@ -675,7 +750,7 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
     if (i == n && pr.kind == PrimitiveKind::Make) {  // placed: both feet at the new stance
       phi.stance = end_stance;
       phi.contact[0] = phi.contact[1] = true;
-      phi.near = -1;
+      for (const int f : {0, 1}) phi.raised[f] = tight_foothold(end_stance, static_cast<Foot>(f));
     }
     std::string w;
     if (!detail_fb::check_configuration(*this, qi, phi, rc, c.exempt, why != nullptr ? &w : nullptr))

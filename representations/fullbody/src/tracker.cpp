@@ -10,8 +10,6 @@
 #include <string>
 #include <utility>
 
-#include <fcl/narrowphase/collision_object.h>
-
 #include "mrmha/engine/planner.h"
 #include "mrmha/engine/problem.h"
 #include "mrmha/engine/search_observer.h"
@@ -52,34 +50,6 @@ namespace {
 std::string txt(double v) { return world::fixed_text(v, 3); }
 double seconds_from(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-/// Why the foothold of `foot` at `pose` cannot hold a contact, or empty: the sole supported by a surface within
-/// kGoalHeightTolerance, and the foot link's exact geometry, raised by `clearance`, free of the world.
-std::string foothold_problem(const world::World& world, const robot::Robot& robot, Foot foot,
-                             const footstep::FootPose& pose, double clearance, world::WorldQueryContext& wctx) {
-  const robot::RobotDescription& d = robot.description();
-  const robot::EndEffector& ee = d.end_effector(foot == Foot::Left ? robot::Limb::LeftLeg : robot::Limb::RightLeg);
-  const std::vector<Eigen::Vector2d> sole = footstep::sole_in_world(pose, ee.contact_polygon);
-  if (!world.surfaces().support(sole, pose.z - footstep::kGoalHeightTolerance, pose.z + footstep::kGoalHeightTolerance))
-    return "no surface supports the whole sole";
-  Eigen::Isometry3d link = pose.transform() * ee.frame.inverse();
-  link.translation().z() += clearance;
-  const robot::RobotCollisionModel& cm = robot.collision_model();
-  const auto [first, last] = cm.exact_range(ee.link);
-  for (std::size_t i = first; i < last; ++i) {
-    const robot::ExactShape& s = cm.exact_shapes()[i];
-    const Eigen::Isometry3d tf = link * s.origin;
-    fcl::CollisionObjectd obj(s.geometry, tf.linear(), tf.translation());
-    obj.computeAABB();
-    if (world.collision().collides(obj, wctx)) {
-      const std::vector<std::size_t> hit = world.collision().colliding_solids(obj, wctx);
-      std::string what = hit.empty() ? std::string("the world")
-                                     : world::describe(world.scene(), world.collision().solids()[hit.front()]);
-      return "the foot hits " + what + " (exact geometry, " + txt(clearance) + " m above its sole)";
-    }
-  }
-  return {};
 }
 
 void validate_request(const TrackRequest& r) {

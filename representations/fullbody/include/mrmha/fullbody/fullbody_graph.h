@@ -29,8 +29,10 @@
 // Every edge is checked at every interpolated configuration
 // (trajectory.h's Interpolation), the end state included: joint limits;
 // fast-mode world and self collision (feet in contact are exempt from the
-// world: their footholds are checked once, in exact mode, by the tracker;
-// a foot leaving or reaching its foothold is checked in exact mode raised by
+// world: their footholds are checked once, in exact mode, by the tracker,
+// and on a tight foothold at every configuration; a foot leaving or
+// reaching its foothold - its sole frame over the foothold's sole polygon,
+// at most 0.12 m above it - is checked alone in exact mode raised by
 // sole_clearance); quasi-static stability (COM over the support polygon of
 // the contacts' footholds by stability_margin + slide_tolerance, so by
 // stability_margin over the soles where they are); contact feet within
@@ -148,6 +150,13 @@ struct FullBodyState {
 enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make };
 [[nodiscard]] const char* to_string(PrimitiveKind k) noexcept;
 
+/// Why foot `foot` cannot stand at `pose`, or empty when it can: no support surface holds its whole sole
+/// (within footstep::kGoalHeightTolerance of its z), or its exact geometry, raised by `clearance`, hits the
+/// world ("the foot hits staircase 'flight' step 3 (exact geometry, 0.002 m above its sole)").
+[[nodiscard]] std::string foothold_problem(const world::World& world, const robot::Robot& robot, footstep::Foot foot,
+                                           const footstep::FootPose& pose, double clearance,
+                                           world::WorldQueryContext& wctx);
+
 /// q with the robot description's tracking_joints set (the tracking phase's
 /// start posture, e.g. Atlas's forearms raised clear of the thighs).
 [[nodiscard]] robot::Configuration with_tracking_posture(const robot::Robot& robot, robot::Configuration q);
@@ -202,6 +211,10 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   [[nodiscard]] const std::vector<Eigen::Vector2d>& stance_polygon(std::size_t i) const { return polygons_.at(i); }
   /// The sole polygon of foot f at stance i (world x-y).
   [[nodiscard]] const std::vector<Eigen::Vector2d>& sole_polygon(std::size_t i, footstep::Foot f) const;
+  /// Whether foot f's foothold at stance i is tight: moved by slide_tolerance + 2 mm or turned by slide_angle,
+  /// the foot (exact, raised by sole_clearance) hits the world (a riser behind it, a post beside it). A
+  /// contact foot on a tight foothold is checked alone in exact mode, raised, at every configuration.
+  [[nodiscard]] bool tight_foothold(std::size_t i, footstep::Foot f) const;
   /// Robot links of the feet (left, right) and their end effectors.
   [[nodiscard]] std::size_t foot_link(footstep::Foot f) const noexcept { return foot_link_[static_cast<int>(f)]; }
   [[nodiscard]] std::size_t foot_effector(footstep::Foot f) const noexcept { return foot_ee_[static_cast<int>(f)]; }
@@ -228,7 +241,8 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   std::array<std::size_t, 2> foot_link_{};
   std::array<std::size_t, 2> foot_ee_{};
   std::array<robot::Limb, 2> leg_{robot::Limb::LeftLeg, robot::Limb::RightLeg};
-  std::vector<bool> continuous_;  // per joint: no limits (wrapped to [-pi, pi])
+  std::vector<bool> continuous_;            // per joint: no limits (wrapped to [-pi, pi])
+  std::vector<std::array<bool, 2>> tight_;  // per stance, per foot (tight_foothold())
 };
 
 }  // namespace mrmha::fullbody
