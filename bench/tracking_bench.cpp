@@ -3,7 +3,7 @@
 //   Flight:  scenes/stairs.yaml, goal 'upstairs' from (1.5, 2.5): its 10-step flight;
 //   StairsB: scenes/industrial.yaml, goal2 from (10, 4) (the main job's goal2 plan): stairs_b, 17 steps.
 // Each iteration is one whole tracking search (footholds, start lift, fields, search), at most
-// max_expansions (20 000) expansions and no time limit. Counters: expansions, tracked (1 or 0),
+// max_expansions (60 000) expansions and no time limit. Counters: expansions, tracked (1 or 0),
 // stance (the furthest stance reached), cost. The plans are made once (multirep planner, threads 1).
 // Run from the repository root of a Release build:
 //   build/release/bench/bench_tracking --benchmark_repetitions=3
@@ -66,7 +66,7 @@ const Case& plan_case(const std::string& scene_file, const std::string& goal, do
 void track(benchmark::State& state, const Case& c) {
   fullbody::TrackRequest q;
   q.search.parallel.threads = static_cast<unsigned>(state.range(0));
-  q.max_expansions = 20000;
+  q.max_expansions = 60000;
   q.time_limit = std::numeric_limits<double>::infinity();
   fullbody::TrackResult r;
   for (auto _ : state) {

@@ -8,6 +8,12 @@
 #    leaning 0.2 rad). goal1 is on it.
 #  - platform_b (top 2.88 m, north-west) is reached only by stairs_b
 #    (15 treads, rise 0.18, run 0.27). goal2 is on it.
+#  - Both staircases are 1.2 m wide (1.1 m between the handrails): Atlas
+#    is 0.77 m across its shoulders and sways 0.13 m towards each foot to
+#    stand on it at its 0.34 m stance; between the handrails of a 1.0 m
+#    flight its forearm hits the rail whenever the feet are wider than
+#    0.18 m (measured with footstep::lift_single_support), and at 0.18 m its
+#    thighs touch.
 #  - The pump room (south-west, walls 2.5 m high) is entered only through
 #    crawl_duct, a low passage with a 0.80 m ceiling: only crawling passes.
 #  - Clutter: crates (one stacked), a pallet, a cabinet, drums, pumps, a pipe
@@ -36,14 +42,14 @@ staircases:
     steps: 14
     rise: 0.16
     run: 0.28
-    width: 1.0
+    width: 1.2
     pose: {x: 13, y: 4.58, yaw: 1.5707963267948966}
     handrails: both
   - name: stairs_b                     # climbs -x onto platform_b's east edge
     steps: 15
     rise: 0.18
     run: 0.27
-    width: 1.0
+    width: 1.2
     pose: {x: 10.55, y: 10, yaw: 3.141592653589793}
     handrails: both
 

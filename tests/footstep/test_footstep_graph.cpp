@@ -102,6 +102,44 @@ TEST(FootstepGraph, StartsAreClassified) {
   EXPECT_EQ(off.status, StartStatus::Unsupported) << off.message;
 }
 
+TEST(FootstepGraph, StrideWithTheRiseAndSolesAcrossATreadAreRefused) {
+  // scenes/stairs.yaml: the first riser at x = 4 (tread 1 x 4.0 .. 4.28, 0.15 high, climbing +x).
+  World w = make("stairs.yaml");
+  FootstepGraph& g = w.planner->graph();
+  auto wctx = g.world().collision().make_context();
+  const auto at = [](double x, double y, double z, double yaw) {
+    FootPose p;
+    p.x = x;
+    p.y = y;
+    p.z = z;
+    p.yaw = yaw;
+    return p;
+  };
+  const double h = 0.5 * g.volumes().nominal_width;
+  const FootPose onto = at(4.14, 2.5 + h, 0.15, 0.0);
+  // The right foot stands 0.40 behind: |dx| 0.40 < max_length 0.41, the stride sqrt(0.40^2 + 0.15^2) 0.427 is not.
+  EXPECT_EQ(g.check_step(at(3.74, 2.5 - h, 0.0, 0.0), Foot::Left, at(3.74, 2.5 + h, 0.0, 0.0), onto, *wctx),
+            StepCheck::TooLong);
+  EXPECT_EQ(g.check_step(at(3.80, 2.5 - h, 0.0, 0.0), Foot::Left, at(3.80, 2.5 + h, 0.0, 0.0), onto, *wctx),
+            StepCheck::Ok);
+  // On flat ground 0.40 ahead is still a step.
+  EXPECT_EQ(g.check_step(at(1.0, 2.5 - h, 0.0, 0.0), Foot::Left, at(1.0, 2.5 + h, 0.0, 0.0),
+                         at(1.40, 2.5 + h, 0.0, 0.0), *wctx),
+            StepCheck::Ok);
+  // Headings on tread 1 (the flight climbs +x): up or down it within max_rotation 0.45, not across.
+  const auto tread1 = g.surfaces().support_at(Eigen::Vector2d(4.14, 2.5), 0.1, 0.2);
+  ASSERT_TRUE(tread1.has_value());
+  for (const double yaw : {0.0, 0.4, -0.4, 3.14159, 3.14159 - 0.4, -3.14159 + 0.4})
+    EXPECT_FALSE(g.askew_on_tread(at(4.14, 2.5, 0.15, yaw), tread1->surface)) << yaw;
+  for (const double yaw : {0.5, -0.5, 1.2, -1.2, 1.5708, 3.14159 - 0.5})
+    EXPECT_TRUE(g.askew_on_tread(at(4.14, 2.5, 0.15, yaw), tread1->surface)) << yaw;
+  // The ground is no tread.
+  const auto ground = g.surfaces().support_at(Eigen::Vector2d(1.0, 2.5), -0.05, 0.05);
+  ASSERT_TRUE(ground.has_value());
+  EXPECT_FALSE(g.askew_on_tread(at(1.0, 2.5, 0.0, 1.2), ground->surface));
+  EXPECT_STREQ(to_string(StepCheck::Askew), "sole on a stair tread turned away from the flight");
+}
+
 /// States reached by seeded random walks from valid starts in the start region.
 std::vector<StateId> sample_states(FootstepGraph& g, const world::Scene& scene, std::size_t starts, std::size_t walk,
                                    std::uint64_t seed) {

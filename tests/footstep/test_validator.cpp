@@ -177,6 +177,38 @@ TEST(Validator, CatchesAStepThatIsTooLong) {
   EXPECT_TRUE(has_violation(rb, 1, {"step 1 (right foot): |dx| 0.45 > max_length 0.41"})) << all_of(rb);
 }
 
+TEST(Validator, CatchesAStrideThatIsTooLongWithTheRise) {
+  // Onto tread 1 (0.15 up) 0.40 ahead: |dx| passes max_length 0.41, the stride sqrt(0.4^2 + 0.15^2) = 0.427
+  // does not (the trailing leg would reach back and down 0.43 m). 0.34 ahead (stride 0.372) passes.
+  const std::size_t tread1 = surface_named("staircase 'flight' step 1");
+  const double h = 0.5 * width();
+  std::vector<FootstepState> far{standing(3.74, 2.5)};
+  far.push_back(step(far.back(), Foot::Left, pose(4.14, 2.5 + h, 0.15), tread1));
+  const ValidationReport r = validator().validate(far);
+  EXPECT_TRUE(has_violation(r, 1, {"step 1 (left foot): stride sqrt(dx^2 + dz^2) 0.427", "> max_length 0.41"}))
+      << all_of(r);
+  expect_only_at(r, 1);
+  std::vector<FootstepState> near{standing(3.8, 2.5)};
+  near.push_back(step(near.back(), Foot::Left, pose(4.14, 2.5 + h, 0.15), tread1));
+  EXPECT_TRUE(validator().validate(near).ok) << all_of(validator().validate(near));
+}
+
+TEST(Validator, CatchesASoleTurnedAcrossATread) {
+  // The left foot onto tread 1 turned 1.2 rad from the flight (+x): it fits the 0.28 m tread turned, but
+  // faces neither up nor down the stairs. Turned by pi (facing down the flight) it is not askew.
+  const std::size_t tread1 = surface_named("staircase 'flight' step 1");
+  const double h = 0.5 * width();
+  FootstepState start = standing(3.8, 2.5);
+  start.left = pose(3.8, 2.5 + h, 0.0, 0.3);
+  std::vector<FootstepState> plan{start};
+  plan.push_back(step(plan.back(), Foot::Left, pose(4.14, 2.5 + h, 0.15, 1.2), tread1));
+  const ValidationReport r = validator().validate(plan);
+  EXPECT_TRUE(has_violation(
+      r, 1,
+      {"on staircase 'flight' step 1 the sole is turned 1.2 rad", "from the flight's direction > max_rotation 0.45"}))
+      << all_of(r);
+}
+
 TEST(Validator, CatchesWidthRotationAndHeightLimits) {
   const double h = 0.5 * width();
   // Too wide (right foot, to its right), too much turn (left), a step up two treads.

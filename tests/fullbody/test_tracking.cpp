@@ -59,17 +59,20 @@ TEST(Tracking, FlightSegmentIsTheStairs) {
 }
 
 // A foothold is tight when the foot, moved by the slide tolerances, would touch the world: on the flight
-// (treads 0.28 m deep from x = 4.0, soles 0.263 m long) the right sole at x 4.425 on tread 2 ends 3.5 mm
-// before the riser of tread 3; the left at 4.135 on tread 1 keeps 13 mm; the ground has nothing near.
+// (treads 0.28 m deep from x = 4.0, soles 0.265 m long) the right sole at x 3.865 on the ground ends 2.5 mm
+// before the first riser and the left at 4.145 on tread 1 2.5 mm before the second; the left foot at 3.5
+// on the ground and the right on the landing (x 6.805, 0.5 m beyond the last riser) have nothing near.
 TEST(Tracking, TightFootholdsAreTheOnesByARiser) {
   const FullBodyGraph g(stairs_world(), test::atlas(), flight().tunnel);
   const Tunnel& t = flight().tunnel;
-  ASSERT_NEAR(t.stances[2].right.x, 4.425, 1e-9);
-  ASSERT_NEAR(t.stances[1].left.x, 4.135, 1e-9);
+  ASSERT_NEAR(t.stances[0].left.x, 3.5, 1e-9);
+  ASSERT_NEAR(t.stances[0].right.x, 3.865, 1e-9);
+  ASSERT_NEAR(t.stances[1].left.x, 4.145, 1e-9);
+  ASSERT_NEAR(t.stances[10].right.x, 6.805, 1e-9);
   EXPECT_FALSE(g.tight_foothold(0, footstep::Foot::Left));
-  EXPECT_FALSE(g.tight_foothold(0, footstep::Foot::Right));
-  EXPECT_FALSE(g.tight_foothold(1, footstep::Foot::Left));
-  EXPECT_TRUE(g.tight_foothold(2, footstep::Foot::Right));
+  EXPECT_TRUE(g.tight_foothold(0, footstep::Foot::Right));
+  EXPECT_TRUE(g.tight_foothold(1, footstep::Foot::Left));
+  EXPECT_FALSE(g.tight_foothold(10, footstep::Foot::Right));
 }
 
 TEST(Tracking, FirstThreeStepsTrackedAndValid) {

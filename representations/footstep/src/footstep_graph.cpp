@@ -27,6 +27,7 @@ const char* to_string(StepCheck c) noexcept {
     case StepCheck::LegCollision: return "leg in collision";
     case StepCheck::BodyCollision: return "body in collision";
     case StepCheck::SwingCollision: return "swing foot in collision";
+    case StepCheck::Askew: return "sole on a stair tread turned away from the flight";
   }
   return "?";
 }
@@ -218,6 +219,14 @@ std::string FootstepGraph::describe(StateId s) const {
   return o.str();
 }
 
+bool FootstepGraph::askew_on_tread(const FootPose& pose, std::size_t surface) const {
+  const world::SupportSurface& sf = surfaces().surfaces().at(surface);
+  if (sf.element.kind != world::ElementKind::Staircase) return false;
+  // Up or down the flight: the sole's heading within max_rotation of the climbing direction, either way.
+  const double off = std::abs(wrap_angle(pose.yaw - world_.scene().staircases.at(sf.element.index).pose.yaw));
+  return std::min(off, std::numbers::pi - off) > steps_.limits.max_rotation + 1e-9;
+}
+
 std::optional<world::SupportHit> FootstepGraph::support_of(const FootPose& at, double z_min, double z_max) const {
   const std::vector<Eigen::Vector2d> poly = sole_in_world(at, volumes_.sole);
   return surfaces().support(poly, z_min, z_max);
@@ -277,7 +286,7 @@ namespace {
 constexpr double kEps = 1e-9;
 
 /// The planar constraints of Q on a foot at `to` relative to the other foot at `stance`, for the foot on `side`
-/// (+1 left, -1 right) in the stance foot's frame: length, width, rotation, toe-in.
+/// (+1 left, -1 right) in the stance foot's frame: length (with the height change), width, rotation, toe-in.
 StepCheck planar_limits(const StepLimits& lim, const FootPose& stance, const FootPose& to, double side) {
   const double c = std::cos(stance.yaw);
   const double s = std::sin(stance.yaw);
@@ -285,7 +294,9 @@ StepCheck planar_limits(const StepLimits& lim, const FootPose& stance, const Foo
   const double dx = c * d.x() + s * d.y();
   const double dy = side * (-s * d.x() + c * d.y());
   const double dth = side * wrap_angle(to.yaw - stance.yaw);
-  if (std::abs(dx) > lim.max_length + kEps) return StepCheck::TooLong;
+  // Length in the sagittal plane, rise included: a step onto a higher (lower) surface is a stride of
+  // the legs too (the trailing leg reaches back and down from the stance foot before its swing).
+  if (std::hypot(dx, to.z - stance.z) > lim.max_length + kEps) return StepCheck::TooLong;
   if (dy < lim.min_width - kEps) return StepCheck::TooNarrow;
   if (dy > lim.max_width + kEps) return StepCheck::TooWide;
   if (std::abs(dth) > lim.max_rotation + kEps) return StepCheck::TooMuchRotation;
@@ -304,6 +315,7 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
   if (stance.z - to.z > lim.max_step_down + kEps) return StepCheck::TooLow;
   const auto hit = support_of(to, to.z - 1e-6, to.z + 1e-6);
   if (!hit || std::abs(hit->height - to.z) > 1e-6) return StepCheck::Unsupported;
+  if (askew_on_tread(to, hit->surface)) return StepCheck::Askew;
   if (polygon_distance(sole_in_world(to, volumes_.sole), sole_in_world(stance, volumes_.sole)) < lim.foot_gap - kEps)
     return StepCheck::FeetOverlap;
   StepCheck why = StepCheck::Ok;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -144,8 +145,13 @@ void PlanValidator::check_relative(const FootPose& stance, Foot moving, const Fo
   const double dy = side * (-s * d.x() + c * d.y());
   const double dth = wrap_angle(to.yaw - stance.yaw);
   const std::string w = where(step, moving);
+  const double dz = to.z - stance.z;
   if (std::abs(dx) > lim.max_length + eps)
     add(rep, step, w + ": |dx| " + trimmed(std::abs(dx)) + " > max_length " + trimmed(lim.max_length));
+  else if (std::sqrt(dx * dx + dz * dz) > lim.max_length + eps)
+    add(rep, step,
+        w + ": stride sqrt(dx^2 + dz^2) " + trimmed(std::sqrt(dx * dx + dz * dz)) + " > max_length " +
+            trimmed(lim.max_length));
   if (dy < lim.min_width - eps) add(rep, step, w + ": dy " + trimmed(dy) + " < min_width " + trimmed(lim.min_width));
   if (dy > lim.max_width + eps) add(rep, step, w + ": dy " + trimmed(dy) + " > max_width " + trimmed(lim.max_width));
   if (std::abs(dth) > lim.max_rotation + eps)
@@ -159,6 +165,21 @@ void PlanValidator::check_relative(const FootPose& stance, Foot moving, const Fo
     add(rep, step, w + ": step up " + trimmed(up) + " > max_step_up " + trimmed(lim.max_step_up));
   if (-up > lim.max_step_down + eps)
     add(rep, step, w + ": step down " + trimmed(-up) + " > max_step_down " + trimmed(lim.max_step_down));
+  // On a stair tread the sole faces up or down the flight, within max_rotation.
+  const double ht = options_.height_tolerance;
+  const std::vector<Eigen::Vector2d> sole = sole_in_world(to, moving == Foot::Left ? sole_left_ : sole_right_);
+  if (const auto hit = surfaces().support(sole, to.z - ht, to.z + ht)) {
+    const world::SupportSurface& sf = surfaces().surfaces()[hit->surface];
+    if (sf.element.kind == world::ElementKind::Staircase) {
+      const double flight = world_.get().scene().staircases.at(sf.element.index).pose.yaw;
+      const double off = std::abs(wrap_angle(to.yaw - flight));
+      const double askew = std::min(off, std::numbers::pi - off);
+      if (askew > lim.max_rotation + eps)
+        add(rep, step,
+            w + ": on " + sf.name + " the sole is turned " + trimmed(askew) +
+                " rad from the flight's direction > max_rotation " + trimmed(lim.max_rotation));
+    }
+  }
 }
 
 void PlanValidator::check_gap(const FootstepState& st, Foot moving, std::size_t step, ValidationReport& rep) const {

@@ -213,9 +213,10 @@ double FullBodyHeuristic::value(std::size_t stance, bool swinging, const StateFe
   // The current phase's remaining term (the curve heuristic's): swinging, along the guiding curve; in double
   // support, the COM's way into the single-support region (at the end: into the last stance's polygon).
   auto current = [&]() {
-    if (swinging)
-      return P.term_weight * along_curve(fields_.curve(stance), fields_.curve_tail(stance),
-                                         f.soles[static_cast<std::size_t>(t.moving[stance])].head<3>());
+    if (swinging)  // along the curve, the COM kept over the stance sole's centre (room for the swing leg)
+      return P.term_weight * (along_curve(fields_.curve(stance), fields_.curve_tail(stance),
+                                          f.soles[static_cast<std::size_t>(t.moving[stance])].head<3>()) +
+                              (f.com.head<2>() - fields_.target_com(stance).head<2>()).norm());
     if (stance < n)
       return P.term_weight *
              outside(graph_.sole_polygon(stance, t.stance_foot(stance)), f.com.head<2>(), G.stability_margin + 0.005);
@@ -237,7 +238,12 @@ double FullBodyHeuristic::value(std::size_t stance, bool swinging, const StateFe
         d += (f.soles[static_cast<std::size_t>(ft)].head<3>() - next.foot(ft).position()).norm();
       return ev + P.term_weight * d + fields_.after(std::min(2 * stance + 2, 2 * n));
     }
-    case FullBodyHeuristicKind::ComDijkstra: return ev + P.term_weight * fields_.com_distance(f.com);
+    case FullBodyHeuristicKind::ComDijkstra:
+      // Swinging, the COM stays over the stance foot: the field's distance from there, plus the way to it.
+      if (swinging && stance < n)
+        return ev + P.term_weight * (fields_.com_distance(fields_.target_com(stance)) +
+                                     (f.com - fields_.target_com(stance)).norm());
+      return ev + P.term_weight * fields_.com_distance(f.com);
   }
   return kInf;
 }

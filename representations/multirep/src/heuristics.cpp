@@ -168,7 +168,10 @@ double JointHeuristic::evaluate(const JointState& s) const {
       const double h = walk_->evaluate(s.bipedal);
       if (!std::isfinite(h)) return h;
       const heuristics::WalkField& w = *goal_.bipedal.walk;
-      const Eigen::Vector3d mid = 0.5 * (s.bipedal.left.position() + s.bipedal.right.position());
+      // The midpoint at the higher foot's height: between a floor and a tread the mean height lies inside the
+      // step, where the field has no value, and the way up the flight would look like no way at all.
+      Eigen::Vector3d mid = 0.5 * (s.bipedal.left.position() + s.bipedal.right.position());
+      mid.z() = std::max(s.bipedal.left.z, s.bipedal.right.z);
       const double here = w.at(mid);
       double best = here;
       double best_dir = 0.0;

@@ -72,6 +72,7 @@ enum class StepCheck {
   LegCollision,     // a leg column hits the world
   BodyCollision,    // the body box hits the world
   SwingCollision,   // the swing volume hits the world
+  Askew,  // a sole on a stair tread turned more than max_rotation from the flight's direction (or its reverse)
 };
 [[nodiscard]] const char* to_string(StepCheck c) noexcept;
 
@@ -143,6 +144,9 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   [[nodiscard]] const world::World& world() const noexcept { return world_; }
   [[nodiscard]] const world::Scene& scene() const noexcept { return world_.scene(); }
   [[nodiscard]] const world::SupportSurfaces& surfaces() const noexcept { return world_.surfaces(); }
+  /// Whether a sole at `pose` on support surface `surface` (into surfaces()) stands on a stair tread turned more
+  /// than max_rotation from the flight's climbing direction and from its reverse (StepCheck::Askew).
+  [[nodiscard]] bool askew_on_tread(const FootPose& pose, std::size_t surface) const;
   [[nodiscard]] const robot::Robot& robot() const noexcept { return robot_; }
   [[nodiscard]] const FootstepSet& footsteps() const noexcept { return steps_; }
   [[nodiscard]] const FootstepParams& params() const noexcept { return params_; }

@@ -44,7 +44,7 @@ struct StepPrimitive {
 };
 
 struct StepLimits {
-  double max_length = 0.40;
+  double max_length = 0.40;  // sqrt(dx^2 + dz^2) (forward and up, in the stance foot's frame) at most this
   double min_width = 0.14;
   double max_width = 0.40;
   double max_rotation = 0.45;

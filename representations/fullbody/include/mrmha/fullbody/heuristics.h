@@ -26,7 +26,9 @@
 // heuristic 6 itself, "remaining steps on the lower-dimensional path"):
 //  1. com_dijkstra: a 3-D grid Dijkstra (6-connected voxels of the tunnel's
 //     region, occupied voxels of the world removed) from the COM over the
-//     last stance to the voxel of s's COM, x term_weight;
+//     last stance to the voxel of s's COM, x term_weight; swinging, the COM
+//     stays over the stance foot, so the field is read at the step's target
+//     COM (3.) and |COM - target COM| is added;
 //  2. heading: |base yaw - mean foot yaw| x heading_weight, plus the
 //     step-local term of 5 (alone it would give no direction);
 //  3. com_euclid: |COM - target COM| x term_weight, the target COM over the
@@ -38,7 +40,10 @@
 //  5. curve: swinging, the distance from the swinging sole to a guiding
 //     curve (a parabola from the old foothold to the new one, its apex
 //     curve_apex above the higher) plus the curve length left from the
-//     nearest point; in double support, the COM's x-y distance to the stance
+//     nearest point, plus the COM's x-y distance to the target COM (the
+//     stance sole's centre: the room the swing leg needs; without it the
+//     queues pushed the COM to the front edge of the support and the swing
+//     leg could not come forward on stairs_b's 0.18 m risers); in double support, the COM's x-y distance to the stance
 //     sole it must move over (the single-support region) - both x term_weight;
 //  6. steps: event_weight x E(s) only.
 // Threads: evaluate() is const and thread-safe (tables built in the
