@@ -8,12 +8,14 @@
 #    leaning 0.2 rad). goal1 is on it.
 #  - platform_b (top 2.88 m, north-west) is reached only by stairs_b
 #    (15 treads, rise 0.18, run 0.27). goal2 is on it.
-#  - Both staircases are 1.2 m wide (1.1 m between the handrails): Atlas
+#  - Both staircases are 1.4 m wide (1.3 m between the handrails): Atlas
 #    is 0.77 m across its shoulders and sways 0.13 m towards each foot to
 #    stand on it at its 0.34 m stance; between the handrails of a 1.0 m
 #    flight its forearm hits the rail whenever the feet are wider than
 #    0.18 m (measured with footstep::lift_single_support), and at 0.18 m its
-#    thighs touch.
+#    thighs touch. The footstep planner keeps the swaying body clear of the
+#    rails (docs/footsteps.md), which on a 1.2 m flight leaves the stance
+#    midpoint 3.5 cm of play and the search rarely finds the way on.
 #  - The pump room (south-west, walls 2.5 m high) is entered only through
 #    crawl_duct, a low passage with a 0.80 m ceiling: only crawling passes.
 #  - Clutter: crates (one stacked), a pallet, a cabinet, drums, pumps, a pipe
@@ -42,14 +44,14 @@ staircases:
     steps: 14
     rise: 0.16
     run: 0.28
-    width: 1.2
+    width: 1.4
     pose: {x: 13, y: 4.58, yaw: 1.5707963267948966}
     handrails: both
   - name: stairs_b                     # climbs -x onto platform_b's east edge
     steps: 15
     rise: 0.18
     run: 0.27
-    width: 1.2
+    width: 1.4
     pose: {x: 10.55, y: 10, yaw: 3.141592653589793}
     handrails: both
 
@@ -68,13 +70,13 @@ handrails:
   - {name: rail_a_north, from: [12.025, 12.475, 2.4], to: [17.975, 12.475, 2.4]}
   - {name: rail_a_east, from: [17.975, 8.525, 2.4], to: [17.975, 12.4, 2.4]}
   - {name: rail_a_west, from: [12.025, 8.525, 2.4], to: [12.025, 12.4, 2.4]}
-  - {name: rail_a_south_1, from: [13.65, 8.525, 2.4], to: [16.0, 8.525, 2.4]}
+  - {name: rail_a_south_1, from: [13.75, 8.525, 2.4], to: [16.0, 8.525, 2.4]}
   - {name: rail_a_south_2, from: [17.0, 8.525, 2.4], to: [17.9, 8.525, 2.4]}
   # platform_b; a gap for stairs_b on the east edge
   - {name: rail_b_north, from: [1.525, 12.725, 2.88], to: [6.475, 12.725, 2.88]}
   - {name: rail_b_west, from: [1.525, 9.275, 2.88], to: [1.525, 12.65, 2.88]}
   - {name: rail_b_south, from: [1.6, 9.275, 2.88], to: [6.475, 9.275, 2.88]}
-  - {name: rail_b_east, from: [6.475, 10.65, 2.88], to: [6.475, 12.65, 2.88]}
+  - {name: rail_b_east, from: [6.475, 10.75, 2.88], to: [6.475, 12.65, 2.88]}
 
 low_passages:
   - name: crawl_duct                   # through the pump room's north wall

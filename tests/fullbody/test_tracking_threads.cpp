@@ -1,9 +1,10 @@
-// The tracking search on two workers (also run under ThreadSanitizer): the
-// candidates of one expansion (IK, collision checks) are checked
-// concurrently, and the parallel engine expands from several queues at once.
-// The first two steps of the stairs.yaml flight are tracked and the
-// trajectory passes the independent validator.
+// The tracking search on two and four workers (also run under ThreadSanitizer):
+// the candidates of one expansion (IK, collision checks) are checked
+// concurrently. The first two steps of the stairs.yaml flight are tracked, every
+// expansion is counted by some worker, and the trajectory passes the independent
+// validator.
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -15,13 +16,15 @@
 namespace mrmha::fullbody {
 namespace {
 
-TEST(TrackingThreads, TwoStepsOnTwoWorkersAreValid) {
+class TrackingThreads : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(TrackingThreads, TwoStepsAreValid) {
   const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
   Tunnel t = s.tunnel;
   t.stances.resize(3);
   t.moving.resize(2);
   TrackRequest q;
-  q.search.parallel.threads = 2;
+  q.search.parallel.threads = GetParam();
   q.max_expansions = 5000;
   q.time_limit = std::numeric_limits<double>::infinity();
   const world::World& w = test::planner_of("stairs.yaml").world();
@@ -34,6 +37,11 @@ TEST(TrackingThreads, TwoStepsOnTwoWorkersAreValid) {
   const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
 }
+
+INSTANTIATE_TEST_SUITE_P(Workers, TrackingThreads, ::testing::Values(2U, 4U),
+                         [](const ::testing::TestParamInfo<unsigned>& i) {
+                           return std::to_string(i.param) + "_threads";
+                         });
 
 }  // namespace
 }  // namespace mrmha::fullbody

@@ -521,7 +521,7 @@ TEST(StairInflation, OneInTheMiddleAndAwayFromStairs) {
   EXPECT_EQ(f.factor(on_stairs_a(-0.14, 0.0, 0.0)), 1.0);  // approach strip, middle
   EXPECT_EQ(f.factor(Vector3d(2.0, 6.0, 0.0)), 1.0);       // the hall
   EXPECT_EQ(f.factor(industrial().goal1), 1.0);            // platform_a
-  EXPECT_EQ(f.factor(on_stairs_a(1.0, 0.7, 0.0)), 1.0);    // beside the flight (1.2 m wide)
+  EXPECT_EQ(f.factor(on_stairs_a(1.0, 0.8, 0.0)), 1.0);    // beside the flight (1.4 m wide)
   EXPECT_EQ(f.factor(on_stairs_a(-0.5, 0.4, 0.0)), 1.0);   // before the approach strip
   EXPECT_EQ(f.factor(on_stairs_a(1.4, 0.4, 3.5)), 1.0);    // above the flight's heights
   EXPECT_EQ(f.factor(Vector3d(std::nan(""), 4.0, 0.0)), 1.0);
@@ -529,29 +529,29 @@ TEST(StairInflation, OneInTheMiddleAndAwayFromStairs) {
 
 TEST(StairInflation, OnePlusGainAtTheSides) {
   const StairInflation f(industrial().scene);
-  // Both flights are 1.2 m wide: u = |b| / 0.6.
-  EXPECT_NEAR(f.factor(on_stairs_a(1.4, 0.6, 0.8)), 5.0, 1e-9);
-  EXPECT_NEAR(f.factor(on_stairs_a(1.4, -0.6, 0.8)), 5.0, 1e-9);
-  EXPECT_NEAR(f.factor(on_stairs_a(-0.1, 0.3, 0.0)), 2.0, 1e-9);             // approach strip, u = 0.5
-  EXPECT_NEAR(f.factor(on_stairs_a(14 * 0.28 + 0.2, 0.3, 2.4)), 2.0, 1e-9);  // beyond the last tread
+  // Both flights are 1.4 m wide: u = |b| / 0.7.
+  EXPECT_NEAR(f.factor(on_stairs_a(1.4, 0.7, 0.8)), 5.0, 1e-9);
+  EXPECT_NEAR(f.factor(on_stairs_a(1.4, -0.7, 0.8)), 5.0, 1e-9);
+  EXPECT_NEAR(f.factor(on_stairs_a(-0.1, 0.35, 0.0)), 2.0, 1e-9);             // approach strip, u = 0.5
+  EXPECT_NEAR(f.factor(on_stairs_a(14 * 0.28 + 0.2, 0.35, 2.4)), 2.0, 1e-9);  // beyond the last tread
   const StairInflation g(industrial().scene, 2.0);
-  EXPECT_NEAR(g.factor(on_stairs_a(1.4, 0.6, 0.8)), 3.0, 1e-9);
+  EXPECT_NEAR(g.factor(on_stairs_a(1.4, 0.7, 0.8)), 3.0, 1e-9);
   const StairInflation none(industrial().scene, 0.0);
-  EXPECT_EQ(none.factor(on_stairs_a(1.4, 0.6, 0.8)), 1.0);
+  EXPECT_EQ(none.factor(on_stairs_a(1.4, 0.7, 0.8)), 1.0);
   // stairs_b climbs -x from (10.55, 10): its left side is -y.
   EXPECT_EQ(f.factor(Vector3d(10.55 - 1.0, 10.0, 0.72)), 1.0);
-  EXPECT_NEAR(f.factor(Vector3d(10.55 - 1.0, 10.0 - 0.6, 0.72)), 5.0, 1e-9);
+  EXPECT_NEAR(f.factor(Vector3d(10.55 - 1.0, 10.0 - 0.7, 0.72)), 5.0, 1e-9);
 }
 
 TEST(StairInflation, MonotoneInTheLateralOffset) {
   const StairInflation f(industrial().scene);
   double previous = 1.0;
-  for (int k = 0; k <= 60; ++k) {
+  for (int k = 0; k <= 70; ++k) {
     const double b = 0.01 * k;
     const double left = f.factor(on_stairs_a(2.0, b, 1.12));
     const double right = f.factor(on_stairs_a(2.0, -b, 1.12));
     EXPECT_NEAR(left, right, 1e-12) << b;
-    EXPECT_NEAR(left, 1.0 + 4.0 * (b / 0.6) * (b / 0.6), 1e-9) << b;
+    EXPECT_NEAR(left, 1.0 + 4.0 * (b / 0.7) * (b / 0.7), 1e-9) << b;
     EXPECT_GE(left, previous) << b;
     if (k > 0) {
       EXPECT_GT(left, 1.0) << b;
