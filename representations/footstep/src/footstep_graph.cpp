@@ -278,7 +278,7 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
   const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
   const double half_sole = std::min(-v.sole_min.y(), v.sole_max.y());
   const double sway = std::max(0.0, 0.5 * std::abs(across.dot(b.planar() - a.planar())) - (half_sole - v.sway_margin));
-  const Eigen::Vector3d widen(0.0, std::max(0.0, sway - v.body_margin), 0.0);
+  const Eigen::Vector3d widen(0.0, sway, 0.0);
   if (box_hits(world_.collision(), planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min - widen, v.body_max + widen,
                ctx)) {
     why = StepCheck::BodyCollision;

@@ -60,8 +60,8 @@ struct BodyVolumes {
   /// Sway: to stand on one foot the robot moves its COM over that sole, at least `sway_margin`
   /// inside it (the tracking phase's stability margin plus its slide tolerance), so the body moves
   /// sideways by sway(d) = max(0, d / 2 - (half the sole's width - sway_margin)) from the middle of a
-  /// stance whose soles are d apart across the stance frame. The body box is widened on both
-  /// sides by max(0, sway(d) - body_margin) (docs/footsteps.md).
+  /// stance whose soles are d apart across the stance frame. The body box (with its margin) is
+  /// widened on both sides by sway(d) (docs/footsteps.md).
   double sway_margin = 0.025;
 };
 
