@@ -13,9 +13,7 @@
 #    stand on it at its 0.34 m stance; between the handrails of a 1.0 m
 #    flight its forearm hits the rail whenever the feet are wider than
 #    0.18 m (measured with footstep::lift_single_support), and at 0.18 m its
-#    thighs touch. The footstep planner keeps the swaying body clear of the
-#    rails (docs/footsteps.md), which on a 1.2 m flight leaves the stance
-#    midpoint 3.5 cm of play and the search rarely finds the way on.
+#    thighs touch (docs/footsteps.md).
 #  - The pump room (south-west, walls 2.5 m high) is entered only through
 #    crawl_duct, a low passage with a 0.80 m ceiling: only crawling passes.
 #  - Clutter: crates (one stacked), a pallet, a cabinet, drums, pumps, a pipe

@@ -155,9 +155,9 @@ BodyVolumes measure_volumes(const robot::Robot& robot) {
       hi = hi.cwiseMax(w + Eigen::Vector3d::Constant(c.capsule.radius));
     }
   }
-  // The margin: the body moves between stances; the lifted poses are checked exactly.
-  v.body_min = lo - Eigen::Vector3d::Constant(v.body_margin);
-  v.body_max = hi + Eigen::Vector3d::Constant(v.body_margin);
+  constexpr double kMargin = 0.03;  // the body sways between stances; the lifted poses are checked exactly
+  v.body_min = lo - Eigen::Vector3d::Constant(kMargin);
+  v.body_max = hi + Eigen::Vector3d::Constant(kMargin);
   v.body_min.z() = std::max(v.body_min.z(), v.knee_height);
   return v;
 }
@@ -274,13 +274,7 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
   }
   const Eigen::Vector2d mid = 0.5 * (a.planar() + b.planar());
   const double yaw = std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw));
-  // The sway towards either foot (BodyVolumes::sway_margin), across the stance frame.
-  const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw));
-  const double half_sole = std::min(-v.sole_min.y(), v.sole_max.y());
-  const double sway = std::max(0.0, 0.5 * std::abs(across.dot(b.planar() - a.planar())) - (half_sole - v.sway_margin));
-  const Eigen::Vector3d widen(0.0, sway, 0.0);
-  if (box_hits(world_.collision(), planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min - widen, v.body_max + widen,
-               ctx)) {
+  if (box_hits(world_.collision(), planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
     why = StepCheck::BodyCollision;
     return false;
   }

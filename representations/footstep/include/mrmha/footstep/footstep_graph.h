@@ -56,13 +56,6 @@ struct BodyVolumes {
   double column_inset = 0.005;     // leg columns are this much narrower than the sole per side (docs/footsteps.md)
   Eigen::Vector3d body_min{0.0, 0.0, 0.0};  // body box (everything above the knees) in the stance frame:
   Eigen::Vector3d body_max{0.0, 0.0, 0.0};  // x forward, y left, origin midway between the soles on the higher surface
-  double body_margin = 0.03;                // the body box's margin around the capsules (included above)
-  /// Sway: to stand on one foot the robot moves its COM over that sole, at least `sway_margin`
-  /// inside it (the tracking phase's stability margin plus its slide tolerance), so the body moves
-  /// sideways by sway(d) = max(0, d / 2 - (half the sole's width - sway_margin)) from the middle of a
-  /// stance whose soles are d apart across the stance frame. The body box (with its margin) is
-  /// widened on both sides by sway(d) (docs/footsteps.md).
-  double sway_margin = 0.025;
 };
 
 enum class StepCheck {
