@@ -18,6 +18,7 @@
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
+#include "footstep_test_support.h"
 #include "humanoid_test_support.h"
 
 namespace mrmha::footstep {
@@ -107,14 +108,7 @@ TEST(FootstepGraph, StrideWithTheRiseAndSolesAcrossATreadAreRefused) {
   World w = make("stairs.yaml");
   FootstepGraph& g = w.planner->graph();
   auto wctx = g.world().collision().make_context();
-  const auto at = [](double x, double y, double z, double yaw) {
-    FootPose p;
-    p.x = x;
-    p.y = y;
-    p.z = z;
-    p.yaw = yaw;
-    return p;
-  };
+  const auto at = footstep::test::pose;
   const double h = 0.5 * g.volumes().nominal_width;
   const FootPose onto = at(4.14, 2.5 + h, 0.15, 0.0);
   // The right foot stands 0.40 behind: |dx| 0.40 < max_length 0.41, the stride sqrt(0.40^2 + 0.15^2) 0.427 is not.
