@@ -7,12 +7,14 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/geometric_shape_to_BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <gtest/gtest.h>
 
@@ -102,6 +104,52 @@ TEST(CollisionWorld, RobotCapsuleAgainstAWall) {
   EXPECT_NEAR(w.capsule_distance(r, len, at(2.0, 0, 0.25 + 0.65 + 0.05), *ctx), 0.05, 1e-6);
   // Beyond the floor's edge (x = 5): the nearest point is that edge.
   EXPECT_NEAR(w.capsule_distance(r, len, at(7.0, 0, 1.5), *ctx), std::hypot(2.0, 1.5 - 0.65) - r, 1e-6);
+}
+
+// Capsules and spheres against box solids take a closed-form test (world/src/primitive_pairs.h), not FCL's
+// GJK: on 20 000 seeded random queries (turned boxes of 0.05-1.5 m, capsules of every orientation) it agrees
+// with FCL's distance everywhere FCL's answer is clear of touching by a micrometre, and colliding_solids()
+// agrees with collides().
+TEST(CollisionWorld, CapsulesAndSpheresAgainstBoxesAgreeWithFcl) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> side(0.05, 1.5);
+  int hits = 0;
+  int misses = 0;
+  int checked = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    Scene s;
+    s.boxes.push_back(make_box("b", {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)}, {side(rng), side(rng), side(rng)},
+                               std::numbers::pi * u(rng)));
+    const CollisionWorld w(s);
+    auto ctx = w.make_context();
+    for (int i = 0; i < 500; ++i) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translate(Eigen::Vector3d(1.2 * u(rng), 1.2 * u(rng), 1.2 * u(rng)));
+      pose.rotate(Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized());
+      const double radius = 0.02 + 0.1 * (u(rng) + 1.0);
+      const bool sphere = i % 5 == 0;
+      const double length = sphere ? 0.0 : 0.01 + 0.4 * (u(rng) + 1.0);
+      std::shared_ptr<fcl::CollisionGeometryd> g;
+      if (sphere) {
+        g = std::make_shared<fcl::Sphered>(radius);
+      } else {
+        g = std::make_shared<fcl::Capsuled>(radius, length);
+      }
+      fcl::CollisionObjectd o(g, pose);
+      o.computeAABB();
+      const double d = w.distance(o, *ctx);  // FCL's GJK distance (minus the depth when in collision)
+      if (std::abs(d) < 1e-6) continue;
+      ++checked;
+      const bool hit = w.collides(o, *ctx);
+      ASSERT_EQ(hit, d < 0.0) << "query " << i << " of scene " << scene << ": FCL distance " << d;
+      ASSERT_EQ(w.colliding_solids(o, *ctx).size(), hit ? 1U : 0U);
+      (hit ? hits : misses) += 1;
+    }
+  }
+  EXPECT_GT(checked, 19000);
+  EXPECT_GT(hits, 2000);
+  EXPECT_GT(misses, 3000);
 }
 
 TEST(CollisionWorld, CollidingSolidsAndBounds) {

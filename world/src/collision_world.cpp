@@ -22,6 +22,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "fcl_shapes.h"
+#include "primitive_pairs.h"
 #include "world_util.h"
 
 namespace mrmha::world {
@@ -265,10 +266,48 @@ bool CollisionWorld::for_overlapping_leaves(const fcl::AABBd& query, WorldQueryC
   return false;
 }
 
+namespace {
+
+/// A capsule or sphere query as a segment with a radius (world frame), for the closed-form tests of
+/// primitive_pairs.h against box solids; nullopt for other geometries.
+struct RoundQuery {
+  Eigen::Vector3d a;
+  Eigen::Vector3d b;
+  double radius = 0.0;
+};
+std::optional<RoundQuery> round_query(const fcl::CollisionObjectd& object) {
+  const fcl::CollisionGeometryd& g = *object.collisionGeometry();
+  const fcl::Transform3d& tf = object.getTransform();
+  if (g.getNodeType() == fcl::GEOM_CAPSULE) {
+    const auto& c = static_cast<const fcl::Capsuled&>(g);
+    const Eigen::Vector3d half = tf.linear().col(2) * (0.5 * c.lz);
+    return RoundQuery{tf.translation() - half, tf.translation() + half, c.radius};
+  }
+  if (g.getNodeType() == fcl::GEOM_SPHERE) {
+    const auto& s = static_cast<const fcl::Sphered&>(g);
+    return RoundQuery{tf.translation(), tf.translation(), s.radius};
+  }
+  return std::nullopt;
+}
+
+/// Whether the round query touches or intersects the box solid `o` (closed form; primitive_pairs.h).
+bool round_hits_box(const RoundQuery& q, const fcl::CollisionObjectd& o) {
+  const auto& box = static_cast<const fcl::Boxd&>(*o.collisionGeometry());
+  const fcl::Transform3d& tf = o.getTransform();
+  const Eigen::Matrix3d rt = tf.linear().transpose();
+  const Eigen::Vector3d a = rt * (q.a - tf.translation());
+  const Eigen::Vector3d b = rt * (q.b - tf.translation());
+  return detail::segment_box_distance_squared(a, b, 0.5 * box.side) <= q.radius * q.radius;
+}
+
+}  // namespace
+
 bool CollisionWorld::collides(const fcl::CollisionObjectd& object, WorldQueryContext& ctx) const {
   check_query(object);
   const fcl::AABBd q = query_bounds(*object.collisionGeometry(), object.getTransform());
+  const std::optional<RoundQuery> round = round_query(object);
   return for_overlapping_leaves(q, ctx, [&](const fcl::CollisionObjectd* o) {
+    if (round && o->collisionGeometry()->getNodeType() == fcl::GEOM_BOX) return round_hits_box(*round, *o);
     ctx.collision_result_.clear();
     fcl::collide(o, &object, ctx.collision_request_, ctx.collision_result_);
     return ctx.collision_result_.isCollision();
@@ -279,11 +318,18 @@ std::vector<std::size_t> CollisionWorld::colliding_solids(const fcl::CollisionOb
                                                           WorldQueryContext& ctx) const {
   check_query(object);
   const fcl::AABBd q = query_bounds(*object.collisionGeometry(), object.getTransform());
+  const std::optional<RoundQuery> round = round_query(object);
   std::vector<std::size_t> out;
   (void)for_overlapping_leaves(q, ctx, [&](const fcl::CollisionObjectd* o) {
-    ctx.collision_result_.clear();
-    fcl::collide(o, &object, ctx.collision_request_, ctx.collision_result_);
-    if (ctx.collision_result_.isCollision()) out.push_back(*static_cast<const std::size_t*>(o->getUserData()));
+    bool hit = false;
+    if (round && o->collisionGeometry()->getNodeType() == fcl::GEOM_BOX) {
+      hit = round_hits_box(*round, *o);
+    } else {
+      ctx.collision_result_.clear();
+      fcl::collide(o, &object, ctx.collision_request_, ctx.collision_result_);
+      hit = ctx.collision_result_.isCollision();
+    }
+    if (hit) out.push_back(*static_cast<const std::size_t*>(o->getUserData()));
     return false;
   });
   std::sort(out.begin(), out.end());
