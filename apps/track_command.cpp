@@ -60,6 +60,7 @@ struct TrackSetup {
   std::size_t segment = 0;
   unsigned threads = 1;
   std::uint64_t max_expansions = 0;
+  std::size_t window = 0;
   double time_limit = 0.0;
   std::optional<std::string> json;  // "-": standard output (and no text)
   std::optional<std::string> svg;
@@ -78,6 +79,8 @@ void declare_track_options(Args& args) {
   args.option("max-expansions", "N", "expansion budget of the tracking search",
               std::to_string(defaults.max_expansions));
   args.option("time-limit", "SEC", "time limit of the tracking search (seconds)", number_text(defaults.time_limit));
+  args.option("window", "W", "steps per search: a fresh search every W steps from where the last ended (0: one search)",
+              std::to_string(defaults.window));
   args.option("json", "FILE", "write the outcome and the trajectory as JSON to FILE ('-': standard output, no text)");
   args.option("svg", "FILE", "draw the segment's footholds and the tracked motion over the scene as SVG");
   args.option("ppm", "N", "SVG scale in pixels per metre", "100");
@@ -99,6 +102,7 @@ TrackSetup parse(const Args& args) {
   if (s.max_expansions == 0) throw UsageError("option --max-expansions: must be at least 1");
   s.time_limit = args.number("time-limit");
   if (!(s.time_limit > 0.0)) throw UsageError("option --time-limit: must be > 0");
+  s.window = static_cast<std::size_t>(args.integer("window"));
   s.ppm = args.number("ppm");
   if (s.ppm < 1.0 || s.ppm > 1000.0) throw UsageError("option --ppm: must be in [1, 1000]");
   if (args.has("json")) s.json = args.str("json");
@@ -198,7 +202,7 @@ std::size_t foot_effector(const robot::Robot& robot, footstep::Foot f) {
 
 /// The counts of each primitive kind of the trajectory's edges, in the enum's order.
 std::string edge_text(const TrackResult& r) {
-  std::array<std::size_t, 5> n{};
+  std::array<std::size_t, 6> n{};
   for (const PrimitiveKind k : r.edge_kinds) ++n.at(static_cast<std::size_t>(k));
   std::string out;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -257,6 +261,12 @@ void print_result(const Inputs& x, const TrackResult& r, const std::optional<ful
   std::printf("time         setup %.3f s (footholds, start, fields), search %.3f s\n", r.setup_seconds,
               r.search_seconds);
   print_queues(r.search);
+  if (r.windows.size() > 1) {
+    for (const fullbody::TrackWindow& win : r.windows)
+      std::printf("window       stances %zu-%zu: %llu expansions, %.3f s, %s\n", win.first, win.last,
+                  static_cast<unsigned long long>(win.expansions), win.seconds,
+                  std::string(to_string(win.status)).c_str());
+  }
   std::printf("threads      %u used, peak concurrency %u%s\n", r.search.threads_used, r.search.peak_concurrency,
               r.search.edge_parallel ? ", edge-parallel" : "");
   for (std::size_t i = 0; i < r.search.thread_stats.size(); ++i) {
@@ -322,13 +332,19 @@ void write_json(const Inputs& x, const TrackResult& r, const std::optional<fullb
   w.field("planner", to_string(c.kind)).field("sharing", to_string(c.sharing));
   w.field("scheduler", to_string(c.scheduler)).field("w1", c.w1).field("w2", c.w2);
   w.field("threads", c.parallel.threads).field("max_expansions", x.request.max_expansions);
-  w.field("time_limit", x.request.time_limit);
+  w.field("time_limit", x.request.time_limit).field("window", u(x.request.window));
   w.field("status", fullbody::to_string(r.status)).field("message", r.message);
   w.field("cost", r.status == TrackStatus::Tracked ? r.cost : std::nan("")).field("bound", r.bound);
   w.field("start_h", r.start_h).field("expansions", r.search.expansions).field("generated", r.search.generated);
   w.field("seconds", r.setup_seconds + r.search_seconds).field("setup_seconds", r.setup_seconds);
   w.field("search_seconds", r.search_seconds);
   write_queues(w, r.search, true);
+  w.key("windows").begin_array();
+  for (const fullbody::TrackWindow& win : r.windows) {
+    w.begin_object().field("first", u(win.first)).field("last", u(win.last)).field("expansions", win.expansions);
+    w.field("seconds", win.seconds).field("status", std::string(to_string(win.status))).end_object();
+  }
+  w.end_array();
   w.field("threads_used", r.search.threads_used).field("peak_concurrency", r.search.peak_concurrency);
   w.field("edge_parallel", r.search.edge_parallel).key("thread_stats").begin_array();
   for (const ThreadStats& t : r.search.thread_stats)
@@ -495,6 +511,7 @@ int track_command(int argc, char** argv) {
   check_config(request.search);
   request.max_expansions = setup.max_expansions;
   request.time_limit = setup.time_limit;
+  request.window = setup.window;
 
   const HumanoidInputs in = load_humanoid(args);
   const world::World world(in.scene);

@@ -39,6 +39,7 @@ const char* to_string(PrimitiveKind k) noexcept {
     case PrimitiveKind::Joint: return "joint";
     case PrimitiveKind::Break: return "break";
     case PrimitiveKind::Make: return "make";
+    case PrimitiveKind::Transfer: return "transfer";
   }
   return "?";
 }
@@ -489,7 +490,6 @@ bool in_tunnel(const FullBodyGraph& g, const Configuration& q, const std::vector
                std::size_t stance, bool swinging, std::string* why) {
   const Tunnel& t = g.tunnel();
   const TunnelParams& T = t.params;
-  const std::size_t n = t.steps();
   if (swinging) {
     const Foot f = t.moving[stance];
     const footstep::FootPose& a = t.stances[stance].foot(f);
@@ -512,11 +512,7 @@ bool in_tunnel(const FullBodyGraph& g, const Configuration& q, const std::vector
   }
   // The base: near the polyline through the stance midpoints stance - 1, stance, stance + 1 (those that exist).
   const Eigen::Vector3d base = q.base.translation();
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t j = stance == 0 ? 0 : stance - 1; j < std::min(stance + 1, n); ++j)
-    d = std::min(
-        d, segment_distance(base.head<2>(), t.stances[j].midpoint().head<2>(), t.stances[j + 1].midpoint().head<2>())
-               .first);
+  const double d = t.base_path_distance(base.head<2>(), stance);
   if (d > T.base_radius) {
     if (why != nullptr) *why = "the base is " + num(d) + " m from the tunnel's path";
     return false;
@@ -598,6 +594,67 @@ FullBodyStart FullBodyGraph::add_start(const Configuration& q) {
   r.id = intern(p);
   r.ok = true;
   return r;
+}
+
+FullBodyGraph::Transfer FullBodyGraph::transfer(const Configuration& from, const Configuration& to,
+                                                std::string* why) const {
+  constexpr double kStepTranslation = 0.02;  // metres of base travel between waypoints (a base primitive's)
+  constexpr double kStepAngle = 0.05;        // radians of base rotation or of any non-leg joint
+  auto fail = [why](const std::string& w) {
+    if (why != nullptr) *why = w;
+    return Transfer{};
+  };
+  if (from.joints.size() != to.joints.size()) return fail("configurations of different robots");
+  auto rc = robot_.make_context(&world_.collision());
+  const Eigen::Quaterniond ra(from.base.linear());
+  const Eigen::Quaterniond rb(to.base.linear());
+  double angle = ra.angularDistance(rb);
+  const auto& model = robot_.model();
+  std::vector<bool> leg_dof(static_cast<std::size_t>(from.joints.size()), false);
+  for (const robot::Limb l : leg_)
+    for (const std::size_t d : robot_.description().limb(l).dofs) leg_dof.at(d) = true;
+  for (Eigen::Index j = 0; j < from.joints.size(); ++j)
+    if (!leg_dof[static_cast<std::size_t>(j)]) angle = std::max(angle, std::abs(to.joints[j] - from.joints[j]));
+  const double travel = (to.base.translation() - from.base.translation()).norm();
+  const auto n = static_cast<std::size_t>(
+      std::max(1.0, std::ceil(std::max(travel / kStepTranslation, angle / kStepAngle) - 1e-9)));
+  Transfer out;
+  Configuration prev = from;
+  Eigen::Vector3d prev_com = robot_.center_of_mass(from, *rc);
+  Phase ph;
+  ph.stance = 0;
+  for (const int f : {0, 1}) ph.raised[f] = tight_foothold(0, static_cast<Foot>(f));
+  std::vector<std::size_t> exempt;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(n);
+    Configuration q = to;
+    if (k < n) {
+      q = interpolate(from, to, t);  // base and joints; the legs then by IK, seeded there
+      for (const int f : {0, 1}) {
+        const robot::IkResult r =
+            robot::solve_limb_ik(robot_, leg_[static_cast<std::size_t>(f)],
+                                 tunnel_.stances[0].foot(static_cast<Foot>(f)).transform(), q, *rc, params_.ik);
+        if (!r.success) return fail("waypoint " + std::to_string(k) + "/" + std::to_string(n) + ": leg IK fails");
+      }
+    }
+    const std::size_t m = substeps(prev, q, params_.interpolation);
+    for (std::size_t i = 1; i <= m; ++i) {
+      const Configuration qi = i == m ? q : interpolate(prev, q, static_cast<double>(i) / static_cast<double>(m));
+      std::string w;
+      if (!detail_fb::check_configuration(*this, qi, ph, *rc, exempt, why != nullptr ? &w : nullptr))
+        return fail("waypoint " + std::to_string(k) + "/" + std::to_string(n) + ", sub-step " + std::to_string(i) +
+                    "/" + std::to_string(m) + ": " + w);
+    }
+    std::string tw;
+    if (!in_tunnel(*this, q, rc->link_poses(), 0, false, why != nullptr ? &tw : nullptr))
+      return fail("waypoint " + std::to_string(k) + "/" + std::to_string(n) + ": tunnel: " + tw);
+    const Eigen::Vector3d com = model.center_of_mass(rc->link_poses());
+    out.costs.push_back(params_.primitive_cost + params_.com_weight * (com - prev_com).norm());
+    out.waypoints.push_back(q);
+    prev = q;
+    prev_com = com;
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------- successors
@@ -720,6 +777,7 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
       prim_cost = params_.contact_cost;
       break;
     }
+    case PrimitiveKind::Transfer: return fail("not a primitive");
   }
 
   PackedBody np;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -73,6 +74,164 @@ PrimitiveKind edge_kind(const PackedBody& a, const PackedBody& b) {
 
 }  // namespace
 
+namespace {
+
+/// One search of the tracking phase over `tunnel` (a window of the segment) from configuration `q0` in
+/// double support at its stance 0. Stances of the outcome are the window's; the caller offsets them.
+struct WindowRun {
+  SearchResult search;
+  bool start_ok = false;
+  std::string start_message;
+  double start_h = 0.0;
+  double setup_seconds = 0.0;
+  double search_seconds = 0.0;
+  std::vector<Waypoint> waypoints;  // solved: the path, time stamps from 0
+  std::vector<PrimitiveKind> kinds;
+  TrackedState last;      // solved: the goal state
+  TrackedState furthest;  // not solved: X_end in the window
+  std::string furthest_text;
+  FullBodyGraph::Transfer transfer;  // from where the last window ended to the start (empty: none)
+  std::string transfer_message;      // why there is none
+};
+
+WindowRun search_window(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
+                        const robot::Configuration& q0, const robot::Configuration* arrived, const TrackRequest& req,
+                        const Termination& term) {
+  const auto t0 = std::chrono::steady_clock::now();
+  WindowRun w;
+  FullBodyGraph graph(world, robot, tunnel, req.graph);
+  FullBodyStart start = graph.add_start(q0);
+  if (arrived != nullptr) {  // q0 is a fresh lift: reach it by a transfer, or start where the last window ended
+    if (start.ok) {
+      FullBodyGraph::Transfer t = graph.transfer(*arrived, start.q, &w.transfer_message);
+      if (!t.waypoints.empty()) {
+        w.transfer = std::move(t);
+      } else {
+        start = graph.add_start(*arrived);
+      }
+    } else {
+      w.transfer_message = "the fresh lift fails: " + start.message;
+      start = graph.add_start(*arrived);
+    }
+  }
+  if (!start.ok) {
+    w.start_message = start.message;
+    w.setup_seconds = seconds_from(t0);
+    return w;
+  }
+  w.start_ok = true;
+  const FullBodyAnchor anchor(graph);
+  const FullBodyFields fields(graph, req.heuristic);
+  std::vector<std::unique_ptr<FullBodyHeuristic>> owned;
+  std::vector<const Heuristic*> list;
+  for (const FullBodyHeuristicKind k : req.heuristics) {
+    owned.push_back(std::make_unique<FullBodyHeuristic>(graph, fields, k));
+    list.push_back(owned.back().get());
+  }
+  const HeuristicLists lists = HeuristicLists::single(anchor, list);
+  w.start_h = anchor.evaluate(start.id);
+  const std::unique_ptr<Planner> planner = make_planner(graph, lists, req.search);
+  PredicateGoal goal([&graph](StateId s) { return graph.is_goal(s); }, "double support at the last stance");
+
+  // X_end: the expanded state furthest along the tunnel (fewest events left, then the lowest anchor value).
+  std::mutex furthest_mutex;
+  StateId best = start.id;
+  std::size_t best_events = tunnel.remaining_events(0, false);
+  double best_h = w.start_h;
+  CallbackObserver observer;
+  observer.expand = [&](StateId s, std::size_t /*queue*/) {
+    const PackedBody p = graph.lattice_point(s);
+    const std::size_t e = tunnel.remaining_events(p.stance, p.swinging != 0);
+    const double h = anchor.value(p.stance, p.swinging != 0, p.features);
+    const std::lock_guard<std::mutex> lock(furthest_mutex);
+    if (e < best_events || (e == best_events && h < best_h)) {
+      best = s;
+      best_events = e;
+      best_h = h;
+    }
+  };
+  planner->set_observer(&observer);
+  w.setup_seconds = seconds_from(t0);
+  const auto ts = std::chrono::steady_clock::now();
+  w.search = planner->solve(Problem{start.id, &goal}, term);
+  w.search_seconds = seconds_from(ts);
+
+  if (w.search.solved()) {
+    const std::vector<StateId>& path = w.search.path;
+    double time = 0.0;
+    PackedBody prev;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const PackedBody p = graph.lattice_point(path[i]);
+      Waypoint wp;
+      wp.q = graph.decode(p);
+      wp.stance = p.stance;
+      const bool sw = p.swinging != 0;
+      const Foot mover = p.stance < tunnel.steps() ? tunnel.moving[p.stance] : Foot::Left;
+      wp.left_contact = !(sw && mover == Foot::Left);
+      wp.right_contact = !(sw && mover == Foot::Right);
+      if (i > 0) {
+        const robot::Configuration qa = graph.decode(prev);
+        const double base = (wp.q.base.translation() - qa.base.translation()).norm();
+        double foot = 0.0;
+        for (const std::size_t f : {std::size_t{0}, std::size_t{1}})
+          foot = std::max(foot, (p.features.soles[f].head<3>() - prev.features.soles[f].head<3>()).norm());
+        const double joint = (wp.q.joints - qa.joints).cwiseAbs().maxCoeff();
+        time += std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
+        w.kinds.push_back(edge_kind(prev, p));
+      }
+      wp.time = time;
+      w.waypoints.push_back(std::move(wp));
+      prev = p;
+    }
+    const PackedBody last = graph.lattice_point(path.back());
+    w.last = TrackedState{last.stance, false, graph.decode(last), 0};
+    return w;
+  }
+  const PackedBody b = graph.lattice_point(best);
+  w.furthest = TrackedState{b.stance, b.swinging != 0, graph.decode(b), best_events};
+  w.furthest_text = graph.describe(best);
+  return w;
+}
+
+/// Adds the statistics of one window's search to the segment's (expansions, generated, time, per queue, per
+/// thread; the status is the last window's).
+void accumulate(SearchResult& total, const SearchResult& w, bool first) {
+  if (first) {
+    total = w;
+    total.path.clear();
+    total.edge_costs.clear();
+    return;
+  }
+  total.status = w.status;
+  total.message = w.message;
+  total.bound = std::max(total.bound, w.bound);
+  total.expansions += w.expansions;
+  total.generated += w.generated;
+  total.seconds += w.seconds;
+  for (std::size_t i = 0; i < std::min(total.queues.size(), w.queues.size()); ++i) {
+    QueueStats& q = total.queues[i];
+    q.expansions += w.queues[i].expansions;
+    q.generated += w.queues[i].generated;
+    q.insertions += w.queues[i].insertions;
+    q.skipped_by_sharing += w.queues[i].skipped_by_sharing;
+    q.seconds += w.queues[i].seconds;
+  }
+  for (std::size_t i = 0; i < std::min(total.representations.size(), w.representations.size()); ++i) {
+    total.representations[i].expansions += w.representations[i].expansions;
+    total.representations[i].generated += w.representations[i].generated;
+  }
+  if (total.thread_stats.size() < w.thread_stats.size()) total.thread_stats.resize(w.thread_stats.size());
+  for (std::size_t i = 0; i < w.thread_stats.size(); ++i) {
+    total.thread_stats[i].expansions += w.thread_stats[i].expansions;
+    total.thread_stats[i].busy_seconds += w.thread_stats[i].busy_seconds;
+  }
+  total.threads_used = std::max(total.threads_used, w.threads_used);
+  total.peak_concurrency = std::max(total.peak_concurrency, w.peak_concurrency);
+  total.edge_parallel = total.edge_parallel || w.edge_parallel;
+}
+
+}  // namespace
+
 TrackResult track_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel_in,
                           const TrackRequest& req) {
   validate_request(req);
@@ -122,122 +281,123 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     r.setup_seconds = seconds_from(t0);
     return r;
   }
-  const bool no_steps = tunnel.steps() == 0;  // blocked at stance 1: X_end is the start
-  if (no_steps) {
+  const std::size_t extra_events = 2 * (tunnel_in.steps() - tunnel.steps());
+  if (tunnel.steps() == 0) {  // blocked at stance 1: X_end is the start
     r.status = TrackStatus::TunnelExhausted;
     r.furthest = TrackedState{0, false, lift.q, 2 * tunnel_in.steps()};
     r.setup_seconds = seconds_from(t0);
     return r;
   }
-  FullBodyGraph graph(world, robot, tunnel, req.graph);
-  const FullBodyStart start = graph.add_start(with_tracking_posture(robot, lift.q));
-  if (!start.ok) {
-    r.status = TrackStatus::InvalidStart;
-    r.message = "stance 0 (plan state " + std::to_string(tunnel.plan_first) + "): " + start.message;
-    r.setup_seconds = seconds_from(t0);
-    return r;
-  }
-  const FullBodyAnchor anchor(graph);
-  const FullBodyFields fields(graph, req.heuristic);
-  std::vector<std::unique_ptr<FullBodyHeuristic>> owned;
-  std::vector<const Heuristic*> list;
-  for (const FullBodyHeuristicKind k : req.heuristics) {
-    owned.push_back(std::make_unique<FullBodyHeuristic>(graph, fields, k));
-    list.push_back(owned.back().get());
-  }
-  const HeuristicLists lists = HeuristicLists::single(anchor, list);
-  r.start_h = anchor.evaluate(start.id);
-  const std::unique_ptr<Planner> planner = make_planner(graph, lists, req.search);
-  PredicateGoal goal([&graph](StateId s) { return graph.is_goal(s); }, "double support at the last stance");
-  Termination term = req.termination ? *req.termination : Termination{};
-  term.with_expansion_budget(req.max_expansions);
-  term.with_time_limit(req.time_limit);
-
-  // X_end: the expanded state furthest along the tunnel (fewest events left, then the lowest anchor value).
-  std::mutex furthest_mutex;
-  StateId best = start.id;
-  std::size_t best_events = tunnel.remaining_events(0, false);
-  double best_h = r.start_h;
-  CallbackObserver observer;
-  observer.expand = [&](StateId s, std::size_t /*queue*/) {
-    const PackedBody p = graph.lattice_point(s);
-    const std::size_t e = tunnel.remaining_events(p.stance, p.swinging != 0);
-    const double h = anchor.value(p.stance, p.swinging != 0, p.features);
-    const std::lock_guard<std::mutex> lock(furthest_mutex);
-    if (e < best_events || (e == best_events && h < best_h)) {
-      best = s;
-      best_events = e;
-      best_h = h;
-    }
-  };
-  planner->set_observer(&observer);
   r.setup_seconds = seconds_from(t0);
-  const auto ts = std::chrono::steady_clock::now();
-  r.search = planner->solve(Problem{start.id, &goal}, term);
-  r.search_seconds = seconds_from(ts);
-  r.bound = r.search.bound;
-  const std::size_t extra_events = 2 * (tunnel_in.steps() - tunnel.steps());
 
-  if (r.search.solved()) {
-    const std::vector<StateId>& path = r.search.path;
-    r.cost = r.search.cost;
-    r.edge_costs = r.search.edge_costs;
-    r.trajectory.interpolation = req.graph.interpolation;
-    double time = 0.0;
-    PackedBody prev;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-      const PackedBody p = graph.lattice_point(path[i]);
-      Waypoint w;
-      w.q = graph.decode(p);
-      w.stance = p.stance;
-      const bool sw = p.swinging != 0;
-      const Foot mover = p.stance < tunnel.steps() ? tunnel.moving[p.stance] : Foot::Left;
-      w.left_contact = !(sw && mover == Foot::Left);
-      w.right_contact = !(sw && mover == Foot::Right);
-      if (i > 0) {
-        const robot::Configuration qa = graph.decode(prev);
-        const double base = (w.q.base.translation() - qa.base.translation()).norm();
-        double foot = 0.0;
-        for (const std::size_t f : {std::size_t{0}, std::size_t{1}})
-          foot = std::max(foot, (p.features.soles[f].head<3>() - prev.features.soles[f].head<3>()).norm());
-        const double joint = (w.q.joints - qa.joints).cwiseAbs().maxCoeff();
-        time += std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
-        r.edge_kinds.push_back(edge_kind(prev, p));
+  Termination term = req.termination ? *req.termination : Termination{};
+  term.with_time_limit(req.time_limit);  // one deadline for every window
+  const std::size_t n = tunnel.steps();
+  const std::size_t width = req.window == 0 ? n : req.window;
+  robot::Configuration q = with_tracking_posture(robot, lift.q);
+  r.trajectory.interpolation = req.graph.interpolation;
+  std::uint64_t used = 0;
+  for (std::size_t first = 0; first < n;) {
+    const std::size_t last = std::min(first + width, n);
+    const Tunnel part = tunnel.window(first, last);
+    Termination wt = term;
+    wt.with_expansion_budget(req.max_expansions - used);
+    // A later window starts from a fresh lift of its first stance when a checked double-support transfer
+    // reaches it from where the previous window ended (docs/fullbody.md, "Windows"), else from there.
+    std::optional<robot::Configuration> fresh;
+    if (first > 0) {
+      const footstep::LiftResult l =
+          footstep::lift_stance(robot, tunnel.stances[first].left, tunnel.stances[first].right, *rc, lo);
+      if (l.ok()) fresh = with_tracking_posture(robot, l.q);
+    }
+    WindowRun w = search_window(world, robot, part, fresh ? *fresh : q, first > 0 ? &q : nullptr, req, wt);
+    r.windows.push_back(TrackWindow{first, last, w.search.expansions, w.setup_seconds + w.search_seconds,
+                                    w.search.status, w.transfer.waypoints.size(), w.transfer_message});
+    if (first == 0) r.start_h = w.start_h;
+    r.setup_seconds += w.setup_seconds;
+    r.search_seconds += w.search_seconds;
+    if (!w.start_ok) {
+      // Only the first window's start is a lifted stance; a later one is the previous window's goal state,
+      // which the tunnel admitted there (its base polyline may differ: tunnel.h).
+      r.status = TrackStatus::InvalidStart;
+      r.message = "stance " + std::to_string(first) + " (plan state " + std::to_string(tunnel.plan_first + first) +
+                  "): " + w.start_message;
+      if (first > 0) {
+        r.status = TrackStatus::TunnelExhausted;
+        r.furthest = TrackedState{first, false, q, tunnel_in.remaining_events(first, false)};
+        r.trajectory.waypoints.clear();
       }
-      w.time = time;
-      r.trajectory.waypoints.push_back(std::move(w));
-      prev = p;
+      return r;
     }
-    const PackedBody last = graph.lattice_point(path.back());
-    r.furthest = TrackedState{last.stance, false, graph.decode(last), extra_events};
-    if (r.blocked_stance) {
-      r.status = TrackStatus::TunnelExhausted;
-      r.message = "the tunnel holds no solution: " + r.message + "; tracked up to stance " +
-                  std::to_string(tunnel.stances.size() - 1) + " (X_end)";
-    } else {
-      r.status = TrackStatus::Tracked;
+    accumulate(r.search, w.search, first == 0);
+    used += w.search.expansions;
+    if (!w.search.solved()) {
+      r.furthest = TrackedState{first + w.furthest.stance, w.furthest.swinging, w.furthest.q,
+                                w.furthest.events_left + 2 * (n - last) + extra_events};
+      r.trajectory.waypoints.clear();
+      r.edge_kinds.clear();
+      r.edge_costs.clear();
+      switch (w.search.status) {
+        case SearchStatus::NoSolution:
+          r.status = TrackStatus::TunnelExhausted;
+          r.message =
+              "the tunnel holds no solution: every state of it " +
+              (first == 0 && last == n ? std::string()
+                                       : "between stances " + std::to_string(first) + " and " + std::to_string(last) +
+                                             " from where stance " + std::to_string(first) + " was reached ") +
+              "was searched (" + std::to_string(w.search.expansions) + " expansions); furthest: " + w.furthest_text;
+          break;
+        case SearchStatus::Timeout: r.status = TrackStatus::Timeout; break;
+        case SearchStatus::Cancelled: r.status = TrackStatus::Cancelled; break;
+        case SearchStatus::ExpansionLimit: r.status = TrackStatus::ExpansionLimit; break;
+        case SearchStatus::InvalidStart:
+        case SearchStatus::InvalidGoal:
+        case SearchStatus::Solved: r.status = TrackStatus::InvalidStart; break;
+      }
+      if (r.message.empty())
+        r.message = w.search.message + "; furthest: " + w.furthest_text;
+      else if (r.status != TrackStatus::TunnelExhausted)
+        r.message = w.search.message + " (" + r.message + ")";
+      return r;
     }
-    return r;
+    // Stitch: the transfer, then the window from its second waypoint (the first is where the transfer ended,
+    // or the previous window's last).
+    for (std::size_t i = 0; i < w.transfer.waypoints.size(); ++i) {
+      Waypoint wp;
+      wp.q = std::move(w.transfer.waypoints[i]);
+      wp.stance = first;
+      const robot::Configuration& qa = r.trajectory.waypoints.back().q;
+      const double base = (wp.q.base.translation() - qa.base.translation()).norm();
+      const double joint = (wp.q.joints - qa.joints).cwiseAbs().maxCoeff();
+      wp.time = r.trajectory.waypoints.back().time +
+                std::max({base / req.base_speed, joint / req.joint_speed, req.min_dt});  // the feet stay
+      r.trajectory.waypoints.push_back(std::move(wp));
+      r.edge_kinds.push_back(PrimitiveKind::Transfer);
+      r.edge_costs.push_back(w.transfer.costs[i]);
+      r.cost += w.transfer.costs[i];
+    }
+    const double t_offset = r.trajectory.waypoints.empty() ? 0.0 : r.trajectory.waypoints.back().time;
+    for (std::size_t i = r.trajectory.waypoints.empty() ? 0 : 1; i < w.waypoints.size(); ++i) {
+      Waypoint wp = std::move(w.waypoints[i]);
+      wp.stance += first;
+      wp.time += t_offset;
+      r.trajectory.waypoints.push_back(std::move(wp));
+    }
+    r.edge_kinds.insert(r.edge_kinds.end(), w.kinds.begin(), w.kinds.end());
+    r.edge_costs.insert(r.edge_costs.end(), w.search.edge_costs.begin(), w.search.edge_costs.end());
+    r.cost += w.search.cost;
+    q = w.last.q;
+    first = last;
   }
-  const PackedBody b = graph.lattice_point(best);
-  r.furthest = TrackedState{b.stance, b.swinging != 0, graph.decode(b), best_events + extra_events};
-  switch (r.search.status) {
-    case SearchStatus::NoSolution:
-      r.status = TrackStatus::TunnelExhausted;
-      r.message = "the tunnel holds no solution: every state of it was searched (" +
-                  std::to_string(r.search.expansions) + " expansions); furthest: " + graph.describe(best);
-      break;
-    case SearchStatus::Timeout: r.status = TrackStatus::Timeout; break;
-    case SearchStatus::Cancelled: r.status = TrackStatus::Cancelled; break;
-    case SearchStatus::ExpansionLimit: r.status = TrackStatus::ExpansionLimit; break;
-    case SearchStatus::InvalidStart:
-    case SearchStatus::InvalidGoal:
-    case SearchStatus::Solved: r.status = TrackStatus::InvalidStart; break;
+  r.bound = r.search.bound;
+  r.furthest = TrackedState{n, false, q, extra_events};
+  if (r.blocked_stance) {
+    r.status = TrackStatus::TunnelExhausted;
+    r.message = "the tunnel holds no solution: " + r.message + "; tracked up to stance " +
+                std::to_string(tunnel.stances.size() - 1) + " (X_end)";
+  } else {
+    r.status = TrackStatus::Tracked;
   }
-  if (r.message.empty())
-    r.message = r.search.message + "; furthest: " + graph.describe(best);
-  else if (r.status != TrackStatus::TunnelExhausted)
-    r.message = r.search.message + " (" + r.message + ")";
   return r;
 }
 

@@ -1,6 +1,9 @@
 #include "mrmha/fullbody/tunnel.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +37,45 @@ void TunnelParams::validate() const {
   require_param(std::isfinite(base_height_min), "base_height_min", base_height_min, "finite");
   require_param(std::isfinite(base_height_max) && base_height_max > base_height_min, "base_height_max", base_height_max,
                 "finite and > base_height_min");
+}
+
+Tunnel Tunnel::window(std::size_t first, std::size_t last) const {
+  if (!(first < last && last <= steps()))
+    throw std::out_of_range("tunnel: window " + std::to_string(first) + ".." + std::to_string(last) +
+                            " is not inside stances 0.." + std::to_string(steps()));
+  Tunnel t;
+  t.stances.assign(stances.begin() + static_cast<std::ptrdiff_t>(first),
+                   stances.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  t.moving.assign(moving.begin() + static_cast<std::ptrdiff_t>(first),
+                  moving.begin() + static_cast<std::ptrdiff_t>(last));
+  t.params = params;
+  t.element = element;
+  t.plan_first = plan_first + first;
+  t.before_midpoint = first > 0 ? std::optional<Eigen::Vector3d>(stances[first - 1].midpoint()) : before_midpoint;
+  t.after_midpoint = last < steps() ? std::optional<Eigen::Vector3d>(stances[last + 1].midpoint()) : after_midpoint;
+  return t;
+}
+
+double Tunnel::base_path_distance(const Eigen::Vector2d& p, std::size_t i) const {
+  std::array<Eigen::Vector2d, 3> pts;
+  std::size_t n = 0;
+  if (i > 0)
+    pts[n++] = stances[i - 1].midpoint().head<2>();
+  else if (before_midpoint)
+    pts[n++] = before_midpoint->head<2>();
+  pts[n++] = stances.at(i).midpoint().head<2>();
+  if (i + 1 < stances.size())
+    pts[n++] = stances[i + 1].midpoint().head<2>();
+  else if (after_midpoint)
+    pts[n++] = after_midpoint->head<2>();
+  double best = (p - pts[0]).norm();
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const Eigen::Vector2d ab = pts[k + 1] - pts[k];
+    const double l2 = ab.squaredNorm();
+    const double t = l2 <= 0.0 ? 0.0 : std::clamp((p - pts[k]).dot(ab) / l2, 0.0, 1.0);
+    best = std::min(best, (p - (pts[k] + t * ab)).norm());
+  }
+  return best;
 }
 
 Eigen::Vector3d TunnelStance::midpoint() const { return 0.5 * (left.position() + right.position()); }

@@ -147,7 +147,9 @@ struct FullBodyState {
 };
 
 /// The kinds of primitives, for statistics and output.
-enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make };
+/// Transfer: not a primitive of the graph but FullBodyGraph::transfer's double-support motion between two
+/// windows of a tracked segment (tracker.h).
+enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make, Transfer };
 [[nodiscard]] const char* to_string(PrimitiveKind k) noexcept;
 
 /// Why foot `foot` cannot stand at `pose`, or empty when it can: no support surface holds its whole sole
@@ -190,6 +192,19 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   [[nodiscard]] bool swinging(StateId s) const { return packed(s).swinging != 0; }
   /// The configuration of a lattice point.
   [[nodiscard]] robot::Configuration decode(const PackedBody& p) const;
+  /// A motion in double support at stance 0 from `from` to `to` (both standing on its footholds, e.g. where
+  /// a window of the segment ended and a fresh lift of that stance): waypoints every max_step_translation of
+  /// base travel and max_step_angle of base rotation or joint change, base and the arm and torso joints
+  /// interpolated (translation and joints linearly, orientation by slerp), the legs by IK holding both feet at
+  /// their footholds; every edge between waypoints checked as the graph's edges are (interpolated
+  /// configurations, the end included, and the tunnel). Returns the waypoints after `from`, `to` last, and
+  /// the cost of each edge (primitive_cost + com_weight x COM travel); empty when a check fails (why in *why).
+  struct Transfer {
+    std::vector<robot::Configuration> waypoints;
+    std::vector<double> costs;
+  };
+  [[nodiscard]] Transfer transfer(const robot::Configuration& from, const robot::Configuration& to,
+                                  std::string* why = nullptr) const;
   /// Why candidate k of s is not an edge (or "valid: ..."): for diagnostics, not for the search (a context of its own).
   [[nodiscard]] std::string explain_candidate(StateId s, std::size_t k) const;
   /// The primitive kind of candidate k of a state of this phase.

@@ -8,6 +8,8 @@
 // planner (make_planner, default MR-MHA* with the full-body anchor and the
 // six heuristics of heuristics.h) to double support at the last stance.
 //
+// Long segments are tracked in windows of TrackRequest::window steps (a
+// fresh search per window, joined by checked double-support transfers).
 // Outcomes (TrackStatus): tracked; tunnel_exhausted when the tunnel holds no
 // solution - a blocked foothold (found before the search: the search then
 // runs to the stance before it, and that is X_end) or the search space of
@@ -59,6 +61,14 @@ struct TrackRequest {
   double foot_speed = 0.4;   // m/s
   double joint_speed = 0.8;  // rad/s
   double min_dt = 0.05;      // s
+  /// Steps per search: 0 tracks the segment in one search; w > 0 (default 1) in windows of at most w steps,
+  /// each a fresh search (its own graph, anchor and fields) over Tunnel::window. A window after the first
+  /// starts from a fresh lift of its first stance (footstep::lift_stance, exact mode, the tracking posture),
+  /// reached from where the previous window ended by FullBodyGraph::transfer; when the lift or the transfer
+  /// fails, it starts where the previous one ended. Measured: stairs.yaml's flight 2 806 expansions in one
+  /// search, 757 in windows of 1 (docs/fullbody.md, "Windows"). The expansion budget and the time limit are
+  /// the segment's, shared by its windows.
+  std::size_t window = 1;
   /// Optional: cancel from another thread (Termination::request_cancel on a copy).
   std::optional<Termination> termination;
 };
@@ -70,6 +80,19 @@ struct TrackedState {
   std::size_t events_left = 0;
 };
 
+/// One search of a tracked segment (TrackRequest::window).
+struct TrackWindow {
+  std::size_t first = 0;  // stances first..last of the segment
+  std::size_t last = 0;
+  std::uint64_t expansions = 0;
+  double seconds = 0.0;  // setup (graph, anchor, fields) and search
+  SearchStatus status = SearchStatus::NoSolution;
+  /// Waypoints of the double-support transfer that joined it to the previous window (0: it started where
+  /// that one ended; the first window starts from the lifted stance 0), and why there is none.
+  std::size_t transfer_waypoints = 0;
+  std::string transfer_message;
+};
+
 struct TrackResult {
   TrackStatus status = TrackStatus::InvalidStart;
   std::string message;
@@ -77,6 +100,8 @@ struct TrackResult {
   std::vector<PrimitiveKind> edge_kinds;  // per edge of the trajectory
   std::vector<double> edge_costs;
   double cost = 0.0;
+  /// The search's bound: cost <= bound x optimal within the tunnel for one window; with several windows, each
+  /// window's cost is within it of the optimal of that window from where the previous one ended.
   double bound = 0.0;
   double start_h = 0.0;                  // the anchor at the start
   std::optional<TrackedState> furthest;  // X_end (see above)
@@ -84,7 +109,9 @@ struct TrackResult {
   std::optional<std::size_t> blocked_stance;
   double setup_seconds = 0.0;  // footholds, start lift, fields
   double search_seconds = 0.0;
-  SearchResult search;  // expansions, per queue, per thread
+  /// Expansions, per queue, per thread, summed over the windows (no path: the windows' state ids differ).
+  SearchResult search;
+  std::vector<TrackWindow> windows;  // in order; the last one is where a failed search stopped
 };
 
 /// Tracks `tunnel` (see above). Throws std::invalid_argument for bad

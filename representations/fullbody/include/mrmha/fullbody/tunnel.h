@@ -35,6 +35,7 @@
 // Threads: a value type; const members are thread-safe.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,10 +81,22 @@ struct Tunnel {
   TunnelParams params;
   std::string element;         // what the segment crosses ("stairs_b"), for messages
   std::size_t plan_first = 0;  // index of stance 0 in the plan's states (messages, output)
+  /// A window's context (window()): the midpoints of the segment's stances just before its first and just
+  /// after its last, which the base polyline of its end stances runs through as the segment's does.
+  std::optional<Eigen::Vector3d> before_midpoint;
+  std::optional<Eigen::Vector3d> after_midpoint;
 
   [[nodiscard]] std::size_t steps() const noexcept { return moving.size(); }
   /// The stance foot of step i (the one that stays).
   [[nodiscard]] footstep::Foot stance_foot(std::size_t i) const { return footstep::other(moving.at(i)); }
+  /// Stances first..last and their steps as a tunnel of its own (stance 0 of it is stance `first` here;
+  /// plan_first moves along; the base polyline keeps the neighbouring stances as context), admitting at each
+  /// of its stances exactly what this tunnel admits there. Throws std::out_of_range unless
+  /// first < last <= steps().
+  [[nodiscard]] Tunnel window(std::size_t first, std::size_t last) const;
+  /// x-y distance from p to the base polyline of stance i: through the midpoints of stances i - 1, i, i + 1
+  /// (those that exist, or the window's context).
+  [[nodiscard]] double base_path_distance(const Eigen::Vector2d& p, std::size_t i) const;
   /// Contact events left from stance i (in double support: swinging = false): 2 (n - i) - swinging.
   [[nodiscard]] std::size_t remaining_events(std::size_t i, bool swinging) const noexcept {
     return 2 * (steps() - i) - (swinging ? 1 : 0);
