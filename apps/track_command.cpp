@@ -263,9 +263,12 @@ void print_result(const Inputs& x, const TrackResult& r, const std::optional<ful
   print_queues(r.search);
   if (r.windows.size() > 1) {
     for (const fullbody::TrackWindow& win : r.windows)
-      std::printf("window       stances %zu-%zu: %llu expansions, %.3f s, %s\n", win.first, win.last,
-                  static_cast<unsigned long long>(win.expansions), win.seconds,
-                  std::string(to_string(win.status)).c_str());
+      std::printf("window       stances %zu-%zu: %llu expansions, setup %.3f s, search %.3f s, %s%s\n", win.first,
+                  win.last, static_cast<unsigned long long>(win.expansions), win.setup_seconds, win.search_seconds,
+                  std::string(to_string(win.status)).c_str(),
+                  win.first == 0               ? ""
+                  : win.transfer_waypoints > 0 ? (", transfer of " + std::to_string(win.transfer_waypoints)).c_str()
+                                               : ", no transfer");
   }
   std::printf("threads      %u used, peak concurrency %u%s\n", r.search.threads_used, r.search.peak_concurrency,
               r.search.edge_parallel ? ", edge-parallel" : "");
@@ -342,7 +345,9 @@ void write_json(const Inputs& x, const TrackResult& r, const std::optional<fullb
   w.key("windows").begin_array();
   for (const fullbody::TrackWindow& win : r.windows) {
     w.begin_object().field("first", u(win.first)).field("last", u(win.last)).field("expansions", win.expansions);
-    w.field("seconds", win.seconds).field("status", std::string(to_string(win.status))).end_object();
+    w.field("setup_seconds", win.setup_seconds).field("search_seconds", win.search_seconds);
+    w.field("status", std::string(to_string(win.status))).field("transfer_waypoints", u(win.transfer_waypoints));
+    w.field("transfer_message", win.transfer_message).end_object();
   }
   w.end_array();
   w.field("threads_used", r.search.threads_used).field("peak_concurrency", r.search.peak_concurrency);

@@ -110,6 +110,8 @@ void FullBodyParams::validate() const {
     require(std::isfinite(v) && v >= 0.0,
             "stability_margin, swing_clearance, sole_clearance, com_weight must be finite and >= 0");
   require(place_height >= lift_height, "place_height must be >= lift_height (a lifted foot can be put back)");
+  for (const double v : place_drops)
+    require(std::isfinite(v) && v > 0.0 && v <= 0.2, "place_drops must be finite and in (0, 0.2] metres");
 }
 
 std::size_t PackedBodyHash::operator()(const PackedBody& p) const noexcept {
@@ -148,6 +150,39 @@ std::string foot_hits(const world::World& world, const robot::Robot& robot, cons
     }
   }
   return {};
+}
+
+/// The smallest distance from the foot's exact geometry, its sole frame at `sole` raised by `clearance`, to
+/// the world (FCL's distance; <= 0 in collision).
+double foot_distance(const world::World& world, const robot::Robot& robot, const robot::EndEffector& ee,
+                     const Eigen::Isometry3d& sole, double clearance, world::WorldQueryContext& wctx) {
+  Eigen::Isometry3d link = sole * ee.frame.inverse();
+  link.translation().z() += clearance;
+  const robot::RobotCollisionModel& cm = robot.collision_model();
+  const auto [first, last] = cm.exact_range(ee.link);
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = first; i < last; ++i) {
+    const robot::ExactShape& shape = cm.exact_shapes()[i];
+    const Eigen::Isometry3d tf = link * shape.origin;
+    fcl::CollisionObjectd obj(shape.geometry, tf.linear(), tf.translation());
+    obj.computeAABB();
+    d = std::min(d, world.collision().distance(obj, wctx));
+  }
+  return d;
+}
+
+/// An upper bound of the distance from the sole frame's origin to any point of the foot's exact geometry
+/// (each shape's bounding sphere: FCL's aabb_center and aabb_radius in the shape frame).
+double reach_of_foot(const robot::Robot& robot, const robot::EndEffector& ee) {
+  const robot::RobotCollisionModel& cm = robot.collision_model();
+  const auto [first, last] = cm.exact_range(ee.link);
+  double r = 0.0;
+  for (std::size_t i = first; i < last; ++i) {
+    const robot::ExactShape& shape = cm.exact_shapes()[i];
+    const Eigen::Vector3d c = ee.frame.inverse() * (shape.origin * shape.geometry->aabb_center);
+    r = std::max(r, c.norm() + shape.geometry->aabb_radius);
+  }
+  return r;
 }
 
 const robot::EndEffector& foot_effector_of(const robot::Robot& robot, Foot foot) {
@@ -233,7 +268,18 @@ FullBodyGraph::FullBodyGraph(const world::World& world, const robot::Robot& robo
         }
     }
     tight_.push_back(tight);
+    std::array<double, 2> clear{0.0, 0.0};
+    for (const int f : {0, 1}) {
+      if (!tight[static_cast<std::size_t>(f)]) continue;
+      const Foot foot = static_cast<Foot>(f);
+      clear[static_cast<std::size_t>(f)] =
+          std::max(0.0, foot_distance(world_, robot_, foot_effector_of(robot_, foot),
+                                      tunnel_.stances[i].foot(foot).transform(), params_.sole_clearance, *wctx));
+    }
+    tight_clearance_.push_back(clear);
   }
+  for (const int f : {0, 1})
+    foot_reach_[static_cast<std::size_t>(f)] = reach_of_foot(robot_, foot_effector_of(robot_, static_cast<Foot>(f)));
 
   // The primitive tables.
   auto add_base = [this](std::vector<Primitive>& t) {
@@ -270,6 +316,9 @@ FullBodyGraph::FullBodyGraph(const world::World& world, const robot::Robot& robo
 FullBodyGraph::~FullBodyGraph() = default;
 
 bool FullBodyGraph::tight_foothold(std::size_t i, Foot f) const { return tight_.at(i)[static_cast<std::size_t>(f)]; }
+double FullBodyGraph::tight_clearance(std::size_t i, Foot f) const {
+  return tight_clearance_.at(i)[static_cast<std::size_t>(f)];
+}
 
 const std::vector<Eigen::Vector2d>& FullBodyGraph::sole_polygon(std::size_t i, Foot f) const {
   return soles_.at(i)[static_cast<std::size_t>(f)];
@@ -387,6 +436,10 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
   const robot::Robot& robot = g.robot();
   const FullBodyParams& P = g.params();
   const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, rc);
+  // Feet checked raised in exact mode; a contact foot on a tight foothold is left out where it cannot hit:
+  // moved from its foothold by e (its sole frame's origin) and turned by a, no point of it moves more than
+  // e + a x foot_reach, and at the foothold (raised) it is tight_clearance from the world.
+  bool raised[2] = {ph.raised[0], ph.raised[1]};
   // Contacts: do not slide.
   for (const int f : {0, 1}) {
     if (!ph.contact[f]) continue;
@@ -412,6 +465,7 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
                " rad from its foothold";
       return false;
     }
+    if (raised[f] && e + a * g.foot_reach(foot) + 1e-5 < g.tight_clearance(ph.stance, foot)) raised[f] = false;
   }
   // Stability.
   const Eigen::Vector3d com = robot.model().center_of_mass(poses);
@@ -461,12 +515,12 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
       return false;
     }
   }
-  if (ph.raised[0] || ph.raised[1]) {  // exact, raised by the sole clearance, those feet alone
+  if (raised[0] || raised[1]) {  // exact, raised by the sole clearance, those feet alone
     Configuration lifted = q;
     lifted.base.translation().z() += P.sole_clearance;
     exempt.clear();
     for (std::size_t l = 0; l < links; ++l)
-      if (!(ph.raised[0] && l == g.foot_link(Foot::Left)) && !(ph.raised[1] && l == g.foot_link(Foot::Right)))
+      if (!(raised[0] && l == g.foot_link(Foot::Left)) && !(raised[1] && l == g.foot_link(Foot::Right)))
         exempt.push_back(l);
     robot::CollisionQuery feet;
     feet.mode = robot::CollisionMode::Exact;
@@ -771,7 +825,20 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
           dz > params_.place_height || std::abs(world::wrap_angle(yaw_of(cur) - b.yaw)) > params_.place_yaw)
         return fail("the swinging sole is not in the place window: " +
                     num((cur.translation().head<2>() - b.planar()).norm()) + " m away in x-y, " + num(dz) + " m above");
-      if (!ik(mv, b.transform())) return fail("placing leg IK fails");
+      if (!ik(mv, b.transform())) {
+        // Out of the leg's reach from here (a long step up onto a landing): the base lowered, the stance leg held.
+        bool placed = false;
+        const int st = 1 - mv;
+        for (const double drop : params_.place_drops) {
+          q = c.q;
+          q.base.translation().z() -= drop;
+          if (ik(st, tunnel_.stances[stance].foot(static_cast<Foot>(st)).transform()) && ik(mv, b.transform())) {
+            placed = true;
+            break;
+          }
+        }
+        if (!placed) return fail("placing leg IK fails");
+      }
       end_stance = stance + 1;
       end_swinging = false;
       prim_cost = params_.contact_cost;

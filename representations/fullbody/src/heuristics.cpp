@@ -213,10 +213,13 @@ double FullBodyHeuristic::value(std::size_t stance, bool swinging, const StateFe
   // The current phase's remaining term (the curve heuristic's): swinging, along the guiding curve; in double
   // support, the COM's way into the single-support region (at the end: into the last stance's polygon).
   auto current = [&]() {
-    if (swinging)  // along the curve, the COM kept over the stance sole's centre (room for the swing leg)
-      return P.term_weight * (along_curve(fields_.curve(stance), fields_.curve_tail(stance),
-                                          f.soles[static_cast<std::size_t>(t.moving[stance])].head<3>()) +
-                              (f.com.head<2>() - fields_.target_com(stance).head<2>()).norm());
+    if (swinging) {  // along the curve, the COM kept over the stance sole's centre (room for the swing leg),
+      // the sole turned to its new foothold's yaw
+      const Eigen::Vector4d& sole = f.soles[static_cast<std::size_t>(t.moving[stance])];
+      return P.term_weight * (along_curve(fields_.curve(stance), fields_.curve_tail(stance), sole.head<3>()) +
+                              (f.com.head<2>() - fields_.target_com(stance).head<2>()).norm()) +
+             P.heading_weight * std::abs(world::wrap_angle(sole[3] - t.stances[stance + 1].foot(t.moving[stance]).yaw));
+    }
     if (stance < n)
       return P.term_weight *
              outside(graph_.sole_polygon(stance, t.stance_foot(stance)), f.com.head<2>(), G.stability_margin + 0.005);
@@ -234,9 +237,13 @@ double FullBodyHeuristic::value(std::size_t stance, bool swinging, const StateFe
     case FullBodyHeuristicKind::FeetEuclid: {
       const TunnelStance& next = t.stances[std::min(stance + 1, n)];
       double d = 0.0;
-      for (const Foot ft : {Foot::Left, Foot::Right})
-        d += (f.soles[static_cast<std::size_t>(ft)].head<3>() - next.foot(ft).position()).norm();
-      return ev + P.term_weight * d + fields_.after(std::min(2 * stance + 2, 2 * n));
+      double yaw = 0.0;
+      for (const Foot ft : {Foot::Left, Foot::Right}) {
+        const Eigen::Vector4d& sole = f.soles[static_cast<std::size_t>(ft)];
+        d += (sole.head<3>() - next.foot(ft).position()).norm();
+        yaw += std::abs(world::wrap_angle(sole[3] - next.foot(ft).yaw));
+      }
+      return ev + P.term_weight * d + P.heading_weight * yaw + fields_.after(std::min(2 * stance + 2, 2 * n));
     }
     case FullBodyHeuristicKind::ComDijkstra:
       // Swinging, the COM stays over the stance foot: the field's distance from there, plus the way to it.

@@ -305,16 +305,18 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     // A later window starts from a fresh lift of its first stance when a checked double-support transfer
     // reaches it from where the previous window ended (docs/fullbody.md, "Windows"), else from there.
     std::optional<robot::Configuration> fresh;
+    const auto tl = std::chrono::steady_clock::now();
     if (first > 0) {
       const footstep::LiftResult l =
           footstep::lift_stance(robot, tunnel.stances[first].left, tunnel.stances[first].right, *rc, lo);
       if (l.ok()) fresh = with_tracking_posture(robot, l.q);
     }
+    const double lift_seconds = seconds_from(tl);
     WindowRun w = search_window(world, robot, part, fresh ? *fresh : q, first > 0 ? &q : nullptr, req, wt);
-    r.windows.push_back(TrackWindow{first, last, w.search.expansions, w.setup_seconds + w.search_seconds,
+    r.windows.push_back(TrackWindow{first, last, w.search.expansions, lift_seconds + w.setup_seconds, w.search_seconds,
                                     w.search.status, w.transfer.waypoints.size(), w.transfer_message});
     if (first == 0) r.start_h = w.start_h;
-    r.setup_seconds += w.setup_seconds;
+    r.setup_seconds += lift_seconds + w.setup_seconds;
     r.search_seconds += w.search_seconds;
     if (!w.start_ok) {
       // Only the first window's start is a lifted stance; a later one is the previous window's goal state,

@@ -25,7 +25,9 @@
 //  * break a contact (double support, stance i < n): lift the moving foot of
 //    step i lift_height straight up (single support on the other foot);
 //  * make a contact (swinging): place the swinging foot at the next foothold
-//    when its sole is within the place window above it (stance i + 1).
+//    when its sole is within the place window above it (stance i + 1); when
+//    the leg cannot reach it from there, with the base lowered by the first
+//    of place_drops from which both legs reach it.
 // Every edge is checked at every interpolated configuration
 // (trajectory.h's Interpolation), the end state included: joint limits;
 // fast-mode world and self collision (feet in contact are exempt from the
@@ -99,6 +101,9 @@ struct FullBodyParams {
   double place_height = 0.10;                      // make a contact from at most this above the foothold
   double place_xy = 0.05;                          // ... at most this far in x-y
   double place_yaw = 0.15;                         // ... with the yaw at most this far
+  /// When the swing leg cannot reach the foothold, make the contact with the base lowered by the first of
+  /// these (metres) from which both legs reach (the stance leg held by IK).
+  std::vector<double> place_drops = {0.02, 0.04, 0.06};
   // The checks.
   Interpolation interpolation;
   double stability_margin = 0.02;  // metres
@@ -230,6 +235,12 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   /// the foot (exact, raised by sole_clearance) hits the world (a riser behind it, a post beside it). A
   /// contact foot on a tight foothold is checked alone in exact mode, raised, at every configuration.
   [[nodiscard]] bool tight_foothold(std::size_t i, footstep::Foot f) const;
+  /// On a tight foothold: the distance (exact, FCL) from the foot at the foothold, raised by sole_clearance, to
+  /// the world (0 otherwise). A contact foot whose sole frame is e from its foothold and turned by a is left
+  /// out of that check while e + a x foot_reach(f) < this: no point of it can reach the world.
+  [[nodiscard]] double tight_clearance(std::size_t i, footstep::Foot f) const;
+  /// A bound of the distance from foot f's sole frame to any point of its exact geometry (metres).
+  [[nodiscard]] double foot_reach(footstep::Foot f) const noexcept { return foot_reach_[static_cast<int>(f)]; }
   /// Robot links of the feet (left, right) and their end effectors.
   [[nodiscard]] std::size_t foot_link(footstep::Foot f) const noexcept { return foot_link_[static_cast<int>(f)]; }
   [[nodiscard]] std::size_t foot_effector(footstep::Foot f) const noexcept { return foot_ee_[static_cast<int>(f)]; }
@@ -256,8 +267,10 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   std::array<std::size_t, 2> foot_link_{};
   std::array<std::size_t, 2> foot_ee_{};
   std::array<robot::Limb, 2> leg_{robot::Limb::LeftLeg, robot::Limb::RightLeg};
-  std::vector<bool> continuous_;            // per joint: no limits (wrapped to [-pi, pi])
-  std::vector<std::array<bool, 2>> tight_;  // per stance, per foot (tight_foothold())
+  std::vector<bool> continuous_;                        // per joint: no limits (wrapped to [-pi, pi])
+  std::vector<std::array<bool, 2>> tight_;              // per stance, per foot (tight_foothold())
+  std::vector<std::array<double, 2>> tight_clearance_;  // per stance, per foot (tight_clearance())
+  std::array<double, 2> foot_reach_{};
 };
 
 }  // namespace mrmha::fullbody

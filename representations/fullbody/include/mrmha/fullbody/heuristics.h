@@ -36,15 +36,18 @@
 //     swinging: the same) at the nominal COM height, after the last step over
 //     the last stance's polygon centre;
 //  4. feet_euclid: sum over both feet of |sole - its foothold at the next
-//     stance| x term_weight;
+//     stance| x term_weight + |sole yaw - its yaw| x heading_weight;
 //  5. curve: swinging, the distance from the swinging sole to a guiding
 //     curve (a parabola from the old foothold to the new one, its apex
 //     curve_apex above the higher) plus the curve length left from the
 //     nearest point, plus the COM's x-y distance to the target COM (the
 //     stance sole's centre: the room the swing leg needs; without it the
 //     queues pushed the COM to the front edge of the support and the swing
-//     leg could not come forward on stairs_b's 0.18 m risers); in double support, the COM's x-y distance to the stance
-//     sole it must move over (the single-support region) - both x term_weight;
+//     leg could not come forward on stairs_b's 0.18 m risers), both x term_weight, plus the swinging sole's yaw
+//     from its new foothold's x heading_weight (without it a swing that had to turn 0.39 rad took 2 855
+//     expansions, most of them near the foothold with the sole turned too little to be placed); in double
+//     support, the COM's x-y distance to the stance sole it must move over (the single-support region) x
+//     term_weight;
 //  6. steps: event_weight x E(s) only.
 // Threads: evaluate() is const and thread-safe (tables built in the
 // constructor).

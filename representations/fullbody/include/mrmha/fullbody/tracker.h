@@ -85,7 +85,8 @@ struct TrackWindow {
   std::size_t first = 0;  // stances first..last of the segment
   std::size_t last = 0;
   std::uint64_t expansions = 0;
-  double seconds = 0.0;  // setup (graph, anchor, fields) and search
+  double setup_seconds = 0.0;  // fresh lift, graph, transfer, anchor, fields
+  double search_seconds = 0.0;
   SearchStatus status = SearchStatus::NoSolution;
   /// Waypoints of the double-support transfer that joined it to the previous window (0: it started where
   /// that one ended; the first window starts from the lifted stance 0), and why there is none.
