@@ -251,14 +251,12 @@ if(TARGET mrmha_cli)
   add_test(NAME cli.track_help COMMAND mrmha_cli track --help)
   set_tests_properties(cli.track_help PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "--threads T +worker threads of the tracking search \\(edge-parallel\\) \\(default 1\\)")
-  # One real track: the flight of stairs, tracked in its tunnel and passed by the validator (exact mode). One thread
-  # (the default): the serial search is deterministic, the edge-parallel one is not.
-  # The whole flight is not yet tracked validly (docs/fullbody.md, "Known gaps"): the command's path from the plan file
-  # to the search and its report, on a budget.
-  add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 400
+  # One real track: the whole flight of stairs, tracked in its tunnel in windows of one step and passed by the
+  # validator (exact mode), on a budget.
+  add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 20000
                                          --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
-  set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       (tracked|expansion_limit)\n(.*\n)*furthest     stance [0-9]+ of 10")
+  set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       tracked\n(.*\n)*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n(.*\n)*validator    ok \\(")
 endif()
 
 if(TARGET mrmha_cli)

@@ -1,8 +1,10 @@
 // Tracking stairs segments in their tunnels (tracker.h), checked by the
 // independent validator (validator.h):
 //  * the first steps of the stairs.yaml flight are tracked (threads 1) and the
-//    trajectory passes every rule of the validator; in Release builds the
-//    whole flight (10 steps) too;
+//    trajectory passes every rule of the validator, in windows of one step
+//    joined by transfers and in one search; in Release builds the whole
+//    flight (10 steps) from five starts and stairs_b of the main job's goal2
+//    plan (17 steps) too;
 //  * the full-body anchor is consistent, h(s) <= c(s, s') + h(s'), on every
 //    edge out of every state of a tracked path, and 0 at its goal;
 //  * a blocked tread (a crate on a foothold of the flight) ends as
@@ -12,6 +14,7 @@
 //  * bad input: a tunnel with a foothold on no surface (a plan of another
 //    scene), a step that moves both feet.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -117,6 +120,88 @@ TEST(Tracking, WholeFlightTrackedAndValid) {
   std::printf("10 steps: %llu expansions, %.2f s, cost %.3f, %zu waypoints\n",
               static_cast<unsigned long long>(r.search.expansions), r.search_seconds, r.cost,
               r.trajectory.waypoints.size());
+}
+
+// Windows (TrackRequest::window): one search per step, each after the first started from a fresh lift of its
+// stance reached by a checked double-support transfer; window 0 is one search over the whole tunnel. Both
+// pass the validator; the windows' statistics add up to the segment's.
+TEST(Tracking, WindowsAreSearchesJoinedByTransfers) {
+  const Tunnel t = first_steps(flight().tunnel, 3);
+  const TrackResult r = track_segment(stairs_world(), test::atlas(), t, serial(5000));
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  ASSERT_EQ(r.windows.size(), 3u);
+  std::uint64_t expansions = 0;
+  for (std::size_t i = 0; i < r.windows.size(); ++i) {
+    EXPECT_EQ(r.windows[i].first, i);
+    EXPECT_EQ(r.windows[i].last, i + 1);
+    EXPECT_EQ(r.windows[i].status, SearchStatus::Solved);
+    expansions += r.windows[i].expansions;
+  }
+  EXPECT_EQ(expansions, r.search.expansions);
+  EXPECT_EQ(r.windows[0].transfer_waypoints, 0u);  // the first window starts from the lifted stance 0
+  std::size_t transfers = 0;
+  for (const PrimitiveKind k : r.edge_kinds) transfers += k == PrimitiveKind::Transfer ? 1 : 0;
+  std::size_t joined = 0;
+  for (const TrackWindow& w : r.windows) joined += w.transfer_waypoints;
+  EXPECT_EQ(transfers, joined);
+  EXPECT_GT(transfers, 0u);
+  // Every transfer waypoint stands in double support at its window's first stance.
+  for (std::size_t i = 0; i < r.edge_kinds.size(); ++i) {
+    if (r.edge_kinds[i] != PrimitiveKind::Transfer) continue;
+    const Waypoint& w = r.trajectory.waypoints[i + 1];
+    EXPECT_TRUE(w.left_contact && w.right_contact);
+    EXPECT_GE(w.stance, 1u);
+  }
+  const TrajectoryReport v = validate_trajectory(stairs_world(), test::atlas(), t, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+
+  TrackRequest one = serial(20000);
+  one.window = 0;
+  const TrackResult w0 = track_segment(stairs_world(), test::atlas(), t, one);
+  ASSERT_EQ(w0.status, TrackStatus::Tracked) << w0.message;
+  ASSERT_EQ(w0.windows.size(), 1u);
+  EXPECT_EQ(w0.windows[0].last, 3u);
+  for (const PrimitiveKind k : w0.edge_kinds) EXPECT_NE(k, PrimitiveKind::Transfer);
+  const TrajectoryReport v0 = validate_trajectory(stairs_world(), test::atlas(), t, w0.trajectory);
+  EXPECT_TRUE(v0.ok()) << v0.summary();
+  std::printf("3 steps: windows of 1: %llu expansions, one search: %llu\n",
+              static_cast<unsigned long long>(r.search.expansions),
+              static_cast<unsigned long long>(w0.search.expansions));
+}
+
+// The stairs.yaml flight from four more starts (WholeFlightTrackedAndValid tracks the first of docs/fullbody.md's
+// five), and stairs_b of the main job's
+// goal2 plan (industrial.yaml from (10, 4), planned with one thread as bench_tracking does): every segment is
+// tracked whole on a budget and passes the validator. Release only (minutes under a sanitizer).
+TEST(Tracking, FlightFromFourMoreStartsAndStairsBTrackedAndValid) {
+  if (kSanitized) GTEST_SKIP() << "Release only: whole flights take minutes under a sanitizer";
+  struct Start {
+    const char* scene;
+    const char* goal;
+    double x, y, yaw;
+    std::size_t steps;
+  };
+  const Start starts[] = {{"stairs.yaml", "upstairs", 1.0, 1.0, 0.5, 0},
+                          {"stairs.yaml", "upstairs", 2.5, 4.0, -1.0, 0},
+                          {"stairs.yaml", "upstairs", 0.8, 3.5, 3.0, 0},
+                          {"stairs.yaml", "upstairs", 3.0, 1.2, 1.5, 0},
+                          {"industrial.yaml", "goal2", 10.0, 4.0, 0.0, 17}};
+  for (const Start& st : starts) {
+    const test::StairsSegment seg = test::stairs_segment(st.scene, st.goal, st.x, st.y, st.yaw);
+    if (st.steps > 0) {
+      EXPECT_EQ(seg.tunnel.element, "stairs_b");
+      EXPECT_EQ(seg.tunnel.steps(), st.steps);
+    }
+    const world::World& w = test::planner_of(st.scene).world();
+    const TrackResult r = track_segment(w, test::atlas(), seg.tunnel, serial(20000));
+    ASSERT_EQ(r.status, TrackStatus::Tracked) << st.scene << " from " << st.x << ", " << st.y << ": " << r.message;
+    EXPECT_EQ(r.trajectory.waypoints.back().stance, seg.tunnel.steps());
+    const TrajectoryReport v = validate_trajectory(w, test::atlas(), seg.tunnel, r.trajectory);
+    EXPECT_TRUE(v.ok()) << st.scene << " from " << st.x << ", " << st.y << ": " << v.summary();
+    std::printf("%s from (%.1f, %.1f): %s, %zu steps, %llu expansions, %.2f s, cost %.3f\n", st.scene, st.x, st.y,
+                seg.tunnel.element.c_str(), seg.tunnel.steps(), static_cast<unsigned long long>(r.search.expansions),
+                r.search_seconds, r.cost);
+  }
 }
 
 TEST(Tracking, AnchorConsistentOnEveryEdgeOfATrackedPath) {

@@ -1,8 +1,8 @@
 // The tracking search on two and four workers (also run under ThreadSanitizer):
 // the candidates of one expansion (IK, collision checks) are checked
 // concurrently. The first two steps of the stairs.yaml flight are tracked, every
-// expansion is counted by some worker, and the trajectory passes the independent
-// validator.
+// expansion is counted by some worker, the trajectory passes the independent
+// validator and equals the serial search's (threads = 1) bit for bit.
 #include <limits>
 #include <string>
 
@@ -36,6 +36,19 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
   EXPECT_EQ(by_threads, r.search.expansions);
   const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
+  // One expansion in flight, its candidates in their order: the serial search's trajectory, bit for bit.
+  TrackRequest serial = q;
+  serial.search.parallel.threads = 1;
+  const TrackResult r1 = track_segment(w, test::atlas(), t, serial);
+  ASSERT_EQ(r1.status, TrackStatus::Tracked) << r1.message;
+  EXPECT_EQ(r1.cost, r.cost);
+  EXPECT_EQ(r1.search.expansions, r.search.expansions);
+  ASSERT_EQ(r1.trajectory.waypoints.size(), r.trajectory.waypoints.size());
+  for (std::size_t i = 0; i < r.trajectory.waypoints.size(); ++i) {
+    EXPECT_EQ(r1.trajectory.waypoints[i].q.joints, r.trajectory.waypoints[i].q.joints) << "waypoint " << i;
+    EXPECT_TRUE(r1.trajectory.waypoints[i].q.base.matrix() == r.trajectory.waypoints[i].q.base.matrix())
+        << "waypoint " << i;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Workers, TrackingThreads, ::testing::Values(2U, 4U),

@@ -98,7 +98,8 @@ struct FullBodyParams {
   bool torso_joint_deltas = true;                  // ... on the torso joints
   bool leg_joint_deltas = true;                    // ... on the swinging leg
   double lift_height = 0.05;                       // metres: breaking a contact lifts the sole this much
-  double place_height = 0.10;                      // make a contact from at most this above the foothold
+  double place_height = 0.10;                      // make a contact from at most this above the foothold (and from
+                                                   // at most sole_clearance - 0.5 mm below it)
   double place_xy = 0.05;                          // ... at most this far in x-y
   double place_yaw = 0.15;                         // ... with the yaw at most this far
   /// When the swing leg cannot reach the foothold, make the contact with the base lowered by the first of
