@@ -824,8 +824,8 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
       // From at most sole_clearance - 0.5 mm below the foothold (a contact foot's own allowance, which the
       // lattice's rounding can leave a swinging sole at) up to place_height above it.
       if ((cur.translation().head<2>() - b.planar()).norm() > params_.place_xy ||
-          dz < -std::max(0.0, params_.sole_clearance - 0.0005) ||
-          dz > params_.place_height || std::abs(world::wrap_angle(yaw_of(cur) - b.yaw)) > params_.place_yaw)
+          dz < -std::max(0.0, params_.sole_clearance - 0.0005) || dz > params_.place_height ||
+          std::abs(world::wrap_angle(yaw_of(cur) - b.yaw)) > params_.place_yaw)
         return fail("the swinging sole is not in the place window: " +
                     num((cur.translation().head<2>() - b.planar()).norm()) + " m away in x-y, " + num(dz) + " m above");
       if (!ik(mv, b.transform())) {
