@@ -51,6 +51,31 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
   }
 }
 
+// The whole flight (10 steps, 10 windows) on 2 and 4 workers equals the serial search's result. Release only
+// (the flight takes minutes under ThreadSanitizer; the two steps above run there).
+TEST_P(TrackingThreads, WholeFlightEqualsTheSerialSearch) {
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "Release only: the whole flight takes minutes under a sanitizer";
+#endif
+  const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
+  const world::World& w = test::planner_of("stairs.yaml").world();
+  TrackRequest q;
+  q.max_expansions = 20000;
+  q.time_limit = std::numeric_limits<double>::infinity();
+  q.search.parallel.threads = 1;
+  const TrackResult r1 = track_segment(w, test::atlas(), s.tunnel, q);
+  q.search.parallel.threads = GetParam();
+  const TrackResult r = track_segment(w, test::atlas(), s.tunnel, q);
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  ASSERT_EQ(r1.status, TrackStatus::Tracked) << r1.message;
+  EXPECT_EQ(r.cost, r1.cost);
+  EXPECT_EQ(r.search.expansions, r1.search.expansions);
+  EXPECT_EQ(r.trajectory.waypoints.size(), r1.trajectory.waypoints.size());
+  EXPECT_EQ(r.windows.size(), 10u);
+  const TrajectoryReport v = validate_trajectory(w, test::atlas(), s.tunnel, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+}
+
 INSTANTIATE_TEST_SUITE_P(Workers, TrackingThreads, ::testing::Values(2U, 4U),
                          [](const ::testing::TestParamInfo<unsigned>& i) {
                            return std::to_string(i.param) + "_threads";
