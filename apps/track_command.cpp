@@ -79,7 +79,8 @@ void declare_track_options(Args& args) {
   args.option("max-expansions", "N", "expansion budget of the tracking search",
               std::to_string(defaults.max_expansions));
   args.option("time-limit", "SEC", "time limit of the tracking search (seconds)", number_text(defaults.time_limit));
-  args.option("window", "W", "steps per search: a fresh search every W steps from where the last ended (0: one search)",
+  args.option("window", "W",
+              "steps per search: a fresh search every W steps, from a fresh lift of its first stance (0: one search)",
               std::to_string(defaults.window));
   args.option("json", "FILE", "write the outcome and the trajectory as JSON to FILE ('-': standard output, no text)");
   args.option("svg", "FILE", "draw the segment's footholds and the tracked motion over the scene as SVG");
@@ -254,8 +255,13 @@ void print_result(const Inputs& x, const TrackResult& r, const std::optional<ful
   std::printf("status       %s\n", fullbody::to_string(r.status));
   if (!r.message.empty()) std::printf("message      %s\n", r.message.c_str());
   if (r.status == TrackStatus::Tracked) std::printf("cost         %.4f\n", r.cost);
-  if (std::isfinite(r.bound) && r.bound > 0.0)
-    std::printf("bound        %.6g (proven: cost <= bound x optimal in the tunnel)\n", r.bound);
+  if (std::isfinite(r.bound) && r.bound > 0.0) {
+    if (r.windows.size() > 1)
+      std::printf("bound        %.6g per window (proven: each window's cost <= bound x its optimal from its start)\n",
+                  r.bound);
+    else
+      std::printf("bound        %.6g (proven: cost <= bound x optimal in the tunnel)\n", r.bound);
+  }
   std::printf("expansions   %llu (%llu generated)\n", static_cast<unsigned long long>(r.search.expansions),
               static_cast<unsigned long long>(r.search.generated));
   std::printf("time         setup %.3f s (footholds, start, fields), search %.3f s\n", r.setup_seconds,
