@@ -290,14 +290,19 @@ std::optional<RoundQuery> round_query(const fcl::CollisionObjectd& object) {
   return std::nullopt;
 }
 
-/// Whether the round query touches or intersects the box solid `o` (closed form; primitive_pairs.h).
-bool round_hits_box(const RoundQuery& q, const fcl::CollisionObjectd& o) {
+/// Squared distance from the round query's segment to the box solid `o` (closed form; primitive_pairs.h).
+double round_box_distance_squared(const RoundQuery& q, const fcl::CollisionObjectd& o) {
   const auto& box = static_cast<const fcl::Boxd&>(*o.collisionGeometry());
   const fcl::Transform3d& tf = o.getTransform();
   const Eigen::Matrix3d rt = tf.linear().transpose();
   const Eigen::Vector3d a = rt * (q.a - tf.translation());
   const Eigen::Vector3d b = rt * (q.b - tf.translation());
-  return detail::segment_box_distance_squared(a, b, 0.5 * box.side) <= q.radius * q.radius;
+  return detail::segment_box_distance_squared(a, b, 0.5 * box.side);
+}
+
+/// Whether the round query touches or intersects the box solid `o`.
+bool round_hits_box(const RoundQuery& q, const fcl::CollisionObjectd& o) {
+  return round_box_distance_squared(q, o) <= q.radius * q.radius;
 }
 
 }  // namespace
@@ -342,6 +347,7 @@ double CollisionWorld::distance(const fcl::CollisionObjectd& object, WorldQueryC
   const Node* root = objects_.empty() ? nullptr : root_of(*manager_);
   if (root == nullptr) return best;
   const fcl::AABBd q = query_bounds(*object.collisionGeometry(), object.getTransform());
+  const std::optional<RoundQuery> round = round_query(object);
   // Branch and bound: the distance between bounding boxes is a lower bound.
   ctx.stack_.clear();
   ctx.stack_.push_back(root);
@@ -352,6 +358,14 @@ double CollisionWorld::distance(const fcl::CollisionObjectd& object, WorldQueryC
     if (n->isLeaf()) {
       ++ctx.narrow_tests_;
       const fcl::CollisionObjectd* o = leaf_object(n);
+      if (round && o->collisionGeometry()->getNodeType() == fcl::GEOM_BOX) {
+        // Apart: the closed form is exact. Touching or deeper: FCL's depth below.
+        const double d2 = round_box_distance_squared(*round, *o);
+        if (d2 > round->radius * round->radius) {
+          best = std::min(best, std::sqrt(d2) - round->radius);
+          continue;
+        }
+      }
       ctx.distance_result_.clear();
       double d = fcl::distance(o, &object, ctx.distance_request_, ctx.distance_result_);
       if (d <= 0.0) {
