@@ -76,6 +76,20 @@ TEST(Tracking, TightFootholdsAreTheOnesByARiser) {
   EXPECT_TRUE(g.tight_foothold(0, footstep::Foot::Right));
   EXPECT_TRUE(g.tight_foothold(1, footstep::Foot::Left));
   EXPECT_FALSE(g.tight_foothold(10, footstep::Foot::Right));
+  // A tight foothold's clearance (exact, raised by 2 mm): positive (the foothold itself is clear) and below
+  // what the slide tolerances can move the foot (that is what makes it tight); 0 where it is not tight.
+  const double c0 = g.tight_clearance(0, footstep::Foot::Right);
+  const double c1 = g.tight_clearance(1, footstep::Foot::Left);
+  EXPECT_GT(c0, 0.0);
+  EXPECT_GT(c1, 0.0);
+  const double slide = g.params().slide_tolerance + 0.002 + g.params().slide_angle * g.foot_reach(footstep::Foot::Left);
+  EXPECT_LT(c0, slide);
+  EXPECT_LT(c1, slide);
+  EXPECT_EQ(g.tight_clearance(0, footstep::Foot::Left), 0.0);
+  // The reach bounds the foot's geometry from its sole frame: more than half a sole's length.
+  EXPECT_GT(g.foot_reach(footstep::Foot::Left), 0.13);
+  EXPECT_LT(g.foot_reach(footstep::Foot::Left), 0.4);
+  std::printf("tight clearances %.4f, %.4f m; foot reach %.3f m\n", c0, c1, g.foot_reach(footstep::Foot::Left));
 }
 
 TEST(Tracking, FirstThreeStepsTrackedAndValid) {
