@@ -4,7 +4,9 @@
 // expansion is counted by some worker, the trajectory passes the independent
 // validator and equals the serial search's (threads = 1) bit for bit.
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +76,39 @@ TEST_P(TrackingThreads, WholeFlightEqualsTheSerialSearch) {
   EXPECT_EQ(r.windows.size(), 10u);
   const TrajectoryReport v = validate_trajectory(w, test::atlas(), s.tunnel, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
+}
+
+// Several segments at once (track_segments): two windows of the flight tracked concurrently equal their serial
+// results; a segment that cannot start stops the one beside it (cancelled), and in order (concurrency 1) the
+// segments after it are not run.
+TEST(TrackSegments, ConcurrentEqualsSerialAndAFailureStopsTheOthers) {
+  const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
+  const world::World& w = test::planner_of("stairs.yaml").world();
+  TrackRequest q;
+  q.max_expansions = 5000;
+  q.time_limit = std::numeric_limits<double>::infinity();
+  q.search.parallel.threads = 2;
+  const std::vector<Tunnel> two = {s.tunnel.window(0, 2), s.tunnel.window(2, 4)};
+  const std::vector<TrackResult> both = track_segments(w, test::atlas(), two, q, 2);
+  ASSERT_EQ(both.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(both[i].status, TrackStatus::Tracked) << both[i].message;
+    const TrackResult alone = track_segment(w, test::atlas(), two[i], q);
+    EXPECT_EQ(both[i].cost, alone.cost);
+    EXPECT_EQ(both[i].search.expansions, alone.search.expansions);
+    EXPECT_EQ(both[i].trajectory.waypoints.size(), alone.trajectory.waypoints.size());
+  }
+  // Stance 0 with the feet a metre apart (both on the ground, so the tunnel is well formed) does not lift.
+  Tunnel bad = s.tunnel.window(0, 1);
+  bad.stances[0].left.y += 1.0;
+  const std::vector<TrackResult> stopped = track_segments(w, test::atlas(), {bad, s.tunnel}, q, 2);
+  EXPECT_EQ(stopped[0].status, TrackStatus::InvalidStart) << stopped[0].message;
+  EXPECT_EQ(stopped[1].status, TrackStatus::Cancelled) << stopped[1].message;
+  const std::vector<TrackResult> in_order = track_segments(w, test::atlas(), {bad, two[0]}, q, 1);
+  EXPECT_EQ(in_order[0].status, TrackStatus::InvalidStart);
+  EXPECT_EQ(in_order[1].status, TrackStatus::Cancelled);
+  EXPECT_EQ(in_order[1].message, "not run: segment 0 was not tracked");
+  EXPECT_THROW((void)track_segments(w, test::atlas(), two, q, 0), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Workers, TrackingThreads, ::testing::Values(2U, 4U),

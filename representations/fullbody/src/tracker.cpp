@@ -1,6 +1,7 @@
 #include "mrmha/fullbody/tracker.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -10,6 +11,9 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "mrmha/engine/planner.h"
 #include "mrmha/engine/problem.h"
@@ -401,6 +405,42 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     r.status = TrackStatus::Tracked;
   }
   return r;
+}
+
+std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
+                                        const std::vector<Tunnel>& tunnels, const TrackRequest& request,
+                                        unsigned concurrency) {
+  if (concurrency == 0) throw std::invalid_argument("track_segments: concurrency must be at least 1");
+  validate_request(request);
+  std::vector<TrackResult> out(tunnels.size());
+  TrackRequest shared = request;
+  shared.termination = request.termination ? *request.termination : Termination{};  // one cancel flag for all
+  const Termination stop = *shared.termination;
+  std::atomic<std::size_t> failed{tunnels.size()};  // the first segment not tracked (by completion)
+  auto run = [&](std::size_t i) {
+    if (stop.cancel_requested() && failed.load() != tunnels.size()) {
+      out[i].status = TrackStatus::Cancelled;
+      out[i].message = "not run: segment " + std::to_string(failed.load()) + " was not tracked";
+      return;
+    }
+    out[i] = track_segment(world, robot, tunnels[i], shared);
+    if (out[i].status != TrackStatus::Tracked && out[i].status != TrackStatus::Cancelled) {
+      std::size_t none = tunnels.size();
+      failed.compare_exchange_strong(none, i);
+      stop.request_cancel();
+    }
+  };
+  if (concurrency == 1 || tunnels.size() <= 1) {
+    for (std::size_t i = 0; i < tunnels.size(); ++i) run(i);
+    return out;
+  }
+  tbb::task_arena arena(static_cast<int>(std::min<std::size_t>(concurrency, tunnels.size())));
+  arena.execute([&] {
+    tbb::task_group group;
+    for (std::size_t i = 0; i < tunnels.size(); ++i) group.run([&run, i] { run(i); });
+    group.wait();
+  });
+  return out;
 }
 
 }  // namespace mrmha::fullbody

@@ -121,4 +121,16 @@ struct TrackResult {
 [[nodiscard]] TrackResult track_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
                                         const TrackRequest& request = {});
 
+/// Tracks the segments of one plan (thesis Fig. 2.2, line 9, "in parallel"): up to `concurrency` of them at once
+/// (a tbb::task_group in a task arena of that many slots), each by track_segment(world, robot, tunnels[i],
+/// request) with request.search.parallel.threads workers of its own. The first segment that is not tracked
+/// stops the others at once (request_cancel on the termination they share: they end as `cancelled`; segments
+/// not yet started are not run and end `cancelled` with the message "not run: segment K was not tracked").
+/// Results in the order of `tunnels`. concurrency = 1 tracks them in order and stops at the first failure; a
+/// segment tracked at any concurrency equals its track_segment result (tests/fullbody, threaded). Throws what
+/// track_segment throws, and std::invalid_argument for concurrency 0.
+[[nodiscard]] std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
+                                                      const std::vector<Tunnel>& tunnels,
+                                                      const TrackRequest& request = {}, unsigned concurrency = 2);
+
 }  // namespace mrmha::fullbody
