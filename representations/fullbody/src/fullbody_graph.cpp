@@ -1,7 +1,10 @@
 #include "mrmha/fullbody/fullbody_graph.h"
 
+#include "mrmha/footstep/lift.h"
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -650,64 +653,220 @@ FullBodyStart FullBodyGraph::add_start(const Configuration& q) {
   return r;
 }
 
-FullBodyGraph::Transfer FullBodyGraph::transfer(const Configuration& from, const Configuration& to,
-                                                std::string* why) const {
+namespace {
+
+/// A motion from `from` to `to` with the feet held by IK (docs/fullbody.md, "Windows" and "The controller
+/// model"): waypoints every 0.02 m of base travel, 0.05 rad of base rotation or arm/torso joint change and
+/// 0.02 m of the free foot's travel; at each, the base and the non-leg joints interpolated, the legs of the
+/// feet in contact in `ph` by IK at their stance footholds, the free foot's leg (not in contact in `ph`) by IK
+/// at its sole pose interpolated between `from`'s and `to`'s; `to` itself last. Every edge between waypoints
+/// is checked as the graph's edges are: its interpolated configurations in phase `ph` (the last one of the
+/// motion in `end`) and each waypoint inside the tunnel (the last at end_stance / end_swinging). Returns false
+/// (why in *why) at the first failure; appends the waypoints after `from` and their edge costs (cost_base +
+/// com_weight x COM travel) to `out_q` / `out_cost`.
+bool held_motion(const FullBodyGraph& g, const Configuration& from, const Configuration& to, const Phase& ph,
+                 const Phase& end, std::size_t end_stance, bool end_swinging, double cost_base,
+                 std::vector<Configuration>& out_q, std::vector<double>& out_cost, std::string* why) {
   constexpr double kStepTranslation = 0.02;  // metres of base travel between waypoints (a base primitive's)
   constexpr double kStepAngle = 0.05;        // radians of base rotation or of any non-leg joint
+  constexpr double kStepFoot = 0.02;         // metres of the free foot's travel
   auto fail = [why](const std::string& w) {
     if (why != nullptr) *why = w;
-    return Transfer{};
+    return false;
   };
   if (from.joints.size() != to.joints.size()) return fail("configurations of different robots");
-  auto rc = robot_.make_context(&world_.collision());
+  const robot::Robot& robot = g.robot();
+  const FullBodyParams& P = g.params();
+  auto rc = robot.make_context(&g.world().collision());
   const Eigen::Quaterniond ra(from.base.linear());
   const Eigen::Quaterniond rb(to.base.linear());
   double angle = ra.angularDistance(rb);
-  const auto& model = robot_.model();
   std::vector<bool> leg_dof(static_cast<std::size_t>(from.joints.size()), false);
-  for (const robot::Limb l : leg_)
-    for (const std::size_t d : robot_.description().limb(l).dofs) leg_dof.at(d) = true;
+  for (const Limb l : {Limb::LeftLeg, Limb::RightLeg})
+    for (const std::size_t d : robot.description().limb(l).dofs) leg_dof.at(d) = true;
   for (Eigen::Index j = 0; j < from.joints.size(); ++j)
     if (!leg_dof[static_cast<std::size_t>(j)]) angle = std::max(angle, std::abs(to.joints[j] - from.joints[j]));
-  const double travel = (to.base.translation() - from.base.translation()).norm();
-  const auto n = static_cast<std::size_t>(
-      std::max(1.0, std::ceil(std::max(travel / kStepTranslation, angle / kStepAngle) - 1e-9)));
-  Transfer out;
+  double travel = (to.base.translation() - from.base.translation()).norm() / kStepTranslation;
+  int free = -1;
+  std::array<Eigen::Isometry3d, 2> free_end{};
+  for (const int f : {0, 1})
+    if (!ph.contact[f]) free = f;
+  if (free >= 0) {
+    const std::size_t ee = g.foot_effector(static_cast<Foot>(free));
+    free_end = {robot.end_effector_pose(from, ee, *rc), robot.end_effector_pose(to, ee, *rc)};
+    travel = std::max(travel, (free_end[1].translation() - free_end[0].translation()).norm() / kStepFoot);
+  }
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(std::max(travel, angle / kStepAngle) - 1e-9)));
   Configuration prev = from;
-  Eigen::Vector3d prev_com = robot_.center_of_mass(from, *rc);
-  Phase ph;
-  ph.stance = 0;
-  for (const int f : {0, 1}) ph.raised[f] = tight_foothold(0, static_cast<Foot>(f));
+  Eigen::Vector3d prev_com = robot.center_of_mass(from, *rc);
   std::vector<std::size_t> exempt;
+  const std::string of = "/" + std::to_string(n);
   for (std::size_t k = 1; k <= n; ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(n);
     Configuration q = to;
     if (k < n) {
       q = interpolate(from, to, t);  // base and joints; the legs then by IK, seeded there
       for (const int f : {0, 1}) {
+        Eigen::Isometry3d target = g.tunnel().stances[ph.stance].foot(static_cast<Foot>(f)).transform();
+        if (f == free) {
+          target = Eigen::Isometry3d::Identity();
+          target.translation() = (1.0 - t) * free_end[0].translation() + t * free_end[1].translation();
+          target.linear() = Eigen::Quaterniond(free_end[0].linear())
+                                .slerp(t, Eigen::Quaterniond(free_end[1].linear()))
+                                .toRotationMatrix();
+        }
         const robot::IkResult r =
-            robot::solve_limb_ik(robot_, leg_[static_cast<std::size_t>(f)],
-                                 tunnel_.stances[0].foot(static_cast<Foot>(f)).transform(), q, *rc, params_.ik);
-        if (!r.success) return fail("waypoint " + std::to_string(k) + "/" + std::to_string(n) + ": leg IK fails");
+            robot::solve_limb_ik(robot, f == 0 ? Limb::LeftLeg : Limb::RightLeg, target, q, *rc, P.ik);
+        if (!r.success) return fail("waypoint " + std::to_string(k) + of + ": leg IK fails");
       }
     }
-    const std::size_t m = substeps(prev, q, params_.interpolation);
+    const bool last = k == n;
+    const std::size_t m = substeps(prev, q, P.interpolation);
     for (std::size_t i = 1; i <= m; ++i) {
       const Configuration qi = i == m ? q : interpolate(prev, q, static_cast<double>(i) / static_cast<double>(m));
       std::string w;
-      if (!detail_fb::check_configuration(*this, qi, ph, *rc, exempt, why != nullptr ? &w : nullptr))
-        return fail("waypoint " + std::to_string(k) + "/" + std::to_string(n) + ", sub-step " + std::to_string(i) +
-                    "/" + std::to_string(m) + ": " + w);
+      if (!detail_fb::check_configuration(g, qi, last && i == m ? end : ph, *rc, exempt, why != nullptr ? &w : nullptr))
+        return fail("waypoint " + std::to_string(k) + of + ", sub-step " + std::to_string(i) + "/" +
+                    std::to_string(m) + ": " + w);
     }
     std::string tw;
-    if (!in_tunnel(*this, q, rc->link_poses(), 0, false, why != nullptr ? &tw : nullptr))
-      return fail("waypoint " + std::to_string(k) + "/" + std::to_string(n) + ": tunnel: " + tw);
-    const Eigen::Vector3d com = model.center_of_mass(rc->link_poses());
-    out.costs.push_back(params_.primitive_cost + params_.com_weight * (com - prev_com).norm());
-    out.waypoints.push_back(q);
+    if (!in_tunnel(g, q, rc->link_poses(), last ? end_stance : ph.stance, last ? end_swinging : free >= 0,
+                   why != nullptr ? &tw : nullptr))
+      return fail("waypoint " + std::to_string(k) + of + ": tunnel: " + tw);
+    const Eigen::Vector3d com = robot.model().center_of_mass(rc->link_poses());
+    out_cost.push_back(cost_base + P.com_weight * (com - prev_com).norm());
+    out_q.push_back(q);
     prev = q;
     prev_com = com;
   }
+  return true;
+}
+
+}  // namespace
+
+FullBodyGraph::Transfer FullBodyGraph::transfer(const Configuration& from, const Configuration& to,
+                                                std::size_t stance, std::string* why) const {
+  Phase ph;
+  ph.stance = stance;
+  for (const int f : {0, 1}) ph.raised[f] = tight_foothold(stance, static_cast<Foot>(f));
+  Transfer out;
+  if (!held_motion(*this, from, to, ph, ph, stance, false, params_.primitive_cost, out.waypoints, out.costs, why))
+    return Transfer{};
+  return out;
+}
+
+FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from, std::size_t i, std::string* why) const {
+  constexpr double kSwingApex = 0.10;     // metres above the higher foothold (the guiding curve's apex)
+  constexpr double kSwingSpacing = 0.05;  // metres between swing keyframes
+  auto fail = [why](const std::string& w) {
+    if (why != nullptr) *why = w;
+    return Scripted{};
+  };
+  if (i >= tunnel_.steps()) return fail("no step " + std::to_string(i));
+  const Foot mover = tunnel_.moving[i];
+  const Foot stay = footstep::other(mover);
+  const int mv = static_cast<int>(mover);
+  const footstep::FootPose& hold = tunnel_.stances[i].foot(stay);
+  const footstep::FootPose& a = tunnel_.stances[i].foot(mover);
+  const footstep::FootPose& b = tunnel_.stances[i + 1].foot(mover);
+  auto rc = robot_.make_context(&world_.collision());
+  footstep::LiftOptions lo;
+  lo.mode = robot::CollisionMode::Exact;
+  lo.stability_margin = params_.stability_margin + params_.slide_tolerance + 0.002;
+  lo.pelvis_height_offsets = {0.0, -0.04, -0.08, -0.12, -0.16, -0.20, -0.24};
+  // A keyframe: single support on the stance foot, the moving sole at `sole`, the tracking posture.
+  auto keyframe = [&](const Eigen::Isometry3d& sole, std::string& w) -> std::optional<Configuration> {
+    const footstep::LiftResult r = footstep::lift_single_support(robot_, stay, hold, sole, *rc, lo);
+    if (!r.ok()) {
+      w = r.message;
+      return std::nullopt;
+    }
+    return with_tracking_posture(robot_, r.q);
+  };
+  auto sole_at = [](const footstep::FootPose& p, double dz) {
+    Eigen::Isometry3d t = p.transform();
+    t.translation().z() += dz;
+    return t;
+  };
+  Scripted out;
+  Configuration prev = from;
+  // One motion prev -> q (interior phase ph, its end in `end`), checked like the graph's edges.
+  auto edge = [&](const Configuration& q, const Phase& ph, const Phase& end, std::size_t end_stance, bool end_swinging,
+                  PrimitiveKind kind, const std::string& what) -> bool {
+    const bool contact = kind == PrimitiveKind::Break || kind == PrimitiveKind::Make;
+    const std::size_t before = out.waypoints.size();
+    std::string w;
+    if (!held_motion(*this, prev, q, ph, end, end_stance, end_swinging,
+                     contact ? params_.contact_cost : params_.primitive_cost, out.waypoints, out.costs, &w)) {
+      if (why != nullptr) *why = what + ", " + w;
+      return false;
+    }
+    for (std::size_t k = before; k < out.waypoints.size(); ++k) {
+      const bool at_end = k + 1 == out.waypoints.size();
+      out.kinds.push_back(kind);
+      out.stances.push_back(at_end ? end_stance : ph.stance);
+      out.swinging.push_back(at_end ? end_swinging : !(ph.contact[0] && ph.contact[1]));
+    }
+    prev = q;
+    return true;
+  };
+  std::string w;
+  // 1. The weight over the stance foot, both feet down (a double-support transfer): the lifted keyframe of 2.
+  // with the moving foot put down by its leg's IK (the base and the COM barely move), else a lift of its own.
+  const std::optional<Configuration> lifted = keyframe(sole_at(a, params_.lift_height), w);
+  if (!lifted) return fail("step " + std::to_string(i) + ": the lifted foot does not lift: " + w);
+  std::optional<Configuration> shifted = *lifted;
+  if (!robot::solve_limb_ik(robot_, leg_[static_cast<std::size_t>(mv)], a.transform(), *shifted, *rc, params_.ik)
+           .success)
+    shifted = keyframe(sole_at(a, 0.0), w);
+  if (!shifted) return fail("step " + std::to_string(i) + ": the weight shift does not lift: " + w);
+  Phase both;
+  both.stance = i;
+  for (const int f : {0, 1}) both.raised[f] = tight_foothold(i, static_cast<Foot>(f));
+  if (!edge(*shifted, both, both, i, false, PrimitiveKind::Transfer, "step " + std::to_string(i) + ", weight shift"))
+    return {};
+  // 2. Break: the moving foot lifted straight up.
+  Phase single;
+  single.stance = i;
+  single.contact[mv] = false;
+  single.raised[static_cast<int>(stay)] = tight_foothold(i, stay);
+  Phase near = single;
+  near.raised[mv] = true;
+  if (!edge(*lifted, near, near, i, true, PrimitiveKind::Break, "step " + std::to_string(i) + ", break")) return {};
+  // 3. The swing along the parabola, lift_height above both footholds at its ends.
+  const Eigen::Vector3d pa = sole_at(a, params_.lift_height).translation();
+  const Eigen::Vector3d pb = sole_at(b, params_.lift_height).translation();
+  const double top = std::max(a.z, b.z) + kSwingApex;
+  const auto n = static_cast<std::size_t>(
+      std::max(2.0, std::ceil((pb - pa).head<2>().norm() / kSwingSpacing - 1e-9)));
+  for (std::size_t k = 1; k <= n; ++k) {
+    const double u = static_cast<double>(k) / static_cast<double>(n);
+    Eigen::Vector3d p = pa + u * (pb - pa);
+    p.z() = std::max(p.z(), pa.z() + u * (pb.z() - pa.z()) + 4.0 * u * (1.0 - u) * (top - std::max(pa.z(), pb.z())));
+    const double yaw = a.yaw + u * world::wrap_angle(b.yaw - a.yaw);
+    Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+    sole.translation() = p;
+    sole.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const std::optional<Configuration> q = keyframe(sole, w);
+    if (!q) return fail("step " + std::to_string(i) + ": swing keyframe " + std::to_string(k) + "/" +
+                        std::to_string(n) + " does not lift: " + w);
+    // Near a foothold at either end, the foot is checked alone in exact mode raised (as the graph's swings).
+    const Eigen::Isometry3d was = robot_.end_effector_pose(prev, foot_ee_[static_cast<std::size_t>(mv)], *rc);
+    bool by_hold = false;
+    for (const Eigen::Isometry3d* f : {&was, static_cast<const Eigen::Isometry3d*>(&sole)})
+      by_hold = by_hold || near_foothold(*f, a, sole_polygon(i, mover)) || near_foothold(*f, b, sole_polygon(i + 1, mover));
+    const Phase& ph = by_hold ? near : single;
+    if (!edge(*q, ph, ph, i, true, PrimitiveKind::Swing,
+              "step " + std::to_string(i) + ", swing keyframe " + std::to_string(k) + "/" + std::to_string(n)))
+      return {};
+  }
+  // 4. Make: the foot put down on its new foothold (double support at stance i + 1).
+  const std::optional<Configuration> placed = keyframe(sole_at(b, 0.0), w);
+  if (!placed) return fail("step " + std::to_string(i) + ": the placed foot does not lift: " + w);
+  Phase down;
+  down.stance = i + 1;
+  for (const int f : {0, 1}) down.raised[f] = tight_foothold(i + 1, static_cast<Foot>(f));
+  if (!edge(*placed, near, down, i + 1, false, PrimitiveKind::Make, "step " + std::to_string(i) + ", make")) return {};
   return out;
 }
 

@@ -407,6 +407,80 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
   return r;
 }
 
+TrackResult execute_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
+                            const TrackRequest& req) {
+  validate_request(req);
+  tunnel.params.validate();
+  if (tunnel.steps() == 0 || tunnel.stances.size() != tunnel.steps() + 1)
+    throw std::invalid_argument("execute: the tunnel needs stances 0..n and one moving foot per step, n >= 1");
+  const auto t0 = std::chrono::steady_clock::now();
+  TrackResult r;
+  auto rc = robot.make_context(&world.collision());
+  footstep::LiftOptions lo;
+  lo.mode = robot::CollisionMode::Exact;
+  lo.stability_margin = req.graph.stability_margin + 0.005;
+  const footstep::LiftResult lift =
+      footstep::lift_stance(robot, tunnel.stances[0].left, tunnel.stances[0].right, *rc, lo);
+  if (!lift.ok()) {
+    r.status = TrackStatus::InvalidStart;
+    r.message = "stance 0 (plan state " + std::to_string(tunnel.plan_first) +
+                ") does not lift to the full body: " + lift.message;
+    r.setup_seconds = seconds_from(t0);
+    return r;
+  }
+  const FullBodyGraph graph(world, robot, tunnel, req.graph);
+  robot::Configuration q = with_tracking_posture(robot, lift.q);
+  r.trajectory.interpolation = req.graph.interpolation;
+  Waypoint first;
+  first.q = q;
+  r.trajectory.waypoints.push_back(first);
+  r.setup_seconds = seconds_from(t0);
+  const auto ts = std::chrono::steady_clock::now();
+  const auto sole = [&](const robot::Configuration& c, Foot f) -> Eigen::Vector3d {
+    const Eigen::Isometry3d t = robot.end_effector_pose(c, graph.foot_effector(f), *rc);
+    return t.translation();
+  };
+  for (std::size_t i = 0; i < tunnel.steps(); ++i) {
+    std::string why;
+    FullBodyGraph::Scripted s = graph.controller_step(q, i, &why);
+    if (s.waypoints.empty()) {
+      r.status = TrackStatus::TunnelExhausted;
+      r.message = "the controller model cannot execute step " + std::to_string(i) + " (plan states " +
+                  std::to_string(tunnel.plan_first + i) + " -> " + std::to_string(tunnel.plan_first + i + 1) +
+                  "): " + why;
+      r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
+      r.trajectory.waypoints.clear();
+      r.edge_kinds.clear();
+      r.edge_costs.clear();
+      r.search_seconds = seconds_from(ts);
+      return r;
+    }
+    for (std::size_t k = 0; k < s.waypoints.size(); ++k) {
+      const Waypoint& prev = r.trajectory.waypoints.back();
+      Waypoint wp;
+      wp.q = std::move(s.waypoints[k]);
+      wp.stance = s.stances[k];
+      wp.left_contact = !(s.swinging[k] && tunnel.moving[i] == Foot::Left);
+      wp.right_contact = !(s.swinging[k] && tunnel.moving[i] == Foot::Right);
+      const double base = (wp.q.base.translation() - prev.q.base.translation()).norm();
+      const double foot = std::max((sole(wp.q, Foot::Left) - sole(prev.q, Foot::Left)).norm(),
+                                   (sole(wp.q, Foot::Right) - sole(prev.q, Foot::Right)).norm());
+      const double joint = (wp.q.joints - prev.q.joints).cwiseAbs().maxCoeff();
+      wp.time = prev.time + std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed,
+                                      req.min_dt});
+      r.trajectory.waypoints.push_back(std::move(wp));
+      r.edge_kinds.push_back(s.kinds[k]);
+      r.edge_costs.push_back(s.costs[k]);
+      r.cost += s.costs[k];
+    }
+    q = r.trajectory.waypoints.back().q;
+  }
+  r.search_seconds = seconds_from(ts);
+  r.status = TrackStatus::Tracked;
+  r.furthest = TrackedState{tunnel.steps(), false, q, 0};
+  return r;
+}
+
 std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
                                         const std::vector<Tunnel>& tunnels, const TrackRequest& request,
                                         unsigned concurrency) {

@@ -210,7 +210,30 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
     std::vector<double> costs;
   };
   [[nodiscard]] Transfer transfer(const robot::Configuration& from, const robot::Configuration& to,
-                                  std::string* why = nullptr) const;
+                                  std::string* why = nullptr) const {
+    return transfer(from, to, 0, why);
+  }
+  /// The same at stance `stance`.
+  [[nodiscard]] Transfer transfer(const robot::Configuration& from, const robot::Configuration& to,
+                                  std::size_t stance, std::string* why) const;
+
+  /// The controller model of step i (docs/fullbody.md, "The controller model"): from `from` (double support
+  /// at stance i), a scripted motion to double support at stance i + 1 without search. Keyframes by
+  /// footstep::lift_single_support (exact mode) with the tracking posture: the weight shifted over the stance
+  /// foot (a transfer), the moving foot lifted lift_height, carried along a parabola (apex swing_apex above the
+  /// higher foothold, a keyframe every swing_spacing metres, its yaw interpolated) to lift_height above its
+  /// new foothold, and placed. Every edge between keyframes is checked as the graph's edges are (interpolated
+  /// configurations in the phase's contacts, the tunnel). Empty (why in *why) when a keyframe does not lift
+  /// or an edge fails a check: the step is then not executable by the controller.
+  struct Scripted {
+    std::vector<robot::Configuration> waypoints;  // after `from`
+    std::vector<double> costs;                    // per edge (primitive_cost or contact_cost + COM travel)
+    std::vector<PrimitiveKind> kinds;             // transfer, break, swing, make
+    std::vector<std::size_t> stances;             // per waypoint
+    std::vector<bool> swinging;                   // per waypoint: the moving foot in the air
+  };
+  [[nodiscard]] Scripted controller_step(const robot::Configuration& from, std::size_t i,
+                                         std::string* why = nullptr) const;
   /// Why candidate k of s is not an edge (or "valid: ..."): for diagnostics, not for the search (a context of its own).
   [[nodiscard]] std::string explain_candidate(StateId s, std::size_t k) const;
   /// The primitive kind of candidate k of a state of this phase.

@@ -121,6 +121,15 @@ struct TrackResult {
 [[nodiscard]] TrackResult track_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
                                         const TrackRequest& request = {});
 
+/// The controller model of a segment (issue 14's controller segments; docs/fullbody.md, "The controller
+/// model"): stance 0 lifted as for tracking, then FullBodyGraph::controller_step for every step, no search.
+/// `tracked` with the trajectory (edge kinds transfer, break, swing, make) when every step executes;
+/// `tunnel_exhausted` with X_end = the stance before the first step that does not ("the controller model
+/// cannot execute step i: ..."); `invalid_start` as track_segment's. request.max_expansions, time_limit and
+/// the search options are not used (there is no search); request.graph is.
+[[nodiscard]] TrackResult execute_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
+                                          const TrackRequest& request = {});
+
 /// Tracks the segments of one plan (thesis Fig. 2.2, line 9, "in parallel"): up to `concurrency` of them at once
 /// (a tbb::task_group in a task arena of that many slots), each by track_segment(world, robot, tunnels[i],
 /// request) with request.search.parallel.threads workers of its own. The first segment that is not tracked
