@@ -11,6 +11,8 @@
 //    tunnel_exhausted with X_end, the stance before it, not as a timeout;
 //  * a tunnel too narrow for the base to move over the stance foot is
 //    exhausted by the search (tunnel_exhausted, X_end = the start);
+//  * the controller model executes the flat segments of the main job's goal2
+//    plan (validated) and refuses its stairs;
 //  * bad input: a tunnel with a foothold on no surface (a plan of another
 //    scene), a step that moves both feet.
 #include <cmath>
@@ -216,6 +218,58 @@ TEST(Tracking, FlightFromFourMoreStartsAndStairsBTrackedAndValid) {
                 seg.tunnel.element.c_str(), seg.tunnel.steps(), static_cast<unsigned long long>(r.search.expansions),
                 r.search_seconds, r.cost);
   }
+}
+
+// The controller model (execute_segment): the main job's goal2 plan (threads 1) walks the ground (37 steps,
+// turning, beside stairs_b's handrail) and the platform (16 steps): both executed without search, every edge a
+// transfer, break, swing or make, and accepted by the validator; stairs_b is refused at its first step (the
+// swing parabola meets a nosing: stairs are tracked).
+TEST(Controller, ExecutesFlatSegmentsAndRefusesStairs) {
+  const test::StairsSegment seg = test::stairs_segment("industrial.yaml", "goal2", 10.0, 4.0, 0.0);
+  const multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
+  const world::World& w = planner.world();
+  std::size_t executed = 0;
+  for (std::size_t k = 0; k < seg.plan.segments.size(); ++k) {
+    const multirep::Segment& g = seg.plan.segments[k];
+    std::vector<footstep::FootstepState> states;
+    for (std::size_t i = g.first; i <= g.last; ++i) states.push_back(seg.plan.states[i].bipedal);
+    const Tunnel t = make_bipedal_tunnel(w, states, {}, g.first, g.element);
+    const TrackResult r = execute_segment(w, test::atlas(), t);
+    if (!g.executable) {
+      EXPECT_EQ(g.element, "stairs_b");
+      EXPECT_EQ(r.status, TrackStatus::TunnelExhausted);
+      EXPECT_NE(r.message.find("the controller model cannot execute step 0 (plan states " + std::to_string(g.first) +
+                               " -> " + std::to_string(g.first + 1) + "): step 0, swing keyframe"),
+                std::string::npos)
+          << r.message;
+      ASSERT_TRUE(r.furthest.has_value());
+      EXPECT_EQ(r.furthest->stance, 0u);
+      continue;
+    }
+    ASSERT_EQ(r.status, TrackStatus::Tracked) << g.element << ": " << r.message;
+    for (const PrimitiveKind kind : r.edge_kinds)
+      EXPECT_TRUE(kind == PrimitiveKind::Transfer || kind == PrimitiveKind::Break || kind == PrimitiveKind::Swing ||
+                  kind == PrimitiveKind::Make);
+    // One lift-off and one touch-down per step, in the waypoints' contact flags.
+    std::size_t breaks = 0, makes = 0;
+    for (std::size_t i = 1; i < r.trajectory.waypoints.size(); ++i) {
+      const Waypoint& a = r.trajectory.waypoints[i - 1];
+      const Waypoint& b = r.trajectory.waypoints[i];
+      const bool da = a.left_contact && a.right_contact, db = b.left_contact && b.right_contact;
+      breaks += da && !db ? 1 : 0;
+      makes += !da && db ? 1 : 0;
+    }
+    EXPECT_EQ(breaks, t.steps());
+    EXPECT_EQ(makes, t.steps());
+    EXPECT_EQ(r.trajectory.waypoints.back().stance, t.steps());
+    EXPECT_EQ(r.search.expansions, 0u);
+    const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
+    EXPECT_TRUE(v.ok()) << g.element << ": " << v.summary();
+    ++executed;
+    std::printf("controller: %s, %zu steps, %zu waypoints, %.3f s\n", g.element.c_str(), t.steps(),
+                r.trajectory.waypoints.size(), r.search_seconds);
+  }
+  EXPECT_EQ(executed, 2u);
 }
 
 TEST(Tracking, AnchorConsistentOnEveryEdgeOfATrackedPath) {

@@ -1,18 +1,17 @@
 #include "mrmha/fullbody/fullbody_graph.h"
 
-#include "mrmha/footstep/lift.h"
-
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include <fcl/narrowphase/collision_object.h>
 
+#include "mrmha/footstep/lift.h"
 #include "mrmha/robot/link_hits.h"
 #include "mrmha/robot/stability.h"
 #include "mrmha/world/geometry.h"
@@ -726,8 +725,8 @@ bool held_motion(const FullBodyGraph& g, const Configuration& from, const Config
       const Configuration qi = i == m ? q : interpolate(prev, q, static_cast<double>(i) / static_cast<double>(m));
       std::string w;
       if (!detail_fb::check_configuration(g, qi, last && i == m ? end : ph, *rc, exempt, why != nullptr ? &w : nullptr))
-        return fail("waypoint " + std::to_string(k) + of + ", sub-step " + std::to_string(i) + "/" +
-                    std::to_string(m) + ": " + w);
+        return fail("waypoint " + std::to_string(k) + of + ", sub-step " + std::to_string(i) + "/" + std::to_string(m) +
+                    ": " + w);
     }
     std::string tw;
     if (!in_tunnel(g, q, rc->link_poses(), last ? end_stance : ph.stance, last ? end_swinging : free >= 0,
@@ -744,8 +743,8 @@ bool held_motion(const FullBodyGraph& g, const Configuration& from, const Config
 
 }  // namespace
 
-FullBodyGraph::Transfer FullBodyGraph::transfer(const Configuration& from, const Configuration& to,
-                                                std::size_t stance, std::string* why) const {
+FullBodyGraph::Transfer FullBodyGraph::transfer(const Configuration& from, const Configuration& to, std::size_t stance,
+                                                std::string* why) const {
   Phase ph;
   ph.stance = stance;
   for (const int f : {0, 1}) ph.raised[f] = tight_foothold(stance, static_cast<Foot>(f));
@@ -755,7 +754,8 @@ FullBodyGraph::Transfer FullBodyGraph::transfer(const Configuration& from, const
   return out;
 }
 
-FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from, std::size_t i, std::string* why) const {
+FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from, std::size_t i,
+                                                       std::string* why) const {
   constexpr double kSwingApex = 0.10;     // metres above the higher foothold (the guiding curve's apex)
   constexpr double kSwingSpacing = 0.05;  // metres between swing keyframes
   auto fail = [why](const std::string& w) {
@@ -781,7 +781,7 @@ FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from
       w = r.message;
       return std::nullopt;
     }
-    return with_tracking_posture(robot_, r.q);
+    return r.q;  // the walking posture the lift checked (the tracking posture bent the hands into a handrail)
   };
   auto sole_at = [](const footstep::FootPose& p, double dz) {
     Eigen::Isometry3d t = p.transform();
@@ -837,8 +837,7 @@ FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from
   const Eigen::Vector3d pa = sole_at(a, params_.lift_height).translation();
   const Eigen::Vector3d pb = sole_at(b, params_.lift_height).translation();
   const double top = std::max(a.z, b.z) + kSwingApex;
-  const auto n = static_cast<std::size_t>(
-      std::max(2.0, std::ceil((pb - pa).head<2>().norm() / kSwingSpacing - 1e-9)));
+  const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil((pb - pa).head<2>().norm() / kSwingSpacing - 1e-9)));
   for (std::size_t k = 1; k <= n; ++k) {
     const double u = static_cast<double>(k) / static_cast<double>(n);
     Eigen::Vector3d p = pa + u * (pb - pa);
@@ -848,13 +847,15 @@ FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from
     sole.translation() = p;
     sole.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const std::optional<Configuration> q = keyframe(sole, w);
-    if (!q) return fail("step " + std::to_string(i) + ": swing keyframe " + std::to_string(k) + "/" +
-                        std::to_string(n) + " does not lift: " + w);
+    if (!q)
+      return fail("step " + std::to_string(i) + ": swing keyframe " + std::to_string(k) + "/" + std::to_string(n) +
+                  " does not lift: " + w);
     // Near a foothold at either end, the foot is checked alone in exact mode raised (as the graph's swings).
     const Eigen::Isometry3d was = robot_.end_effector_pose(prev, foot_ee_[static_cast<std::size_t>(mv)], *rc);
     bool by_hold = false;
     for (const Eigen::Isometry3d* f : {&was, static_cast<const Eigen::Isometry3d*>(&sole)})
-      by_hold = by_hold || near_foothold(*f, a, sole_polygon(i, mover)) || near_foothold(*f, b, sole_polygon(i + 1, mover));
+      by_hold =
+          by_hold || near_foothold(*f, a, sole_polygon(i, mover)) || near_foothold(*f, b, sole_polygon(i + 1, mover));
     const Phase& ph = by_hold ? near : single;
     if (!edge(*q, ph, ph, i, true, PrimitiveKind::Swing,
               "step " + std::to_string(i) + ", swing keyframe " + std::to_string(k) + "/" + std::to_string(n)))

@@ -429,7 +429,7 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
     return r;
   }
   const FullBodyGraph graph(world, robot, tunnel, req.graph);
-  robot::Configuration q = with_tracking_posture(robot, lift.q);
+  robot::Configuration q = lift.q;
   r.trajectory.interpolation = req.graph.interpolation;
   Waypoint first;
   first.q = q;
@@ -442,6 +442,29 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
   };
   for (std::size_t i = 0; i < tunnel.steps(); ++i) {
     std::string why;
+    // Each step from a fresh lift of its stance (as tracking windows do), reached by a transfer when it can be.
+    if (i > 0) {
+      const footstep::LiftResult l =
+          footstep::lift_stance(robot, tunnel.stances[i].left, tunnel.stances[i].right, *rc, lo);
+      if (l.ok()) {
+        const robot::Configuration fresh = l.q;
+        FullBodyGraph::Transfer t = graph.transfer(q, fresh, i, nullptr);
+        for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
+          const Waypoint& prev = r.trajectory.waypoints.back();
+          Waypoint wp;
+          wp.q = std::move(t.waypoints[k]);
+          wp.stance = i;
+          const double base = (wp.q.base.translation() - prev.q.base.translation()).norm();
+          const double joint = (wp.q.joints - prev.q.joints).cwiseAbs().maxCoeff();
+          wp.time = prev.time + std::max({base / req.base_speed, joint / req.joint_speed, req.min_dt});
+          r.trajectory.waypoints.push_back(std::move(wp));
+          r.edge_kinds.push_back(PrimitiveKind::Transfer);
+          r.edge_costs.push_back(t.costs[k]);
+          r.cost += t.costs[k];
+        }
+        if (!t.waypoints.empty()) q = r.trajectory.waypoints.back().q;
+      }
+    }
     FullBodyGraph::Scripted s = graph.controller_step(q, i, &why);
     if (s.waypoints.empty()) {
       r.status = TrackStatus::TunnelExhausted;
@@ -466,8 +489,8 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
       const double foot = std::max((sole(wp.q, Foot::Left) - sole(prev.q, Foot::Left)).norm(),
                                    (sole(wp.q, Foot::Right) - sole(prev.q, Foot::Right)).norm());
       const double joint = (wp.q.joints - prev.q.joints).cwiseAbs().maxCoeff();
-      wp.time = prev.time + std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed,
-                                      req.min_dt});
+      wp.time =
+          prev.time + std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
       r.trajectory.waypoints.push_back(std::move(wp));
       r.edge_kinds.push_back(s.kinds[k]);
       r.edge_costs.push_back(s.costs[k]);

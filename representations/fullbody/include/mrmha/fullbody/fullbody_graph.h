@@ -214,17 +214,19 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
     return transfer(from, to, 0, why);
   }
   /// The same at stance `stance`.
-  [[nodiscard]] Transfer transfer(const robot::Configuration& from, const robot::Configuration& to,
-                                  std::size_t stance, std::string* why) const;
+  [[nodiscard]] Transfer transfer(const robot::Configuration& from, const robot::Configuration& to, std::size_t stance,
+                                  std::string* why) const;
 
   /// The controller model of step i (docs/fullbody.md, "The controller model"): from `from` (double support
   /// at stance i), a scripted motion to double support at stance i + 1 without search. Keyframes by
-  /// footstep::lift_single_support (exact mode) with the tracking posture: the weight shifted over the stance
-  /// foot (a transfer), the moving foot lifted lift_height, carried along a parabola (apex swing_apex above the
-  /// higher foothold, a keyframe every swing_spacing metres, its yaw interpolated) to lift_height above its
-  /// new foothold, and placed. Every edge between keyframes is checked as the graph's edges are (interpolated
-  /// configurations in the phase's contacts, the tunnel). Empty (why in *why) when a keyframe does not lift
-  /// or an edge fails a check: the step is then not executable by the controller.
+  /// footstep::lift_single_support (exact mode, pelvis down to 0.24 m below nominal, the walking posture it
+  /// checks): the weight shifted over the stance foot (the lifted keyframe with the moving foot put down by
+  /// IK; a transfer), the moving foot lifted lift_height, carried along a parabola (apex 0.10 m above the
+  /// higher foothold, a keyframe every 0.05 m, its yaw interpolated) to lift_height above its new foothold,
+  /// and placed. Between keyframes the feet are held by IK (a waypoint every 0.02 m of base or swing-foot
+  /// travel, 0.05 rad of base rotation or arm/torso joints) and every edge is checked as the graph's edges are
+  /// (interpolated configurations in the phase's contacts, the tunnel). Empty (why in *why) when a keyframe
+  /// does not lift or an edge fails a check: the step is then not executable by the controller.
   struct Scripted {
     std::vector<robot::Configuration> waypoints;  // after `from`
     std::vector<double> costs;                    // per edge (primitive_cost or contact_cost + COM travel)

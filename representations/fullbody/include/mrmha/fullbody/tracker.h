@@ -122,7 +122,8 @@ struct TrackResult {
                                         const TrackRequest& request = {});
 
 /// The controller model of a segment (issue 14's controller segments; docs/fullbody.md, "The controller
-/// model"): stance 0 lifted as for tracking, then FullBodyGraph::controller_step for every step, no search.
+/// model"): stance 0 lifted (exact mode, the walking posture), then for every step a transfer to a fresh lift
+/// of its stance (when one is found) and FullBodyGraph::controller_step; no search.
 /// `tracked` with the trajectory (edge kinds transfer, break, swing, make) when every step executes;
 /// `tunnel_exhausted` with X_end = the stance before the first step that does not ("the controller model
 /// cannot execute step i: ..."); `invalid_start` as track_segment's. request.max_expansions, time_limit and
