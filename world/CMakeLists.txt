@@ -11,6 +11,7 @@ mrmha_add_library(NAME world
     src/collision_world.cpp
     src/voxel_grid.cpp
     src/svg.cpp
+    src/output_file.cpp
     src/text.cpp
     src/world.cpp
   PUBLIC_DEPS mrmha::engine fcl Eigen3::Eigen yaml-cpp)

@@ -1,5 +1,10 @@
 // SVG drawings: both views, the names, goals and start region, overlays of
 // every kind, and refused options and overlays.
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -8,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mrmha/world/input_text.h"
+#include "mrmha/world/output_file.h"
 #include "mrmha/world/svg.h"
 
 #include "world/world_test_support.h"
@@ -109,6 +116,127 @@ TEST(Svg, WritesFiles) {
   EXPECT_EQ(text.str(), render_svg(s));
   EXPECT_THROW(write_svg(dir / "missing" / "scene.svg", s), std::runtime_error);
   std::filesystem::remove_all(dir);
+}
+
+// Issue 15: names and file names with invalid UTF-8 or control characters made invalid SVG. Everything
+// written is valid UTF-8 without control characters (U+FFFD in their place).
+TEST(Svg, TextIsValidUtf8WithoutControlCharacters) {
+  EXPECT_EQ(valid_utf8("a\xff"
+                       "b\xc3\xa9\x1b[31m"),
+            "a\xEF\xBF\xBD"
+            "b\xc3\xa9\x1b[31m");
+  EXPECT_EQ(valid_utf8("a\xff\x1b\xc2\x85z", true), "a\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBDz");  // C1 control U+0085
+  EXPECT_EQ(valid_utf8("\xe2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // a cut sequence: each byte replaced
+  Scene s;
+  s.file = "dir\xff/sce\x1bne.yaml";
+  s.boxes.push_back(test::make_box("crate", {0, 0, 0.5}, {1, 1, 1}));
+  const std::string svg = render_svg(s);
+  EXPECT_NE(svg.find("dir\xEF\xBF\xBD/sce\xEF\xBF\xBDne.yaml"), std::string::npos);
+  EXPECT_EQ(valid_utf8(svg), svg);
+  for (const char c : svg) EXPECT_TRUE(c == '\n' || static_cast<unsigned char>(c) >= 0x20) << int(c);
+}
+
+/// A directory of its own for one test (test cases run in parallel processes).
+class OutputDir {
+ public:
+  OutputDir() : path_(std::filesystem::temp_directory_path() / ("mrmha_test_output_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~OutputDir() { std::filesystem::remove_all(path_); }
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  [[nodiscard]] std::size_t entries() const {
+    return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(path_), {}));
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string output_error(const std::filesystem::path& path, const std::string& content) {
+  try {
+    write_output_file(path, content);
+  } catch (const OutputError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+// Issue 15, point 5: a failed write (a full disk) was exit 0 with a truncated file. Every output is written
+// to a temporary file and renamed into place; a failure leaves the old file and no temporary file.
+TEST(OutputFile, AllOrNothingWithTheReason) {
+  const OutputDir dir;
+  const std::filesystem::path file = dir.path() / "report.json";
+  write_output_file(file, "first");
+  EXPECT_EQ(read_text(file), "first");
+  ::chmod(file.c_str(), 0640);
+  write_output_file(file, "second, longer");
+  EXPECT_EQ(read_text(file), "second, longer");
+  struct stat st {};
+  ASSERT_EQ(::stat(file.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);  // the replaced file keeps its permissions
+  EXPECT_EQ(dir.entries(), 1u);         // no temporary file left
+
+  // A file size limit makes write(2) fail (EFBIG) as a full disk would (ENOSPC): /dev/full below.
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 1000;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string error = output_error(file, std::string(5000, 'x'));
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(error, file.string() + ": cannot write: File too large");
+  EXPECT_EQ(read_text(file), "second, longer");
+  EXPECT_EQ(dir.entries(), 1u);
+
+  // Devices are written in place (renaming onto one would replace it), with the same checks.
+  EXPECT_EQ(output_error("/dev/full", "x"), "/dev/full: cannot write: No space left on device");
+  EXPECT_EQ(output_error("/dev/null", "x"), "<no error>");
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+
+  // A symbolic link: the file it names is replaced, the link stays.
+  const std::filesystem::path link = dir.path() / "link.json";
+  std::filesystem::create_symlink(file, link);
+  write_output_file(link, "third");
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(read_text(file), "third");
+}
+
+TEST(OutputFile, PathsAreCheckedBeforeTheWork) {
+  const OutputDir dir;
+  EXPECT_EQ(output_path_problem(""), "an empty file name");
+  EXPECT_EQ(output_path_problem(dir.path()), "is a directory");
+  EXPECT_EQ(output_path_problem(dir.path() / "no" / "a.svg"),
+            "the directory " + (dir.path() / "no").string() + " does not exist");
+  std::ofstream(dir.path() / "plain") << "x";
+  EXPECT_EQ(output_path_problem(dir.path() / "plain" / "a.svg"),
+            (dir.path() / "plain").string() + " is not a directory");
+  EXPECT_EQ(output_path_problem(dir.path() / "a.svg"), std::nullopt);
+  EXPECT_EQ(output_path_problem("a.svg"), std::nullopt);        // the working directory
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "a.svg"));  // nothing created
+  EXPECT_EQ(output_error(dir.path(), "x"), dir.path().string() + ": cannot write: is a directory");
+  // write_svg() writes through write_output_file().
+  Scene s;
+  s.boxes.push_back(test::make_box("b", {0, 0, 0.5}, {1, 1, 1}));
+  try {
+    write_svg(dir.path() / "missing" / "scene.svg", s);
+    ADD_FAILURE() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir.path() / "missing" / "scene.svg").string() +
+                                         ": cannot write: the directory " + (dir.path() / "missing").string() +
+                                         " does not exist");
+  }
 }
 
 }  // namespace

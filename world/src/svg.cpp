@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
 #include <system_error>
 
 #include "mrmha/world/geometry.h"
+#include "mrmha/world/input_text.h"
+#include "mrmha/world/output_file.h"
 
 #include "world_util.h"
 
@@ -28,7 +29,9 @@ std::string px(double v) {
   return std::string(buf, end);
 }
 
-std::string escape(std::string_view s) {
+/// Text for SVG: invalid UTF-8 and control characters as U+FFFD, the XML specials as entities.
+std::string escape(std::string_view text) {
+  const std::string s = valid_utf8(text, true);
   std::string out;
   for (const char c : s) {
     switch (c) {
@@ -438,12 +441,7 @@ std::string render_svg(const Scene& scene, const SvgOverlay& overlay, const SvgO
 
 void write_svg(const std::filesystem::path& path, const Scene& scene, const SvgOverlay& overlay,
                const SvgOptions& options) {
-  const std::string svg = render_svg(scene, overlay, options);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(cat(path.string(), ": cannot open for writing"));
-  out << svg;
-  out.close();
-  if (!out) throw std::runtime_error(cat(path.string(), ": error while writing"));
+  write_output_file(path, render_svg(scene, overlay, options));
 }
 
 }  // namespace mrmha::world

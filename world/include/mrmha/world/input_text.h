@@ -160,6 +160,29 @@ inline std::string printable(std::string_view s, std::size_t limit = 40) {
   return out;
 }
 
+/// `s` with every byte that is not part of a valid UTF-8 sequence replaced by
+/// U+FFFD (the replacement character), so that any text (a file name from the
+/// command line, a name from a file) can go into SVG or JSON, which must be UTF-8.
+/// With `controls`, control characters (U+0000..U+001F, U+007F..U+009F) are
+/// replaced too (XML 1.0 cannot hold most of them, not even as references).
+inline std::string valid_utf8(std::string_view s, bool controls = false) {
+  static constexpr std::string_view kReplacement = "\xEF\xBF\xBD";
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    char32_t cp = 0;
+    const std::size_t n = detail::utf8_length(s, i, cp);
+    if (n == 0 || (controls && detail::is_control(cp))) {
+      out += kReplacement;
+      i += n == 0 ? 1 : n;
+      continue;
+    }
+    out.append(s.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
 /// What is wrong with `name` as a name, or nullopt: it must be valid UTF-8 and
 /// hold no control character (U+0000..U+001F, U+007F..U+009F: tabs, newlines,
 /// escape sequences). The message names the byte offset.

@@ -80,7 +80,8 @@ struct SvgOptions {
 [[nodiscard]] std::string render_svg(const Scene& scene, const SvgOverlay& overlay = {},
                                      const SvgOptions& options = {});
 
-/// render_svg() written to `path`; throws std::runtime_error when it cannot be written.
+/// render_svg() written to `path` (all or nothing: world::write_output_file()); throws
+/// OutputError "PATH: cannot write: REASON" when it cannot be written.
 void write_svg(const std::filesystem::path& path, const Scene& scene, const SvgOverlay& overlay = {},
                const SvgOptions& options = {});
 
