@@ -331,7 +331,9 @@ TEST(ScenarioParser, SmallScenario) {
   ASSERT_EQ(spaces.size(), 1u);
   EXPECT_EQ(spaces[0].goal, (Cell2{3, 2}));
 
-  EXPECT_TRUE(parse_scenario_text("version 1\n", "only_version.scen").empty());
+  // Nothing to plan is an error, not "solved 0/0" (issue 15).
+  EXPECT_EQ(parse_error_of([] { (void)parse_scenario_text("version 1\n\n  \n", "only_version.scen"); }),
+            "only_version.scen:1: the scenario holds no problem (nothing follows the 'version 1' line)");
 }
 
 TEST(ScenarioParser, MalformedInputGivesFileLineMessage) {

@@ -334,6 +334,8 @@ std::vector<ScenarioProblem> parse_scenario_text(std::string_view text, const st
     }
     problems.push_back(std::move(p));
   }
+  // A scenario without problems is refused: `mrmha grid` reported "solved 0/0" and exit 0 on it.
+  if (problems.empty()) fail(1, "the scenario holds no problem (nothing follows the 'version 1' line)");
   return problems;
 }
 

@@ -60,6 +60,7 @@ struct ScenarioProblem {
 
 /// Reads a .scen file. Checks each problem against its own width and height
 /// (coordinates inside), not against a map: see validate_scenario_against_map.
+/// A file with no problem after its 'version 1' line is refused (at line 1).
 [[nodiscard]] std::vector<ScenarioProblem> parse_scenario(const std::filesystem::path& path);
 [[nodiscard]] std::vector<ScenarioProblem> parse_scenario_text(std::string_view text, const std::string& file);
 
