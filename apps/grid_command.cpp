@@ -8,6 +8,7 @@
 
 #include "mrmha/cli/args.h"
 #include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/outputs.h"
 #include "mrmha/cli/planner_options.h"
 #include "mrmha/engine/planner_config.h"
 #include "mrmha/grid/grid_graph.h"
@@ -172,6 +173,7 @@ int grid_command(int argc, char** argv) {
   const std::optional<std::string> json_file = args.flag_value("json");
   const bool json_stdout = args.has("json") && !json_file;
 
+  check_outputs(args);
   const grid::MovingAiMap map = grid::parse_map(args.str("map"));
   const std::string scen = args.str("scen");
   std::vector<grid::ScenarioProblem> problems = grid::parse_scenario(scen);
@@ -226,6 +228,7 @@ int grid_command(int argc, char** argv) {
   if (args.has("json")) {
     OutputStream out(json_file);
     write_json(out.stream(), *planner, map.name, scen, rows, t, optimal_known);
+    out.commit();
   }
   return t.failures == 0 ? 0 : 1;
 }

@@ -1,7 +1,9 @@
 // mrmha: command-line front end of the library.
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iostream>
 #include <string>
 
 #include "mrmha/cli/args.h"
@@ -29,7 +31,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];
-  return mrmha::cli::run_guarded("mrmha " + cmd, [&] {
+  const int status = mrmha::cli::run_guarded("mrmha " + cmd, [&] {
     if (cmd == "grid") return mrmha::cli::grid_command(argc, argv);
     if (cmd == "multi") return mrmha::cli::multi_command(argc, argv);
     if (cmd == "plan") return mrmha::cli::plan_command(argc, argv);
@@ -39,4 +41,14 @@ int main(int argc, char** argv) {
     usage(stderr);
     return 2;
   });
+  // Text written to standard output and never checked (a full disk, a closed pipe) is an error too
+  // (unless the command failed already, with its own message).
+  errno = 0;
+  if (status != 1 && (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout)) {
+    const int err = errno;
+    std::fprintf(stderr, "mrmha %s: standard output: cannot write%s%s\n", cmd.c_str(), err != 0 ? ": " : "",
+                 err != 0 ? std::strerror(err) : "");
+    return 1;
+  }
+  return status;
 }

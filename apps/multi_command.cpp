@@ -10,7 +10,9 @@
 
 #include "mrmha/cli/args.h"
 #include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/outputs.h"
 #include "mrmha/cli/planner_options.h"
+#include "mrmha/cli/starts.h"
 #include "mrmha/cli/stats.h"
 #include "mrmha/multilevel/experiment.h"
 #include "mrmha/multilevel/multilevel_graph.h"
@@ -82,7 +84,8 @@ void declare_multi_options(Args& args) {
   declare_planner_option(args, "w1", "heuristic inflation (also the weight of wastar)", multi);
   declare_planner_option(args, "w2", "anchor factor of the MHA* planners", multi);
   declare_planner_option(args, "threshold", "Sharing-on-Demand belief threshold", multi);
-  args.option("starts", "N", "random start states on the first level", "50");
+  args.option("starts", "N", "random start states on the first level (at most " + std::to_string(kMaxStarts) + ")",
+              "50");
   args.option("seed", "S", "seed of the start/goal pairs (and of the dts scheduler)", "1");
   declare_planner_option(args, "threads", "worker threads of the planners", multi);
   args.option("goal", "POINT", "goal point of the scene", "goal");
@@ -94,12 +97,11 @@ void declare_multi_options(Args& args) {
 multilevel::MultiRunConfig parse_base(const Args& args) {
   multilevel::MultiRunConfig base;
   base.search = planner_config(args, preset("multi"), kMultiKinds, "mrmha multi");
-  base.starts = args.integer("starts");
+  base.starts = args.integer("starts", 1, kMaxStarts);
   base.seed = args.integer("seed");
   base.search.seed = base.seed;
   base.goal_point = args.str("goal");
   base.random_goals = args.has("random-goals");
-  if (base.starts == 0) throw UsageError("option --starts: must be at least 1");
   return base;
 }
 
@@ -181,6 +183,7 @@ int multi_command(int argc, char** argv) {
   if (args.parse_help(argc, argv, 2, "usage: mrmha multi --scene F [options]")) return 0;
   const multilevel::MultiRunConfig base = parse_base(args);
   const std::vector<PlannerSpec> planners = parse_planners(args.str("planner"), base);
+  check_outputs(args);
   const multilevel::Scene scene = multilevel::parse_scene(args.str("scene"));
   const multilevel::MultiLevelGraph graph(scene);
 
@@ -196,6 +199,7 @@ int multi_command(int argc, char** argv) {
   if (args.has("json")) {
     OutputStream out(json_file);
     write_json(out.stream(), scene, graph, base, planners, all);
+    out.commit();
   }
   if (failures > 0) std::fprintf(stderr, "mrmha multi: %d runs unsolved or beyond their bound\n", failures);
   return failures == 0 ? 0 : 1;

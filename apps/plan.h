@@ -10,6 +10,7 @@
 
 #include "mrmha/cli/humanoid.h"
 #include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/outputs.h"
 #include "mrmha/cli/starts.h"
 #include "mrmha/engine/planner_config.h"
 #include "mrmha/engine/search_result.h"

@@ -248,6 +248,7 @@ void write_json(const PlanSetup& setup, const HumanoidInputs& in, const Starts& 
   for (const auto& [name, n] : s.by_status) w.field(name, static_cast<std::uint64_t>(n));
   w.end_object().end_object().end_object();
   os << "\n";
+  out.commit();
 }
 
 }  // namespace
@@ -271,15 +272,19 @@ int plan_bipedal(const PlanSetup& setup, const HumanoidInputs& in) {
   }
   const BipedalSummary summary = summarise(runs);
   if (setup.text() && runs.size() > 1) print_summary(runs, summary);
+  OutputBatch outputs;  // one failed output does not prevent the other
   if (setup.svg) {
-    const footstep::PlanReport& first = runs.front().report;
-    const std::size_t drawn = write_plan_svg(*setup.svg, in.scene, planner.graph(), first, setup.ppm, lifted);
-    if (setup.text()) {
-      std::printf("svg          %s (%s; %zu of %zu expanded states drawn)\n", setup.svg->c_str(),
-                  runs.size() > 1 ? "the first start" : "the plan", drawn, first.expanded_feet.size());
-    }
+    outputs.attempt([&] {
+      const footstep::PlanReport& first = runs.front().report;
+      const std::size_t drawn = write_plan_svg(*setup.svg, in.scene, planner.graph(), first, setup.ppm, lifted);
+      if (setup.text()) {
+        std::printf("svg          %s (%s; %zu of %zu expanded states drawn)\n", setup.svg->c_str(),
+                    runs.size() > 1 ? "the first start" : "the plan", drawn, first.expanded_feet.size());
+      }
+    });
   }
-  if (setup.json) write_json(setup, in, starts, runs, summary);
+  if (setup.json) outputs.attempt([&] { write_json(setup, in, starts, runs, summary); });
+  outputs.finish();
   return summary.solved == runs.size() ? 0 : 3;
 }
 

@@ -34,7 +34,9 @@ void declare_plan_options(Args& args) {
   args.option("start", "X,Y,THETA",
               "one start: midway between the feet, facing THETA (rad); ',Z' picks the height "
               "(default: the start region's z, or 0)");
-  args.option("random-starts", "N", "N valid random starts in the scene's start region instead of --start");
+  args.option("random-starts", "N",
+              "N valid random starts in the scene's start region instead of --start (at most " +
+                  std::to_string(kMaxStarts) + ")");
   args.option("seed", "S", "seed of the random starts", "1");
   declare_planner_option(args, "planner",
                          kinds_text(kBipedalKinds) + " (all representations: " + kinds_text(kAllKinds) + ")", modes);
@@ -79,8 +81,7 @@ PlanSetup parse(const Args& args, bool& bipedal) {
   s.ppm = args.number("ppm");
   if (s.ppm < 1.0 || s.ppm > 1000.0) throw UsageError("option --ppm: must be in [1, 1000]");
   if (args.has("random-starts")) {
-    s.random_starts = args.integer("random-starts");
-    if (s.random_starts == 0) throw UsageError("option --random-starts: must be at least 1");
+    s.random_starts = args.integer("random-starts", 1, kMaxStarts);
   }
   s.seed = args.integer("seed");
   if (args.has("start")) s.given = parse_start(args.str("start"));

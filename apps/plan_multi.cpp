@@ -351,6 +351,7 @@ void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep
   for (const auto& [route, n] : s.routes) w.field(route, static_cast<std::uint64_t>(n));
   w.end_object().end_object().end_object();
   os << "\n";
+  out.commit();
 }
 
 }  // namespace
@@ -367,11 +368,15 @@ int plan_multi(const PlanSetup& setup, const HumanoidInputs& in) {
   if (setup.text() && runs.size() == 1) print_single(runs.front(), lifted, setup.quiet);
   const MultiSummary summary = summarise(runs);
   if (setup.text() && runs.size() > 1) print_summary(runs, summary);
+  OutputBatch outputs;  // one failed output does not prevent the other
   if (setup.svg) {
-    write_svg(*setup.svg, in.scene, planner.graph(), runs.front().report, setup.ppm, lifted);
-    if (setup.text()) std::printf("svg          %s\n", setup.svg->c_str());
+    outputs.attempt([&] {
+      write_svg(*setup.svg, in.scene, planner.graph(), runs.front().report, setup.ppm, lifted);
+      if (setup.text()) std::printf("svg          %s\n", setup.svg->c_str());
+    });
   }
-  if (setup.json) write_json(setup, in, planner.graph(), runs, summary);
+  if (setup.json) outputs.attempt([&] { write_json(setup, in, planner.graph(), runs, summary); });
+  outputs.finish();
   return summary.solved == runs.size() ? 0 : 3;
 }
 

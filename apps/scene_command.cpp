@@ -13,6 +13,7 @@
 
 #include "mrmha/cli/args.h"
 #include "mrmha/cli/data_files.h"
+#include "mrmha/cli/outputs.h"
 #include "mrmha/engine/input_error.h"
 #include "mrmha/robot/pose_file.h"
 #include "mrmha/robot/robot.h"
@@ -56,6 +57,7 @@ int scene_command(int argc, char** argv) {
     if (!(resolution > 0.0)) throw UsageError("option --voxels: the resolution must be > 0");
   }
 
+  check_outputs(args);
   const world::Scene scene = world::load_scene(data_option(args, "scene"));
   const world::CollisionWorld collision(scene);
   const world::SupportSurfaces surfaces(scene);

@@ -109,8 +109,7 @@ void declare(cli::Args& args) {
 Settings parse(const cli::Args& args) {
   Settings s;
   s.goal = args.str("goal");
-  s.starts = args.integer("starts");
-  if (s.starts == 0) throw UsageError("option --starts: must be at least 1");
+  s.starts = args.integer("starts", 1, cli::kMaxStarts);
   s.seed = args.integer("seed");
   for (const std::string& item : cli::split_list(args.str("threads-list"), "threads-list")) {
     char* end = nullptr;

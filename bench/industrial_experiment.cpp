@@ -311,8 +311,7 @@ std::string usage() {
 
 Settings parse(const cli::Args& args) {
   Settings s;
-  s.starts = args.integer("starts");
-  if (s.starts == 0) throw cli::UsageError("option --starts: must be at least 1");
+  s.starts = args.integer("starts", 1, cli::kMaxStarts);
   s.seed = args.integer("seed");
   s.search = cli::planner_config(args, cli::preset("bench_industrial"), kKinds, kProgram);
   for (const std::string& p : cli::split_list(args.str("planners"), "planners")) {

@@ -284,6 +284,87 @@ if(TARGET mrmha_cli)
                        PASS_REGULAR_EXPRESSION "scenes/industrial.yaml: data file not found \\(looked at .*MRMHA_DATA_DIR is not set")
 endif()
 
+# The tool's option parser, outputs and JSON writer (mrmha_cli_support), without running a command.
+if(TARGET mrmha_cli_support)
+  add_executable(test_cli cli/test_cli_support.cpp)
+  target_link_libraries(test_cli PRIVATE mrmha_cli_support GTest::gtest_main mrmha_warnings)
+  mrmha_register_gtest(test_cli unit)
+endif()
+
+# Hostile input to the tool (issue 15): exit status and the whole standard error, exactly (tests/cli/expect.cmake).
+# mrmha_cli_expect(NAME EXIT N STDERR TEXT [STDOUT_REGEX RE] [STDOUT_FILE F] [EXISTS F...] [MISSING F...]
+#                  COMMAND ARGS...): the command is the mrmha tool with ARGS. Each fails before any planning, or
+# plans 5 expansions of the test biped, so all of them together take well under a second.
+function(mrmha_cli_expect name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDERR;STDOUT_REGEX;STDOUT_FILE" "EXISTS;MISSING;COMMAND")
+  set(expected ${CMAKE_CURRENT_BINARY_DIR}/cli_expect/${name}.stderr)
+  file(WRITE ${expected} "${arg_STDERR}")
+  set(defs -DEXIT=${arg_EXIT} -DSTDERR_FILE=${expected})
+  if(DEFINED arg_STDOUT_REGEX)
+    list(APPEND defs "-DSTDOUT_REGEX=${arg_STDOUT_REGEX}")
+  endif()
+  if(DEFINED arg_STDOUT_FILE)
+    list(APPEND defs -DSTDOUT_FILE=${arg_STDOUT_FILE})
+  endif()
+  list(JOIN arg_EXISTS "|" exists)
+  list(JOIN arg_MISSING "|" missing)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} "-DEXISTS=${exists}" "-DMISSING=${missing}"
+                                -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake -- $<TARGET_FILE:mrmha_cli> ${arg_COMMAND})
+  set_tests_properties(${name} PROPERTIES LABELS "cli")
+endfunction()
+
+if(TARGET mrmha_cli)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_hostile)
+  file(MAKE_DIRECTORY ${_out})
+  set(_arena --map ${MRMHA_DATA_DIR}/movingai/arena.map --scen ${MRMHA_DATA_DIR}/movingai/arena.map.scen --first 1)
+  set(_biped --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml
+             --goal upstairs --representations bipedal --max-expansions 5 --quiet)
+  # Point 4: no silent wrong answer. Integers are never narrowed; absurd starts and empty work are refused.
+  mrmha_cli_expect(cli.hostile_threads_wrap EXIT 2 COMMAND plan ${_biped} --start 1.5,2.5,0 --threads 4294967297
+    STDERR "mrmha plan: option --threads: threads must lie in [1, 256], got 4294967297")
+  mrmha_cli_expect(cli.hostile_start_yaw EXIT 2 COMMAND plan ${_biped} --start 1.5,2.5,1e17
+    STDERR "mrmha plan: option --start: THETA 1e+17 is out of range (at most 2 pi = 6.28319 rad in magnitude)")
+  mrmha_cli_expect(cli.hostile_start_far EXIT 2 COMMAND plan ${_biped} --start 1.5,2e3,0
+    STDERR "mrmha plan: option --start: Y 2000 is out of range (at most 1000 m in magnitude)")
+  mrmha_cli_expect(cli.hostile_random_starts EXIT 2 COMMAND plan ${_biped} --random-starts 100000000000
+    STDERR "mrmha plan: option --random-starts: must lie in [1, 100000], got 100000000000")
+  mrmha_cli_expect(cli.hostile_multi_starts EXIT 2
+    COMMAND multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --starts 99999999999
+    STDERR "mrmha multi: option --starts: must lie in [1, 100000], got 99999999999")
+  mrmha_cli_expect(cli.hostile_empty_scenario EXIT 1
+    COMMAND grid --map ${MRMHA_DATA_DIR}/movingai/arena.map --scen ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.scen
+    STDERR "mrmha grid: ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.scen:1: the scenario holds no problem (nothing follows the 'version 1' line)")
+  # Point 5: no lost output. Outputs are checked before the work, a failed write is an error with the errno
+  # text, one failed output does not prevent the other, and no output overwrites an input.
+  mrmha_cli_expect(cli.hostile_json_full EXIT 1 COMMAND grid ${_arena} --quiet --json=/dev/full
+    STDERR "mrmha grid: /dev/full: cannot write: No space left on device")
+  mrmha_cli_expect(cli.hostile_stdout_full EXIT 1 STDOUT_FILE /dev/full COMMAND grid ${_arena} --quiet
+    STDERR "mrmha grid: standard output: cannot write: No space left on device")
+  mrmha_cli_expect(cli.hostile_json_stdout_full EXIT 1 STDOUT_FILE /dev/full COMMAND grid ${_arena} --json
+    STDERR "mrmha grid: standard output: cannot write: No space left on device")
+  mrmha_cli_expect(cli.hostile_json_empty_name EXIT 2 COMMAND grid ${_arena} --json=
+    STDERR "mrmha grid: option --json: an empty file name")
+  mrmha_cli_expect(cli.hostile_output_dir_missing EXIT 1 COMMAND plan ${_biped} --start 1.5,2.5,0
+    --svg ${_out}/no/such/dir/plan.svg
+    STDERR "mrmha plan: option --svg: ${_out}/no/such/dir/plan.svg: the directory ${_out}/no/such/dir does not exist")
+  mrmha_cli_expect(cli.hostile_output_is_directory EXIT 1 COMMAND scene --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
+    --svg ${_out} STDERR "mrmha scene: option --svg: ${_out}: is a directory")
+  mrmha_cli_expect(cli.hostile_svg_onto_scene EXIT 1 COMMAND scene --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
+    --svg ${CMAKE_SOURCE_DIR}/scenes/../scenes/stairs.yaml
+    STDERR "mrmha scene: option --svg: ${CMAKE_SOURCE_DIR}/scenes/../scenes/stairs.yaml: is the input file of --scene (${CMAKE_SOURCE_DIR}/scenes/stairs.yaml); writing it would destroy the input")
+  mrmha_cli_expect(cli.hostile_json_onto_map EXIT 1 COMMAND grid ${_arena} --json=${MRMHA_DATA_DIR}/movingai/arena.map
+    STDERR "mrmha grid: option --json: ${MRMHA_DATA_DIR}/movingai/arena.map: is the input file of --map; writing it would destroy the input")
+  mrmha_cli_expect(cli.hostile_two_outputs_one_file EXIT 1 COMMAND plan ${_biped} --start 1.5,2.5,0
+    --svg ${_out}/same --json ${_out}/same MISSING ${_out}/same
+    STDERR "mrmha plan: option --json: ${_out}/same: is also the file of --svg")
+  mrmha_cli_expect(cli.hostile_one_output_fails EXIT 1 COMMAND plan ${_biped} --start 1.5,2.5,0
+    --svg /dev/full --json ${_out}/written.json EXISTS ${_out}/written.json
+    STDERR "mrmha plan: /dev/full: cannot write: No space left on device")
+  mrmha_cli_expect(cli.hostile_outputs_written EXIT 3 COMMAND plan ${_biped} --start 1.5,2.5,0
+    --svg ${_out}/plan.svg --json ${_out}/plan.json EXISTS ${_out}/plan.svg ${_out}/plan.json STDERR ""
+    STDOUT_REGEX "status       expansion_limit")
+endif()
+
 # The experiment programs: the help shows the relative defaults, never the source tree.
 if(MRMHA_BUILD_BENCH)
   add_test(NAME cli.bench_industrial_help COMMAND bench_industrial --help)

@@ -8,6 +8,7 @@ add_library(mrmha_cli_support STATIC
   src/digest.cpp
   src/experiment.cpp
   src/humanoid.cpp
+  src/outputs.cpp
   src/planner_options.cpp
   src/starts.cpp
   src/stats.cpp)

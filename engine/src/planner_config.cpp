@@ -11,7 +11,7 @@
 namespace mrmha {
 namespace {
 
-constexpr unsigned kMaxThreads = 256;
+constexpr unsigned kMaxThreads = kMaxPlannerThreads;
 
 /// The planner's name in messages.
 std::string_view display_name(PlannerKind k) noexcept {

@@ -1,5 +1,6 @@
 #include "mrmha/cli/args.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -84,7 +85,8 @@ double Args::number(const std::string& name) const {
   char* end = nullptr;
   errno = 0;
   const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || end != v.c_str() + v.size() || errno != 0 || !std::isfinite(d)) {
+  if (v.empty() || std::isspace(static_cast<unsigned char>(v[0])) != 0 || end != v.c_str() + v.size() || errno != 0 ||
+      !std::isfinite(d)) {
     throw UsageError("option --" + name + ": '" + v + "' is not a finite number");
   }
   return d;
@@ -95,8 +97,19 @@ std::uint64_t Args::integer(const std::string& name) const {
   char* end = nullptr;
   errno = 0;
   const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-  if (v.empty() || v[0] == '-' || end != v.c_str() + v.size() || errno != 0) {
+  // Decimal digits only: strtoull alone skips leading blanks and wraps "-1" around to 2^64 - 1.
+  const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || end != v.c_str() + v.size() || errno != 0) {
     throw UsageError("option --" + name + ": '" + v + "' is not a non-negative integer");
+  }
+  return n;
+}
+
+std::uint64_t Args::integer(const std::string& name, std::uint64_t min, std::uint64_t max) const {
+  const std::uint64_t n = integer(name);
+  if (n < min || n > max) {
+    throw UsageError("option --" + name + ": must lie in [" + std::to_string(min) + ", " + std::to_string(max) +
+                     "], got " + std::to_string(n));
   }
   return n;
 }

@@ -2,6 +2,7 @@
 
 #include "mrmha/cli/data_files.h"
 #include "mrmha/cli/digest.h"
+#include "mrmha/cli/outputs.h"
 
 namespace mrmha::cli {
 
@@ -12,6 +13,7 @@ std::string HumanoidInputs::steps_text() const {
 }
 
 HumanoidInputs load_humanoid(const Args& args) {
+  check_outputs(args);  // before the work starts (outputs.h)
   const std::string scene_file = data_option(args, "scene");
   world::Scene scene = world::load_scene(scene_file);
   std::string digest = file_digest(scene_file);

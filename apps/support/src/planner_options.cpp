@@ -78,9 +78,15 @@ auto parse_word(const Args& args, const std::string& option, Parse parse) {
   }
 }
 
+/// PlannerConfig::validate() checks the range (per planner: imha runs 1); a value beyond every planner's
+/// limit is refused here, before the narrowing to unsigned could wrap it (4294967297 was 1 thread).
 unsigned thread_count(const Args& args) {
-  const std::uint64_t n = args.integer("threads");  // PlannerConfig::validate() checks the range
-  return static_cast<unsigned>(std::min<std::uint64_t>(n, std::numeric_limits<unsigned>::max()));
+  const std::uint64_t n = args.integer("threads");
+  if (n > kMaxPlannerThreads) {
+    throw UsageError("option --threads: threads must lie in [1, " + std::to_string(kMaxPlannerThreads) + "], got " +
+                     std::to_string(n));
+  }
+  return static_cast<unsigned>(n);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "mrmha/cli/starts.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <random>
@@ -8,6 +10,7 @@
 #include <stdexcept>
 
 #include "mrmha/cli/args.h"
+#include "mrmha/robot/pose_file.h"
 
 namespace mrmha::cli {
 
@@ -33,6 +36,19 @@ Start parse_start(const std::string& text) {
   }
   if (v.size() != 3 && v.size() != 4) {
     throw UsageError("option --start: expected X,Y,THETA or X,Y,THETA,Z (metres, radians), got '" + text + "'");
+  }
+  // Beyond these a start has no meaningful value left (a yaw of 1e17 rad was reported start_unsupported, "step
+  // narrower than min_width"): the limits of the pose files and of the scenes' coordinates.
+  static constexpr const char* kNames[4] = {"X", "Y", "THETA", "Z"};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double limit = i == 2 ? robot::kMaxPoseYaw : world::kMaxCoordinate;
+    if (std::abs(v[i]) > limit) {
+      std::array<char, 32> value{}, bound{};
+      std::snprintf(value.data(), value.size(), "%.6g", v[i]);
+      std::snprintf(bound.data(), bound.size(), "%.6g", limit);
+      throw UsageError("option --start: " + std::string(kNames[i]) + " " + value.data() + " is out of range (at most " +
+                       (i == 2 ? "2 pi = " : "") + bound.data() + (i == 2 ? " rad" : " m") + " in magnitude)");
+    }
   }
   Start s;
   s.x = v[0];

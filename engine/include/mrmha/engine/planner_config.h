@@ -29,6 +29,9 @@
 
 namespace mrmha {
 
+/// The most worker threads a planner runs (PlannerConfig::validate()).
+inline constexpr unsigned kMaxPlannerThreads = 256;
+
 struct PlannerConfig {
   PlannerKind kind = PlannerKind::MrMha;
   double w = 2.0;   // weight of wastar, >= 1 (astar always uses 1)

@@ -42,12 +42,22 @@ class Args {
 
   /// Whether --name is declared (an option or a flag).
   [[nodiscard]] bool declares(const std::string& name) const { return specs_.count(name) != 0; }
+  /// Whether --name is declared as a flag.
+  [[nodiscard]] bool is_flag(const std::string& name) const { return declares(name) && specs_.at(name).is_flag; }
+  /// The default value of a declared option, if it has one.
+  [[nodiscard]] std::optional<std::string> default_value(const std::string& name) const {
+    return declares(name) ? specs_.at(name).default_value : std::nullopt;
+  }
   /// Whether --name was given on the command line.
   [[nodiscard]] bool has(const std::string& name) const;
   [[nodiscard]] std::string str(const std::string& name) const;
   [[nodiscard]] std::optional<std::string> flag_value(const std::string& name) const;
   [[nodiscard]] double number(const std::string& name) const;
+  /// A non-negative decimal integer that fits 64 bits (no sign, no spaces, no wrap-around).
   [[nodiscard]] std::uint64_t integer(const std::string& name) const;
+  /// integer() within [min, max]: "option --NAME: must lie in [MIN, MAX], got VALUE" otherwise,
+  /// so that a value is never narrowed silently (--threads 4294967297 is not 1 thread).
+  [[nodiscard]] std::uint64_t integer(const std::string& name, std::uint64_t min, std::uint64_t max) const;
   [[nodiscard]] std::string help() const;
 
  private:

@@ -24,6 +24,8 @@ struct HumanoidInputs {
   [[nodiscard]] std::string steps_text() const;
 };
 
+/// Checks the command's output options first (check_outputs(), outputs.h: before any input is loaded
+/// and any work starts), then loads the scene, the robot and the footstep set.
 [[nodiscard]] HumanoidInputs load_humanoid(const Args& args);
 
 }  // namespace mrmha::cli

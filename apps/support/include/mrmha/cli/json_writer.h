@@ -1,33 +1,68 @@
 #pragma once
 // A minimal streaming JSON writer (objects, arrays, strings, numbers, bools)
-// with correct string escaping and non-finite numbers written as null.
+// with correct string escaping (invalid UTF-8 as U+FFFD) and non-finite numbers
+// written as null, and OutputStream, the checked all-or-nothing output of a report.
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <exception>
 #include <iostream>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
+
+#include "mrmha/world/input_text.h"
+#include "mrmha/world/output_file.h"
 
 namespace mrmha::cli {
 
-/// A file named on the command line, or standard output when there is none.
+/// A file named on the command line, or standard output when there is none:
+/// what is streamed is collected and written by commit(), a file all or nothing
+/// (world::write_output_file(): a temporary file renamed into place), standard
+/// output flushed and checked. A failure throws std::runtime_error with the
+/// reason ("PATH: cannot write: No space left on device"). Nothing is written
+/// when an exception leaves the scope before commit(), so a failed run leaves
+/// no half-written report behind. Not copyable.
 class OutputStream {
  public:
-  explicit OutputStream(const std::optional<std::string>& path) {
-    if (path) {
-      file_.open(*path);
-      if (!file_) throw std::runtime_error(*path + ": cannot open for writing");
+  explicit OutputStream(const std::optional<std::string>& path) : path_(path) {}
+  OutputStream(const OutputStream&) = delete;
+  OutputStream& operator=(const OutputStream&) = delete;
+  /// A writer that forgot commit() still writes, and its failure is still an
+  /// exception, unless the scope is left by an exception (then nothing is written).
+  ~OutputStream() noexcept(false) {
+    if (!committed_ && std::uncaught_exceptions() == exceptions_) commit();
+  }
+  [[nodiscard]] std::ostream& stream() { return buffer_; }
+
+  void commit() {
+    committed_ = true;
+    const std::string text = std::move(buffer_).str();
+    if (path_) {
+      world::write_output_file(*path_, text);
+      return;
+    }
+    std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+    std::cout.flush();
+    if (!std::cout || std::ferror(stdout) != 0) {
+      const int err = errno;
+      std::cout.clear();
+      throw std::runtime_error("standard output: cannot write" +
+                               (err != 0 ? ": " + std::generic_category().message(err) : std::string()));
     }
   }
-  [[nodiscard]] std::ostream& stream() { return file_.is_open() ? static_cast<std::ostream&>(file_) : std::cout; }
 
  private:
-  std::ofstream file_;
+  std::optional<std::string> path_;
+  std::ostringstream buffer_;
+  int exceptions_ = std::uncaught_exceptions();
+  bool committed_ = false;
 };
 
 class JsonWriter {
@@ -107,7 +142,9 @@ class JsonWriter {
       first_.back() = false;
     }
   }
-  void string_literal(std::string_view s) {
+  /// Invalid UTF-8 as U+FFFD (JSON text must be UTF-8), control characters escaped.
+  void string_literal(std::string_view text) {
+    const std::string s = world::valid_utf8(text);
     os_ << '"';
     for (const char ch : s) {
       const auto c = static_cast<unsigned char>(ch);
@@ -118,7 +155,7 @@ class JsonWriter {
         case '\r': os_ << "\\r"; break;
         case '\t': os_ << "\\t"; break;
         default:
-          if (c < 0x20) {
+          if (c < 0x20 || c == 0x7F) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "\\u%04x", c);
             os_ << buf;

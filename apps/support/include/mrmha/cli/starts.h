@@ -16,6 +16,10 @@
 
 namespace mrmha::cli {
 
+/// The most random starts one command runs (mrmha plan --random-starts, mrmha multi --starts):
+/// each is a plan, and their records are held until the summary (10^11 starts ran out of memory).
+constexpr std::uint64_t kMaxStarts = 100000;
+
 /// Invalid random starts are redrawn up to this many times each.
 constexpr int kMaxRedraws = 100;
 
