@@ -331,6 +331,10 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.hostile_multi_starts EXIT 2
     COMMAND multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --starts 99999999999
     STDERR "mrmha multi: option --starts: must lie in [1, 100000], got 99999999999")
+  # Point 3: the goal's fields honour --time-limit (here in the default mode, all representations).
+  mrmha_cli_expect(cli.hostile_field_time_limit EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
+    --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml --goal upstairs --start 1.5,2.5,0 --time-limit 1e-9 --quiet
+    STDERR "" STDOUT_REGEX "status       timeout\nmessage      goal 'upstairs': anchor field: not built within the time limit \\(1e-09 s")
   mrmha_cli_expect(cli.hostile_empty_scenario EXIT 1
     COMMAND grid --map ${MRMHA_DATA_DIR}/movingai/arena.map --scen ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.scen
     STDERR "mrmha grid: ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.scen:1: the scenario holds no problem (nothing follows the 'version 1' line)")

@@ -88,15 +88,26 @@ struct Offset {
   int dy;
 };
 
+/// FieldTimeout "WHAT: not built within the time limit" when the clock is past `deadline`.
+void check_deadline(Clock::time_point deadline, const char* what) {
+  if (deadline != kNoFieldDeadline && Clock::now() > deadline) {
+    throw FieldTimeout(std::string(what) + ": not built within the time limit");
+  }
+}
+
 /// Binary-heap Dijkstra with lazy deletion from `heap` (whose distances are already in nodes.dist) over the moves
 /// from a node to the nodes of the column (ix + dx, iy + dy) at most kz rows higher or lower, at cost
-/// weights[k * (2 kz + 1) + kz + dz] for move k and row difference dz (+inf: no edge).
+/// weights[k * (2 kz + 1) + kz + dz] for move k and row difference dz (+inf: no edge). The clock is read every
+/// 4096 steps (check_deadline).
 void dijkstra(detail::ColumnNodes& nodes, const std::vector<std::uint32_t>& node_column, std::vector<HeapEntry> heap,
-              std::span<const Offset> moves, const std::vector<double>& weights, int kz) {
+              std::span<const Offset> moves, const std::vector<double>& weights, int kz, Clock::time_point deadline,
+              const char* what) {
   const auto zspan = 2 * static_cast<std::size_t>(kz) + 1;
   const auto nx = static_cast<std::uint32_t>(nodes.nx);
   std::make_heap(heap.begin(), heap.end(), HeapGreater{});
+  std::uint32_t steps = 0;
   while (!heap.empty()) {
+    if ((++steps & 4095U) == 0) check_deadline(deadline, what);
     std::pop_heap(heap.begin(), heap.end(), HeapGreater{});
     const auto [du, u] = heap.back();
     heap.pop_back();
@@ -197,7 +208,7 @@ void anchor_grid(const std::vector<world::SupportSurface>& all, const Vector3d& 
 /// The cells each surface rectangle covers, at the row of height + r/2 (both rows when that falls within
 /// rounding of a cell boundary, so either rounding finds a node), as sorted unique keys.
 std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface>& all, const Vector3d& origin,
-                                         double r, const detail::ColumnNodes& nodes) {
+                                         double r, const detail::ColumnNodes& nodes, Clock::time_point deadline) {
   std::vector<std::uint64_t> keys;
   const double tol = 1e-9;
   for (const world::SupportSurface& s : all) {
@@ -211,6 +222,7 @@ std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface
     const int y0 = std::max(0, static_cast<int>(std::floor((b.min().y() - tol - origin.y()) / r)));
     const int y1 = std::min(nodes.ny - 1, static_cast<int>(std::floor((b.max().y() + tol - origin.y()) / r)));
     for (int iy = y0; iy <= y1; ++iy) {
+      if ((iy & 63) == 0) check_deadline(deadline, "anchor field");
       for (int ix = x0; ix <= x1; ++ix) {
         if (!rectangle_meets_square(s, origin.x() + ix * r, origin.y() + iy * r, r, tol)) continue;
         const std::size_t c = nodes.column(ix, iy);
@@ -219,7 +231,12 @@ std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface
       }
     }
   }
-  std::sort(keys.begin(), keys.end());
+  // The comparison reads the clock every 2^20 calls: sorting 16 M cells (a 400 m hall) takes a second.
+  std::uint32_t compares = 0;
+  std::sort(keys.begin(), keys.end(), [&](std::uint64_t a, std::uint64_t b) {
+    if ((++compares & 0xFFFFFU) == 0) check_deadline(deadline, "anchor field");
+    return a < b;
+  });
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   if (keys.size() > std::numeric_limits<std::uint32_t>::max() / 2U) {
     throw std::invalid_argument("anchor field: too many nodes at resolution " + num(r));
@@ -269,7 +286,9 @@ AnchorField::AnchorField(const world::Scene& /*scene*/, const world::SupportSurf
   quantization_ = std::sqrt(3.0) * r;
   const std::vector<world::SupportSurface>& all = surfaces.surfaces();
   anchor_grid(all, goal, r, origin_, nodes_);
-  const std::vector<std::uint32_t> node_column = build_columns(surface_cells(all, origin_, r, nodes_), nodes_);
+  const std::vector<std::uint32_t> node_column =
+      build_columns(surface_cells(all, origin_, r, nodes_, options.deadline), nodes_);
+  check_deadline(options.deadline, "anchor field");
 
   // The goal's node.
   int gx = 0;
@@ -289,7 +308,7 @@ AnchorField::AnchorField(const world::Scene& /*scene*/, const world::SupportSurf
   heap.reserve(nodes_.row.size());
   nodes_.dist[static_cast<std::size_t>(g)] = 0.0;
   heap.emplace_back(0.0, static_cast<std::uint32_t>(g));
-  dijkstra(nodes_, node_column, std::move(heap), offsets, weights, kz);
+  dijkstra(nodes_, node_column, std::move(heap), offsets, weights, kz, options.deadline, "anchor field");
   build_seconds_ = seconds_since(t0);
 }
 
@@ -332,11 +351,12 @@ void check_walk_options(const WalkFieldOptions& options, const Vector3d& goal) {
 
 /// The free voxels from each voxel upwards (saturating; the space above the grid is free).
 constexpr std::uint16_t kSky = std::numeric_limits<std::uint16_t>::max();
-std::vector<std::uint16_t> free_above(const world::VoxelGrid& grid) {
+std::vector<std::uint16_t> free_above(const world::VoxelGrid& grid, Clock::time_point deadline) {
   const std::size_t layer = static_cast<std::size_t>(grid.nx()) * static_cast<std::size_t>(grid.ny());
   std::vector<std::uint16_t> up(grid.size());
   for (int iz = grid.nz() - 1; iz >= 0; --iz) {
     for (int iy = 0; iy < grid.ny(); ++iy) {
+      if ((iy & 63) == 0) check_deadline(deadline, "walk field");
       std::size_t i = grid.linear(0, iy, iz);
       for (int ix = 0; ix < grid.nx(); ++ix, ++i) {
         if (grid.occupied(ix, iy, iz)) {
@@ -361,7 +381,7 @@ struct WalkVoxels {
 /// The walk field's nodes as keys sorted by column (rows ascending): standable voxels with headroom and, with a
 /// clearance, no obstacle a step cannot climb within it.
 std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::vector<std::uint16_t>& up,
-                                      const WalkVoxels& v, double clearance) {
+                                      const WalkVoxels& v, double clearance, Clock::time_point deadline) {
   const double r = grid.resolution();
   const int nx = grid.nx();
   const int ny = grid.ny();
@@ -391,6 +411,7 @@ std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::v
   std::vector<std::uint64_t> keys;
   for (int iz = 1; iz < grid.nz(); ++iz) {
     for (int iy = 0; iy < ny; ++iy) {
+      if ((iy & 63) == 0) check_deadline(deadline, "walk field");
       std::size_t i = grid.linear(0, iy, iz);
       for (int ix = 0; ix < nx; ++ix, ++i) {
         if (up[i] < v.head || up[i - layer] != 0) continue;  // needs headroom and an occupied voxel below
@@ -402,7 +423,11 @@ std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::v
   if (keys.size() > std::numeric_limits<std::uint32_t>::max() / 2U) {
     throw std::invalid_argument("walk field: too many nodes at resolution " + num(r));
   }
-  std::stable_sort(keys.begin(), keys.end(), [](std::uint64_t a, std::uint64_t b) { return (a >> 32U) < (b >> 32U); });
+  std::uint32_t compares = 0;  // the clock every 2^20 comparisons, as in surface_cells()
+  std::stable_sort(keys.begin(), keys.end(), [&](std::uint64_t a, std::uint64_t b) {
+    if ((++compares & 0xFFFFFU) == 0) check_deadline(deadline, "walk field");
+    return (a >> 32U) < (b >> 32U);
+  });
   return keys;
 }
 
@@ -440,7 +465,9 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
                                 num(r));
   }
 
+  check_deadline(options.deadline, "walk field");
   const world::VoxelGrid grid = world::make_voxel_grid(scene, r);
+  check_deadline(options.deadline, "walk field");
   origin_ = grid.origin();
   nodes_.nx = grid.nx();
   nodes_.ny = grid.ny();
@@ -449,8 +476,9 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
     throw std::invalid_argument("walk field: resolution " + num(r) + " gives too many columns (" +
                                 std::to_string(layer) + ", limit " + num(kMaxColumns) + ")");
   }
-  const std::vector<std::uint32_t> node_column =
-      build_columns(walk_nodes(grid, free_above(grid), v, options.clearance), nodes_);
+  const std::vector<std::uint32_t> node_column = build_columns(
+      walk_nodes(grid, free_above(grid, options.deadline), v, options.clearance, options.deadline), nodes_);
+  check_deadline(options.deadline, "walk field");
 
   // Moves to the 8 neighbouring columns, dz in [-rise, rise].
   constexpr std::array<Offset, 8> kMoves{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}};
@@ -460,7 +488,7 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
       weights.push_back(r * std::sqrt(static_cast<double>(o.dx * o.dx + o.dy * o.dy + dz * dz)));
     }
   }
-  dijkstra(nodes_, node_column, goal_seeds(goal), kMoves, weights, v.rise);
+  dijkstra(nodes_, node_column, goal_seeds(goal), kMoves, weights, v.rise, options.deadline, "walk field");
   build_seconds_ = seconds_since(t0);
 }
 

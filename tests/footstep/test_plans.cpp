@@ -379,6 +379,27 @@ TEST(Plans, AGoalBehindAWallIsNoSolutionNotATimeout) {
   }
 }
 
+// Issue 15: the goal's fields honour the plan's time limit (a 400 m hall built them for minutes past 1 s); a
+// plan whose fields are not built in time is a timeout, and nothing half-built is kept for the next plan.
+TEST(Plans, TheGoalFieldsHonourTheTimeLimit) {
+  world::Scene scene = step_scene();
+  FootstepPlanner planner(scene, atlas(), steps(), coarse());
+  const Config c{PlannerKind::MrMha, SharingMode::Always, 2.0, 1};
+  PlanRequest r = request("top", Start{0.5, 1.0, 0.0}, c, 10);
+  r.time_limit = 1e-9;
+  const PlanReport late = planner.plan(r);
+  EXPECT_EQ(late.status, PlanStatus::Timeout);
+  EXPECT_EQ(late.message,
+            "goal 'top': anchor field: not built within the time limit (1e-09 s; the fields of a goal are built by "
+            "its first plan and cover the whole scene)");
+  EXPECT_EQ(late.search.expansions, 0U);
+  EXPECT_NEAR(late.start.left.x, 0.5, 1e-9);  // the start is reported
+  r.time_limit = 60.0;
+  const PlanReport next = planner.plan(r);
+  EXPECT_EQ(next.status, PlanStatus::Solved) << next.message;
+  EXPECT_GT(next.field_seconds, 0.0);  // built now: the timed-out plan cached nothing
+}
+
 TEST(Plans, StartsInCollisionAndOffTheSurfaces) {
   FootstepPlanner planner(stairs(), atlas(), steps());
   const PlanValidator validator(stairs(), atlas(), steps());

@@ -1,6 +1,7 @@
 // Distance fields (AnchorField, WalkField) and inflation factors
 // (StairInflation, LadderPlatformInflation) of the footstep heuristics.
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -373,6 +374,29 @@ TEST(AnchorField, RejectsBadOptionsAndGoals) {
             "anchor field: goal (10, 7, 1.5) is not on a support surface of the field");
   EXPECT_NE(error_of([&] { (void)AnchorField(w.scene, w.surfaces, Vector3d(0.0, kInf, 0.0), {}); }).find("finite"),
             std::string::npos);
+}
+
+// Issue 15: a 400 m hall's fields ran for minutes past a 1 s --time-limit. Both fields stop at their deadline.
+TEST(DistanceFields, StopAtTheirDeadline) {
+  const Industrial& w = industrial();
+  AnchorFieldOptions ao;
+  ao.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  WalkFieldOptions wo;
+  wo.deadline = ao.deadline;
+  const auto timeout_of = [](const auto& build) {
+    try {
+      build();
+    } catch (const FieldTimeout& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no FieldTimeout>");
+  };
+  EXPECT_EQ(timeout_of([&] { (void)AnchorField(w.scene, w.surfaces, w.goal1, ao); }),
+            "anchor field: not built within the time limit");
+  EXPECT_EQ(timeout_of([&] { (void)WalkField(w.scene, w.surfaces, w.goal1, wo); }),
+            "walk field: not built within the time limit");
+  ao.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);  // a deadline not reached
+  EXPECT_EQ(AnchorField(w.scene, w.surfaces, w.goal1, ao).at(w.goal1), 0.0);
 }
 
 // ---------------------------------------------------------------------------

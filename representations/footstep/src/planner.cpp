@@ -1,7 +1,9 @@
 #include "mrmha/footstep/planner.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -43,13 +45,16 @@ const world::Goal& find_goal(const world::Scene& scene, const std::string& name)
 
 namespace {}  // namespace
 
-const GoalFields& FootstepPlanner::fields(const std::string& goal) {
+const GoalFields& FootstepPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline) {
   const auto it = fields_.find(goal);
   if (it != fields_.end()) return it->second;
   const world::Goal& g = find_goal(graph_->scene(), goal);
   const StepLimits& lim = graph_->footsteps().limits;
   const double radius = g.tolerance_xy + 0.5 * std::hypot(lim.max_length, lim.max_width) + kGoalHeightTolerance;
-  return fields_.emplace(goal, make_goal_fields(*graph_, g.pose.position(), radius, field_options_)).first->second;
+  FieldOptions options = field_options_;
+  options.anchor.deadline = deadline;
+  options.walk.deadline = deadline;
+  return fields_.emplace(goal, make_goal_fields(*graph_, g.pose.position(), radius, options)).first->second;
 }
 
 bool FootstepPlanner::at_goal(const FootstepState& st, const world::Goal& goal) const {
@@ -69,6 +74,13 @@ PlanStatus plan_status(SearchStatus s) noexcept {
   return PlanStatus::NoSolution;
 }
 
+std::string field_timeout_message(const std::string& goal, const std::exception& e, double time_limit) {
+  std::array<char, 32> limit{};
+  std::snprintf(limit.data(), limit.size(), "%g", time_limit);
+  return "goal '" + goal + "': " + e.what() + " (" + limit.data() +
+         " s; the fields of a goal are built by its first plan and cover the whole scene)";
+}
+
 bool stance_at_goal(const FootstepState& st, const world::Goal& goal) {
   const Eigen::Vector2d mid = 0.5 * (st.left.planar() + st.right.planar());
   if ((mid - Eigen::Vector2d(goal.pose.x, goal.pose.y)).norm() > goal.tolerance_xy) return false;
@@ -83,9 +95,24 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
   PlanReport rep;
   const world::Goal& goal = find_goal(graph_->scene(), req.goal);
   req.search.validate();  // THE check of the configuration (make_planner repeats it), before any work
+  // One budget for the plan: the goal's fields (when this plan builds them) and the search share the deadline.
+  Termination term;
+  term.with_expansion_budget(req.max_expansions);
+  term.with_time_limit(req.time_limit);
   const auto tf = std::chrono::steady_clock::now();
   const bool cached = fields_.count(req.goal) != 0;
-  const GoalFields& f = fields(req.goal);
+  const GoalFields* fp = nullptr;
+  try {
+    fp = &fields(req.goal, term.has_deadline() ? term.deadline() : heuristics::kNoFieldDeadline);
+  } catch (const heuristics::FieldTimeout& e) {
+    rep.field_seconds = seconds_since(tf);
+    rep.status = PlanStatus::Timeout;
+    rep.message = field_timeout_message(req.goal, e, req.time_limit);
+    graph_->clear_states();
+    rep.start = graph_->add_start(req.x, req.y, req.z, req.yaw, Foot::Left).state;  // for the report
+    return rep;
+  }
+  const GoalFields& f = *fp;
   rep.field_seconds = cached ? 0.0 : seconds_since(tf);
 
   graph_->clear_states();  // earlier plans' states would only grow every planner's side tables
@@ -117,9 +144,6 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
 
   PredicateGoal pg([this, &goal](StateId s) { return at_goal(graph_->state(s), goal); }, "goal '" + req.goal + "'");
   const Problem problem{start.id, &pg};
-  Termination term;
-  term.with_expansion_budget(req.max_expansions);
-  term.with_time_limit(req.time_limit);
 
   std::vector<const Heuristic*> list;
   for (const auto& h : inad) list.push_back(h.get());

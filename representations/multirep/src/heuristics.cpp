@@ -75,7 +75,8 @@ RouteFields make_route_fields(const MultiGraph& graph) {
   return f;
 }
 
-JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes, const std::string& name) {
+JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes, const std::string& name,
+                                       std::chrono::steady_clock::time_point deadline) {
   const auto t0 = std::chrono::steady_clock::now();
   const world::Goal& g = footstep::find_goal(graph.scene(), name);
   JointGoalFields f;
@@ -85,7 +86,10 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
   const footstep::StepLimits& lim = graph.bipedal().footsteps().limits;
   const double foot_radius =
       g.tolerance_xy + 0.5 * std::hypot(lim.max_length, lim.max_width) + footstep::kGoalHeightTolerance;
-  f.bipedal = footstep::make_goal_fields(graph.bipedal(), f.point, foot_radius);
+  footstep::FieldOptions options;
+  options.anchor.deadline = deadline;
+  options.walk.deadline = deadline;
+  f.bipedal = footstep::make_goal_fields(graph.bipedal(), f.point, foot_radius, options);
   const footstep::FootHeuristic walk(graph.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
   const TransitionParams& tp = graph.params().transitions;
   for (const LadderPortal& p : graph.ladder_portals())

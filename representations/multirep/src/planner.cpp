@@ -44,10 +44,13 @@ MultiPlanner::MultiPlanner(world::WorldHolder world, const robot::Robot& robot, 
       graph_(std::make_unique<MultiGraph>(world_.get(), robot, std::move(steps), std::move(params))),
       routes_(make_route_fields(*graph_)) {}
 
-const JointGoalFields& MultiPlanner::fields(const std::string& goal) {
+const JointGoalFields& MultiPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline) {
   auto it = fields_.find(goal);
-  if (it == fields_.end())
-    it = fields_.emplace(goal, std::make_unique<JointGoalFields>(make_joint_goal_fields(*graph_, routes_, goal))).first;
+  if (it == fields_.end()) {
+    it = fields_
+             .emplace(goal, std::make_unique<JointGoalFields>(make_joint_goal_fields(*graph_, routes_, goal, deadline)))
+             .first;
+  }
   return *it->second;
 }
 
@@ -59,9 +62,26 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   MultiPlanReport rep;
   const world::Goal& goal = footstep::find_goal(graph_->scene(), req.goal);
   req.search.validate();  // THE check of the configuration (make_planner repeats it), before any work
+  // One budget for the plan: the goal's fields (when this plan builds them) and the search share the deadline.
+  Termination term;
+  term.with_expansion_budget(req.max_expansions);
+  term.with_time_limit(req.time_limit);
   const auto tf = std::chrono::steady_clock::now();
   const bool cached = fields_.count(req.goal) != 0;
-  const JointGoalFields& f = fields(req.goal);
+  const JointGoalFields* fp = nullptr;
+  try {
+    fp = &fields(req.goal, term.has_deadline() ? term.deadline() : heuristics::kNoFieldDeadline);
+  } catch (const heuristics::FieldTimeout& e) {
+    rep.field_seconds = seconds_since(tf);
+    rep.status = PlanStatus::Timeout;
+    rep.message = footstep::field_timeout_message(req.goal, e, req.time_limit);
+    graph_->clear_states();
+    JointState js;  // the start, as every unsolved report has it
+    js.bipedal = graph_->add_start(req.x, req.y, req.z, req.yaw).state;
+    rep.states.push_back(js);
+    return rep;
+  }
+  const JointGoalFields& f = *fp;
   rep.field_seconds = cached ? 0.0 : seconds_since(tf);
 
   graph_->clear_states();
@@ -98,9 +118,6 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
 
   PredicateGoal pg([this, &goal](StateId s) { return at_goal(graph_->state(s), goal); }, "goal '" + req.goal + "'");
   const Problem problem{start.id, &pg};
-  Termination term;
-  term.with_expansion_budget(req.max_expansions);
-  term.with_time_limit(req.time_limit);
   const std::unique_ptr<Planner> planner = make_planner(*graph_, lists, req.search);
   rep.planner = planner->name();
   // For drawings: every expanded state's anchor point and representation (called under the parallel engine's lock).

@@ -12,12 +12,17 @@
 //   around obstacles; informed, NOT proven admissible.
 // at() is +inf off the field, where the goal is unreachable, and for a
 // non-finite point. Constructors throw std::invalid_argument for invalid
-// options, a grid that would be too large, or a goal off the nodes.
+// options, a grid that would be too large, or a goal off the nodes, and
+// FieldTimeout when the clock passes the options' deadline while they build
+// (checked between the phases and every 4096 Dijkstra steps: a 400 m hall's
+// fields took minutes, and a plan's --time-limit must hold for them too).
 // Threads: immutable after construction; const members are safe from any
 // number of threads. Copyable and movable.
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -27,6 +32,15 @@
 #include "mrmha/world/support.h"
 
 namespace mrmha::heuristics {
+
+/// A field was not finished by its deadline (AnchorFieldOptions::deadline, WalkFieldOptions::deadline).
+class FieldTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// No deadline.
+inline constexpr std::chrono::steady_clock::time_point kNoFieldDeadline = std::chrono::steady_clock::time_point::max();
 
 namespace detail {
 
@@ -55,6 +69,7 @@ struct AnchorFieldOptions {
   double resolution = 0.1;  // cell edge r, metres
   double max_hop = 1.0;     // longest foot displacement the guarantee covers, metres
   double max_rise = 0.25;   // largest height change the guarantee covers, metres
+  std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
 };
 
 class AnchorField {
@@ -93,6 +108,7 @@ struct WalkFieldOptions {
   double max_rise = 0.25;    // largest height change of one move, metres
   double clearance = 0.15;   // horizontal distance kept from obstacles, metres (0: none)
   double knee_height = 0.5;  // obstacles are looked for up to this above the node's floor, metres
+  std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
 };
 
 class WalkField {

@@ -17,6 +17,7 @@
 // search uses request.search.parallel.threads workers (edge-level and
 // queue-level parallelism).
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -39,6 +40,9 @@ inline constexpr double kGoalHeightTolerance = 0.05;
 [[nodiscard]] const world::Goal& find_goal(const world::Scene& scene, const std::string& name);
 /// The goal rule of the header comment for a stance.
 [[nodiscard]] bool stance_at_goal(const FootstepState& st, const world::Goal& goal);
+/// The message of a plan whose goal fields were not built within its time limit (`e`: heuristics::FieldTimeout):
+/// "goal 'G': walk field: not built within the time limit (1 s; ...)".
+[[nodiscard]] std::string field_timeout_message(const std::string& goal, const std::exception& e, double time_limit);
 
 struct PlanRequest {
   std::string goal;         // name of a goal of the scene
@@ -53,7 +57,9 @@ struct PlanRequest {
   /// walk, stairs, and ladder when the scene has a ladder).
   std::vector<FootHeuristicKind> inadmissible;
   std::uint64_t max_expansions = 200000;
-  double time_limit = 60.0;        // seconds; +infinity: none; NaN or <= 0 throws std::invalid_argument
+  /// Seconds of the whole plan: the goal's fields (when this plan builds them) and the search; +infinity:
+  /// none; NaN or <= 0 throws std::invalid_argument. Fields not built in time: status Timeout, not cached.
+  double time_limit = 60.0;
   bool record_expansions = false;  // keep the expanded states (for drawings)
 };
 
@@ -108,8 +114,9 @@ class FootstepPlanner {
   [[nodiscard]] const world::World& world() const noexcept { return world_.get(); }
   [[nodiscard]] FootstepGraph& graph() noexcept { return *graph_; }
   [[nodiscard]] const FootstepGraph& graph() const noexcept { return *graph_; }
-  /// The fields of a goal (built on first use).
-  [[nodiscard]] const GoalFields& fields(const std::string& goal);
+  /// The fields of a goal (built on first use; heuristics::FieldTimeout past `deadline`, nothing cached then).
+  [[nodiscard]] const GoalFields& fields(const std::string& goal,
+                                         std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline);
   /// Whether a state satisfies the goal.
   [[nodiscard]] bool at_goal(const FootstepState& st, const world::Goal& goal) const;
 

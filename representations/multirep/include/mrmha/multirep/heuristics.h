@@ -15,6 +15,7 @@
 // "Heuristics".
 // Thread safety: immutable after construction; evaluate() is thread-safe.
 
+#include <chrono>
 #include <limits>
 #include <memory>
 #include <string>
@@ -52,9 +53,10 @@ struct JointGoalFields {
   std::vector<double> via_passage;    // [passage portal] kneel + crawl to the best far end + its after_passage
   double build_seconds = 0.0;
 };
-/// Throws std::invalid_argument for an unknown goal.
-[[nodiscard]] JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes,
-                                                     const std::string& goal);
+/// Throws std::invalid_argument for an unknown goal, heuristics::FieldTimeout past `deadline`.
+[[nodiscard]] JointGoalFields make_joint_goal_fields(
+    const MultiGraph& graph, const RouteFields& routes, const std::string& goal,
+    std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline);
 
 /// The walk_heading heuristic's price of turning, per radian: turning in
 /// place takes two steps (about 0.3 each) per primitive turn of 0.39 rad.

@@ -45,7 +45,9 @@ struct MultiPlanRequest {
   /// Inadmissible heuristics per representation (default: default_heuristic_kinds()).
   std::vector<std::vector<JointHeuristicKind>> inadmissible;
   std::uint64_t max_expansions = 100000;
-  double time_limit = 60.0;        // seconds; +infinity: none; NaN or <= 0 throws std::invalid_argument
+  /// Seconds of the whole plan: the goal's fields (when this plan builds them) and the search; +infinity:
+  /// none; NaN or <= 0 throws std::invalid_argument. Fields not built in time: status Timeout, not cached.
+  double time_limit = 60.0;
   bool record_expansions = false;  // keep the expanded states' anchor points and representations (drawings)
 };
 
@@ -106,7 +108,9 @@ class MultiPlanner {
   [[nodiscard]] MultiGraph& graph() noexcept { return *graph_; }
   [[nodiscard]] const MultiGraph& graph() const noexcept { return *graph_; }
   [[nodiscard]] const RouteFields& routes() const noexcept { return routes_; }
-  [[nodiscard]] const JointGoalFields& fields(const std::string& goal);
+  /// The fields of a goal (built on first use; heuristics::FieldTimeout past `deadline`, nothing cached then).
+  [[nodiscard]] const JointGoalFields& fields(
+      const std::string& goal, std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline);
   [[nodiscard]] bool at_goal(const JointState& s, const world::Goal& goal) const;
   [[nodiscard]] double route_seconds() const noexcept { return routes_.build_seconds; }
 
