@@ -150,6 +150,9 @@ TEST(HostileMesh, ColladaInstanceCyclesAndExplosionsAreRefused) {
       // fuzz_mesh: bytes that are not digits in a <p> index list; assimp read indices without end until
       // it ran out of memory.
       {"collada_garbage_indices.dae", ":17: <p> holds '\\xff' (a list of indices: only digits and white space)"},
+      // fuzz_mesh, a long run: plain assimp took more than 20 s on these 2 kB (0xff bytes inside a <p>, a
+      // <float_array> count one short); the number-list check refuses it at once.
+      {"collada_slow_indices.dae", ":17: <p> holds '\\xff' (a list of indices: only digits and white space)"},
       // fuzz_mesh: an <instance_node> naming a node the file does not have; assimp dereferenced null.
       {"collada_unresolved_instance.dae", ":24: <instance_node url=\"#loop-c\"> names no <node id> of the file"},
       // fuzz_mesh: a <float_array> with a count of 0 (or not a number); assimp dereferenced null.
