@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "mrmha/cli/args.h"
@@ -102,7 +103,13 @@ int scene_command(int argc, char** argv) {
   }
   if (resolution > 0.0) {
     const auto t0 = std::chrono::steady_clock::now();
-    const world::VoxelGrid grid = world::make_voxel_grid(scene, resolution);
+    const world::VoxelGrid grid = [&] {
+      try {
+        return world::make_voxel_grid(scene, resolution);
+      } catch (const std::invalid_argument& e) {  // too many voxels for this scene: the option's value
+        throw UsageError(std::string("option --voxels: ") + e.what());
+      }
+    }();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("voxels       %.3f m: %d x %d x %d = %zu, %zu occupied, %zu standable, built in %.3f s\n", resolution,
                 grid.nx(), grid.ny(), grid.nz(), grid.size(), grid.occupied_count(), grid.standable_count(), seconds);

@@ -331,6 +331,9 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.hostile_multi_starts EXIT 2
     COMMAND multi --scene ${CMAKE_SOURCE_DIR}/scenes/two_level.txt --starts 99999999999
     STDERR "mrmha multi: option --starts: must lie in [1, 100000], got 99999999999")
+  mrmha_cli_expect(cli.hostile_voxels EXIT 2 COMMAND scene --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --voxels 1e-5
+    STDOUT_REGEX "scene        stairs"
+    STDERR "mrmha scene: option --voxels: voxel grid: 1000000 x 500000 x 228386 voxels exceed the limit 536870912")
   # Point 3: the goal's fields honour --time-limit (here in the default mode, all representations).
   mrmha_cli_expect(cli.hostile_field_time_limit EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml --goal upstairs --start 1.5,2.5,0 --time-limit 1e-9 --quiet
@@ -364,6 +367,14 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.hostile_one_output_fails EXIT 1 COMMAND plan ${_biped} --start 1.5,2.5,0
     --svg /dev/full --json ${_out}/written.json EXISTS ${_out}/written.json
     STDERR "mrmha plan: /dev/full: cannot write: No space left on device")
+  # mrmha track through the same outputs (the plan of stairs.yaml comes from the fixture cli_stairs_plan).
+  mrmha_cli_expect(cli.hostile_track_json_onto_plan EXIT 1 COMMAND track --scene ${_stairs} ${_atlas}
+    --plan ${_stairs_plan} --segment 1 --json ${_stairs_plan}
+    STDERR "mrmha track: option --json: ${_stairs_plan}: is the input file of --plan; writing it would destroy the input")
+  mrmha_cli_expect(cli.hostile_track_json_full EXIT 1 COMMAND track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan}
+    --segment 1 --max-expansions 5 --json /dev/full STDERR "mrmha track: /dev/full: cannot write: No space left on device")
+  set_tests_properties(cli.hostile_track_json_onto_plan cli.hostile_track_json_full PROPERTIES
+                       FIXTURES_REQUIRED cli_stairs_plan)
   mrmha_cli_expect(cli.hostile_outputs_written EXIT 3 COMMAND plan ${_biped} --start 1.5,2.5,0
     --svg ${_out}/plan.svg --json ${_out}/plan.json EXISTS ${_out}/plan.svg ${_out}/plan.json STDERR ""
     STDOUT_REGEX "status       expansion_limit")
