@@ -189,6 +189,7 @@ void write_csv(const std::string& path, const std::vector<Start>& starts, const 
     if (t.name == "astar") continue;
     for (std::size_t i = 0; i < t.runs.size(); ++i) row(t.name, t, i, t.runs[i]);
   }
+  csv.commit();
 }
 
 void write_record(cli::JsonWriter& w, const Record& r, double reference, double best) {
@@ -212,8 +213,8 @@ struct Context {
 void write_json(const std::string& path, const Context& cx, const std::vector<Start>& starts,
                 const std::vector<Record>& reference, const std::vector<double>& best,
                 const std::vector<Trial>& configs) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  cli::OutputStream file(path);  // all or nothing, checked
+  std::ostream& out = file.stream();
   const Settings& s = cx.settings;
   cli::JsonWriter w(out);
   w.begin_object().field("scene", cx.scene.file).field("goal", s.goal).field("robot", cx.robot);
@@ -247,6 +248,7 @@ void write_json(const std::string& path, const Context& cx, const std::vector<St
   }
   w.end_array().end_object();
   out << "\n";
+  file.commit();
 }
 
 /// The lowest cost any of `runs` (one per start) found for start `i`, folded into `best`.

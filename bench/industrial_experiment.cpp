@@ -195,6 +195,7 @@ void write_csv(const std::string& path, const std::vector<Start>& starts, const 
       csv.end_row();
     }
   }
+  csv.commit();
 }
 
 void write_record(cli::JsonWriter& w, std::size_t start, const Start& s, const Trial& c, const Record& r) {
@@ -250,8 +251,8 @@ struct Context {
 };
 
 void write_json(const std::string& path, const Context& cx, const cli::Experiment<Record>& experiment) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  cli::OutputStream file(path);  // all or nothing, checked
+  std::ostream& out = file.stream();
   const PlannerConfig& c = cx.settings.search;
   const std::vector<Start>& starts = experiment.starts();
   cli::JsonWriter jw(out);
@@ -277,6 +278,7 @@ void write_json(const std::string& path, const Context& cx, const cli::Experimen
   for (const Trial& t : experiment.trials()) write_summary(jw, t);
   jw.end_array().end_object();
   out << "\n";
+  file.commit();
 }
 
 void declare(cli::Args& args) {
@@ -363,9 +365,9 @@ void print_summary(const Context& cx, const std::vector<Trial>& trials, bool mar
   std::fflush(stdout);
   if (!markdown) return;
   if (cx.settings.markdown) {
-    std::ofstream out(*cx.settings.markdown);
-    if (!out) throw std::runtime_error(*cx.settings.markdown + ": cannot open for writing");
-    table.write_markdown(out);
+    cli::OutputStream out(*cx.settings.markdown);  // all or nothing, checked
+    table.write_markdown(out.stream());
+    out.commit();
   } else {
     std::cout << "\n";
     table.write_markdown(std::cout);

@@ -293,10 +293,13 @@ endif()
 
 # Hostile input to the tool (issue 15): exit status and the whole standard error, exactly (tests/cli/expect.cmake).
 # mrmha_cli_expect(NAME EXIT N STDERR TEXT [STDOUT_REGEX RE] [STDOUT_FILE F] [EXISTS F...] [MISSING F...]
-#                  COMMAND ARGS...): the command is the mrmha tool with ARGS. Each fails before any planning, or
+#                  [PROGRAM TARGET] COMMAND ARGS...): the command is the mrmha tool (or TARGET) with ARGS. Each fails before any planning, or
 # plans 5 expansions of the test biped, so all of them together take well under a second.
 function(mrmha_cli_expect name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDERR;STDOUT_REGEX;STDOUT_FILE" "EXISTS;MISSING;COMMAND")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDERR;STDOUT_REGEX;STDOUT_FILE;PROGRAM" "EXISTS;MISSING;COMMAND")
+  if(NOT arg_PROGRAM)
+    set(arg_PROGRAM mrmha_cli)
+  endif()
   set(expected ${CMAKE_CURRENT_BINARY_DIR}/cli_expect/${name}.stderr)
   file(WRITE ${expected} "${arg_STDERR}")
   set(defs -DEXIT=${arg_EXIT} -DSTDERR_FILE=${expected})
@@ -309,7 +312,7 @@ function(mrmha_cli_expect name)
   list(JOIN arg_EXISTS "|" exists)
   list(JOIN arg_MISSING "|" missing)
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} "-DEXISTS=${exists}" "-DMISSING=${missing}"
-                                -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake -- $<TARGET_FILE:mrmha_cli> ${arg_COMMAND})
+                                -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake -- $<TARGET_FILE:${arg_PROGRAM}> ${arg_COMMAND})
   set_tests_properties(${name} PROPERTIES LABELS "cli")
 endfunction()
 
@@ -386,6 +389,11 @@ if(MRMHA_BUILD_BENCH)
   set_tests_properties(cli.bench_industrial_help PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "--scene FILE +humanoid scene \\(default scenes/industrial.yaml\\)"
                        FAIL_REGULAR_EXPRESSION "${CMAKE_SOURCE_DIR}")
+  # The experiment programs' outputs are checked before hours of planning start (outputs.h).
+  mrmha_cli_expect(cli.hostile_bench_csv_dir EXIT 1 PROGRAM bench_industrial
+    COMMAND --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml
+    --csv ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/runs.csv
+    STDERR "bench_industrial: option --csv: ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/runs.csv: the directory ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir does not exist")
   add_test(NAME cli.bench_footsteps_bad_threads COMMAND bench_footsteps --threads-list 1,300)
   set_tests_properties(cli.bench_footsteps_bad_threads PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "option --threads-list: MR-MHA\\*: threads must lie in \\[1, 256\\], got 300")

@@ -93,28 +93,25 @@ void Table::write_markdown(std::ostream& os) const {
   }
 }
 
-CsvFile::CsvFile(const std::string& path, const std::string& header) : out_(path) {
-  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
-  out_ << header << "\n";
-}
+CsvFile::CsvFile(const std::string& path, const std::string& header) : out_(path) { out_.stream() << header << "\n"; }
 
 void CsvFile::separator() {
-  if (!first_) out_ << ',';
+  if (!first_) out_.stream() << ',';
   first_ = false;
 }
 
 CsvFile& CsvFile::text(const std::string& s) {
   separator();
   if (s.find_first_of(",\"\n\r") == std::string::npos) {
-    out_ << s;
+    out_.stream() << s;
     return *this;
   }
-  out_ << '"';
+  out_.stream() << '"';
   for (const char ch : s) {
-    if (ch == '"') out_ << '"';
-    out_ << ch;
+    if (ch == '"') out_.stream() << '"';
+    out_.stream() << ch;
   }
-  out_ << '"';
+  out_.stream() << '"';
   return *this;
 }
 
@@ -122,7 +119,7 @@ CsvFile& CsvFile::number(double v) {
   separator();
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f", v);  // NaN prints as nan
-  out_ << buf;
+  out_.stream() << buf;
   return *this;
 }
 
@@ -130,18 +127,18 @@ CsvFile& CsvFile::general(double v) {
   separator();
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", v);
-  out_ << buf;
+  out_.stream() << buf;
   return *this;
 }
 
 CsvFile& CsvFile::integer(std::uint64_t n) {
   separator();
-  out_ << n;
+  out_.stream() << n;
   return *this;
 }
 
 void CsvFile::end_row() {
-  out_ << "\n";
+  out_.stream() << "\n";
   first_ = true;
 }
 

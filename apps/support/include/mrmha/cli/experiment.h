@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "mrmha/cli/json_writer.h"
 #include "mrmha/cli/starts.h"
 #include "mrmha/engine/planner_config.h"
 
@@ -163,10 +164,14 @@ class Table {
 
 /// A CSV file: a header line, then rows of fields (text quoted when it holds a
 /// comma, a quote or a line break; numbers in printf formats, NaN as nan).
+/// Written all or nothing by commit() (OutputStream: a temporary file renamed
+/// into place; a failure throws std::runtime_error with the reason).
 class CsvFile {
  public:
-  /// Opens `path` and writes the header; throws std::runtime_error when it cannot.
+  /// Starts the file with the header line (nothing is written before commit()).
   CsvFile(const std::string& path, const std::string& header);
+  /// Writes the file; throws std::runtime_error "PATH: cannot write: REASON".
+  void commit() { out_.commit(); }
   CsvFile& text(const std::string& s);
   CsvFile& number(double v);   // %.6f
   CsvFile& general(double v);  // %g
@@ -175,7 +180,7 @@ class CsvFile {
 
  private:
   void separator();
-  std::ofstream out_;
+  OutputStream out_;
   bool first_ = true;
 };
 

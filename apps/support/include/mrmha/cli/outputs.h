@@ -1,6 +1,6 @@
 #pragma once
-// The output files of the mrmha tool's commands (--svg FILE, --json FILE), in one
-// place for every command:
+// The output files of the mrmha tool's commands and of the experiment programs (--svg, --json, --csv,
+// --markdown FILE), in one place for all of them:
 //
 //  * check_outputs(): before any work starts, every output path is checked
 //    (world::output_path_problem(): not a directory, its directory exists and is
@@ -24,7 +24,7 @@
 namespace mrmha::cli {
 
 /// The options that name output files (those a command declares) and the ones that name inputs.
-inline const std::vector<std::string> kOutputOptions = {"svg", "json"};
+inline const std::vector<std::string> kOutputOptions = {"svg", "json", "csv", "markdown"};
 inline const std::vector<std::string> kInputOptions = {"scene", "robot", "footsteps", "plan", "pose", "map", "scen"};
 
 /// One output file a command was asked to write.
