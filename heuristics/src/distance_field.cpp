@@ -88,26 +88,51 @@ struct Offset {
   int dy;
 };
 
-/// FieldTimeout "WHAT: not built within the time limit" when the clock is past `deadline`.
-void check_deadline(Clock::time_point deadline, const char* what) {
-  if (deadline != kNoFieldDeadline && Clock::now() > deadline) {
-    throw FieldTimeout(std::string(what) + ": not built within the time limit");
+/// The deadline and the progress reports of one field's build (the options' deadline and progress):
+/// check() throws FieldTimeout "WHAT: not built within the time limit" past the deadline and calls
+/// progress(WHAT, seconds so far) every `every` seconds of a long build.
+class BuildClock {
+ public:
+  BuildClock(const char* what, Clock::time_point deadline, const FieldProgress& progress, double every)
+      : what_(what),
+        deadline_(deadline),
+        progress_(progress),
+        every_(std::max(0.0, every)),
+        start_(Clock::now()),
+        next_report_(start_ + std::chrono::duration_cast<Clock::duration>(every_)) {}
+  void check() {
+    if (deadline_ == kNoFieldDeadline && !progress_) return;
+    const Clock::time_point now = Clock::now();
+    if (deadline_ != kNoFieldDeadline && now > deadline_) {
+      throw FieldTimeout(std::string(what_) + ": not built within the time limit");
+    }
+    if (progress_ && now >= next_report_) {
+      progress_(what_, std::chrono::duration<double>(now - start_).count());
+      next_report_ = now + std::chrono::duration_cast<Clock::duration>(every_);
+    }
   }
-}
+
+ private:
+  const char* what_;
+  Clock::time_point deadline_;
+  const FieldProgress& progress_;
+  std::chrono::duration<double> every_;
+  Clock::time_point start_;
+  Clock::time_point next_report_;
+};
 
 /// Binary-heap Dijkstra with lazy deletion from `heap` (whose distances are already in nodes.dist) over the moves
 /// from a node to the nodes of the column (ix + dx, iy + dy) at most kz rows higher or lower, at cost
 /// weights[k * (2 kz + 1) + kz + dz] for move k and row difference dz (+inf: no edge). The clock is read every
-/// 4096 steps (check_deadline).
+/// 4096 steps (BuildClock::check()).
 void dijkstra(detail::ColumnNodes& nodes, const std::vector<std::uint32_t>& node_column, std::vector<HeapEntry> heap,
-              std::span<const Offset> moves, const std::vector<double>& weights, int kz, Clock::time_point deadline,
-              const char* what) {
+              std::span<const Offset> moves, const std::vector<double>& weights, int kz, BuildClock& clock) {
   const auto zspan = 2 * static_cast<std::size_t>(kz) + 1;
   const auto nx = static_cast<std::uint32_t>(nodes.nx);
   std::make_heap(heap.begin(), heap.end(), HeapGreater{});
   std::uint32_t steps = 0;
   while (!heap.empty()) {
-    if ((++steps & 4095U) == 0) check_deadline(deadline, what);
+    if ((++steps & 4095U) == 0) clock.check();
     std::pop_heap(heap.begin(), heap.end(), HeapGreater{});
     const auto [du, u] = heap.back();
     heap.pop_back();
@@ -208,7 +233,7 @@ void anchor_grid(const std::vector<world::SupportSurface>& all, const Vector3d& 
 /// The cells each surface rectangle covers, at the row of height + r/2 (both rows when that falls within
 /// rounding of a cell boundary, so either rounding finds a node), as sorted unique keys.
 std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface>& all, const Vector3d& origin,
-                                         double r, const detail::ColumnNodes& nodes, Clock::time_point deadline) {
+                                         double r, const detail::ColumnNodes& nodes, BuildClock& clock) {
   std::vector<std::uint64_t> keys;
   const double tol = 1e-9;
   for (const world::SupportSurface& s : all) {
@@ -222,7 +247,7 @@ std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface
     const int y0 = std::max(0, static_cast<int>(std::floor((b.min().y() - tol - origin.y()) / r)));
     const int y1 = std::min(nodes.ny - 1, static_cast<int>(std::floor((b.max().y() + tol - origin.y()) / r)));
     for (int iy = y0; iy <= y1; ++iy) {
-      if ((iy & 63) == 0) check_deadline(deadline, "anchor field");
+      if ((iy & 63) == 0) clock.check();
       for (int ix = x0; ix <= x1; ++ix) {
         if (!rectangle_meets_square(s, origin.x() + ix * r, origin.y() + iy * r, r, tol)) continue;
         const std::size_t c = nodes.column(ix, iy);
@@ -234,7 +259,7 @@ std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface
   // The comparison reads the clock every 2^20 calls: sorting 16 M cells (a 400 m hall) takes a second.
   std::uint32_t compares = 0;
   std::sort(keys.begin(), keys.end(), [&](std::uint64_t a, std::uint64_t b) {
-    if ((++compares & 0xFFFFFU) == 0) check_deadline(deadline, "anchor field");
+    if ((++compares & 0xFFFFFU) == 0) clock.check();
     return a < b;
   });
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
@@ -278,6 +303,8 @@ AnchorField::AnchorField(const world::Scene& /*scene*/, const world::SupportSurf
                          const Eigen::Vector3d& goal, const AnchorFieldOptions& options)
     : options_(options), goal_(goal) {
   const Clock::time_point t0 = Clock::now();
+  BuildClock clock("anchor field", options.deadline, options.progress, options.progress_seconds);
+  options_.progress = {};  // used while building only (it may refer to the caller's locals)
   require_positive("anchor field", "resolution", options.resolution);
   require_positive("anchor field", "max_hop", options.max_hop);
   require_positive("anchor field", "max_rise", options.max_rise);
@@ -286,9 +313,8 @@ AnchorField::AnchorField(const world::Scene& /*scene*/, const world::SupportSurf
   quantization_ = std::sqrt(3.0) * r;
   const std::vector<world::SupportSurface>& all = surfaces.surfaces();
   anchor_grid(all, goal, r, origin_, nodes_);
-  const std::vector<std::uint32_t> node_column =
-      build_columns(surface_cells(all, origin_, r, nodes_, options.deadline), nodes_);
-  check_deadline(options.deadline, "anchor field");
+  const std::vector<std::uint32_t> node_column = build_columns(surface_cells(all, origin_, r, nodes_, clock), nodes_);
+  clock.check();
 
   // The goal's node.
   int gx = 0;
@@ -308,7 +334,7 @@ AnchorField::AnchorField(const world::Scene& /*scene*/, const world::SupportSurf
   heap.reserve(nodes_.row.size());
   nodes_.dist[static_cast<std::size_t>(g)] = 0.0;
   heap.emplace_back(0.0, static_cast<std::uint32_t>(g));
-  dijkstra(nodes_, node_column, std::move(heap), offsets, weights, kz, options.deadline, "anchor field");
+  dijkstra(nodes_, node_column, std::move(heap), offsets, weights, kz, clock);
   build_seconds_ = seconds_since(t0);
 }
 
@@ -351,12 +377,12 @@ void check_walk_options(const WalkFieldOptions& options, const Vector3d& goal) {
 
 /// The free voxels from each voxel upwards (saturating; the space above the grid is free).
 constexpr std::uint16_t kSky = std::numeric_limits<std::uint16_t>::max();
-std::vector<std::uint16_t> free_above(const world::VoxelGrid& grid, Clock::time_point deadline) {
+std::vector<std::uint16_t> free_above(const world::VoxelGrid& grid, BuildClock& clock) {
   const std::size_t layer = static_cast<std::size_t>(grid.nx()) * static_cast<std::size_t>(grid.ny());
   std::vector<std::uint16_t> up(grid.size());
   for (int iz = grid.nz() - 1; iz >= 0; --iz) {
     for (int iy = 0; iy < grid.ny(); ++iy) {
-      if ((iy & 63) == 0) check_deadline(deadline, "walk field");
+      if ((iy & 63) == 0) clock.check();
       std::size_t i = grid.linear(0, iy, iz);
       for (int ix = 0; ix < grid.nx(); ++ix, ++i) {
         if (grid.occupied(ix, iy, iz)) {
@@ -381,7 +407,7 @@ struct WalkVoxels {
 /// The walk field's nodes as keys sorted by column (rows ascending): standable voxels with headroom and, with a
 /// clearance, no obstacle a step cannot climb within it.
 std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::vector<std::uint16_t>& up,
-                                      const WalkVoxels& v, double clearance, Clock::time_point deadline) {
+                                      const WalkVoxels& v, double clearance, BuildClock& clock) {
   const double r = grid.resolution();
   const int nx = grid.nx();
   const int ny = grid.ny();
@@ -411,7 +437,7 @@ std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::v
   std::vector<std::uint64_t> keys;
   for (int iz = 1; iz < grid.nz(); ++iz) {
     for (int iy = 0; iy < ny; ++iy) {
-      if ((iy & 63) == 0) check_deadline(deadline, "walk field");
+      if ((iy & 63) == 0) clock.check();
       std::size_t i = grid.linear(0, iy, iz);
       for (int ix = 0; ix < nx; ++ix, ++i) {
         if (up[i] < v.head || up[i - layer] != 0) continue;  // needs headroom and an occupied voxel below
@@ -425,7 +451,7 @@ std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::v
   }
   std::uint32_t compares = 0;  // the clock every 2^20 comparisons, as in surface_cells()
   std::stable_sort(keys.begin(), keys.end(), [&](std::uint64_t a, std::uint64_t b) {
-    if ((++compares & 0xFFFFFU) == 0) check_deadline(deadline, "walk field");
+    if ((++compares & 0xFFFFFU) == 0) clock.check();
     return (a >> 32U) < (b >> 32U);
   });
   return keys;
@@ -454,6 +480,8 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
                      const WalkFieldOptions& options)
     : options_(options), goal_(goal) {
   const Clock::time_point t0 = Clock::now();
+  BuildClock clock("walk field", options.deadline, options.progress, options.progress_seconds);
+  options_.progress = {};  // used while building only (it may refer to the caller's locals)
   check_walk_options(options, goal);
   const double r = options.resolution;
   WalkVoxels v;
@@ -465,9 +493,9 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
                                 num(r));
   }
 
-  check_deadline(options.deadline, "walk field");
+  clock.check();
   const world::VoxelGrid grid = world::make_voxel_grid(scene, r);
-  check_deadline(options.deadline, "walk field");
+  clock.check();
   origin_ = grid.origin();
   nodes_.nx = grid.nx();
   nodes_.ny = grid.ny();
@@ -476,9 +504,9 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
     throw std::invalid_argument("walk field: resolution " + num(r) + " gives too many columns (" +
                                 std::to_string(layer) + ", limit " + num(kMaxColumns) + ")");
   }
-  const std::vector<std::uint32_t> node_column = build_columns(
-      walk_nodes(grid, free_above(grid, options.deadline), v, options.clearance, options.deadline), nodes_);
-  check_deadline(options.deadline, "walk field");
+  const std::vector<std::uint32_t> node_column =
+      build_columns(walk_nodes(grid, free_above(grid, clock), v, options.clearance, clock), nodes_);
+  clock.check();
 
   // Moves to the 8 neighbouring columns, dz in [-rise, rise].
   constexpr std::array<Offset, 8> kMoves{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}};
@@ -488,7 +516,7 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
       weights.push_back(r * std::sqrt(static_cast<double>(o.dx * o.dx + o.dy * o.dy + dz * dz)));
     }
   }
-  dijkstra(nodes_, node_column, goal_seeds(goal), kMoves, weights, v.rise, options.deadline, "walk field");
+  dijkstra(nodes_, node_column, goal_seeds(goal), kMoves, weights, v.rise, clock);
   build_seconds_ = seconds_since(t0);
 }
 

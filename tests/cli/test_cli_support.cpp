@@ -17,6 +17,7 @@
 #include "mrmha/cli/json_writer.h"
 #include "mrmha/cli/outputs.h"
 #include "mrmha/cli/starts.h"
+#include "mrmha/footstep/planner.h"
 
 namespace mrmha::cli {
 namespace {
@@ -118,6 +119,15 @@ TEST(CliStarts, AbsurdStartsAreRefused) {
             "option --start: Z 1001 is out of range (at most 1000 m in magnitude)");
   EXPECT_EQ(usage_error([] { (void)parse_start("0,0,inf"); }),
             "option --start: 'inf' in '0,0,inf' is not a finite number");
+}
+
+TEST(CliStarts, LongFieldBuildsShowTheirProgress) {
+  const auto progress = field_progress_printer("far", 60.0);
+  ::testing::internal::CaptureStderr();
+  progress("walk field", 4.04);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "goal 'far': building its walk field, 4.0 s so far (time limit 60 s)\n");
+  EXPECT_TRUE(make_request<footstep::PlanRequest>("far", Start{}, PlannerConfig{}, Budget{1, 60.0}).field_progress);
 }
 
 TEST(CliJson, StringsAreValidJsonWhateverTheBytes) {

@@ -396,7 +396,16 @@ TEST(DistanceFields, StopAtTheirDeadline) {
   EXPECT_EQ(timeout_of([&] { (void)WalkField(w.scene, w.surfaces, w.goal1, wo); }),
             "walk field: not built within the time limit");
   ao.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);  // a deadline not reached
+  // A long build shows its progress (here every check: progress_seconds 0).
+  std::vector<std::string> reports;
+  ao.progress = [&](const char* field, double seconds) {
+    reports.push_back(field);
+    EXPECT_GE(seconds, 0.0);
+  };
+  ao.progress_seconds = 0.0;
   EXPECT_EQ(AnchorField(w.scene, w.surfaces, w.goal1, ao).at(w.goal1), 0.0);
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.front(), "anchor field");
 }
 
 // ---------------------------------------------------------------------------

@@ -45,7 +45,8 @@ const world::Goal& find_goal(const world::Scene& scene, const std::string& name)
 
 namespace {}  // namespace
 
-const GoalFields& FootstepPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline) {
+const GoalFields& FootstepPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline,
+                                          const heuristics::FieldProgress& progress) {
   const auto it = fields_.find(goal);
   if (it != fields_.end()) return it->second;
   const world::Goal& g = find_goal(graph_->scene(), goal);
@@ -54,6 +55,8 @@ const GoalFields& FootstepPlanner::fields(const std::string& goal, std::chrono::
   FieldOptions options = field_options_;
   options.anchor.deadline = deadline;
   options.walk.deadline = deadline;
+  options.anchor.progress = progress;
+  options.walk.progress = progress;
   return fields_.emplace(goal, make_goal_fields(*graph_, g.pose.position(), radius, options)).first->second;
 }
 
@@ -103,7 +106,7 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
   const bool cached = fields_.count(req.goal) != 0;
   const GoalFields* fp = nullptr;
   try {
-    fp = &fields(req.goal, term.has_deadline() ? term.deadline() : heuristics::kNoFieldDeadline);
+    fp = &fields(req.goal, term.has_deadline() ? term.deadline() : heuristics::kNoFieldDeadline, req.field_progress);
   } catch (const heuristics::FieldTimeout& e) {
     rep.field_seconds = seconds_since(tf);
     rep.status = PlanStatus::Timeout;

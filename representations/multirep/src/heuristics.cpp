@@ -76,7 +76,8 @@ RouteFields make_route_fields(const MultiGraph& graph) {
 }
 
 JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes, const std::string& name,
-                                       std::chrono::steady_clock::time_point deadline) {
+                                       std::chrono::steady_clock::time_point deadline,
+                                       const heuristics::FieldProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const world::Goal& g = footstep::find_goal(graph.scene(), name);
   JointGoalFields f;
@@ -89,6 +90,8 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
   footstep::FieldOptions options;
   options.anchor.deadline = deadline;
   options.walk.deadline = deadline;
+  options.anchor.progress = progress;
+  options.walk.progress = progress;
   f.bipedal = footstep::make_goal_fields(graph.bipedal(), f.point, foot_radius, options);
   const footstep::FootHeuristic walk(graph.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
   const TransitionParams& tp = graph.params().transitions;

@@ -44,11 +44,13 @@ MultiPlanner::MultiPlanner(world::WorldHolder world, const robot::Robot& robot, 
       graph_(std::make_unique<MultiGraph>(world_.get(), robot, std::move(steps), std::move(params))),
       routes_(make_route_fields(*graph_)) {}
 
-const JointGoalFields& MultiPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline) {
+const JointGoalFields& MultiPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline,
+                                            const heuristics::FieldProgress& progress) {
   auto it = fields_.find(goal);
   if (it == fields_.end()) {
     it = fields_
-             .emplace(goal, std::make_unique<JointGoalFields>(make_joint_goal_fields(*graph_, routes_, goal, deadline)))
+             .emplace(goal, std::make_unique<JointGoalFields>(
+                                make_joint_goal_fields(*graph_, routes_, goal, deadline, progress)))
              .first;
   }
   return *it->second;
@@ -70,7 +72,7 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   const bool cached = fields_.count(req.goal) != 0;
   const JointGoalFields* fp = nullptr;
   try {
-    fp = &fields(req.goal, term.has_deadline() ? term.deadline() : heuristics::kNoFieldDeadline);
+    fp = &fields(req.goal, term.has_deadline() ? term.deadline() : heuristics::kNoFieldDeadline, req.field_progress);
   } catch (const heuristics::FieldTimeout& e) {
     rep.field_seconds = seconds_since(tf);
     rep.status = PlanStatus::Timeout;

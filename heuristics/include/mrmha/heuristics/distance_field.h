@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -41,6 +42,11 @@ class FieldTimeout : public std::runtime_error {
 
 /// No deadline.
 inline constexpr std::chrono::steady_clock::time_point kNoFieldDeadline = std::chrono::steady_clock::time_point::max();
+
+/// Told about a long build: progress("anchor field" or "walk field", seconds since the build started), every
+/// progress_seconds (default kFieldProgressSeconds) while it runs (from the thread that builds; empty: none).
+using FieldProgress = std::function<void(const char* field, double seconds)>;
+inline constexpr double kFieldProgressSeconds = 2.0;
 
 namespace detail {
 
@@ -70,6 +76,8 @@ struct AnchorFieldOptions {
   double max_hop = 1.0;     // longest foot displacement the guarantee covers, metres
   double max_rise = 0.25;   // largest height change the guarantee covers, metres
   std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
+  FieldProgress progress;                                             // reports of a long build
+  double progress_seconds = kFieldProgressSeconds;                    // between two reports
 };
 
 class AnchorField {
@@ -109,6 +117,8 @@ struct WalkFieldOptions {
   double clearance = 0.15;   // horizontal distance kept from obstacles, metres (0: none)
   double knee_height = 0.5;  // obstacles are looked for up to this above the node's floor, metres
   std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
+  FieldProgress progress;                                             // reports of a long build
+  double progress_seconds = kFieldProgressSeconds;                    // between two reports
 };
 
 class WalkField {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mrmha/engine/planner_config.h"
+#include "mrmha/heuristics/distance_field.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::cli {
@@ -41,6 +42,10 @@ struct Budget {
   double time_limit = 0.0;  // seconds
 };
 
+/// A goal's fields that take long show it: "goal 'G': building its walk field, 4.0 s so far (time limit 60 s)"
+/// on standard error, every heuristics::kFieldProgressSeconds (the first plan of a goal on a large scene).
+[[nodiscard]] heuristics::FieldProgress field_progress_printer(const std::string& goal, double time_limit);
+
 /// The request of a planner façade (footstep::PlanRequest, multirep::MultiPlanRequest) from `start` to `goal`.
 template <class Request>
 [[nodiscard]] Request make_request(const std::string& goal, const Start& start, const PlannerConfig& search,
@@ -54,6 +59,7 @@ template <class Request>
   r.search = search;
   r.max_expansions = budget.max_expansions;
   r.time_limit = budget.time_limit;
+  r.field_progress = field_progress_printer(goal, budget.time_limit);
   return r;
 }
 

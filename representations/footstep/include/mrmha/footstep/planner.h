@@ -60,6 +60,8 @@ struct PlanRequest {
   /// Seconds of the whole plan: the goal's fields (when this plan builds them) and the search; +infinity:
   /// none; NaN or <= 0 throws std::invalid_argument. Fields not built in time: status Timeout, not cached.
   double time_limit = 60.0;
+  /// Told every heuristics::kFieldProgressSeconds while this plan builds its goal's fields (a large scene).
+  heuristics::FieldProgress field_progress;
   bool record_expansions = false;  // keep the expanded states (for drawings)
 };
 
@@ -116,7 +118,8 @@ class FootstepPlanner {
   [[nodiscard]] const FootstepGraph& graph() const noexcept { return *graph_; }
   /// The fields of a goal (built on first use; heuristics::FieldTimeout past `deadline`, nothing cached then).
   [[nodiscard]] const GoalFields& fields(const std::string& goal,
-                                         std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline);
+                                         std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline,
+                                         const heuristics::FieldProgress& progress = {});
   /// Whether a state satisfies the goal.
   [[nodiscard]] bool at_goal(const FootstepState& st, const world::Goal& goal) const;
 

@@ -56,7 +56,8 @@ struct JointGoalFields {
 /// Throws std::invalid_argument for an unknown goal, heuristics::FieldTimeout past `deadline`.
 [[nodiscard]] JointGoalFields make_joint_goal_fields(
     const MultiGraph& graph, const RouteFields& routes, const std::string& goal,
-    std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline);
+    std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline,
+    const heuristics::FieldProgress& progress = {});
 
 /// The walk_heading heuristic's price of turning, per radian: turning in
 /// place takes two steps (about 0.3 each) per primitive turn of 0.39 rad.

@@ -48,6 +48,8 @@ struct MultiPlanRequest {
   /// Seconds of the whole plan: the goal's fields (when this plan builds them) and the search; +infinity:
   /// none; NaN or <= 0 throws std::invalid_argument. Fields not built in time: status Timeout, not cached.
   double time_limit = 60.0;
+  /// Told every heuristics::kFieldProgressSeconds while this plan builds its goal's fields (a large scene).
+  heuristics::FieldProgress field_progress;
   bool record_expansions = false;  // keep the expanded states' anchor points and representations (drawings)
 };
 
@@ -110,7 +112,8 @@ class MultiPlanner {
   [[nodiscard]] const RouteFields& routes() const noexcept { return routes_; }
   /// The fields of a goal (built on first use; heuristics::FieldTimeout past `deadline`, nothing cached then).
   [[nodiscard]] const JointGoalFields& fields(
-      const std::string& goal, std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline);
+      const std::string& goal, std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline,
+      const heuristics::FieldProgress& progress = {});
   [[nodiscard]] bool at_goal(const JointState& s, const world::Goal& goal) const;
   [[nodiscard]] double route_seconds() const noexcept { return routes_.build_seconds; }
 
