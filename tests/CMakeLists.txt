@@ -341,6 +341,9 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.hostile_field_time_limit EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml --goal upstairs --start 1.5,2.5,0 --time-limit 1e-9 --quiet
     STDERR "" STDOUT_REGEX "status       timeout\nmessage      goal 'upstairs': anchor field: not built within the time limit \\(1e-09 s")
+  mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 1 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
+    --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal deck_goal --start 1,2,0 --time-limit 0.001 --quiet
+    STDERR "mrmha plan: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--time-limit 0.001 s)")
   mrmha_cli_expect(cli.hostile_empty_scenario EXIT 1
     COMMAND grid --map ${MRMHA_DATA_DIR}/movingai/arena.map --scen ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.scen
     STDERR "mrmha grid: ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.scen:1: the scenario holds no problem (nothing follows the 'version 1' line)")

@@ -122,11 +122,11 @@ TEST(CliStarts, AbsurdStartsAreRefused) {
 }
 
 TEST(CliStarts, LongFieldBuildsShowTheirProgress) {
-  const auto progress = field_progress_printer("far", 60.0);
+  const auto progress = field_progress_printer("goal 'far'", 60.0);
   ::testing::internal::CaptureStderr();
   progress("walk field", 4.04);
   EXPECT_EQ(::testing::internal::GetCapturedStderr(),
-            "goal 'far': building its walk field, 4.0 s so far (time limit 60 s)\n");
+            "goal 'far': building the walk field, 4.0 s so far (time limit 60 s)\n");
   EXPECT_TRUE(make_request<footstep::PlanRequest>("far", Start{}, PlannerConfig{}, Budget{1, 60.0}).field_progress);
 }
 

@@ -22,9 +22,9 @@ void require_goal(const world::Scene& scene, const std::string& name) {
                            "' (goals: " + (names.empty() ? "none" : names) + ")");
 }
 
-heuristics::FieldProgress field_progress_printer(const std::string& goal, double time_limit) {
-  return [goal, time_limit](const char* field, double seconds) {
-    std::fprintf(stderr, "goal '%s': building its %s, %.1f s so far (time limit %g s)\n", goal.c_str(), field, seconds,
+heuristics::FieldProgress field_progress_printer(const std::string& whose, double time_limit) {
+  return [whose, time_limit](const char* field, double seconds) {
+    std::fprintf(stderr, "%s: building the %s, %.1f s so far (time limit %g s)\n", whose.c_str(), field, seconds,
                  time_limit);
   };
 }

@@ -37,10 +37,12 @@ footstep::FootstepState stance(const footstep::FootPose& l, const footstep::Foot
 
 }  // namespace
 
-RouteFields make_route_fields(const MultiGraph& graph) {
+RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& limits) {
   const auto t0 = std::chrono::steady_clock::now();
   RouteFields f;
-  const heuristics::WalkFieldOptions wo = walk_options(graph);
+  heuristics::WalkFieldOptions wo = walk_options(graph);
+  wo.deadline = limits.deadline;
+  wo.progress = limits.progress;
   const world::Scene& scene = graph.scene();
   for (const LadderPortal& p : graph.ladder_portals()) {
     f.approach.push_back(

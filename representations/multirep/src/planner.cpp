@@ -39,10 +39,10 @@ std::size_t nearest_passage_portal(const MultiGraph& g, const crawl::CrawlPose& 
 }  // namespace
 
 MultiPlanner::MultiPlanner(world::WorldHolder world, const robot::Robot& robot, footstep::FootstepSet steps,
-                           MultiGraphParams params)
+                           MultiGraphParams params, const RouteFieldLimits& limits)
     : world_(std::move(world)),
       graph_(std::make_unique<MultiGraph>(world_.get(), robot, std::move(steps), std::move(params))),
-      routes_(make_route_fields(*graph_)) {}
+      routes_(make_route_fields(*graph_, limits)) {}
 
 const JointGoalFields& MultiPlanner::fields(const std::string& goal, std::chrono::steady_clock::time_point deadline,
                                             const heuristics::FieldProgress& progress) {

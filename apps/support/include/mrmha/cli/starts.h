@@ -42,9 +42,9 @@ struct Budget {
   double time_limit = 0.0;  // seconds
 };
 
-/// A goal's fields that take long show it: "goal 'G': building its walk field, 4.0 s so far (time limit 60 s)"
-/// on standard error, every heuristics::kFieldProgressSeconds (the first plan of a goal on a large scene).
-[[nodiscard]] heuristics::FieldProgress field_progress_printer(const std::string& goal, double time_limit);
+/// Fields that take long show it: "WHOSE: building the walk field, 4.0 s so far (time limit 60 s)" on standard
+/// error, every heuristics::kFieldProgressSeconds (WHOSE: "goal 'G'", the first plan of a goal on a large scene).
+[[nodiscard]] heuristics::FieldProgress field_progress_printer(const std::string& whose, double time_limit);
 
 /// The request of a planner façade (footstep::PlanRequest, multirep::MultiPlanRequest) from `start` to `goal`.
 template <class Request>
@@ -59,7 +59,7 @@ template <class Request>
   r.search = search;
   r.max_expansions = budget.max_expansions;
   r.time_limit = budget.time_limit;
-  r.field_progress = field_progress_printer(goal, budget.time_limit);
+  r.field_progress = field_progress_printer("goal '" + goal + "'", budget.time_limit);
   return r;
 }
 

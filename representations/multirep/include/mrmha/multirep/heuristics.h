@@ -40,7 +40,13 @@ struct RouteFields {
   std::vector<crawl::CrawlGoalFields> crawl_to;               // [passage portal] crawl field to its crawl point
   double build_seconds = 0.0;
 };
-[[nodiscard]] RouteFields make_route_fields(const MultiGraph& graph);
+/// The deadline and progress of building the route fields (a whole-scene walk field per ladder and passage
+/// portal): heuristics::FieldTimeout past the deadline.
+struct RouteFieldLimits {
+  std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline;
+  heuristics::FieldProgress progress;
+};
+[[nodiscard]] RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& limits = {});
 
 /// The fields and route constants of one goal.
 struct JointGoalFields {

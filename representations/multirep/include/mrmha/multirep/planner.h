@@ -99,9 +99,10 @@ void describe_plan(const MultiGraph& graph, MultiPlanReport& report);
 class MultiPlanner {
  public:
   /// Builds the graph over `world` (a world::World to borrow or a Scene to build one from: world::WorldHolder)
-  /// and the route fields (seconds: see route_seconds()); `robot` (and a borrowed world) must outlive the planner.
+  /// and the route fields (seconds: see route_seconds()) within `limits` (heuristics::FieldTimeout past its
+  /// deadline); `robot` (and a borrowed world) must outlive the planner.
   MultiPlanner(world::WorldHolder world, const robot::Robot& robot, footstep::FootstepSet steps,
-               MultiGraphParams params = {});
+               MultiGraphParams params = {}, const RouteFieldLimits& limits = {});
   /// Plans; throws std::invalid_argument for an unknown goal, bad heuristic
   /// lists or a bad request.search (PlannerConfig::validate(), make_planner()).
   [[nodiscard]] MultiPlanReport plan(const MultiPlanRequest& request);
