@@ -12,12 +12,18 @@
 //   around obstacles; informed, NOT proven admissible.
 // at() is +inf off the field, where the goal is unreachable, and for a
 // non-finite point. Constructors throw std::invalid_argument for invalid
-// options, a grid that would be too large, or a goal off the nodes.
+// options, a grid that would be too large, or a goal off the nodes, and
+// FieldTimeout when the clock passes the options' deadline while they build
+// (checked between the phases and every 4096 Dijkstra steps: a 400 m hall's
+// fields took minutes, and a plan's --time-limit must hold for them too).
 // Threads: immutable after construction; const members are safe from any
 // number of threads. Copyable and movable.
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -27,6 +33,20 @@
 #include "mrmha/world/support.h"
 
 namespace mrmha::heuristics {
+
+/// A field was not finished by its deadline (AnchorFieldOptions::deadline, WalkFieldOptions::deadline).
+class FieldTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// No deadline.
+inline constexpr std::chrono::steady_clock::time_point kNoFieldDeadline = std::chrono::steady_clock::time_point::max();
+
+/// Told about a long build: progress("anchor field" or "walk field", seconds since the build started), every
+/// progress_seconds (default kFieldProgressSeconds) while it runs (from the thread that builds; empty: none).
+using FieldProgress = std::function<void(const char* field, double seconds)>;
+inline constexpr double kFieldProgressSeconds = 2.0;
 
 namespace detail {
 
@@ -55,6 +75,9 @@ struct AnchorFieldOptions {
   double resolution = 0.1;  // cell edge r, metres
   double max_hop = 1.0;     // longest foot displacement the guarantee covers, metres
   double max_rise = 0.25;   // largest height change the guarantee covers, metres
+  std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
+  FieldProgress progress;                                             // reports of a long build
+  double progress_seconds = kFieldProgressSeconds;                    // between two reports
 };
 
 class AnchorField {
@@ -93,6 +116,9 @@ struct WalkFieldOptions {
   double max_rise = 0.25;    // largest height change of one move, metres
   double clearance = 0.15;   // horizontal distance kept from obstacles, metres (0: none)
   double knee_height = 0.5;  // obstacles are looked for up to this above the node's floor, metres
+  std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
+  FieldProgress progress;                                             // reports of a long build
+  double progress_seconds = kFieldProgressSeconds;                    // between two reports
 };
 
 class WalkField {

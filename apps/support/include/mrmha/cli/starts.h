@@ -12,9 +12,14 @@
 #include <vector>
 
 #include "mrmha/engine/planner_config.h"
+#include "mrmha/heuristics/distance_field.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::cli {
+
+/// The most random starts one command runs (mrmha plan --random-starts, mrmha multi --starts):
+/// each is a plan, and their records are held until the summary (10^11 starts ran out of memory).
+constexpr std::uint64_t kMaxStarts = 100000;
 
 /// Invalid random starts are redrawn up to this many times each.
 constexpr int kMaxRedraws = 100;
@@ -37,6 +42,10 @@ struct Budget {
   double time_limit = 0.0;  // seconds
 };
 
+/// Fields that take long show it: "WHOSE: building the walk field, 4.0 s so far (time limit 60 s)" on standard
+/// error, every heuristics::kFieldProgressSeconds (WHOSE: "goal 'G'", the first plan of a goal on a large scene).
+[[nodiscard]] heuristics::FieldProgress field_progress_printer(const std::string& whose, double time_limit);
+
 /// The request of a planner façade (footstep::PlanRequest, multirep::MultiPlanRequest) from `start` to `goal`.
 template <class Request>
 [[nodiscard]] Request make_request(const std::string& goal, const Start& start, const PlannerConfig& search,
@@ -50,6 +59,7 @@ template <class Request>
   r.search = search;
   r.max_expansions = budget.max_expansions;
   r.time_limit = budget.time_limit;
+  r.field_progress = field_progress_printer("goal '" + goal + "'", budget.time_limit);
   return r;
 }
 

@@ -15,6 +15,7 @@
 // "Heuristics".
 // Thread safety: immutable after construction; evaluate() is thread-safe.
 
+#include <chrono>
 #include <limits>
 #include <memory>
 #include <string>
@@ -39,7 +40,13 @@ struct RouteFields {
   std::vector<crawl::CrawlGoalFields> crawl_to;               // [passage portal] crawl field to its crawl point
   double build_seconds = 0.0;
 };
-[[nodiscard]] RouteFields make_route_fields(const MultiGraph& graph);
+/// The deadline and progress of building the route fields (a whole-scene walk field per ladder and passage
+/// portal): heuristics::FieldTimeout past the deadline.
+struct RouteFieldLimits {
+  std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline;
+  heuristics::FieldProgress progress;
+};
+[[nodiscard]] RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& limits = {});
 
 /// The fields and route constants of one goal.
 struct JointGoalFields {
@@ -52,9 +59,11 @@ struct JointGoalFields {
   std::vector<double> via_passage;    // [passage portal] kneel + crawl to the best far end + its after_passage
   double build_seconds = 0.0;
 };
-/// Throws std::invalid_argument for an unknown goal.
-[[nodiscard]] JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes,
-                                                     const std::string& goal);
+/// Throws std::invalid_argument for an unknown goal, heuristics::FieldTimeout past `deadline`.
+[[nodiscard]] JointGoalFields make_joint_goal_fields(
+    const MultiGraph& graph, const RouteFields& routes, const std::string& goal,
+    std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline,
+    const heuristics::FieldProgress& progress = {});
 
 /// The walk_heading heuristic's price of turning, per radian: turning in
 /// place takes two steps (about 0.3 each) per primitive turn of 0.39 rad.

@@ -45,7 +45,11 @@ struct MultiPlanRequest {
   /// Inadmissible heuristics per representation (default: default_heuristic_kinds()).
   std::vector<std::vector<JointHeuristicKind>> inadmissible;
   std::uint64_t max_expansions = 100000;
-  double time_limit = 60.0;        // seconds; +infinity: none; NaN or <= 0 throws std::invalid_argument
+  /// Seconds of the whole plan: the goal's fields (when this plan builds them) and the search; +infinity:
+  /// none; NaN or <= 0 throws std::invalid_argument. Fields not built in time: status Timeout, not cached.
+  double time_limit = 60.0;
+  /// Told every heuristics::kFieldProgressSeconds while this plan builds its goal's fields (a large scene).
+  heuristics::FieldProgress field_progress;
   bool record_expansions = false;  // keep the expanded states' anchor points and representations (drawings)
 };
 
@@ -95,9 +99,10 @@ void describe_plan(const MultiGraph& graph, MultiPlanReport& report);
 class MultiPlanner {
  public:
   /// Builds the graph over `world` (a world::World to borrow or a Scene to build one from: world::WorldHolder)
-  /// and the route fields (seconds: see route_seconds()); `robot` (and a borrowed world) must outlive the planner.
+  /// and the route fields (seconds: see route_seconds()) within `limits` (heuristics::FieldTimeout past its
+  /// deadline); `robot` (and a borrowed world) must outlive the planner.
   MultiPlanner(world::WorldHolder world, const robot::Robot& robot, footstep::FootstepSet steps,
-               MultiGraphParams params = {});
+               MultiGraphParams params = {}, const RouteFieldLimits& limits = {});
   /// Plans; throws std::invalid_argument for an unknown goal, bad heuristic
   /// lists or a bad request.search (PlannerConfig::validate(), make_planner()).
   [[nodiscard]] MultiPlanReport plan(const MultiPlanRequest& request);
@@ -106,7 +111,10 @@ class MultiPlanner {
   [[nodiscard]] MultiGraph& graph() noexcept { return *graph_; }
   [[nodiscard]] const MultiGraph& graph() const noexcept { return *graph_; }
   [[nodiscard]] const RouteFields& routes() const noexcept { return routes_; }
-  [[nodiscard]] const JointGoalFields& fields(const std::string& goal);
+  /// The fields of a goal (built on first use; heuristics::FieldTimeout past `deadline`, nothing cached then).
+  [[nodiscard]] const JointGoalFields& fields(
+      const std::string& goal, std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline,
+      const heuristics::FieldProgress& progress = {});
   [[nodiscard]] bool at_goal(const JointState& s, const world::Goal& goal) const;
   [[nodiscard]] double route_seconds() const noexcept { return routes_.build_seconds; }
 
