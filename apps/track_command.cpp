@@ -22,6 +22,7 @@
 #include "mrmha/cli/digest.h"
 #include "mrmha/cli/humanoid.h"
 #include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/outputs.h"
 #include "mrmha/cli/planner_options.h"
 #include "mrmha/cli/stats.h"
 #include "mrmha/fullbody/tracker.h"
@@ -98,7 +99,11 @@ TrackSetup parse(const Args& args) {
   s.run = static_cast<std::size_t>(args.integer("run"));
   const std::uint64_t threads =
       args.has("threads") ? args.integer("threads") : preset("plan").config.parallel.threads;  // validated below
-  s.threads = static_cast<unsigned>(std::min<std::uint64_t>(threads, 1U << 20U));
+  // Refused here, before the narrowing to unsigned (the clamp reported "got 1048576" for 4294967297).
+  if (threads > kMaxPlannerThreads)
+    throw UsageError("option --threads: threads must lie in [1, " + std::to_string(kMaxPlannerThreads) + "], got " +
+                     std::to_string(threads));
+  s.threads = static_cast<unsigned>(threads);
   s.max_expansions = args.integer("max-expansions");
   if (s.max_expansions == 0) throw UsageError("option --max-expansions: must be at least 1");
   s.time_limit = args.number("time-limit");
@@ -415,6 +420,7 @@ void write_json(const Inputs& x, const TrackResult& r, const std::optional<fullb
   }
   w.end_object();
   os << "\n";
+  out.commit();
 }
 
 /// Indices of at most kMaxDrawnRobots waypoints to draw as robots: the first, each arrival at a stance, the last.
@@ -542,11 +548,15 @@ int track_command(int argc, char** argv) {
     report = fullbody::validate_trajectory(world, in.robot, tunnel, result.trajectory);
 
   if (setup.text()) print_result(x, result, report);
+  OutputBatch outputs;  // one failed output does not prevent the other
   if (setup.svg) {
-    write_svg(x, result);
-    if (setup.text()) std::printf("svg          %s\n", setup.svg->c_str());
+    outputs.attempt([&] {
+      write_svg(x, result);
+      if (setup.text()) std::printf("svg          %s\n", setup.svg->c_str());
+    });
   }
-  if (setup.json) write_json(x, result, report);
+  if (setup.json) outputs.attempt([&] { write_json(x, result, report); });
+  outputs.finish();
   return result.status == TrackStatus::Tracked && report && report->ok() ? 0 : 1;
 }
 

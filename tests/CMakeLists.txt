@@ -377,8 +377,14 @@ if(TARGET mrmha_cli)
     STDERR "mrmha track: option --json: ${_stairs_plan}: is the input file of --plan; writing it would destroy the input")
   mrmha_cli_expect(cli.hostile_track_json_full EXIT 1 COMMAND track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan}
     --segment 1 --max-expansions 5 --json /dev/full STDERR "mrmha track: /dev/full: cannot write: No space left on device")
-  set_tests_properties(cli.hostile_track_json_onto_plan cli.hostile_track_json_full PROPERTIES
-                       FIXTURES_REQUIRED cli_stairs_plan)
+  # A failed SVG does not prevent the JSON; --threads beyond the limit names the value given.
+  mrmha_cli_expect(cli.hostile_track_svg_full EXIT 1 COMMAND track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan}
+    --segment 1 --max-expansions 5 --svg /dev/full --json ${_out}/track.json EXISTS ${_out}/track.json
+    STDERR "mrmha track: /dev/full: cannot write: No space left on device")
+  mrmha_cli_expect(cli.hostile_track_threads EXIT 2 COMMAND track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan}
+    --segment 1 --threads 4294967297 STDERR "mrmha track: option --threads: threads must lie in [1, 256], got 4294967297")
+  set_tests_properties(cli.hostile_track_json_onto_plan cli.hostile_track_json_full cli.hostile_track_svg_full
+                       cli.hostile_track_threads PROPERTIES FIXTURES_REQUIRED cli_stairs_plan)
   mrmha_cli_expect(cli.hostile_outputs_written EXIT 3 COMMAND plan ${_biped} --start 1.5,2.5,0
     --svg ${_out}/plan.svg --json ${_out}/plan.json EXISTS ${_out}/plan.svg ${_out}/plan.json STDERR ""
     STDOUT_REGEX "status       expansion_limit")
