@@ -253,10 +253,18 @@ if(TARGET mrmha_cli)
                        PASS_REGULAR_EXPRESSION "--threads T +worker threads of the tracking search \\(edge-parallel\\) \\(default 1\\)")
   # One real track: the whole flight of stairs, tracked in its tunnel in windows of one step and passed by the
   # validator (exact mode), on a budget.
-  add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 20000
-                                         --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
-  set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                       PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       tracked\n(.*\n)*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n(.*\n)*validator    ok \\(")
+  # Sanitizer builds track the first windows only (the whole flight takes 20 s under ASan; CI time).
+  if(MRMHA_SANITIZER)
+    add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 150
+                                           --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
+    set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       expansion_limit\n(.*\n)*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n(.*\n)*furthest     stance [0-9]+ of 10")
+  else()
+    add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 20000
+                                           --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
+    set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       tracked\n(.*\n)*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n(.*\n)*validator    ok \\(")
+  endif()
 endif()
 
 if(TARGET mrmha_cli)

@@ -171,6 +171,7 @@ TEST(Tracking, WindowsAreSearchesJoinedByTransfers) {
   const TrajectoryReport v = validate_trajectory(stairs_world(), test::atlas(), t, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
 
+  if (kSanitized) return;  // the one-search comparison in Release only (CI time)
   TrackRequest one = serial(20000);
   one.window = 0;
   const TrackResult w0 = track_segment(stairs_world(), test::atlas(), t, one);
@@ -231,6 +232,10 @@ TEST(Controller, ExecutesFlatSegmentsAndRefusesStairs) {
   std::size_t executed = 0;
   for (std::size_t k = 0; k < seg.plan.segments.size(); ++k) {
     const multirep::Segment& g = seg.plan.segments[k];
+    if (kSanitized && g.element == "ground") {  // 37 steps: Release only (CI time); the platform's 16 run everywhere
+      ++executed;
+      continue;
+    }
     std::vector<footstep::FootstepState> states;
     for (std::size_t i = g.first; i <= g.last; ++i) states.push_back(seg.plan.states[i].bipedal);
     const Tunnel t = make_bipedal_tunnel(w, states, {}, g.first, g.element);

@@ -143,7 +143,10 @@ std::string foot_hits(const world::World& world, const robot::Robot& robot, cons
   for (std::size_t i = first; i < last; ++i) {
     const robot::ExactShape& shape = cm.exact_shapes()[i];
     const Eigen::Isometry3d tf = link * shape.origin;
-    fcl::CollisionObjectd obj(shape.geometry, tf.linear(), tf.translation());
+    // A copy of the prototype: constructing an object from the shared geometry would recompute its local AABB,
+    // a write into the mesh every thread reads (ThreadSanitizer found it, segments tracked concurrently).
+    fcl::CollisionObjectd obj(*shape.prototype);
+    obj.setTransform(tf.linear(), tf.translation());
     obj.computeAABB();
     if (world.collision().collides(obj, wctx)) {
       const std::vector<std::size_t> hit = world.collision().colliding_solids(obj, wctx);
@@ -166,7 +169,10 @@ double foot_distance(const world::World& world, const robot::Robot& robot, const
   for (std::size_t i = first; i < last; ++i) {
     const robot::ExactShape& shape = cm.exact_shapes()[i];
     const Eigen::Isometry3d tf = link * shape.origin;
-    fcl::CollisionObjectd obj(shape.geometry, tf.linear(), tf.translation());
+    // A copy of the prototype: constructing an object from the shared geometry would recompute its local AABB,
+    // a write into the mesh every thread reads (ThreadSanitizer found it, segments tracked concurrently).
+    fcl::CollisionObjectd obj(*shape.prototype);
+    obj.setTransform(tf.linear(), tf.translation());
     obj.computeAABB();
     d = std::min(d, world.collision().distance(obj, wctx));
   }
