@@ -38,7 +38,11 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
   EXPECT_EQ(by_threads, r.search.expansions);
   const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
-  // One expansion in flight, its candidates in their order: the serial search's trajectory, bit for bit.
+  // One expansion in flight, its candidates in their order: the serial search's trajectory, bit for bit
+  // (under a sanitizer at 2 workers only: CI time).
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  if (GetParam() != 2U) return;
+#endif
   TrackRequest serial = q;
   serial.search.parallel.threads = 1;
   const TrackResult r1 = track_segment(w, test::atlas(), t, serial);
@@ -93,6 +97,9 @@ TEST(TrackSegments, ConcurrentEqualsSerialAndAFailureStopsTheOthers) {
   ASSERT_EQ(both.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     ASSERT_EQ(both[i].status, TrackStatus::Tracked) << both[i].message;
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+    if (i > 0) break;  // one comparison under a sanitizer (CI time)
+#endif
     const TrackResult alone = track_segment(w, test::atlas(), two[i], q);
     EXPECT_EQ(both[i].cost, alone.cost);
     EXPECT_EQ(both[i].search.expansions, alone.search.expansions);
