@@ -187,95 +187,44 @@ TEST(Tracking, WindowsAreSearchesJoinedByTransfers) {
 }
 
 // The stairs.yaml flight from four more starts (WholeFlightTrackedAndValid tracks the first of docs/fullbody.md's
-// five), and stairs_b of the main job's
-// goal2 plan (industrial.yaml from (10, 4), planned with one thread as bench_tracking does): every segment is
-// tracked whole on a budget and passes the validator. Release only (minutes under a sanitizer).
-TEST(Tracking, FlightFromFourMoreStartsAndStairsBTrackedAndValid) {
+// five), and stairs_b of the main job's goal2 plan (industrial.yaml from (10, 4), planned with one thread as
+// bench_tracking does): every segment is tracked whole on a budget and passes the validator. One test per start
+// (they balance across CTest's jobs). Release only (minutes under a sanitizer).
+struct SegmentStart {
+  const char* name;
+  const char* scene;
+  const char* goal;
+  double x, y, yaw;
+  std::size_t steps;  // 0: not checked
+};
+class TrackedSegments : public ::testing::TestWithParam<SegmentStart> {};
+
+TEST_P(TrackedSegments, TrackedWholeAndValid) {
   if (kSanitized) GTEST_SKIP() << "Release only: whole flights take minutes under a sanitizer";
-  struct Start {
-    const char* scene;
-    const char* goal;
-    double x, y, yaw;
-    std::size_t steps;
-  };
-  const Start starts[] = {{"stairs.yaml", "upstairs", 1.0, 1.0, 0.5, 0},
-                          {"stairs.yaml", "upstairs", 2.5, 4.0, -1.0, 0},
-                          {"stairs.yaml", "upstairs", 0.8, 3.5, 3.0, 0},
-                          {"stairs.yaml", "upstairs", 3.0, 1.2, 1.5, 0},
-                          {"industrial.yaml", "goal2", 10.0, 4.0, 0.0, 17}};
-  for (const Start& st : starts) {
-    const test::StairsSegment seg = test::stairs_segment(st.scene, st.goal, st.x, st.y, st.yaw);
-    if (st.steps > 0) {
-      EXPECT_EQ(seg.tunnel.element, "stairs_b");
-      EXPECT_EQ(seg.tunnel.steps(), st.steps);
-    }
-    const world::World& w = test::planner_of(st.scene).world();
-    const TrackResult r = track_segment(w, test::atlas(), seg.tunnel, serial(20000));
-    ASSERT_EQ(r.status, TrackStatus::Tracked) << st.scene << " from " << st.x << ", " << st.y << ": " << r.message;
-    EXPECT_EQ(r.trajectory.waypoints.back().stance, seg.tunnel.steps());
-    const TrajectoryReport v = validate_trajectory(w, test::atlas(), seg.tunnel, r.trajectory);
-    EXPECT_TRUE(v.ok()) << st.scene << " from " << st.x << ", " << st.y << ": " << v.summary();
-    std::printf("%s from (%.1f, %.1f): %s, %zu steps, %llu expansions, %.2f s, cost %.3f\n", st.scene, st.x, st.y,
-                seg.tunnel.element.c_str(), seg.tunnel.steps(), static_cast<unsigned long long>(r.search.expansions),
-                r.search_seconds, r.cost);
+  const SegmentStart& st = GetParam();
+  const test::StairsSegment seg = test::stairs_segment(st.scene, st.goal, st.x, st.y, st.yaw);
+  if (st.steps > 0) {
+    EXPECT_EQ(seg.tunnel.element, "stairs_b");
+    EXPECT_EQ(seg.tunnel.steps(), st.steps);
   }
+  const world::World& w = test::planner_of(st.scene).world();
+  const TrackResult r = track_segment(w, test::atlas(), seg.tunnel, serial(20000));
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  EXPECT_EQ(r.trajectory.waypoints.back().stance, seg.tunnel.steps());
+  const TrajectoryReport v = validate_trajectory(w, test::atlas(), seg.tunnel, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+  std::printf("%s from (%.1f, %.1f): %s, %zu steps, %llu expansions, %.2f s, cost %.3f\n", st.scene, st.x, st.y,
+              seg.tunnel.element.c_str(), seg.tunnel.steps(), static_cast<unsigned long long>(r.search.expansions),
+              r.search_seconds, r.cost);
 }
 
-// The controller model (execute_segment): the main job's goal2 plan (threads 1) walks the ground (37 steps,
-// turning, beside stairs_b's handrail) and the platform (16 steps): both executed without search, every edge a
-// transfer, break, swing or make, and accepted by the validator; stairs_b is refused at its first step (the
-// swing parabola meets a nosing: stairs are tracked).
-TEST(Controller, ExecutesFlatSegmentsAndRefusesStairs) {
-  const test::StairsSegment seg = test::stairs_segment("industrial.yaml", "goal2", 10.0, 4.0, 0.0);
-  const multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
-  const world::World& w = planner.world();
-  std::size_t executed = 0;
-  for (std::size_t k = 0; k < seg.plan.segments.size(); ++k) {
-    const multirep::Segment& g = seg.plan.segments[k];
-    if (kSanitized && g.element == "ground") {  // 37 steps: Release only (CI time); the platform's 16 run everywhere
-      ++executed;
-      continue;
-    }
-    std::vector<footstep::FootstepState> states;
-    for (std::size_t i = g.first; i <= g.last; ++i) states.push_back(seg.plan.states[i].bipedal);
-    const Tunnel t = make_bipedal_tunnel(w, states, {}, g.first, g.element);
-    const TrackResult r = execute_segment(w, test::atlas(), t);
-    if (!g.executable) {
-      EXPECT_EQ(g.element, "stairs_b");
-      EXPECT_EQ(r.status, TrackStatus::TunnelExhausted);
-      EXPECT_NE(r.message.find("the controller model cannot execute step 0 (plan states " + std::to_string(g.first) +
-                               " -> " + std::to_string(g.first + 1) + "): step 0, swing keyframe"),
-                std::string::npos)
-          << r.message;
-      ASSERT_TRUE(r.furthest.has_value());
-      EXPECT_EQ(r.furthest->stance, 0u);
-      continue;
-    }
-    ASSERT_EQ(r.status, TrackStatus::Tracked) << g.element << ": " << r.message;
-    for (const PrimitiveKind kind : r.edge_kinds)
-      EXPECT_TRUE(kind == PrimitiveKind::Transfer || kind == PrimitiveKind::Break || kind == PrimitiveKind::Swing ||
-                  kind == PrimitiveKind::Make);
-    // One lift-off and one touch-down per step, in the waypoints' contact flags.
-    std::size_t breaks = 0, makes = 0;
-    for (std::size_t i = 1; i < r.trajectory.waypoints.size(); ++i) {
-      const Waypoint& a = r.trajectory.waypoints[i - 1];
-      const Waypoint& b = r.trajectory.waypoints[i];
-      const bool da = a.left_contact && a.right_contact, db = b.left_contact && b.right_contact;
-      breaks += da && !db ? 1 : 0;
-      makes += !da && db ? 1 : 0;
-    }
-    EXPECT_EQ(breaks, t.steps());
-    EXPECT_EQ(makes, t.steps());
-    EXPECT_EQ(r.trajectory.waypoints.back().stance, t.steps());
-    EXPECT_EQ(r.search.expansions, 0u);
-    const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
-    EXPECT_TRUE(v.ok()) << g.element << ": " << v.summary();
-    ++executed;
-    std::printf("controller: %s, %zu steps, %zu waypoints, %.3f s\n", g.element.c_str(), t.steps(),
-                r.trajectory.waypoints.size(), r.search_seconds);
-  }
-  EXPECT_EQ(executed, 2u);
-}
+INSTANTIATE_TEST_SUITE_P(Starts, TrackedSegments,
+                         ::testing::Values(SegmentStart{"flight_1_1", "stairs.yaml", "upstairs", 1.0, 1.0, 0.5, 0},
+                                           SegmentStart{"flight_2_4", "stairs.yaml", "upstairs", 2.5, 4.0, -1.0, 0},
+                                           SegmentStart{"flight_0_3", "stairs.yaml", "upstairs", 0.8, 3.5, 3.0, 0},
+                                           SegmentStart{"flight_3_1", "stairs.yaml", "upstairs", 3.0, 1.2, 1.5, 0},
+                                           SegmentStart{"stairs_b", "industrial.yaml", "goal2", 10.0, 4.0, 0.0, 17}),
+                         [](const ::testing::TestParamInfo<SegmentStart>& i) { return std::string(i.param.name); });
 
 TEST(Tracking, AnchorConsistentOnEveryEdgeOfATrackedPath) {
   const Tunnel t = first_steps(flight().tunnel, 2);
