@@ -22,7 +22,7 @@ include(GoogleTest)
 # under test is in the libraries (at -O3); -O1 cuts the test programs' compile time by a third
 # (measured: test_world's unity TU 16.7 s at -O3, 11.2 s at -O1).
 set(MRMHA_HEAVY_TESTS test_multirep test_planners test_ladder test_footstep test_robot test_multirep_threads
-                      test_parallel_bounds)
+                      test_parallel_bounds test_fullbody test_fullbody_threads)
 set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl)
 function(mrmha_register_gtest target labels)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "DISCOVERY_TIMEOUT" "")
