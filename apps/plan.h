@@ -37,6 +37,10 @@ struct PlanSetup {
   std::optional<std::string> svg;
   double ppm = 50.0;
   bool quiet = false;
+  /// The tracking phase (plan_track.h; --no-track: off): each segment's search budget and time limit.
+  bool track = true;
+  std::uint64_t track_max_expansions = 200000;
+  double track_time_limit = 60.0;
   [[nodiscard]] bool text() const { return !(json && *json == "-"); }
 };
 

@@ -56,6 +56,11 @@ void declare_plan_options(Args& args) {
   args.option("svg", "FILE", "draw the (first) plan with its expanded states over the scene as SVG");
   args.option("ppm", "N", "SVG scale in pixels per metre", "50");
   args.flag("quiet", "no step table (one start) or no line per start (several)");
+  args.flag("no-track",
+            "stop after the planning phase (default: every solved plan of --representations all is tracked in full "
+            "body)");
+  args.option("track-max-expansions", "N", "expansion budget of each segment's tracking search", "200000");
+  args.option("track-time-limit", "SEC", "time limit of each segment's tracking search (seconds)", "60");
   args.flag("help", "this help");
 }
 
@@ -88,6 +93,11 @@ PlanSetup parse(const Args& args, bool& bipedal) {
   if (args.has("json")) s.json = args.str("json");
   if (args.has("svg")) s.svg = args.str("svg");
   s.quiet = args.has("quiet");
+  s.track = !args.has("no-track") && !bipedal;
+  s.track_max_expansions = args.integer("track-max-expansions");
+  if (s.track_max_expansions == 0) throw UsageError("option --track-max-expansions: must be at least 1");
+  s.track_time_limit = args.number("track-time-limit");
+  if (!(s.track_time_limit > 0.0)) throw UsageError("option --track-time-limit: must be > 0");
   return s;
 }
 
@@ -108,8 +118,11 @@ int plan_command(int argc, char** argv) {
   declare_plan_options(args);
   if (args.parse_help(argc, argv, 2,
                       "usage: mrmha plan --goal NAME (--start X,Y,THETA | --random-starts N [--seed S]) [options]",
-                      "exit status: 0 every plan solved, 3 some plan not solved (status in the output), 1 error, "
-                      "2 usage\n"))
+                      "Plans, then tracks every solved plan in full body (the tracking phase; --no-track: plan only;\n"
+                      "--representations bipedal plans are not tracked).\n"
+                      "exit status: 0 every plan solved (and tracked, its motions validated), 3 some plan not solved,\n"
+                      "4 every plan solved but some not tracked or a motion refused by the validator (status in the\n"
+                      "output), 1 error, 2 usage\n"))
     return 0;
   bool bipedal = false;
   const PlanSetup setup = parse(args, bipedal);  // usage errors before any file is read

@@ -19,6 +19,7 @@
 #include "mrmha/world/text.h"
 
 #include "plan.h"
+#include "plan_track.h"
 
 namespace mrmha::cli {
 namespace {
@@ -30,7 +31,11 @@ using multirep::Rep;
 struct MultiRun {
   Start start;
   MultiPlanReport report;
+  std::optional<RunTracking> tracking;  // the tracking phase (solved, without --no-track)
   [[nodiscard]] bool solved() const { return report.status == footstep::PlanStatus::Solved; }
+  /// Solved, and tracked unless the phase did not run.
+  [[nodiscard]] bool complete() const { return solved() && (!tracking || tracking->ok()); }
+  [[nodiscard]] double total_seconds() const { return report.plan_seconds + (tracking ? tracking->seconds : 0.0); }
 };
 
 /// Colours of the drawing, per representation (docs/plan.md).
@@ -95,10 +100,13 @@ MultiLift lift_all(const multirep::MultiGraph& g, const MultiPlanReport& r) {
   return out;
 }
 
-void write_svg(const std::string& path, const world::Scene& scene, const multirep::MultiGraph& g,
-               const MultiPlanReport& r, double ppm, const MultiLift& lifted) {
+void write_svg(const std::string& path, const world::Scene& scene, const multirep::MultiGraph& g, const MultiRun& run,
+               double ppm, const MultiLift& lifted) {
+  const MultiPlanReport& r = run.report;
   world::SvgOverlay overlay;
-  {
+  if (run.tracking && !run.tracking->chains.empty()) {
+    draw_tracking(overlay, g.robot(), *run.tracking);  // the tracked motion instead of the lifted states
+  } else {
     auto ctx = g.robot().make_context();
     for (const robot::Configuration& q : lifted.drawn) draw_robot(overlay, g.robot(), q, *ctx);
   }
@@ -159,8 +167,11 @@ void write_svg(const std::string& path, const world::Scene& scene, const multire
   }
   world::SvgOptions o;
   o.pixels_per_metre = ppm;
-  o.title = scene.name + ": " + r.planner + ", " + footstep::to_string(r.status) + ", route " +
-            (r.route.empty() ? "-" : r.route) + " (bipedal blue/green, stairs orange, ladder purple, crawl brown)";
+  o.title =
+      scene.name + ": " + r.planner + ", " + footstep::to_string(r.status) + ", route " +
+      (r.route.empty() ? "-" : r.route) + (run.tracking ? ", tracking " + run.tracking->status : std::string()) +
+      " (bipedal blue/green, stairs orange, ladder purple, crawl brown" +
+      (run.tracking && !run.tracking->chains.empty() ? "; full body: the soles' paths thin, the COM's red)" : ")");
   world::write_svg(path, scene, overlay, o);
 }
 
@@ -187,7 +198,8 @@ void write_state(JsonWriter& w, const multirep::MultiGraph& g, const JointState&
   w.end_object();
 }
 
-void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, const MultiRun& run) {
+void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, const MultiRun& run,
+               const std::vector<std::string>& joint_names) {
   const MultiPlanReport& r = run.report;
   const bool solved = r.status == footstep::PlanStatus::Solved;
   w.begin_object().field("run", static_cast<std::uint64_t>(index));
@@ -214,6 +226,8 @@ void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, 
     for (const JointState& s : r.states) write_state(w, g, s);
   w.end_array();
   write_queues(w, r.search, false);
+  w.key("tracking");
+  write_tracking(w, run.tracking, r, joint_names);
   w.end_object();
 }
 
@@ -240,8 +254,8 @@ void print_header(const PlanSetup& setup, const HumanoidInputs& in, const multir
     std::printf("starts       %zu random, seed %llu; %d invalid draws redrawn, %zu never valid\n\n",
                 starts.starts.size(), static_cast<unsigned long long>(setup.seed), starts.redrawn, starts.never_valid);
     if (!setup.quiet)
-      std::printf("%4s %8s %8s %7s %-16s %9s %10s %9s  %s\n", "run", "x", "y", "yaw", "status", "cost", "expansions",
-                  "plan ms", "route");
+      std::printf("%4s %8s %8s %7s %-16s %9s %10s %9s  %-24s%s\n", "run", "x", "y", "yaw", "status", "cost",
+                  "expansions", "plan ms", "route", setup.track ? " tracking     track s" : "");
   }
   std::fflush(stdout);
 }
@@ -252,13 +266,17 @@ std::vector<MultiRun> run_plans(const PlanSetup& setup, multirep::MultiPlanner& 
   for (std::size_t i = 0; i < starts.size(); ++i) {
     auto q = make_request<multirep::MultiPlanRequest>(setup.goal, starts[i], setup.search, setup.budget);
     q.record_expansions = i == 0 && setup.svg;
-    MultiRun run{starts[i], planner.plan(q)};
+    MultiRun run{starts[i], planner.plan(q), std::nullopt};
     const MultiPlanReport& p = run.report;
+    if (setup.track && run.solved())
+      run.tracking = track_run(planner.graph().world(), planner.graph().robot(), p, setup);
     if (setup.text() && starts.size() > 1 && !setup.quiet) {
-      std::printf("%4zu %8.3f %8.3f %7.3f %-16s %9.3f %10llu %9.1f  %s\n", i, run.start.x, run.start.y, run.start.yaw,
+      std::printf("%4zu %8.3f %8.3f %7.3f %-16s %9.3f %10llu %9.1f  %-24s", i, run.start.x, run.start.y, run.start.yaw,
                   footstep::to_string(p.status), run.solved() ? p.cost : std::nan(""),
                   static_cast<unsigned long long>(p.search.expansions), p.plan_seconds * 1e3,
                   run.solved() ? p.route.c_str() : "-");
+      if (run.tracking) std::printf(" %-12s %7.3f", run.tracking->status.c_str(), run.tracking->seconds);
+      std::printf("\n");
       std::fflush(stdout);
     }
     runs.push_back(std::move(run));
@@ -304,13 +322,20 @@ void print_single(const MultiRun& run, const MultiLift& lifted, bool quiet) {
   if (run.solved())
     std::printf("full body    %zu/%zu states lift collision-free and stable (exact mode)%s%s\n", lifted.ok,
                 lifted.total, lifted.first_failure.empty() ? "" : "; first failure: ", lifted.first_failure.c_str());
+  if (run.tracking) {
+    print_tracking(*run.tracking, p);
+    std::printf("total time   %.3f s (planning %.3f s, tracking %.3f s)\n", run.total_seconds(), p.plan_seconds,
+                run.tracking->seconds);
+  }
 }
 
 /// The solved runs' numbers and the count of each route.
 struct MultiSummary {
   std::size_t solved = 0;
+  std::size_t complete = 0;  // solved and tracked (or the phase not run)
+  std::size_t tracked_runs = 0;
   std::map<std::string, std::size_t> routes;
-  std::vector<double> ms, exps;
+  std::vector<double> ms, exps, track_s, total_s;
 };
 
 MultiSummary summarise(const std::vector<MultiRun>& runs) {
@@ -321,6 +346,14 @@ MultiSummary summarise(const std::vector<MultiRun>& runs) {
     ++s.routes[r.report.route];
     s.ms.push_back(r.report.plan_seconds * 1e3);
     s.exps.push_back(static_cast<double>(r.report.search.expansions));
+    if (r.complete()) ++s.complete;
+    if (r.tracking) {
+      ++s.tracked_runs;
+      if (r.tracking->ok()) {
+        s.track_s.push_back(r.tracking->seconds);
+        s.total_s.push_back(r.total_seconds());
+      }
+    }
   }
   return s;
 }
@@ -331,6 +364,13 @@ void print_summary(const std::vector<MultiRun>& runs, const MultiSummary& s) {
   std::printf("plan time    median %.1f ms, mean %.1f ms (solved runs)\n", median(s.ms), mean(s.ms));
   std::printf("expansions   median %.0f, mean %.1f (solved runs)\n", median(s.exps), mean(s.exps));
   for (const auto& [route, n] : s.routes) std::printf("route        %-24s %zu\n", route.c_str(), n);
+  if (s.tracked_runs > 0) {
+    std::printf("tracked      %zu/%zu solved runs (status tracked or partial, every motion validated)\n",
+                s.track_s.size(), s.tracked_runs);
+    if (!s.track_s.empty())
+      std::printf("total time   median %.3f s (tracking median %.3f s; tracked runs)\n", median(s.total_s),
+                  median(s.track_s));
+  }
 }
 
 void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiGraph& g,
@@ -345,11 +385,15 @@ void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep
   w.key("portals").begin_array();
   for (const std::string& l : g.portal_log()) w.value(l);
   w.end_array().key("runs").begin_array();
-  for (std::size_t i = 0; i < runs.size(); ++i) write_run(w, g, i, runs[i]);
+  const std::vector<std::string> names = g.robot().model().dof_names();
+  for (std::size_t i = 0; i < runs.size(); ++i) write_run(w, g, i, runs[i], names);
   w.end_array().key("summary").begin_object();
   w.field("runs", static_cast<std::uint64_t>(runs.size())).field("solved", static_cast<std::uint64_t>(s.solved));
   w.field("median_ms", median(s.ms)).field("mean_ms", mean(s.ms));
   w.field("median_expansions", median(s.exps)).field("mean_expansions", mean(s.exps));
+  w.field("tracked_runs", static_cast<std::uint64_t>(s.tracked_runs));
+  w.field("tracked", static_cast<std::uint64_t>(s.track_s.size()));
+  w.field("median_track_seconds", median(s.track_s)).field("median_total_seconds", median(s.total_s));
   w.key("routes").begin_object();
   for (const auto& [route, n] : s.routes) w.field(route, static_cast<std::uint64_t>(n));
   w.end_object().end_object().end_object();
@@ -391,13 +435,14 @@ int plan_multi(const PlanSetup& setup, const HumanoidInputs& in) {
   OutputBatch outputs;  // one failed output does not prevent the other
   if (setup.svg) {
     outputs.attempt([&] {
-      write_svg(*setup.svg, in.scene, planner.graph(), runs.front().report, setup.ppm, lifted);
+      write_svg(*setup.svg, in.scene, planner.graph(), runs.front(), setup.ppm, lifted);
       if (setup.text()) std::printf("svg          %s\n", setup.svg->c_str());
     });
   }
   if (setup.json) outputs.attempt([&] { write_json(setup, in, planner.graph(), runs, summary); });
   outputs.finish();
-  return summary.solved == runs.size() ? 0 : 3;
+  if (summary.solved != runs.size()) return 3;
+  return summary.complete == runs.size() ? 0 : 4;
 }
 
 }  // namespace mrmha::cli

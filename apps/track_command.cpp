@@ -35,6 +35,7 @@
 #include "commands.h"
 #include "plan.h"
 #include "plan_file.h"
+#include "trajectory_output.h"
 
 namespace mrmha::cli {
 namespace track_detail {
@@ -45,9 +46,6 @@ using fullbody::TrackResult;
 using fullbody::TrackStatus;
 
 /// Colours of the drawing (docs/plan.md, "mrmha track").
-constexpr const char* kTrackLeft = "#1f77b4";      // left footholds and the left sole's path
-constexpr const char* kTrackRight = "#2ca02c";     // right footholds and the right sole's path
-constexpr const char* kTrackCom = "#d62728";       // the centre of mass's path
 constexpr const char* kTrackPlan = "#7f7f7f";      // the plan's states, other segments
 constexpr const char* kTrackBlocked = "#ff7f0e";   // a foothold the exact check refused
 constexpr const char* kTrackFurthest = "#9467bd";  // X_end of a segment not tracked
@@ -194,30 +192,6 @@ std::vector<footstep::FootstepState> segment_states(const PlanFile& plan, const 
   return out;
 }
 
-/// Z-Y-X Euler angles (roll, pitch, yaw) of a rotation: R = Rz(yaw) Ry(pitch) Rx(roll).
-Eigen::Vector3d rpy(const Eigen::Matrix3d& r) {
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
-}
-
-std::size_t foot_effector(const robot::Robot& robot, footstep::Foot f) {
-  return robot.description()
-      .limb(f == footstep::Foot::Left ? robot::Limb::LeftLeg : robot::Limb::RightLeg)
-      .end_effector;
-}
-
-/// The counts of each primitive kind of the trajectory's edges, in the enum's order.
-std::string edge_text(const TrackResult& r) {
-  std::array<std::size_t, 6> n{};
-  for (const PrimitiveKind k : r.edge_kinds) ++n.at(static_cast<std::size_t>(k));
-  std::string out;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    out += (i == 0 ? "" : ", ") + std::string(fullbody::to_string(static_cast<PrimitiveKind>(i))) + " " +
-           std::to_string(n[i]);
-  }
-  return out;
-}
-
 /// "stance 4 of 10 (plan state 10), swinging the left foot, 9 contact events left".
 std::string furthest_text(const fullbody::TrackedState& f, const fullbody::Tunnel& tunnel) {
   std::string s = "stance " + std::to_string(f.stance) + " of " + std::to_string(tunnel.steps()) + " (plan state " +
@@ -297,38 +271,9 @@ void print_result(const Inputs& x, const TrackResult& r, const std::optional<ful
   if (r.status == TrackStatus::Tracked) {
     const std::vector<fullbody::Waypoint>& w = r.trajectory.waypoints;
     std::printf("trajectory   %zu waypoints, %.2f s\n", w.size(), w.empty() ? 0.0 : w.back().time);
-    std::printf("edges        %s\n", edge_text(r).c_str());
+    std::printf("edges        %s\n", edge_text(r.edge_kinds).c_str());
   }
-  if (report) {
-    if (report->ok()) {
-      std::printf(
-          "validator    ok (%zu configurations checked, %zu of them interpolated, exact mode; "
-          "stability margin >= %.4f m)\n",
-          report->configurations_checked, report->interpolated_checked, report->min_stability_margin);
-    } else {
-      std::printf("validator    %zu violations (%zu configurations checked, exact mode)\n", report->violations.size(),
-                  report->configurations_checked);
-      const std::size_t shown = std::min<std::size_t>(report->violations.size(), 10);
-      for (std::size_t i = 0; i < shown; ++i) std::printf("  %s\n", report->violations[i].message.c_str());
-      if (shown < report->violations.size())
-        std::printf("  ... %zu more (all in --json)\n", report->violations.size() - shown);
-    }
-  }
-}
-
-void write_configuration(JsonWriter& w, const robot::Configuration& q, const std::vector<std::string>& names) {
-  const Eigen::Vector3d p = q.base.translation();
-  const Eigen::Vector3d a = rpy(q.base.rotation());
-  const Eigen::Quaterniond o(q.base.rotation());
-  w.key("base").begin_object();
-  w.key("xyz").begin_array().value(p.x()).value(p.y()).value(p.z()).end_array();
-  w.key("rpy").begin_array().value(a.x()).value(a.y()).value(a.z()).end_array();
-  w.key("quaternion").begin_object().field("w", o.w()).field("x", o.x()).field("y", o.y()).field("z", o.z());
-  w.end_object().end_object();
-  w.key("joints").begin_object();
-  for (std::size_t j = 0; j < names.size() && j < static_cast<std::size_t>(q.joints.size()); ++j)
-    w.field(names[j], q.joints[static_cast<Eigen::Index>(j)]);
-  w.end_object();
+  if (report) std::printf("validator    %s\n", validator_text(*report, "  ").c_str());
 }
 
 void write_json(const Inputs& x, const TrackResult& r, const std::optional<fullbody::TrajectoryReport>& report) {
@@ -382,39 +327,10 @@ void write_json(const Inputs& x, const TrackResult& r, const std::optional<fullb
     w.value(std::nan(""));
   }
   w.key("validator");
-  if (report) {
-    w.begin_object().field("ok", report->ok()).field("mode", "exact");
-    w.field("configurations_checked", u(report->configurations_checked));
-    w.field("interpolated_checked", u(report->interpolated_checked));
-    w.field("min_stability_margin", report->min_stability_margin).key("violations").begin_array();
-    for (const fullbody::TrajectoryViolation& v : report->violations) {
-      w.begin_object().field("waypoint", u(v.waypoint)).field("substep", u(v.substep));
-      w.field("message", v.message).end_object();
-    }
-    w.end_array().end_object();
-  } else {
-    w.value(std::nan(""));
-  }
+  write_validator(w, report);
   w.key("trajectory");
   if (r.status == TrackStatus::Tracked) {
-    const fullbody::FullBodyTrajectory& t = r.trajectory;
-    w.begin_object().field("duration", t.waypoints.empty() ? 0.0 : t.waypoints.back().time);
-    w.key("interpolation").begin_object().field("max_translation", t.interpolation.max_translation);
-    w.field("max_rotation", t.interpolation.max_rotation).field("max_joint", t.interpolation.max_joint).end_object();
-    w.key("joint_names").begin_array();
-    for (const std::string& n : names) w.value(n);
-    w.end_array().key("waypoints").begin_array();
-    for (const fullbody::Waypoint& p : t.waypoints) {
-      w.begin_object().field("t", p.time);
-      write_configuration(w, p.q, names);
-      w.field("left_contact", p.left_contact).field("right_contact", p.right_contact);
-      w.field("stance", u(p.stance)).end_object();
-    }
-    w.end_array().key("edge_kinds").begin_array();
-    for (const PrimitiveKind k : r.edge_kinds) w.value(fullbody::to_string(k));
-    w.end_array().key("edge_costs").begin_array();
-    for (const double e : r.edge_costs) w.value(e);
-    w.end_array().end_object();
+    write_trajectory(w, r.trajectory, r.edge_kinds, r.edge_costs, names);
   } else {
     w.value(std::nan(""));
   }
@@ -423,39 +339,14 @@ void write_json(const Inputs& x, const TrackResult& r, const std::optional<fullb
   out.commit();
 }
 
-/// Indices of at most kMaxDrawnRobots waypoints to draw as robots: the first, each arrival at a stance, the last.
-std::vector<std::size_t> drawn_waypoints(const std::vector<fullbody::Waypoint>& w) {
-  std::vector<std::size_t> picks;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    const bool arrival =
-        i > 0 && w[i].left_contact && w[i].right_contact && !(w[i - 1].left_contact && w[i - 1].right_contact);
-    if (i == 0 || i + 1 == w.size() || arrival) picks.push_back(i);
-  }
-  if (picks.size() <= kMaxDrawnRobots) return picks;
-  std::vector<std::size_t> thinned;
-  for (std::size_t k = 0; k < kMaxDrawnRobots; ++k)
-    thinned.push_back(picks[k * (picks.size() - 1) / (kMaxDrawnRobots - 1)]);
-  return thinned;
-}
-
-world::OverlayPolyline path_line(std::vector<Eigen::Vector3d> points, const char* colour, double width,
-                                 const std::string& label = "") {
-  world::OverlayPolyline p;
-  p.points = std::move(points);
-  p.style.stroke = colour;
-  p.style.stroke_width = width;
-  p.label = label;
-  return p;
-}
-
 void write_svg(const Inputs& x, const TrackResult& r) {
   const robot::Robot& robot = x.in.robot;
   world::SvgOverlay overlay;
-  auto ctx = robot.make_context();
   const std::vector<fullbody::Waypoint>& way = r.trajectory.waypoints;
   if (r.status == TrackStatus::Tracked) {
-    for (const std::size_t i : drawn_waypoints(way)) draw_robot(overlay, robot, way[i].q, *ctx);
+    draw_motion(overlay, robot, way, kMaxDrawnRobots);
   } else if (r.furthest) {
+    auto ctx = robot.make_context();
     draw_robot(overlay, robot, r.furthest->q, *ctx);
     for (world::OverlayCapsule& c : overlay.capsules) c.style.stroke = kTrackFurthest;
     if (!overlay.capsules.empty()) overlay.capsules.front().label = "furthest";
@@ -476,18 +367,6 @@ void write_svg(const Inputs& x, const TrackResult& r) {
         i == 0 || i + 1 == x.tunnel.stances.size() ? "plan state " + std::to_string(x.tunnel.plan_first + i) : "";
     overlay.polylines.push_back(sole_outline(s.left, left_sole, blocked ? kTrackBlocked : kTrackLeft, label));
     overlay.polylines.push_back(sole_outline(s.right, right_sole, blocked ? kTrackBlocked : kTrackRight));
-  }
-  // The tracked motion: the COM and both soles, through every waypoint.
-  if (r.status == TrackStatus::Tracked && !way.empty()) {
-    std::vector<Eigen::Vector3d> com, left, right;
-    for (const fullbody::Waypoint& p : way) {
-      com.emplace_back(robot.center_of_mass(p.q, *ctx));
-      left.emplace_back(robot.end_effector_pose(p.q, foot_effector(robot, footstep::Foot::Left), *ctx).translation());
-      right.emplace_back(robot.end_effector_pose(p.q, foot_effector(robot, footstep::Foot::Right), *ctx).translation());
-    }
-    overlay.polylines.push_back(path_line(left, kTrackLeft, 1.0));
-    overlay.polylines.push_back(path_line(right, kTrackRight, 1.0));
-    overlay.polylines.push_back(path_line(com, kTrackCom, 1.5, "COM"));
   }
   world::SvgOptions o;
   o.pixels_per_metre = x.setup.ppm;

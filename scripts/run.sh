@@ -6,10 +6,11 @@
 # ground to goal1 on platform_a (by stairs_a or ladder_a, whichever the search
 # finds) and to goal2 on platform_b (up stairs_b). Prints each plan (route,
 # segments per representation, transitions, cost, proven bound, statistics) and writes
-# build/plan_goal1.svg / .json and build/plan_goal2.svg / .json; then tracks each
-# segment of the plan that no controller executes (the stairs) with the full-body
-# search (`mrmha track`, 2 threads) and checks it with the validator, writing
-# build/track_<goal>_<segment>.json / .svg.
+# build/plan_goal1.svg / .json and build/plan_goal2.svg / .json. Each plan is then
+# tracked in full body (`mrmha plan`'s tracking phase, docs/plan.md): the segments
+# a controller executes by the controller model, the stairs by the full-body
+# search (2 threads), joined, every motion checked by the validator; the whole
+# trajectory goes into the JSON, tracked configurations into the SVG.
 #
 # Usage: bash scripts/run.sh [extra options of `mrmha plan`]
 #        bash scripts/run.sh grid [extra options of `mrmha grid`]   the Moving AI benchmark:
@@ -28,19 +29,12 @@ if [[ ${1:-} == grid ]]; then
 fi
 status=0
 for goal in goal1 goal2; do
-  echo "== footsteps to $goal =="
+  # Both phases (thesis Fig. 2.2): the plan over all representations, then its tracking phase - every segment
+  # a controller executes by the controller model, the others (the stairs) by the tracking search, joined and
+  # checked by the independent validator (exact mode); the whole full-body trajectory in the JSON.
+  echo "== plan and full body to $goal =="
   build/release/apps/mrmha plan --scene scenes/industrial.yaml --goal "$goal" --start 10,4,0 --threads 2 \
     --svg "build/plan_$goal.svg" --json "build/plan_$goal.json" "$@" | tee "build/plan_$goal.txt" || status=$?
   echo
-  # The tracking phase: every segment no controller executes ("no (tracking)" in the segment table, whose rows
-  # are the segments in order) is tracked in full body and checked by the validator (exact mode).
-  segments=$(awk '/^  rep +element/ {t = 1; k = 0; next} t && /^  [a-z]/ {if ($0 ~ /no \(tracking\)$/) print k; k++; next} {t = 0}' \
-    "build/plan_$goal.txt")
-  for k in $segments; do
-    echo "== full body to $goal: segment $k =="
-    build/release/apps/mrmha track --scene scenes/industrial.yaml --plan "build/plan_$goal.json" --segment "$k" \
-      --threads 2 --json "build/track_${goal}_$k.json" --svg "build/track_${goal}_$k.svg" || status=$?
-    echo
-  done
 done
 exit "$status"

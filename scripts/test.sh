@@ -58,12 +58,14 @@ step "4/5 AddressSanitizer + UndefinedBehaviorSanitizer"
 # Sanitizer builds at -O1 -g1 (the sanitizers' recommended level; half the compile time of -O2 -g,
 # measured 28.6 s -> 12.7 s on representations/multirep/src/multi_graph.cpp).
 SAN_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
-# UBSan runs every check of -fsanitize=undefined except `null` and `alignment`: a null dereference
-# is an ASan report already, and these two checks cost a third of the build (measured with g++ 12:
-# robot's unity TU 64 s -> 43 s, test_world 30 s -> 20 s; docs/testing.md, "CI time"). The test
+# UBSan runs every check of -fsanitize=undefined except `null`, `alignment` and `vptr`: a null
+# dereference is an ASan report already, and the first two cost a third of the build (measured with
+# g++ 12: robot's unity TU 64 s -> 43 s, test_world 30 s -> 20 s); vptr (dynamic type of every member
+# call and downcast) cost another 18 s of robot's 63 s TU; the one downcast the engine makes per edge
+# (context_cast) is checked by dynamic_cast in sanitizer builds instead (MRMHA_CHECKED_CASTS; docs/testing.md, "CI time"). The test
 # programs' own sources get no ASan stack instrumentation (MRMHA_ASAN_TEST_STACK, tests/CMakeLists.txt).
 mrmha_configure build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
-  -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_ASAN_TEST_STACK=OFF -DMRMHA_BUILD_BENCH=OFF
+  -DMRMHA_UBSAN_SKIP=null,alignment,vptr -DMRMHA_ASAN_TEST_STACK=OFF -DMRMHA_BUILD_BENCH=OFF
 cmake --build build/asan -j"$JOBS"
 step_done "4 ASan+UBSan build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=20 \
@@ -97,7 +99,7 @@ step "+6 Fuzzing (libFuzzer, ASan + UBSan), 8 s per target"
 # long local campaigns configure -O1 (docs/testing.md, "Fuzzing").
 CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -g1 -DNDEBUG" -DMRMHA_SANITIZER=address,undefined \
-  -DMRMHA_UBSAN_SKIP=null,alignment -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
+  -DMRMHA_UBSAN_SKIP=null,alignment,vptr -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
 step_done "6 fuzz build (clang)"
 JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 8

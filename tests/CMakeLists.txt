@@ -163,14 +163,25 @@ if(TARGET mrmha_cli)
   set_tests_properties(cli.grid_mrmha_on_demand PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "failures     0\n")
   set(_stairs ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml)
   set(_atlas --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml)
-  add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
-                                        --quiet)
-  set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "status       solved\n")
+  # `mrmha plan` tracks by default (plan_track.h): the ground and the landing by the controller model, the flight
+  # by the tracking search, every motion validated. Sanitizer builds plan only (the flight's search takes a
+  # minute there; TrackPlan.* in test_fullbody_threads runs the tracking phase under them).
+  if(MRMHA_SANITIZER)
+    add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
+                                          --quiet --no-track)
+    set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "status       solved\n")
+  else()
+    add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
+                                          --quiet)
+    set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION
+      "status       solved\n.*tracking     tracked in [^\n]*\n[^\n]*\n  0 +bipedal +ground +6 controller +tracked [^\n]* ok\n  1 +bipedal +flight +10 tracked +tracked [^\n]* ok\n  2 +bipedal +platform 'landing' +3 controller +tracked [^\n]* ok\ntrajectory +[0-9]+ waypoints")
+  endif()
   # The default mode plans over all representations: the ladder-only scene is solved through its ladder.
   add_test(NAME cli.plan_ladder_route COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml ${_atlas}
                                              --goal deck_goal --start 1.5,2.0,0 --quiet)
+  # Its ladder segment gets no full-body motion (not built): tracking status partial, said, exit 0.
   set_tests_properties(cli.plan_ladder_route PROPERTIES LABELS "cli"
-                       PASS_REGULAR_EXPRESSION "route        ladder_v\n.*full body    [0-9]+/[0-9]+ states lift")
+                       PASS_REGULAR_EXPRESSION "route        ladder_v\n.*full body    [0-9]+/[0-9]+ states lift[^\n]*\ntracking     partial in [^\n]*: 1 ladder or crawl segments have no full-body motion: the full-body models of the ladder and crawl controllers are not built[^\n]*\n.*  1 +ladder +ladder_v +10 none +not_built")
   add_test(NAME cli.plan_bad_representations COMMAND mrmha_cli plan --scene ${_stairs} --goal upstairs --start 1.5,2.5,0
                                                     --representations legs)
   set_tests_properties(cli.plan_bad_representations PROPERTIES LABELS "cli"
@@ -204,11 +215,15 @@ if(TARGET mrmha_cli)
                                                    --start -5,2.5,0)
   set_tests_properties(cli.plan_start_unsupported PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "status       start_unsupported\n")
+  # Regexes here never nest a star in a starred group (`(.*\n)*`): CMake's regex engine backtracks on it
+  # exponentially, in ctest's own loop, stalling every running test (cli.track_stairs' output: 13.6 s).
+  # `.` matches a newline in CMake's regexes: `.*` spans lines.
   # mrmha track (docs/plan.md): the plan of stairs.yaml is made at test time (fixture cli_stairs_plan, in the
   # build tree): ground (executable), the flight (to track), the landing. Then the refusals and one real track.
   set(_stairs_plan ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_plan.json)
   set(_track mrmha_cli track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan})
   add_test(NAME cli.track_make_plan COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
+                                            --no-track
                                             --json ${_stairs_plan})
   set_tests_properties(cli.track_make_plan PROPERTIES LABELS "cli" FIXTURES_SETUP cli_stairs_plan
                        PASS_REGULAR_EXPRESSION "bipedal  ground .* yes\n  bipedal  flight .* no \\(tracking\\)\n")
@@ -233,7 +248,8 @@ if(TARGET mrmha_cli)
   # Ladder and crawl segments are executed by their controllers: tracking them is refused by name.
   set(_ladder_plan ${CMAKE_CURRENT_BINARY_DIR}/cli_ladder_plan.json)
   add_test(NAME cli.track_make_ladder_plan COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
-                                                   ${_atlas} --goal deck_goal --start 1.5,2.0,0 --quiet --json ${_ladder_plan})
+                                                   ${_atlas} --goal deck_goal --start 1.5,2.0,0 --quiet --no-track
+                                                   --json ${_ladder_plan})
   set_tests_properties(cli.track_make_ladder_plan PROPERTIES LABELS "cli" FIXTURES_SETUP cli_ladder_plan
                        PASS_REGULAR_EXPRESSION "route        ladder_v\n")
   add_test(NAME cli.track_ladder_segment COMMAND mrmha_cli track --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
@@ -258,12 +274,12 @@ if(TARGET mrmha_cli)
     add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 150
                                            --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
     set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       expansion_limit\n(.*\n)*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n(.*\n)*furthest     stance [0-9]+ of 10")
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n.*status       expansion_limit\n.*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*furthest     stance [0-9]+ of 10")
   else()
     add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 20000
                                            --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
     set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n(.*\n)*status       tracked\n(.*\n)*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n(.*\n)*validator    ok \\(")
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n.*status       tracked\n.*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*validator    ok \\(")
   endif()
 endif()
 
@@ -347,6 +363,10 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.hostile_field_time_limit EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml --goal upstairs --start 1.5,2.5,0 --time-limit 1e-9 --quiet
     STDERR "" STDOUT_REGEX "status       timeout\nmessage      goal 'upstairs': anchor field: not built within the time limit \\(1e-09 s")
+  # A plan solved but not tracked (the tracking search's budget): exit 4, the failed segment named.
+  mrmha_cli_expect(cli.plan_not_tracked EXIT 4 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
+    --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
+    STDERR "" STDOUT_REGEX "tracking     not_tracked in [^\n]*: segment 1 \\(plan states 6..16\\): expansion_limit: expansion budget exhausted after 5 expansions")
   mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 1 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal deck_goal --start 1,2,0 --time-limit 0.001 --quiet
     STDERR "mrmha plan: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--time-limit 0.001 s)")

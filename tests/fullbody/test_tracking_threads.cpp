@@ -118,6 +118,80 @@ TEST(TrackSegments, ConcurrentEqualsSerialAndAFailureStopsTheOthers) {
   EXPECT_THROW((void)track_segments(w, test::atlas(), two, q, 0), std::invalid_argument);
 }
 
+// The tracking phase of a plan (track_plan): the ground segment by the controller model, the first two steps
+// of the flight by the tracking search, joined by a checked transfer; concurrency 2 equals concurrency 1
+// segment by segment; every segment's trajectory (its join included) passes the validator and the whole one
+// is their concatenation. Release adds an "executable" stairs step, which the controller model refuses: that
+// step is searched (execute_segment's per-step fallback).
+TEST(TrackPlan, ControllerAndSearchJoinedAndEqualAtAnyConcurrency) {
+  const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
+  const world::World& w = test::planner_of("stairs.yaml").world();
+  ASSERT_EQ(s.segment, 1u);
+  const multirep::Segment& g = s.plan.segments[0];
+  std::vector<footstep::FootstepState> ground;
+  for (std::size_t i = g.first; i <= g.last; ++i) ground.push_back(s.plan.states[i].bipedal);
+  std::vector<PlanSegment> segs = {{make_bipedal_tunnel(w, ground, {}, g.first, g.element), true},
+                                   {s.tunnel.window(0, 2), false}};
+#if !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
+  segs.push_back({s.tunnel.window(2, 3), true});
+#endif
+  TrackRequest q;
+  q.max_expansions = 5000;
+  q.time_limit = std::numeric_limits<double>::infinity();
+  q.search.parallel.threads = 2;
+  const PlanTrackResult two = track_plan(w, test::atlas(), segs, q, 2);
+  ASSERT_TRUE(two.tracked) << two.message;
+  ASSERT_EQ(two.segments.size(), segs.size());
+  EXPECT_EQ(two.segments[0].motion, SegmentMotion::Controller);
+  EXPECT_EQ(two.segments[0].result.search.expansions, 0u);
+  EXPECT_EQ(two.segments[1].motion, SegmentMotion::Tracked);
+  EXPECT_GT(two.segments[1].result.search.expansions, 0u);
+  if (segs.size() == 3) {  // the controller model refuses the stairs step: searched, still a controller segment
+    EXPECT_EQ(two.segments[2].motion, SegmentMotion::Controller);
+    EXPECT_EQ(two.segments[2].result.controller_failures.size(), 1u);
+    EXPECT_EQ(two.segments[2].result.windows.size(), 1u);
+  }
+  std::size_t total = 0;
+  double cost = 0.0;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const SegmentTrack& st = two.segments[k];
+    const FullBodyTrajectory& t = st.result.trajectory;
+    const TrajectoryReport v = validate_trajectory(w, test::atlas(), segs[k].tunnel, t);
+    EXPECT_TRUE(v.ok()) << "segment " << k << ": " << v.summary();
+    ASSERT_EQ(st.result.edge_kinds.size() + 1, t.waypoints.size());
+    // Its waypoints are the whole trajectory's from first_waypoint on, times shifted.
+    const std::size_t f = two.first_waypoint[k];
+    ASSERT_LE(f + t.waypoints.size(), two.trajectory.waypoints.size());
+    for (std::size_t i = 0; i < t.waypoints.size(); ++i) {
+      const Waypoint& a = t.waypoints[i];
+      const Waypoint& b = two.trajectory.waypoints[f + i];
+      ASSERT_EQ(a.q.joints, b.q.joints) << "segment " << k << " waypoint " << i;
+      ASSERT_NEAR(b.time - two.trajectory.waypoints[f].time, a.time, 1e-9);
+    }
+    if (k > 0) {
+      EXPECT_GT(st.join_waypoints, 0u) << "segment " << k << ": joined by a transfer";
+    }
+    total += t.waypoints.size() - (k == 0 ? 0 : 1);
+    cost += st.result.cost;
+  }
+  EXPECT_EQ(two.trajectory.waypoints.size(), total);
+  EXPECT_EQ(two.edge_kinds.size() + 1, total);
+  EXPECT_NEAR(two.cost, cost, 1e-9);
+  for (std::size_t i = 1; i < two.trajectory.waypoints.size(); ++i)
+    ASSERT_GT(two.trajectory.waypoints[i].time, two.trajectory.waypoints[i - 1].time) << "waypoint " << i;
+
+  const PlanTrackResult one = track_plan(w, test::atlas(), segs, q, 1);
+  ASSERT_TRUE(one.tracked) << one.message;
+  EXPECT_EQ(one.cost, two.cost);
+  EXPECT_EQ(one.trajectory.waypoints.size(), two.trajectory.waypoints.size());
+  for (std::size_t k = 0; k < segs.size(); ++k)
+    EXPECT_EQ(one.segments[k].result.search.expansions, two.segments[k].result.search.expansions) << k;
+
+  // Segments that do not follow each other are refused.
+  EXPECT_THROW((void)track_plan(w, test::atlas(), {segs[1], segs[0]}, q, 2), std::invalid_argument);
+  EXPECT_THROW((void)track_plan(w, test::atlas(), segs, q, 0), std::invalid_argument);
+}
+
 INSTANTIATE_TEST_SUITE_P(Workers, TrackingThreads, ::testing::Values(2U, 4U),
                          [](const ::testing::TestParamInfo<unsigned>& i) {
                            return std::to_string(i.param) + "_threads";

@@ -562,8 +562,7 @@ bool in_tunnel(const FullBodyGraph& g, const Configuration& q, const std::vector
       if (why != nullptr) *why = "the swinging foot is " + num(d) + " m from its step";
       return false;
     }
-    const double yaw = a.yaw + u * world::wrap_angle(b.yaw - a.yaw);
-    if (std::abs(world::wrap_angle(yaw_of(sole) - yaw)) > T.heading) {
+    if (swing_yaw_offset(a, b, yaw_of(sole)) > T.heading) {
       if (why != nullptr) *why = "the swinging foot turns out of the tunnel";
       return false;
     }

@@ -39,6 +39,8 @@ const char* to_string(TrackStatus s) noexcept {
   return "?";
 }
 
+const char* to_string(SegmentMotion m) noexcept { return m == SegmentMotion::Controller ? "controller" : "tracked"; }
+
 PlannerConfig default_tracking_search() {
   PlannerConfig c = PlannerConfig::defaults(PlannerKind::MrMha);
   c.w1 = 10.0;
@@ -74,6 +76,56 @@ PrimitiveKind edge_kind(const PackedBody& a, const PackedBody& b) {
   int changed = 0;
   for (std::size_t i = 0; i < a.joints.size(); ++i) changed += a.joints[i] != b.joints[i] ? 1 : 0;
   return changed == 1 ? PrimitiveKind::Joint : PrimitiveKind::Swing;
+}
+
+/// The time stamp of `next` after `prev`: the longest of base travel / base_speed, foot travel / foot_speed
+/// (`foot`: the larger of the soles' displacements, 0 when both feet stay) and the largest joint change /
+/// joint_speed, at least min_dt (TrackRequest).
+double step_time(const TrackRequest& req, const Waypoint& prev, const robot::Configuration& next, double foot = 0.0) {
+  const double base = (next.base.translation() - prev.q.base.translation()).norm();
+  const double joint = (next.joints - prev.q.joints).cwiseAbs().maxCoeff();
+  return prev.time + std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
+}
+
+/// Appends a double-support transfer at `stance` (FullBodyGraph::transfer: the waypoints after the trajectory's
+/// last, which is where it starts) to r: time stamps, edge kinds and costs. Returns the waypoints appended.
+std::size_t append_transfer(TrackResult& r, FullBodyGraph::Transfer&& t, std::size_t stance, const TrackRequest& req) {
+  for (std::size_t i = 0; i < t.waypoints.size(); ++i) {
+    Waypoint wp;
+    wp.time = step_time(req, r.trajectory.waypoints.back(), t.waypoints[i]);  // the feet stay
+    wp.q = std::move(t.waypoints[i]);
+    wp.stance = stance;
+    r.trajectory.waypoints.push_back(std::move(wp));
+    r.edge_kinds.push_back(PrimitiveKind::Transfer);
+    r.edge_costs.push_back(t.costs[i]);
+    r.cost += t.costs[i];
+  }
+  return t.waypoints.size();
+}
+
+/// Stance 0 of `tunnel` lifted in exact mode with the tracking phase's stability margin (track_segment and
+/// execute_segment start there; a later window or step starts from a fresh lift of its stance).
+footstep::LiftOptions exact_lift_options(const TrackRequest& req) {
+  footstep::LiftOptions lo;
+  lo.mode = robot::CollisionMode::Exact;
+  lo.stability_margin = req.graph.stability_margin + 0.005;
+  return lo;
+}
+
+/// A segment's start: request.start when given, else stance 0 lifted (exact mode; with the tracking posture
+/// when `tracking`); nullopt, with r as invalid_start, when it does not lift.
+std::optional<robot::Configuration> segment_start(TrackResult& r, const TrackRequest& req, const robot::Robot& robot,
+                                                  const Tunnel& tunnel, robot::RobotContext& rc, bool tracking,
+                                                  std::chrono::steady_clock::time_point t0) {
+  if (req.start) return *req.start;
+  const footstep::LiftResult lift =
+      footstep::lift_stance(robot, tunnel.stances[0].left, tunnel.stances[0].right, rc, exact_lift_options(req));
+  if (lift.ok()) return tracking ? with_tracking_posture(robot, lift.q) : lift.q;
+  r.status = TrackStatus::InvalidStart;
+  r.message =
+      "stance 0 (plan state " + std::to_string(tunnel.plan_first) + ") does not lift to the full body: " + lift.message;
+  r.setup_seconds = seconds_from(t0);
+  return std::nullopt;
 }
 
 }  // namespace
@@ -234,6 +286,22 @@ void accumulate(SearchResult& total, const SearchResult& w, bool first) {
   total.edge_parallel = total.edge_parallel || w.edge_parallel;
 }
 
+/// Appends a solved window starting at stance `first` to r: its transfer, then its path from the second
+/// waypoint (the first is where the transfer ended, or r's last), stances and times offset.
+void append_window(TrackResult& r, WindowRun& w, std::size_t first, const TrackRequest& req) {
+  if (!w.transfer.waypoints.empty()) (void)append_transfer(r, std::move(w.transfer), first, req);
+  const double t_offset = r.trajectory.waypoints.empty() ? 0.0 : r.trajectory.waypoints.back().time;
+  for (std::size_t i = r.trajectory.waypoints.empty() ? 0 : 1; i < w.waypoints.size(); ++i) {
+    Waypoint wp = std::move(w.waypoints[i]);
+    wp.stance += first;
+    wp.time += t_offset;
+    r.trajectory.waypoints.push_back(std::move(wp));
+  }
+  r.edge_kinds.insert(r.edge_kinds.end(), w.kinds.begin(), w.kinds.end());
+  r.edge_costs.insert(r.edge_costs.end(), w.search.edge_costs.begin(), w.search.edge_costs.end());
+  r.cost += w.search.cost;
+}
+
 }  // namespace
 
 TrackResult track_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel_in,
@@ -273,22 +341,13 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
 
   // The start: stance 0 lifted (exact mode).
   auto rc = robot.make_context(&world.collision());
-  footstep::LiftOptions lo;
-  lo.mode = robot::CollisionMode::Exact;
-  lo.stability_margin = req.graph.stability_margin + 0.005;
-  const footstep::LiftResult lift =
-      footstep::lift_stance(robot, tunnel.stances[0].left, tunnel.stances[0].right, *rc, lo);
-  if (!lift.ok()) {
-    r.status = TrackStatus::InvalidStart;
-    r.message = "stance 0 (plan state " + std::to_string(tunnel.plan_first) +
-                ") does not lift to the full body: " + lift.message;
-    r.setup_seconds = seconds_from(t0);
-    return r;
-  }
+  const footstep::LiftOptions lo = exact_lift_options(req);
+  const std::optional<robot::Configuration> q0 = segment_start(r, req, robot, tunnel, *rc, true, t0);
+  if (!q0) return r;
   const std::size_t extra_events = 2 * (tunnel_in.steps() - tunnel.steps());
   if (tunnel.steps() == 0) {  // blocked at stance 1: X_end is the start
     r.status = TrackStatus::TunnelExhausted;
-    r.furthest = TrackedState{0, false, lift.q, 2 * tunnel_in.steps()};
+    r.furthest = TrackedState{0, false, *q0, 2 * tunnel_in.steps()};
     r.setup_seconds = seconds_from(t0);
     return r;
   }
@@ -298,7 +357,7 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
   term.with_time_limit(req.time_limit);  // one deadline for every window
   const std::size_t n = tunnel.steps();
   const std::size_t width = req.window == 0 ? n : req.window;
-  robot::Configuration q = with_tracking_posture(robot, lift.q);
+  robot::Configuration q = *q0;
   r.trajectory.interpolation = req.graph.interpolation;
   std::uint64_t used = 0;
   for (std::size_t first = 0; first < n;) {
@@ -368,30 +427,7 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     }
     // Stitch: the transfer, then the window from its second waypoint (the first is where the transfer ended,
     // or the previous window's last).
-    for (std::size_t i = 0; i < w.transfer.waypoints.size(); ++i) {
-      Waypoint wp;
-      wp.q = std::move(w.transfer.waypoints[i]);
-      wp.stance = first;
-      const robot::Configuration& qa = r.trajectory.waypoints.back().q;
-      const double base = (wp.q.base.translation() - qa.base.translation()).norm();
-      const double joint = (wp.q.joints - qa.joints).cwiseAbs().maxCoeff();
-      wp.time = r.trajectory.waypoints.back().time +
-                std::max({base / req.base_speed, joint / req.joint_speed, req.min_dt});  // the feet stay
-      r.trajectory.waypoints.push_back(std::move(wp));
-      r.edge_kinds.push_back(PrimitiveKind::Transfer);
-      r.edge_costs.push_back(w.transfer.costs[i]);
-      r.cost += w.transfer.costs[i];
-    }
-    const double t_offset = r.trajectory.waypoints.empty() ? 0.0 : r.trajectory.waypoints.back().time;
-    for (std::size_t i = r.trajectory.waypoints.empty() ? 0 : 1; i < w.waypoints.size(); ++i) {
-      Waypoint wp = std::move(w.waypoints[i]);
-      wp.stance += first;
-      wp.time += t_offset;
-      r.trajectory.waypoints.push_back(std::move(wp));
-    }
-    r.edge_kinds.insert(r.edge_kinds.end(), w.kinds.begin(), w.kinds.end());
-    r.edge_costs.insert(r.edge_costs.end(), w.search.edge_costs.begin(), w.search.edge_costs.end());
-    r.cost += w.search.cost;
+    append_window(r, w, first, req);
     q = w.last.q;
     first = last;
   }
@@ -416,26 +452,19 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
   const auto t0 = std::chrono::steady_clock::now();
   TrackResult r;
   auto rc = robot.make_context(&world.collision());
-  footstep::LiftOptions lo;
-  lo.mode = robot::CollisionMode::Exact;
-  lo.stability_margin = req.graph.stability_margin + 0.005;
-  const footstep::LiftResult lift =
-      footstep::lift_stance(robot, tunnel.stances[0].left, tunnel.stances[0].right, *rc, lo);
-  if (!lift.ok()) {
-    r.status = TrackStatus::InvalidStart;
-    r.message = "stance 0 (plan state " + std::to_string(tunnel.plan_first) +
-                ") does not lift to the full body: " + lift.message;
-    r.setup_seconds = seconds_from(t0);
-    return r;
-  }
+  const footstep::LiftOptions lo = exact_lift_options(req);
+  const std::optional<robot::Configuration> q0 = segment_start(r, req, robot, tunnel, *rc, false, t0);
+  if (!q0) return r;
   const FullBodyGraph graph(world, robot, tunnel, req.graph);
-  robot::Configuration q = lift.q;
+  robot::Configuration q = *q0;
   r.trajectory.interpolation = req.graph.interpolation;
   Waypoint first;
   first.q = q;
   r.trajectory.waypoints.push_back(first);
   r.setup_seconds = seconds_from(t0);
   const auto ts = std::chrono::steady_clock::now();
+  Termination term = req.termination ? *req.termination : Termination{};
+  term.with_time_limit(req.time_limit);  // the searches of steps the controller does not execute
   const auto sole = [&](const robot::Configuration& c, Foot f) -> Eigen::Vector3d {
     const Eigen::Isometry3d t = robot.end_effector_pose(c, graph.foot_effector(f), *rc);
     return t.translation();
@@ -448,35 +477,42 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
           footstep::lift_stance(robot, tunnel.stances[i].left, tunnel.stances[i].right, *rc, lo);
       if (l.ok()) {
         const robot::Configuration fresh = l.q;
-        FullBodyGraph::Transfer t = graph.transfer(q, fresh, i, nullptr);
-        for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
-          const Waypoint& prev = r.trajectory.waypoints.back();
-          Waypoint wp;
-          wp.q = std::move(t.waypoints[k]);
-          wp.stance = i;
-          const double base = (wp.q.base.translation() - prev.q.base.translation()).norm();
-          const double joint = (wp.q.joints - prev.q.joints).cwiseAbs().maxCoeff();
-          wp.time = prev.time + std::max({base / req.base_speed, joint / req.joint_speed, req.min_dt});
-          r.trajectory.waypoints.push_back(std::move(wp));
-          r.edge_kinds.push_back(PrimitiveKind::Transfer);
-          r.edge_costs.push_back(t.costs[k]);
-          r.cost += t.costs[k];
-        }
-        if (!t.waypoints.empty()) q = r.trajectory.waypoints.back().q;
+        if (append_transfer(r, graph.transfer(q, fresh, i, nullptr), i, req) > 0) q = r.trajectory.waypoints.back().q;
       }
     }
     FullBodyGraph::Scripted s = graph.controller_step(q, i, &why);
     if (s.waypoints.empty()) {
-      r.status = TrackStatus::TunnelExhausted;
-      r.message = "the controller model cannot execute step " + std::to_string(i) + " (plan states " +
-                  std::to_string(tunnel.plan_first + i) + " -> " + std::to_string(tunnel.plan_first + i + 1) +
-                  "): " + why;
-      r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
-      r.trajectory.waypoints.clear();
-      r.edge_kinds.clear();
-      r.edge_costs.clear();
-      r.search_seconds = seconds_from(ts);
-      return r;
+      // Adaptive dimensionality within the segment: the step no controller executes is searched in full body
+      // (one tracking window over Tunnel::window(i, i + 1), from where the controller stopped).
+      const std::string step = "step " + std::to_string(i) + " (plan states " + std::to_string(tunnel.plan_first + i) +
+                               " -> " + std::to_string(tunnel.plan_first + i + 1) + ")";
+      r.controller_failures.push_back(step + ": " + why);
+      Termination wt = term;
+      wt.with_expansion_budget(req.max_expansions - std::min(req.max_expansions, r.search.expansions));
+      WindowRun w = search_window(world, robot, tunnel.window(i, i + 1), q, &q, req, wt);
+      r.windows.push_back(TrackWindow{i, i + 1, w.search.expansions, w.setup_seconds, w.search_seconds, w.search.status,
+                                      w.transfer.waypoints.size(), w.transfer_message});
+      if (w.start_ok) accumulate(r.search, w.search, r.windows.size() == 1);
+      if (!w.start_ok || !w.search.solved()) {
+        r.status = !w.start_ok                                       ? TrackStatus::TunnelExhausted
+                   : w.search.status == SearchStatus::Timeout        ? TrackStatus::Timeout
+                   : w.search.status == SearchStatus::Cancelled      ? TrackStatus::Cancelled
+                   : w.search.status == SearchStatus::ExpansionLimit ? TrackStatus::ExpansionLimit
+                                                                     : TrackStatus::TunnelExhausted;
+        r.message = "the controller model cannot execute " + step + ": " + why + "; the search of that step ends " +
+                    (w.start_ok ? std::string(to_string(w.search.status)) + ": " + w.search.message
+                                : "at its start: " + w.start_message);
+        r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
+        r.trajectory.waypoints.clear();
+        r.edge_kinds.clear();
+        r.edge_costs.clear();
+        r.cost = 0.0;
+        r.search_seconds = seconds_from(ts);
+        return r;
+      }
+      append_window(r, w, i, req);
+      q = w.last.q;
+      continue;
     }
     for (std::size_t k = 0; k < s.waypoints.size(); ++k) {
       const Waypoint& prev = r.trajectory.waypoints.back();
@@ -485,12 +521,9 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
       wp.stance = s.stances[k];
       wp.left_contact = !(s.swinging[k] && tunnel.moving[i] == Foot::Left);
       wp.right_contact = !(s.swinging[k] && tunnel.moving[i] == Foot::Right);
-      const double base = (wp.q.base.translation() - prev.q.base.translation()).norm();
       const double foot = std::max((sole(wp.q, Foot::Left) - sole(prev.q, Foot::Left)).norm(),
                                    (sole(wp.q, Foot::Right) - sole(prev.q, Foot::Right)).norm());
-      const double joint = (wp.q.joints - prev.q.joints).cwiseAbs().maxCoeff();
-      wp.time =
-          prev.time + std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
+      wp.time = step_time(req, prev, wp.q, foot);
       r.trajectory.waypoints.push_back(std::move(wp));
       r.edge_kinds.push_back(s.kinds[k]);
       r.edge_costs.push_back(s.costs[k]);
@@ -503,6 +536,36 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
   r.furthest = TrackedState{tunnel.steps(), false, q, 0};
   return r;
 }
+
+namespace {
+
+bool same_configuration(const robot::Configuration& a, const robot::Configuration& b) {
+  return a.joints.size() == b.joints.size() && (a.joints - b.joints).cwiseAbs().maxCoeff() <= 1e-12 &&
+         (a.base.matrix() - b.base.matrix()).cwiseAbs().maxCoeff() <= 1e-12;
+}
+
+/// "segment 2 (plan states 38..64)".
+std::string segment_name(std::size_t k, const Tunnel& t) {
+  return "segment " + std::to_string(k) + " (plan states " + std::to_string(t.plan_first) + ".." +
+         std::to_string(t.plan_first + t.steps()) + ")";
+}
+
+/// Runs f(i) for i in `items`, up to `concurrency` at once (a task group in an arena of that many slots).
+template <class F>
+void run_concurrently(const std::vector<std::size_t>& items, unsigned concurrency, F&& f) {
+  if (concurrency <= 1 || items.size() <= 1) {
+    for (const std::size_t i : items) f(i);
+    return;
+  }
+  tbb::task_arena arena(static_cast<int>(std::min<std::size_t>(concurrency, items.size())));
+  arena.execute([&] {
+    tbb::task_group group;
+    for (const std::size_t i : items) group.run([&f, i] { f(i); });
+    group.wait();
+  });
+}
+
+}  // namespace
 
 std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
                                         const std::vector<Tunnel>& tunnels, const TrackRequest& request,
@@ -527,16 +590,155 @@ std::vector<TrackResult> track_segments(const world::World& world, const robot::
       stop.request_cancel();
     }
   };
-  if (concurrency == 1 || tunnels.size() <= 1) {
-    for (std::size_t i = 0; i < tunnels.size(); ++i) run(i);
+  std::vector<std::size_t> all(tunnels.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  run_concurrently(all, concurrency, run);  // concurrency 1: in order
+  return out;
+}
+
+PlanTrackResult track_plan(const world::World& world, const robot::Robot& robot,
+                           const std::vector<PlanSegment>& segments, const TrackRequest& request,
+                           unsigned concurrency) {
+  if (concurrency == 0) throw std::invalid_argument("track_plan: concurrency must be at least 1");
+  validate_request(request);
+  for (std::size_t k = 1; k < segments.size(); ++k) {
+    const TunnelStance& a = segments[k - 1].tunnel.stances.back();
+    const TunnelStance& b = segments[k].tunnel.stances.front();
+    if (segments[k - 1].tunnel.stances.empty() || !same_pose(a.left, b.left) || !same_pose(a.right, b.right)) {
+      throw std::invalid_argument("track_plan: " + segment_name(k, segments[k].tunnel) +
+                                  " does not start at the last stance of segment " + std::to_string(k - 1));
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanTrackResult out;
+  out.segments.resize(segments.size());
+
+  // The controller model first (no search: a tenth of a second per segment), then the searches.
+  std::vector<std::size_t> controller;
+  for (std::size_t k = 0; k < segments.size(); ++k)
+    if (segments[k].executable) controller.push_back(k);
+  run_concurrently(controller, concurrency, [&](std::size_t k) {
+    const auto ts = std::chrono::steady_clock::now();
+    SegmentTrack& st = out.segments[k];
+    st.motion = SegmentMotion::Controller;
+    st.result = execute_segment(world, robot, segments[k].tunnel, request);
+    // Not executed and no step searched (its start does not lift): the whole segment is searched below. A
+    // step already searched in vain is not searched again.
+    if (st.result.status != TrackStatus::Tracked && st.result.windows.empty()) {
+      st.motion = SegmentMotion::Tracked;
+      st.controller_message = st.result.message;
+    }
+    st.seconds = seconds_from(ts);
+  });
+  std::vector<std::size_t> searched;
+  std::vector<Tunnel> tunnels;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    if (out.segments[k].motion == SegmentMotion::Controller) continue;
+    searched.push_back(k);
+    tunnels.push_back(segments[k].tunnel);
+  }
+  std::vector<TrackResult> tracked = track_segments(world, robot, tunnels, request, concurrency);
+  for (std::size_t j = 0; j < searched.size(); ++j) {
+    SegmentTrack& st = out.segments[searched[j]];
+    st.result = std::move(tracked[j]);
+    st.seconds += st.result.setup_seconds + st.result.search_seconds;
+  }
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const TrackResult& r = out.segments[k].result;
+    if (r.status == TrackStatus::Tracked) continue;
+    if (out.message.empty() || r.status != TrackStatus::Cancelled) {
+      out.message = segment_name(k, segments[k].tunnel) + ": " + to_string(r.status) + ": " + r.message;
+      if (r.status != TrackStatus::Cancelled) break;
+    }
+  }
+  if (!out.message.empty()) {
+    out.seconds = seconds_from(t0);
     return out;
   }
-  tbb::task_arena arena(static_cast<int>(std::min<std::size_t>(concurrency, tunnels.size())));
-  arena.execute([&] {
-    tbb::task_group group;
-    for (std::size_t i = 0; i < tunnels.size(); ++i) group.run([&run, i] { run(i); });
-    group.wait();
-  });
+
+  // Join and stitch, in order.
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    SegmentTrack& st = out.segments[k];
+    TrackResult& r = st.result;
+    if (k > 0) {
+      const Waypoint& end = out.trajectory.waypoints.back();
+      const FullBodyGraph graph(world, robot, segments[k].tunnel, request.graph);
+      std::string why;
+      FullBodyGraph::Transfer t = graph.transfer(end.q, r.trajectory.waypoints.front().q, 0, &why);
+      if (t.waypoints.empty()) {
+        // The segment again, from where the previous one ended (serial: it depends on that end).
+        TrackRequest from_end = request;
+        from_end.start = end.q;
+        const auto tr = std::chrono::steady_clock::now();
+        TrackResult again = st.motion == SegmentMotion::Controller
+                                ? execute_segment(world, robot, segments[k].tunnel, from_end)
+                                : track_segment(world, robot, segments[k].tunnel, from_end);
+        if (again.status != TrackStatus::Tracked && st.motion == SegmentMotion::Controller) {
+          st.motion = SegmentMotion::Tracked;
+          st.controller_message = "from the previous segment's end: " + again.message;
+          again = track_segment(world, robot, segments[k].tunnel, from_end);
+        }
+        st.seconds += seconds_from(tr);
+        std::string why_again;
+        if (again.status == TrackStatus::Tracked) {
+          t = graph.transfer(end.q, again.trajectory.waypoints.front().q, 0, &why_again);
+          if (!t.waypoints.empty() || same_configuration(end.q, again.trajectory.waypoints.front().q)) {
+            r = std::move(again);
+            st.restarted = true;
+          }
+        } else {
+          why_again = std::string(to_string(again.status)) + ": " + again.message;
+        }
+        if (!st.restarted) {
+          out.message = "segments " + std::to_string(k - 1) + " and " + std::to_string(k) +
+                        " do not join: the double-support transfer at plan state " +
+                        std::to_string(segments[k].tunnel.plan_first) + " fails (" + why + "), and segment " +
+                        std::to_string(k) + " from the previous one's end fails: " + why_again;
+          out.trajectory = {};
+          out.edge_kinds.clear();
+          out.edge_costs.clear();
+          out.first_waypoint.clear();
+          out.cost = 0.0;
+          out.seconds = seconds_from(t0);
+          return out;
+        }
+      }
+      // The segment's trajectory from the previous end: the transfer (its last waypoint is the segment's
+      // first), then the rest, times shifted.
+      TrackResult joined;
+      joined.trajectory.interpolation = r.trajectory.interpolation;
+      Waypoint from = end;
+      from.time = 0.0;
+      from.stance = 0;
+      joined.trajectory.waypoints.push_back(std::move(from));
+      st.join_waypoints = append_transfer(joined, std::move(t), 0, request);
+      const double shift = joined.trajectory.waypoints.back().time - r.trajectory.waypoints.front().time;
+      for (std::size_t i = 1; i < r.trajectory.waypoints.size(); ++i) {
+        Waypoint wp = std::move(r.trajectory.waypoints[i]);
+        wp.time += shift;
+        joined.trajectory.waypoints.push_back(std::move(wp));
+      }
+      joined.edge_kinds.insert(joined.edge_kinds.end(), r.edge_kinds.begin(), r.edge_kinds.end());
+      joined.edge_costs.insert(joined.edge_costs.end(), r.edge_costs.begin(), r.edge_costs.end());
+      r.trajectory = std::move(joined.trajectory);
+      r.edge_kinds = std::move(joined.edge_kinds);
+      r.edge_costs = std::move(joined.edge_costs);
+      r.cost += joined.cost;
+    }
+    const double offset = out.trajectory.waypoints.empty() ? 0.0 : out.trajectory.waypoints.back().time;
+    out.first_waypoint.push_back(out.trajectory.waypoints.empty() ? 0 : out.trajectory.waypoints.size() - 1);
+    for (std::size_t i = k == 0 ? 0 : 1; i < r.trajectory.waypoints.size(); ++i) {
+      Waypoint wp = r.trajectory.waypoints[i];
+      wp.time += offset;
+      out.trajectory.waypoints.push_back(std::move(wp));
+    }
+    out.edge_kinds.insert(out.edge_kinds.end(), r.edge_kinds.begin(), r.edge_kinds.end());
+    out.edge_costs.insert(out.edge_costs.end(), r.edge_costs.begin(), r.edge_costs.end());
+    out.cost += r.cost;
+  }
+  out.trajectory.interpolation = request.graph.interpolation;
+  out.tracked = true;
+  out.seconds = seconds_from(t0);
   return out;
 }
 

@@ -21,12 +21,19 @@ void require_param(bool ok, const char* field, double v, const char* rule) {
   if (!ok) throw std::invalid_argument(std::string("tunnel: ") + field + " must be " + rule + ", got " + mm(v));
 }
 
-bool same_pose(const footstep::FootPose& a, const footstep::FootPose& b) {
+}  // namespace
+
+double swing_yaw_offset(const footstep::FootPose& a, const footstep::FootPose& b, double yaw) noexcept {
+  const double arc = world::wrap_angle(b.yaw - a.yaw);  // signed, |arc| <= pi
+  const double x = world::wrap_angle(yaw - a.yaw);
+  if (arc >= 0.0 ? (x >= 0.0 && x <= arc) : (x <= 0.0 && x >= arc)) return 0.0;
+  return std::min(std::abs(x), std::abs(world::wrap_angle(yaw - b.yaw)));
+}
+
+bool same_pose(const footstep::FootPose& a, const footstep::FootPose& b) noexcept {
   return std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9 && std::abs(a.z - b.z) < 1e-9 &&
          std::abs(world::wrap_angle(a.yaw - b.yaw)) < 1e-9;
 }
-
-}  // namespace
 
 void TunnelParams::validate() const {
   require_param(std::isfinite(radius) && radius >= 0.0, "radius", radius, "a finite number >= 0");

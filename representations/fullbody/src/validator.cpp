@@ -80,17 +80,6 @@ struct Motion {
         ja(&a.joints),
         jb(&b.joints) {}
 
-  /// ceil(max(translation / max_translation, angle / max_rotation, max |joint change| / max_joint)), at least 1;
-  /// +inf when it does not fit a double.
-  [[nodiscard]] double substeps(const Interpolation& in) const {
-    const double translation = (pb - pa).norm();
-    const double angle = ra.angularDistance(rb);
-    const double joint = ja->size() == 0 ? 0.0 : (*jb - *ja).cwiseAbs().maxCoeff();
-    const double worst =
-        std::max({translation / in.max_translation, angle / in.max_rotation, joint / in.max_joint, 1.0});
-    return std::ceil(worst);
-  }
-
   [[nodiscard]] Configuration at(double t) const {
     Configuration q;
     q.base = Eigen::Isometry3d::Identity();
@@ -560,12 +549,11 @@ class Checker {
             what + "is " + num(dist) + " m (x-y) from the segment between" + between + ", more than radius " +
                 num(p.radius) + " m");
       const double yaw = yaw_of(sole.linear());
-      const double expected = a.yaw + t * world::wrap_angle(b.yaw - a.yaw);
-      const double off = std::abs(world::wrap_angle(yaw - expected));
+      const double off = swing_yaw_offset(a, b, yaw);
       if (off > p.heading + eps)
         add(k, 0,
-            what + "has yaw " + num(yaw) + " rad, " + num(off) + " rad from the tunnel's " +
-                num(world::wrap_angle(expected)) + " rad, more than heading " + num(p.heading) + " rad");
+            what + "has yaw " + num(yaw) + " rad, " + num(off) + " rad outside the yaws " + num(a.yaw) + ".." +
+                num(b.yaw) + " rad of" + between + ", more than heading " + num(p.heading) + " rad");
       const double above = s.z() - std::max(a.z, b.z);
       if (above > p.swing_height + eps)
         add(k, 0,
@@ -633,7 +621,7 @@ class Checker {
       if (same_foothold(ha, hb)) b.foothold[i] = &ha;
     }
     const Motion motion(wa.q, wb.q);
-    const double steps = motion.substeps(trajectory_.interpolation);
+    const double steps = substep_count(wa.q, wb.q, trajectory_.interpolation);  // as the graph's edges
     if (!(steps <= static_cast<double>(o_.max_substeps))) {
       add(k, 1,
           "waypoint " + std::to_string(k) + " -> " + std::to_string(k + 1) + ": the motion needs " +

@@ -71,10 +71,11 @@ template <class T>
 
 /// The one cast from GraphContext& to a graph's own context type, for
 /// successors() and evaluate_candidate(): static_cast in release builds
-/// (NDEBUG: no cost per edge), checked_context_cast() otherwise.
+/// (NDEBUG: no cost per edge), checked_context_cast() otherwise and in every
+/// sanitizer build (MRMHA_CHECKED_CASTS, set by cmake/MrmhaSanitizers.cmake).
 template <class T>
 [[nodiscard]] T& context_cast(GraphContext& ctx) {
-#ifdef NDEBUG
+#if defined(NDEBUG) && !defined(MRMHA_CHECKED_CASTS)
   static_assert(std::is_base_of_v<GraphContext, T>, "context_cast: T must derive from GraphContext");
   return static_cast<T&>(ctx);
 #else
@@ -83,7 +84,7 @@ template <class T>
 }
 template <class T>
 [[nodiscard]] const T& context_cast(const GraphContext& ctx) {
-#ifdef NDEBUG
+#if defined(NDEBUG) && !defined(MRMHA_CHECKED_CASTS)
   static_assert(std::is_base_of_v<GraphContext, T>, "context_cast: T must derive from GraphContext");
   return static_cast<const T&>(ctx);
 #else

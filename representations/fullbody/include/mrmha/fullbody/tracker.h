@@ -71,6 +71,10 @@ struct TrackRequest {
   std::size_t window = 1;
   /// Optional: cancel from another thread (Termination::request_cancel on a copy).
   std::optional<Termination> termination;
+  /// Optional: start here instead of at stance 0 lifted (a configuration in double support on stance 0's
+  /// footholds, e.g. where the previous segment ended: track_plan). track_segment starts its search from it
+  /// snapped to the lattice (the trajectory's first waypoint is the snapped one); execute_segment from it.
+  std::optional<robot::Configuration> start;
 };
 
 struct TrackedState {
@@ -113,6 +117,9 @@ struct TrackResult {
   /// Expansions, per queue, per thread, summed over the windows (no path: the windows' state ids differ).
   SearchResult search;
   std::vector<TrackWindow> windows;  // in order; the last one is where a failed search stopped
+  /// execute_segment: the steps the controller model could not execute ("step 14 (plan states 14 -> 15): why"),
+  /// each then searched (one window each, in `windows`).
+  std::vector<std::string> controller_failures;
 };
 
 /// Tracks `tunnel` (see above). Throws std::invalid_argument for bad
@@ -123,11 +130,13 @@ struct TrackResult {
 
 /// The controller model of a segment (issue 14's controller segments; docs/fullbody.md, "The controller
 /// model"): stance 0 lifted (exact mode, the walking posture), then for every step a transfer to a fresh lift
-/// of its stance (when one is found) and FullBodyGraph::controller_step; no search.
-/// `tracked` with the trajectory (edge kinds transfer, break, swing, make) when every step executes;
-/// `tunnel_exhausted` with X_end = the stance before the first step that does not ("the controller model
-/// cannot execute step i: ..."); `invalid_start` as track_segment's. request.max_expansions, time_limit and
-/// the search options are not used (there is no search); request.graph is.
+/// of its stance (when one is found) and FullBodyGraph::controller_step. A step the controller model cannot
+/// execute is searched in full body (adaptive dimensionality inside the segment: one tracking window over
+/// Tunnel::window(i, i + 1) from where the controller stopped, within request.max_expansions and time_limit
+/// for the segment; listed in controller_failures and windows). `tracked` with the trajectory (edge kinds
+/// transfer, break, swing, make, and the searched steps' kinds) when every step has a motion; otherwise the
+/// searched step's outcome (tunnel_exhausted, timeout, ...) with X_end = the stance before it ("the controller
+/// model cannot execute step i: ...; the search of that step ends ..."); `invalid_start` as track_segment's.
 [[nodiscard]] TrackResult execute_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
                                           const TrackRequest& request = {});
 
@@ -142,5 +151,62 @@ struct TrackResult {
 [[nodiscard]] std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
                                                       const std::vector<Tunnel>& tunnels,
                                                       const TrackRequest& request = {}, unsigned concurrency = 2);
+
+/// One segment of a plan for track_plan(): its tunnel, and whether the planner marked it executable by a
+/// controller (multirep::Segment::executable).
+struct PlanSegment {
+  Tunnel tunnel;
+  bool executable = false;
+};
+
+enum class SegmentMotion { Controller, Tracked };
+/// "controller", "tracked".
+[[nodiscard]] const char* to_string(SegmentMotion m) noexcept;
+
+struct SegmentTrack {
+  /// How its motion was made: the controller model (execute_segment, which searches the steps it cannot
+  /// execute) for an executable segment, the tracking search (track_segment) otherwise, and for an executable
+  /// segment whose start the controller model cannot lift (it is then treated as not executable; why in
+  /// controller_message).
+  SegmentMotion motion = SegmentMotion::Tracked;
+  std::string controller_message;
+  /// The segment's outcome. When the whole plan is tracked, a segment after the first has the double-support
+  /// transfer that joins it to the previous segment's end prepended: its trajectory starts where the previous
+  /// one ends (time 0), `join_waypoints` transfer waypoints follow (edge kind transfer, costs in cost), then
+  /// its own motion. validate_trajectory(world, robot, tunnel, result.trajectory) checks all of it.
+  TrackResult result;
+  std::size_t join_waypoints = 0;
+  /// The transfer from the previous segment's end to this segment's own start failed, so the segment was
+  /// made again from that end (TrackRequest::start; serial, after the others).
+  bool restarted = false;
+  double seconds = 0.0;  // wall time of its controller model and its search
+};
+
+struct PlanTrackResult {
+  bool tracked = false;  // every segment has a motion and consecutive ones join
+  std::string message;   // why not: the first segment that failed, or the join that did
+  std::vector<SegmentTrack> segments;
+  /// The whole motion when tracked: the segments' trajectories in order (each from its second waypoint on,
+  /// the first being the previous one's last), times continuous; edge kinds and costs per edge.
+  FullBodyTrajectory trajectory;
+  std::vector<PrimitiveKind> edge_kinds;
+  std::vector<double> edge_costs;
+  std::vector<std::size_t> first_waypoint;  // per segment: its first waypoint in `trajectory`
+  double cost = 0.0;
+  double seconds = 0.0;  // wall time of the whole phase
+};
+
+/// The tracking phase of one plan (thesis Fig. 2.2, lines 7-9): `segments` are consecutive bipedal segments,
+/// segment k+1's stance 0 the last stance of segment k (std::invalid_argument otherwise). The executable ones
+/// get the controller model (execute_segment, up to `concurrency` at once); the others, and an executable one
+/// whose controller motion fails, are tracked by track_segments(world, robot, ..., request, concurrency) (the
+/// first failure stops the others). When all have a motion, each is joined to the previous one's end by
+/// FullBodyGraph::transfer at its stance 0 (checked as graph edges are); where that transfer fails, the segment
+/// is made again from the previous one's end (SegmentTrack::restarted). Then the whole trajectory is stitched.
+/// concurrency = 1 does it all serially, in order; any concurrency gives the same segments (each equals its
+/// execute_segment or track_segment result). Throws what track_segment throws.
+[[nodiscard]] PlanTrackResult track_plan(const world::World& world, const robot::Robot& robot,
+                                         const std::vector<PlanSegment>& segments, const TrackRequest& request = {},
+                                         unsigned concurrency = 2);
 
 }  // namespace mrmha::fullbody

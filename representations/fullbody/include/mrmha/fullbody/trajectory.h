@@ -24,7 +24,13 @@ struct Interpolation {
 
 /// The number of sub-steps between a and b (>= 1): ceil of the largest of
 /// translation / max_translation, rotation angle / max_rotation and joint
-/// change / max_joint.
+/// change / max_joint, less 1e-9 (a joint primitive of exactly 2 x max_joint is
+/// 2 sub-steps, not 3). As a double: +inf when a change is not finite. The one
+/// definition the tracking search's edge checks and the validator share: they
+/// check the same interpolated configurations.
+[[nodiscard]] double substep_count(const robot::Configuration& a, const robot::Configuration& b,
+                                   const Interpolation& in);
+/// substep_count() as a count (std::invalid_argument when it is not finite).
 [[nodiscard]] std::size_t substeps(const robot::Configuration& a, const robot::Configuration& b,
                                    const Interpolation& in);
 /// The configuration at fraction t in [0, 1] from a to b (see above).

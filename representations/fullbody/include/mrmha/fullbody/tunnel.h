@@ -16,9 +16,10 @@
 //  * every foot in contact is at the stance's foothold (the contacts are the
 //    segment's: a contact is made only at the next foothold);
 //  * a swinging foot's sole frame lies within `radius` (x-y) of the straight
-//    segment between its two footholds, its yaw within `heading` of the yaw
-//    interpolated along that segment, its height at most `swing_height`
-//    above the higher foothold;
+//    segment between its two footholds, its yaw within `heading` of the arc
+//    of yaws between its two footholds' yaws (swing_yaw_offset: a step that
+//    turns the foot in place, 0.39 rad, is inside), its height at most
+//    `swing_height` above the higher foothold;
 //  * the base (root link origin) lies within `base_radius` (x-y) of the
 //    polyline through the midpoints of stances i - 1, i and i + 1 (those
 //    that exist; i: the state's stance), its yaw within `heading` of the
@@ -102,6 +103,13 @@ struct Tunnel {
     return 2 * (steps() - i) - (swinging ? 1 : 0);
   }
 };
+
+/// How far (radians, >= 0) `yaw` lies outside the shorter arc of yaws from a.yaw to b.yaw: 0 on the arc,
+/// else the distance to its nearer end (the swing foot's heading rule above).
+[[nodiscard]] double swing_yaw_offset(const footstep::FootPose& a, const footstep::FootPose& b, double yaw) noexcept;
+
+/// Two foot poses equal within 1e-9 (metres; radians, the yaw difference wrapped).
+[[nodiscard]] bool same_pose(const footstep::FootPose& a, const footstep::FootPose& b) noexcept;
 
 /// The tunnel of a bipedal segment: `states` are its stances in order (the
 /// plan's states first..last). Each foothold must stand on a support surface

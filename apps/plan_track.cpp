@@ -1,0 +1,225 @@
+#include "plan_track.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include "mrmha/fullbody/tunnel.h"
+
+#include "trajectory_output.h"
+
+namespace mrmha::cli {
+namespace {
+
+using fullbody::SegmentMotion;
+using fullbody::TrackStatus;
+
+/// Robots drawn per tracked segment in the plan's SVG.
+constexpr std::size_t kRobotsPerSegment = 3;
+
+fullbody::TrackRequest track_request(const PlanSetup& setup) {
+  fullbody::TrackRequest q;
+  q.search.parallel.threads = setup.search.parallel.threads;
+  q.max_expansions = setup.track_max_expansions;
+  q.time_limit = setup.track_time_limit;
+  return q;
+}
+
+/// The chains of consecutive bipedal segments (a ladder or crawl segment ends one).
+std::vector<std::vector<std::size_t>> bipedal_chains(const multirep::MultiPlanReport& r) {
+  std::vector<std::vector<std::size_t>> chains;
+  bool open = false;
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const multirep::Segment& s = r.segments[k];
+    if (s.rep != multirep::Rep::Bipedal) {
+      open = false;
+      continue;
+    }
+    if (!open || r.segments[chains.back().back()].last != s.first) chains.emplace_back();
+    chains.back().push_back(k);
+    open = true;
+  }
+  return chains;
+}
+
+fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::MultiPlanReport& r, std::size_t k) {
+  const multirep::Segment& s = r.segments[k];
+  std::vector<footstep::FootstepState> states;
+  for (std::size_t i = s.first; i <= s.last; ++i) states.push_back(r.states[i].bipedal);
+  return fullbody::make_bipedal_tunnel(world, states, {}, s.first, s.element);
+}
+
+/// The tracking outcome of segment k, when it was tracked (nullptr: a ladder or crawl segment).
+struct Found {
+  const ChainTracking* chain = nullptr;
+  std::size_t at = 0;
+};
+Found find_segment(const RunTracking& t, std::size_t k) {
+  for (const ChainTracking& c : t.chains)
+    for (std::size_t j = 0; j < c.segments.size(); ++j)
+      if (c.segments[j] == k) return {&c, j};
+  return {};
+}
+
+}  // namespace
+
+RunTracking track_run(const world::World& world, const robot::Robot& robot, const multirep::MultiPlanReport& r,
+                      const PlanSetup& setup) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunTracking out;
+  const fullbody::TrackRequest request = track_request(setup);
+  for (std::size_t k = 0; k < r.segments.size(); ++k)
+    if (r.segments[k].rep != multirep::Rep::Bipedal) out.not_built.push_back(k);
+  for (const std::vector<std::size_t>& chain : bipedal_chains(r)) {
+    ChainTracking c;
+    c.segments = chain;
+    std::vector<fullbody::PlanSegment> segs;
+    for (const std::size_t k : chain) {
+      c.tunnels.push_back(segment_tunnel(world, r, k));
+      segs.push_back({c.tunnels.back(), r.segments[k].executable});
+    }
+    c.result = fullbody::track_plan(world, robot, segs, request, setup.search.parallel.threads);
+    for (const fullbody::SegmentTrack& st : c.result.segments) out.expansions += st.result.search.expansions;
+    c.reports.resize(chain.size());
+    if (c.result.tracked) {
+      for (std::size_t j = 0; j < chain.size(); ++j)
+        c.reports[j] =
+            fullbody::validate_trajectory(world, robot, c.tunnels[j], c.result.segments[j].result.trajectory);
+    }
+    out.chains.push_back(std::move(c));
+    if (!out.chains.back().result.tracked) break;  // a failed chain ends the phase (Fig. 2.2: plan again)
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const ChainTracking& c : out.chains) {
+    if (!c.result.tracked) {
+      out.status = "not_tracked";
+      out.message = c.result.message;
+      return out;
+    }
+    for (std::size_t j = 0; j < c.segments.size(); ++j) {
+      if (!c.reports[j]->ok()) {
+        out.status = "invalid";
+        out.message = "segment " + std::to_string(c.segments[j]) + ": the validator found " +
+                      std::to_string(c.reports[j]->violations.size()) +
+                      " violations: " + c.reports[j]->violations.front().message;
+        return out;
+      }
+    }
+  }
+  if (out.not_built.empty()) {
+    out.status = "tracked";
+  } else {
+    out.status = "partial";
+    out.message = std::to_string(out.not_built.size()) +
+                  " ladder or crawl segments have no full-body motion: the full-body models of the ladder and crawl "
+                  "controllers are not built (their states lift: 'full body' above)";
+  }
+  return out;
+}
+
+void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
+  double cost = 0.0;
+  std::size_t waypoints = 0;
+  double duration = 0.0;
+  for (const ChainTracking& c : t.chains) {
+    cost += c.result.cost;
+    waypoints += c.result.trajectory.waypoints.size();
+    if (!c.result.trajectory.waypoints.empty()) duration += c.result.trajectory.waypoints.back().time;
+  }
+  std::printf("tracking     %s in %.3f s, %llu expansions%s%s\n", t.status.c_str(), t.seconds,
+              static_cast<unsigned long long>(t.expansions), t.message.empty() ? "" : ": ", t.message.c_str());
+  std::printf("  %-7s %-8s %-24s %5s %-10s %-16s %8s %10s  %s\n", "segment", "rep", "element", "steps", "motion",
+              "status", "seconds", "expansions", "validator");
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const multirep::Segment& s = r.segments[k];
+    const Found f = find_segment(t, k);
+    if (f.chain == nullptr) {
+      const bool reached = s.rep != multirep::Rep::Bipedal;
+      std::printf("  %-7zu %-8s %-24s %5zu %-10s %-16s\n", k, multirep::to_string(s.rep), s.element.c_str(),
+                  s.last - s.first, reached ? "none" : "-", reached ? "not_built" : "not_run");
+      continue;
+    }
+    const fullbody::SegmentTrack& st = f.chain->result.segments[f.at];
+    const std::optional<fullbody::TrajectoryReport>& rep = f.chain->reports[f.at];
+    std::printf("  %-7zu %-8s %-24s %5zu %-10s %-16s %8.3f %10llu  %s\n", k, multirep::to_string(s.rep),
+                s.element.c_str(), s.last - s.first, fullbody::to_string(st.motion),
+                fullbody::to_string(st.result.status), st.seconds,
+                static_cast<unsigned long long>(st.result.search.expansions),
+                rep ? (rep->ok() ? "ok" : std::to_string(rep->violations.size()) + " violations").c_str() : "-");
+    for (const std::string& why : st.result.controller_failures)
+      std::printf("          searched in full body: the controller model cannot execute %s\n", why.c_str());
+    if (!st.controller_message.empty())
+      std::printf("          the controller model failed, so it was tracked: %s\n", st.controller_message.c_str());
+    if (st.restarted) std::printf("          made again from the previous segment's end (the join failed)\n");
+    if (st.result.status != TrackStatus::Tracked && !st.result.message.empty())
+      std::printf("          %s\n", st.result.message.c_str());
+    if (rep && !rep->ok()) std::printf("          validator %s\n", validator_text(*rep, "            ").c_str());
+  }
+  if (waypoints > 0)
+    std::printf("trajectory   %zu waypoints, %.2f s of motion, cost %.4f (full body)\n", waypoints, duration, cost);
+}
+
+void write_tracking(JsonWriter& w, const std::optional<RunTracking>& t, const multirep::MultiPlanReport& r,
+                    const std::vector<std::string>& joint_names) {
+  if (!t) {
+    w.value(std::nan(""));  // null: --no-track, or the plan not solved
+    return;
+  }
+  const auto u = [](std::size_t n) { return static_cast<std::uint64_t>(n); };
+  w.begin_object().field("status", t->status).field("message", t->message).field("seconds", t->seconds);
+  w.field("expansions", t->expansions).key("segments").begin_array();
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const Found f = find_segment(*t, k);
+    w.begin_object().field("segment", u(k));
+    if (f.chain == nullptr) {
+      w.field("motion", "none").field("status", r.segments[k].rep != multirep::Rep::Bipedal ? "not_built" : "not_run");
+      w.end_object();
+      continue;
+    }
+    const fullbody::SegmentTrack& st = f.chain->result.segments[f.at];
+    const fullbody::TrackResult& tr = st.result;
+    w.field("motion", fullbody::to_string(st.motion)).field("status", fullbody::to_string(tr.status));
+    w.field("message", tr.message).field("controller_message", st.controller_message);
+    w.field("seconds", st.seconds).field("expansions", tr.search.expansions);
+    w.field("cost", tr.status == TrackStatus::Tracked ? tr.cost : std::nan("")).field("bound", tr.bound);
+    w.field("join_waypoints", u(st.join_waypoints)).field("restarted", st.restarted);
+    w.key("controller_failures").begin_array();
+    for (const std::string& why : tr.controller_failures) w.value(why);
+    w.end_array();
+    w.field("chain", u(static_cast<std::size_t>(f.chain - t->chains.data())));
+    if (f.chain->result.tracked) {  // its waypoints in the chain's trajectory: first_waypoint, then waypoints - 1
+      w.field("first_waypoint", u(f.chain->result.first_waypoint[f.at]));
+      w.field("waypoints", u(tr.trajectory.waypoints.size()));
+    }
+    w.key("validator");
+    write_validator(w, f.chain->reports[f.at]);
+    w.end_object();
+  }
+  // The whole motion of each chain of consecutive bipedal segments (one chain unless a ladder or crawl segment
+  // lies between): the segments' trajectories stitched, times continuous.
+  w.end_array().key("chains").begin_array();
+  for (const ChainTracking& c : t->chains) {
+    w.begin_object().key("segments").begin_array();
+    for (const std::size_t k : c.segments) w.value(u(k));
+    w.end_array().field("tracked", c.result.tracked).field("cost", c.result.tracked ? c.result.cost : std::nan(""));
+    w.key("trajectory");
+    if (c.result.tracked)
+      write_trajectory(w, c.result.trajectory, c.result.edge_kinds, c.result.edge_costs, joint_names);
+    else
+      w.value(std::nan(""));
+    w.end_object();
+  }
+  w.end_array().end_object();
+}
+
+void draw_tracking(world::SvgOverlay& overlay, const robot::Robot& robot, const RunTracking& t) {
+  for (const ChainTracking& c : t.chains) {
+    if (!c.result.tracked) continue;
+    for (const fullbody::SegmentTrack& st : c.result.segments)
+      draw_motion(overlay, robot, st.result.trajectory.waypoints, kRobotsPerSegment);
+  }
+}
+
+}  // namespace mrmha::cli
