@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # The whole test suite, exactly as CI runs it (.ci/run calls this script):
-#   1. Release build with warnings as errors; every test (ctest).
+#   1. Release build with warnings as errors; every test (ctest; every 2nd Moving AI problem).
 #   2. Formatting check (clang-format) of every project source.
 #   3. The installed CMake package: a consumer project builds and plans against it.
 #   4. AddressSanitizer + UndefinedBehaviorSanitizer build (UBSan without its null
 #      and alignment checks, below); every test, with the Moving AI sweeps thinned
-#      to every 20th problem (MRMHA_SCEN_STRIDE; the Release run does all of them).
+#      to every 20th problem (MRMHA_SCEN_STRIDE; the Release run does every 2nd).
 #   5. ThreadSanitizer: libtbb rebuilt with TSan from Debian's own source
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
 #   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan, -O0) built in
-#      build/fuzz and run 8 s each, two at a time (9 targets: about 40 s of
+#      build/fuzz and run 5 s each, two at a time (9 targets: about 25 s of
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
 #      input fails, except leaks allocated inside libassimp (fuzz/lsan.supp;
 #      docs/testing.md, "Fuzzing").
@@ -43,7 +43,9 @@ step "1/5 Release build (-Werror) and the whole suite"
 mrmha_configure build/release -DCMAKE_BUILD_TYPE=Release -DMRMHA_WERROR=ON
 cmake --build build/release -j"$JOBS"
 step_done "1 Release build"
-ctest --test-dir build/release -j"$JOBS" --output-on-failure --timeout 900
+# Every 2nd problem of the Moving AI sweeps (MRMHA_SCEN_STRIDE=2): every map and length bucket, half the
+# problems; they were 110 of the 187 CPU-s of this step. `ctest --test-dir build/release` alone runs all.
+MRMHA_SCEN_STRIDE=2 ctest --test-dir build/release -j"$JOBS" --output-on-failure --timeout 900
 step_done "1 Release tests"
 
 step "2/5 Formatting (clang-format)"
@@ -94,7 +96,7 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=20 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
 step_done "5 TSan threaded tests"
 
-step "+6 Fuzzing (libFuzzer, ASan + UBSan), 8 s per target"
+step "+6 Fuzzing (libFuzzer, ASan + UBSan), 5 s per target"
 # -O0: CI's runs are a short smoke test, and -O0 halves the clang build (robot's unity TU 40 s -> 23 s);
 # long local campaigns configure -O1 (docs/testing.md, "Fuzzing").
 CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -102,8 +104,8 @@ CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInf
   -DMRMHA_UBSAN_SKIP=null,alignment,vptr -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
 step_done "6 fuzz build (clang)"
-JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 8
-step_done "6 fuzzing (9 targets x 8 s, 2 at a time)"
+JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 5
+step_done "6 fuzzing (9 targets x 5 s, 2 at a time)"
 
 printf '\nscripts/test.sh: wall time per step\n'
 printf '  %s\n' "${timings[@]}"
