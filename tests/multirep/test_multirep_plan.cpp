@@ -17,7 +17,6 @@
 #include <random>
 #include <set>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -94,16 +93,6 @@ void check_structure(const MultiPlanReport& r, const MultiPlanRequest& q) {
   for (std::size_t i = 0; i < covered.size(); ++i) EXPECT_EQ(covered[i], 1) << "edge " << i;
 }
 
-/// The plan of `request(goal, x, y, yaw)` on industrial.yaml, made once per program (threads 1: the same
-/// plan every time; two tests check the same two plans, and each takes seconds under ASan).
-const MultiPlanReport& plan_once(const std::string& goal, double x, double y, double yaw) {
-  static std::map<std::tuple<std::string, double, double, double>, MultiPlanReport> plans;
-  const auto key = std::make_tuple(goal, x, y, yaw);
-  auto it = plans.find(key);
-  if (it == plans.end()) it = plans.emplace(key, industrial().plan(request(goal, x, y, yaw))).first;
-  return it->second;
-}
-
 bool has_rep(const MultiPlanReport& r, Rep rep) {
   for (const Segment& s : r.segments)
     if (s.rep == rep) return true;
@@ -112,7 +101,7 @@ bool has_rep(const MultiPlanReport& r, Rep rep) {
 
 TEST(MultiPlan, IndustrialGoal1ByStairsOrLadder) {
   const MultiPlanRequest q = request("goal1", 10.0, 4.0, 0.0);
-  const MultiPlanReport& r = plan_once("goal1", 10.0, 4.0, 0.0);
+  const MultiPlanReport r = industrial().plan(q);
   check_structure(r, q);
   std::printf("goal1: route %s, cost %.3f, %llu expansions\n", r.route.c_str(), r.cost,
               static_cast<unsigned long long>(r.search.expansions));
@@ -145,7 +134,7 @@ TEST(MultiPlan, IndustrialGoal2ByStairsB) {
 
 TEST(MultiPlan, PumpRoomStartCrawlsOut) {
   const MultiPlanRequest q = request("goal1", 3.5, 2.5, 1.5707963267948966);
-  const MultiPlanReport& r = plan_once("goal1", 3.5, 2.5, 1.5707963267948966);
+  const MultiPlanReport r = industrial().plan(q);
   check_structure(r, q);
   EXPECT_EQ(r.route.rfind("crawl_duct", 0), 0U) << r.route;
   ASSERT_GE(r.transitions.size(), 2U);
@@ -231,7 +220,7 @@ TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {
   auto ctx = g.make_context();
   for (const auto& [x, y, yaw] :
        std::vector<std::tuple<double, double, double>>{{10.0, 4.0, 0.0}, {3.5, 2.5, 1.5707963267948966}}) {
-    const MultiPlanReport& r = plan_once("goal1", x, y, yaw);
+    const MultiPlanReport r = p.plan(request("goal1", x, y, yaw));
     ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
     const JointGoalFields& f = p.fields("goal1");
     const JointAnchor h(g, f.point, f.radius);
