@@ -76,11 +76,17 @@ RunTracking track_run(const world::World& world, const robot::Robot& robot, cons
     ChainTracking c;
     c.segments = chain;
     std::vector<fullbody::PlanSegment> segs;
-    for (const std::size_t k : chain) {
-      c.tunnels.push_back(segment_tunnel(world, r, k));
-      segs.push_back({c.tunnels.back(), r.segments[k].executable});
+    try {  // a plan the tracking phase cannot take (a malformed segment) fails this run, not the others
+      for (const std::size_t k : chain) {
+        c.tunnels.push_back(segment_tunnel(world, r, k));
+        segs.push_back({c.tunnels.back(), r.segments[k].executable});
+      }
+      c.result = fullbody::track_plan(world, robot, segs, request, setup.search.parallel.threads);
+    } catch (const std::invalid_argument& e) {
+      c.result = {};
+      c.result.segments.resize(chain.size());
+      c.result.message = std::string("the tracking phase refuses the plan: ") + e.what();
     }
-    c.result = fullbody::track_plan(world, robot, segs, request, setup.search.parallel.threads);
     for (const fullbody::SegmentTrack& st : c.result.segments) out.expansions += st.result.search.expansions;
     c.reports.resize(chain.size());
     if (c.result.tracked) {

@@ -360,5 +360,26 @@ TEST(Tracking, BadTunnels) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
+// A step in place (a state repeated: the footstep lattice's way to pass the turn) is a step of the foot whose
+// turn it is; the controller model executes it (lift, land where it was) and the validator accepts it.
+TEST(Tunnel, AStepInPlaceIsExecuted) {
+  const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
+  const multirep::Segment& g = s.plan.segments[0];
+  std::vector<footstep::FootstepState> states;
+  for (std::size_t i = g.first; i <= g.first + 2; ++i) states.push_back(s.plan.states[i].bipedal);
+  states.push_back(states.back());  // in place
+  const world::World& w = test::planner_of("stairs.yaml").world();
+  const Tunnel t = make_bipedal_tunnel(w, states, {}, g.first, g.element);
+  ASSERT_EQ(t.steps(), 3u);
+  EXPECT_EQ(t.moving[2], footstep::other(t.moving[1]));
+  EXPECT_NE(t.moving[0], t.moving[1]);
+  const TrackResult r = execute_segment(w, test::atlas(), t);
+  ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
+  EXPECT_TRUE(r.controller_failures.empty());
+  const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+  EXPECT_EQ(r.trajectory.waypoints.back().stance, 3u);
+}
+
 }  // namespace
 }  // namespace mrmha::fullbody

@@ -120,11 +120,18 @@ Tunnel make_bipedal_tunnel(const world::World& world, const std::vector<footstep
       const TunnelStance& prev = t.stances.back();
       const bool left_moved = !same_pose(prev.left, st.left);
       const bool right_moved = !same_pose(prev.right, st.right);
-      if (left_moved == right_moved)
-        throw std::invalid_argument(
-            "plan states " + std::to_string(plan_first + i - 1) + " -> " + std::to_string(plan_first + i) + ": " +
-            (left_moved ? "both feet move" : "no foot moves") + " (a bipedal step moves exactly one foot)");
-      t.moving.push_back(left_moved ? footstep::Foot::Left : footstep::Foot::Right);
+      if (left_moved && right_moved)
+        throw std::invalid_argument("plan states " + std::to_string(plan_first + i - 1) + " -> " +
+                                    std::to_string(plan_first + i) +
+                                    ": both feet move (a bipedal step moves exactly one foot)");
+      if (!left_moved && !right_moved) {
+        // A step in place (the footstep lattice allows one: it passes the turn to the other foot): the foot
+        // whose turn it is lifts and lands where it was - the other one than the last step's, or the first
+        // state's `next`.
+        t.moving.push_back(t.moving.empty() ? states[0].next : footstep::other(t.moving.back()));
+      } else {
+        t.moving.push_back(left_moved ? footstep::Foot::Left : footstep::Foot::Right);
+      }
     }
     t.stances.push_back(st);
   }

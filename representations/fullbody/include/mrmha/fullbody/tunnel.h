@@ -113,8 +113,11 @@ struct Tunnel {
 
 /// The tunnel of a bipedal segment: `states` are its stances in order (the
 /// plan's states first..last). Each foothold must stand on a support surface
-/// of `world` (within footstep::kGoalHeightTolerance of its z), and exactly
-/// one foot must move between consecutive states. Throws
+/// of `world` (within footstep::kGoalHeightTolerance of its z), and at most
+/// one foot may move between consecutive states (none: a step in place, which
+/// the footstep lattice allows to pass the turn: the foot whose turn it is, the
+/// other one than the last step's, or the first state's `next`, lifts and
+/// lands where it was). Throws
 /// std::invalid_argument naming the state (offset by `plan_first`), e.g.
 /// "plan state 42: the left sole at (9.875, 9.815, 0.540) stands on no
 /// surface of scene 'industrial' (a plan of another scene?)".
