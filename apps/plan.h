@@ -39,6 +39,7 @@ struct PlanSetup {
   bool quiet = false;
   /// The tracking phase (plan_track.h; --no-track: off): each segment's search budget and time limit.
   bool track = true;
+  unsigned track_threads = 1;  // --track-threads (default: --threads): segments at once, workers per search
   std::uint64_t track_max_expansions = 200000;
   double track_time_limit = 60.0;
   [[nodiscard]] bool text() const { return !(json && *json == "-"); }

@@ -59,6 +59,9 @@ void declare_plan_options(Args& args) {
   args.flag("no-track",
             "stop after the planning phase (default: every solved plan of --representations all is tracked in full "
             "body)");
+  args.option(
+      "track-threads", "T",
+      "threads of the tracking phase: segments tracked at once and workers of each search (default: --threads)");
   args.option("track-max-expansions", "N", "expansion budget of each segment's tracking search", "200000");
   args.option("track-time-limit", "SEC", "time limit of each segment's tracking search (seconds)", "60");
   args.flag("help", "this help");
@@ -94,6 +97,9 @@ PlanSetup parse(const Args& args, bool& bipedal) {
   if (args.has("svg")) s.svg = args.str("svg");
   s.quiet = args.has("quiet");
   s.track = !args.has("no-track") && !bipedal;
+  s.track_threads = args.has("track-threads")
+                        ? static_cast<unsigned>(args.integer("track-threads", 1, kMaxPlannerThreads))
+                        : s.search.parallel.threads;
   s.track_max_expansions = args.integer("track-max-expansions");
   if (s.track_max_expansions == 0) throw UsageError("option --track-max-expansions: must be at least 1");
   s.track_time_limit = args.number("track-time-limit");

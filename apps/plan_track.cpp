@@ -21,7 +21,7 @@ constexpr std::size_t kRobotsPerSegment = 3;
 
 fullbody::TrackRequest track_request(const PlanSetup& setup) {
   fullbody::TrackRequest q;
-  q.search.parallel.threads = setup.search.parallel.threads;
+  q.search.parallel.threads = setup.track_threads;
   q.max_expansions = setup.track_max_expansions;
   q.time_limit = setup.track_time_limit;
   return q;
@@ -81,7 +81,7 @@ RunTracking track_run(const world::World& world, const robot::Robot& robot, cons
         c.tunnels.push_back(segment_tunnel(world, r, k));
         segs.push_back({c.tunnels.back(), r.segments[k].executable});
       }
-      c.result = fullbody::track_plan(world, robot, segs, request, setup.search.parallel.threads);
+      c.result = fullbody::track_plan(world, robot, segs, request, setup.track_threads);
     } catch (const std::invalid_argument& e) {
       c.result = {};
       c.result.segments.resize(chain.size());

@@ -2,7 +2,7 @@
 # The main job: install what is missing, build the mrmha tool (Release) and plan
 # on the default scene, scenes/industrial.yaml, for the default robot (Atlas
 # v3), with MR-MHA* over the bipedal, ladder and crawl representations at once
-# (thesis Fig. 2.5; w1 10, w2 100, 2 threads): from the start (10, 4) on the
+# (thesis Fig. 2.5; w1 10, w2 100, 1 thread): from the start (10, 4) on the
 # ground to goal1 on platform_a (by stairs_a or ladder_a, whichever the search
 # finds) and to goal2 on platform_b (up stairs_b). Prints each plan (route,
 # segments per representation, transitions, cost, proven bound, statistics) and writes
@@ -33,7 +33,9 @@ for goal in goal1 goal2; do
   # a controller executes by the controller model, the others (the stairs) by the tracking search, joined and
   # checked by the independent validator (exact mode); the whole full-body trajectory in the JSON.
   echo "== plan and full body to $goal =="
-  build/release/apps/mrmha plan --scene scenes/industrial.yaml --goal "$goal" --start 10,4,0 --threads 2 \
+  # Planning on one thread: two threads make a different plan on every run (issue 16), and about half of those
+  # goal2 plans are not tracked yet (docs/fullbody.md, "Known gaps"); the tracking phase on two.
+  build/release/apps/mrmha plan --scene scenes/industrial.yaml --goal "$goal" --start 10,4,0 --threads 1 --track-threads 2 \
     --svg "build/plan_$goal.svg" --json "build/plan_$goal.json" "$@" | tee "build/plan_$goal.txt" || status=$?
   echo
 done

@@ -569,7 +569,10 @@ void run_concurrently(const std::vector<std::size_t>& items, unsigned concurrenc
 
 std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
                                         const std::vector<Tunnel>& tunnels, const TrackRequest& request,
-                                        unsigned concurrency) {
+                                        unsigned concurrency,
+                                        const std::vector<std::optional<robot::Configuration>>& starts) {
+  if (!starts.empty() && starts.size() != tunnels.size())
+    throw std::invalid_argument("track_segments: starts must be empty or one per tunnel");
   if (concurrency == 0) throw std::invalid_argument("track_segments: concurrency must be at least 1");
   validate_request(request);
   std::vector<TrackResult> out(tunnels.size());
@@ -583,7 +586,13 @@ std::vector<TrackResult> track_segments(const world::World& world, const robot::
       out[i].message = "not run: segment " + std::to_string(failed.load()) + " was not tracked";
       return;
     }
-    out[i] = track_segment(world, robot, tunnels[i], shared);
+    if (starts.empty() || !starts[i]) {
+      out[i] = track_segment(world, robot, tunnels[i], shared);
+    } else {
+      TrackRequest from = shared;
+      from.start = starts[i];
+      out[i] = track_segment(world, robot, tunnels[i], from);
+    }
     if (out[i].status != TrackStatus::Tracked && out[i].status != TrackStatus::Cancelled) {
       std::size_t none = tunnels.size();
       failed.compare_exchange_strong(none, i);
@@ -630,14 +639,22 @@ PlanTrackResult track_plan(const world::World& world, const robot::Robot& robot,
     }
     st.seconds = seconds_from(ts);
   });
+  // A search after a segment the controller model executed starts where that one ended (known now): its
+  // join is then the snap onto the lattice, not a posture change beside whatever the stairs have there.
   std::vector<std::size_t> searched;
   std::vector<Tunnel> tunnels;
+  std::vector<std::optional<robot::Configuration>> starts;
   for (std::size_t k = 0; k < segments.size(); ++k) {
     if (out.segments[k].motion == SegmentMotion::Controller) continue;
     searched.push_back(k);
     tunnels.push_back(segments[k].tunnel);
+    const SegmentTrack* prev = k > 0 ? &out.segments[k - 1] : nullptr;
+    if (prev != nullptr && prev->motion == SegmentMotion::Controller && prev->result.status == TrackStatus::Tracked)
+      starts.emplace_back(prev->result.trajectory.waypoints.back().q);
+    else
+      starts.emplace_back();
   }
-  std::vector<TrackResult> tracked = track_segments(world, robot, tunnels, request, concurrency);
+  std::vector<TrackResult> tracked = track_segments(world, robot, tunnels, request, concurrency, starts);
   for (std::size_t j = 0; j < searched.size(); ++j) {
     SegmentTrack& st = out.segments[searched[j]];
     st.result = std::move(tracked[j]);

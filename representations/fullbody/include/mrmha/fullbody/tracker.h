@@ -147,10 +147,12 @@ struct TrackResult {
 /// not yet started are not run and end `cancelled` with the message "not run: segment K was not tracked").
 /// Results in the order of `tunnels`. concurrency = 1 tracks them in order and stops at the first failure; a
 /// segment tracked at any concurrency equals its track_segment result (tests/fullbody, threaded). Throws what
-/// track_segment throws, and std::invalid_argument for concurrency 0.
-[[nodiscard]] std::vector<TrackResult> track_segments(const world::World& world, const robot::Robot& robot,
-                                                      const std::vector<Tunnel>& tunnels,
-                                                      const TrackRequest& request = {}, unsigned concurrency = 2);
+/// track_segment throws, and std::invalid_argument for concurrency 0. `starts`, when not empty, gives each
+/// tunnel's TrackRequest::start (nullopt: stance 0 lifted; std::invalid_argument unless one per tunnel).
+[[nodiscard]] std::vector<TrackResult> track_segments(
+    const world::World& world, const robot::Robot& robot, const std::vector<Tunnel>& tunnels,
+    const TrackRequest& request = {}, unsigned concurrency = 2,
+    const std::vector<std::optional<robot::Configuration>>& starts = {});
 
 /// One segment of a plan for track_plan(): its tunnel, and whether the planner marked it executable by a
 /// controller (multirep::Segment::executable).
@@ -199,8 +201,9 @@ struct PlanTrackResult {
 /// The tracking phase of one plan (thesis Fig. 2.2, lines 7-9): `segments` are consecutive bipedal segments,
 /// segment k+1's stance 0 the last stance of segment k (std::invalid_argument otherwise). The executable ones
 /// get the controller model (execute_segment, up to `concurrency` at once); the others, and an executable one
-/// whose controller motion fails, are tracked by track_segments(world, robot, ..., request, concurrency) (the
-/// first failure stops the others). When all have a motion, each is joined to the previous one's end by
+/// whose start the controller model cannot lift, are tracked by track_segments(world, robot, ..., request,
+/// concurrency) (the first failure stops the others); a search right after a segment the controller model
+/// executed starts where that one ended. When all have a motion, each is joined to the previous one's end by
 /// FullBodyGraph::transfer at its stance 0 (checked as graph edges are); where that transfer fails, the segment
 /// is made again from the previous one's end (SegmentTrack::restarted). Then the whole trajectory is stitched.
 /// concurrency = 1 does it all serially, in order; any concurrency gives the same segments (each equals its
