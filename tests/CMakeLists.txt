@@ -174,7 +174,7 @@ if(TARGET mrmha_cli)
     add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
                                           --quiet)
     set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION
-      "status       solved\n.*tracking     tracked in [^\n]*\n[^\n]*\n  0 +bipedal +ground +6 controller +tracked [^\n]* ok\n  1 +bipedal +flight +10 tracked +tracked [^\n]* ok\n  2 +bipedal +platform 'landing' +3 controller +tracked [^\n]* ok\ntrajectory +[0-9]+ waypoints")
+      "status       solved\n.*tracking     tracked in [^\n]*\n[^\n]*\n  0 +bipedal +ground +6 controller +tracked [^\n]* ok\n  1 +bipedal +flight +12 tracked +tracked [^\n]* ok\n  2 +bipedal +platform 'landing' +3 controller +tracked [^\n]* ok\ntrajectory +[0-9]+ waypoints")
   endif()
   # The default mode plans over all representations: the ladder-only scene is solved through its ladder.
   add_test(NAME cli.plan_ladder_route COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml ${_atlas}
@@ -274,12 +274,12 @@ if(TARGET mrmha_cli)
     add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 150
                                            --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
     set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n.*status       expansion_limit\n.*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*furthest     stance [0-9]+ of 10")
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..18, 12 steps[^\n]*\n.*status       expansion_limit\n.*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*furthest     stance [0-9]+ of 12")
   else()
     add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 20000
                                            --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
     set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n.*status       tracked\n.*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*validator    ok \\(")
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..18, 12 steps[^\n]*\n.*status       tracked\n.*window       stances 11-12: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*validator    ok \\(")
   endif()
 endif()
 
@@ -366,7 +366,7 @@ if(TARGET mrmha_cli)
   # A plan solved but not tracked (the tracking search's budget): exit 4, the failed segment named.
   mrmha_cli_expect(cli.plan_not_tracked EXIT 4 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
-    STDERR "" STDOUT_REGEX "tracking     not_tracked in [^\n]*: segment 1 \\(plan states 6..16\\): expansion_limit: expansion budget exhausted after 5 expansions")
+    STDERR "" STDOUT_REGEX "tracking     not_tracked in [^\n]*: segment 1 \\(plan states 6..18\\): expansion_limit: expansion budget exhausted after 5 expansions")
   mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 1 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal deck_goal --start 1,2,0 --time-limit 0.001 --quiet
     STDERR "mrmha plan: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--time-limit 0.001 s)")

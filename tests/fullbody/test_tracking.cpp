@@ -59,8 +59,8 @@ TrackRequest serial(std::uint64_t budget) {
 
 TEST(Tracking, FlightSegmentIsTheStairs) {
   EXPECT_EQ(flight().tunnel.element, "flight");
-  EXPECT_EQ(flight().tunnel.steps(), 10u);
-  EXPECT_EQ(flight().tunnel.stances.size(), 11u);
+  EXPECT_EQ(flight().tunnel.steps(), 12u);
+  EXPECT_EQ(flight().tunnel.stances.size(), 13u);
 }
 
 // A foothold is tight when the foot, moved by the slide tolerances, would touch the world: on the flight
@@ -73,11 +73,11 @@ TEST(Tracking, TightFootholdsAreTheOnesByARiser) {
   ASSERT_NEAR(t.stances[0].left.x, 3.5, 1e-9);
   ASSERT_NEAR(t.stances[0].right.x, 3.865, 1e-9);
   ASSERT_NEAR(t.stances[1].left.x, 4.145, 1e-9);
-  ASSERT_NEAR(t.stances[10].right.x, 6.805, 1e-9);
+  ASSERT_NEAR(t.stances[12].right.x, 6.805, 1e-9);
   EXPECT_FALSE(g.tight_foothold(0, footstep::Foot::Left));
   EXPECT_TRUE(g.tight_foothold(0, footstep::Foot::Right));
   EXPECT_TRUE(g.tight_foothold(1, footstep::Foot::Left));
-  EXPECT_FALSE(g.tight_foothold(10, footstep::Foot::Right));
+  EXPECT_FALSE(g.tight_foothold(12, footstep::Foot::Right));
   // A tight foothold's clearance (exact, raised by 2 mm): positive (the foothold itself is clear) and below
   // what the slide tolerances can move the foot (that is what makes it tight); 0 where it is not tight.
   const double c0 = g.tight_clearance(0, footstep::Foot::Right);
@@ -294,7 +294,7 @@ TEST(Tracking, BlockedTreadEndsAsTunnelExhaustedWithXEnd) {
   ASSERT_TRUE(r.furthest.has_value());
   EXPECT_EQ(r.furthest->stance, 2u);
   EXPECT_FALSE(r.furthest->swinging);
-  EXPECT_EQ(r.furthest->events_left, 16u);  // 8 steps of the 10 untracked
+  EXPECT_EQ(r.furthest->events_left, 20u);  // 10 steps of the 12 untracked
   EXPECT_NE(r.message.find("the tunnel holds no solution: plan state " +
                            std::to_string(flight().tunnel.plan_first + 3) + " (stance 3): the "),
             std::string::npos)

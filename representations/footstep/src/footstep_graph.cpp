@@ -220,11 +220,15 @@ std::string FootstepGraph::describe(StateId s) const {
 }
 
 bool FootstepGraph::askew_on_tread(const FootPose& pose, std::size_t surface) const {
+  if (!on_stairs(surface)) return false;
   const world::SupportSurface& sf = surfaces().surfaces().at(surface);
-  if (sf.element.kind != world::ElementKind::Staircase) return false;
   // Up or down the flight: the sole's heading within max_rotation of the climbing direction, either way.
   const double off = std::abs(wrap_angle(pose.yaw - world_.scene().staircases.at(sf.element.index).pose.yaw));
   return std::min(off, std::numbers::pi - off) > steps_.limits.max_rotation + 1e-9;
+}
+
+bool FootstepGraph::on_stairs(std::size_t surface) const {
+  return surfaces().surfaces().at(surface).element.kind == world::ElementKind::Staircase;
 }
 
 std::optional<world::SupportHit> FootstepGraph::support_of(const FootPose& at, double z_min, double z_max) const {
@@ -320,6 +324,30 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
     return StepCheck::FeetOverlap;
   StepCheck why = StepCheck::Ok;
   if (!volumes_clear(stance, to, ctx, why)) return why;
+  // The weight over the stance foot: before the swing the walking controller moves the COM over the stance
+  // sole (fullbody::execute_segment's weight shift), so the body moves sideways from the middle of the stance
+  // by about d/2 - kSwayInset. On flat surfaces (ground, platforms) the body box is checked there too: plans
+  // beside stair flights, handrails and platform legs put an arm or a shoulder into them otherwise, and the
+  // tracking phase could not execute 8 of 10 seeded goal2 plans (docs/footsteps.md, "The body's sway"). Not
+  // on stair treads, where the 1.4 m flights leave too little play for it.
+  if (!on_stairs(hit->surface)) {
+    const auto stance_hit = support_of(stance, stance.z - 1e-6, stance.z + 1e-6);
+    if (stance_hit && !on_stairs(stance_hit->surface)) {
+      constexpr double kSwayInset = 0.04;
+      const Eigen::Vector2d mid = 0.5 * (stance.planar() + from.planar());
+      const Eigen::Vector2d toward = stance.planar() - mid;
+      const double half = toward.norm();
+      if (half > kSwayInset) {
+        const Eigen::Vector2d centre = mid + toward * ((half - kSwayInset) / half);
+        const double yaw =
+            std::atan2(std::sin(stance.yaw) + std::sin(from.yaw), std::cos(stance.yaw) + std::cos(from.yaw));
+        const BodyVolumes& v = volumes_;
+        if (box_hits(world_.collision(), planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max,
+                     ctx))
+          return StepCheck::BodyCollision;
+      }
+    }
+  }
   // Swing volume: the rectangle (in the stance heading) around both soles of
   // the moving foot, from the higher surface + clearance up by the swing height.
   {

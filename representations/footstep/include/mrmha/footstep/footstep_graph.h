@@ -147,6 +147,8 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   /// Whether a sole at `pose` on support surface `surface` (into surfaces()) stands on a stair tread turned more
   /// than max_rotation from the flight's climbing direction and from its reverse (StepCheck::Askew).
   [[nodiscard]] bool askew_on_tread(const FootPose& pose, std::size_t surface) const;
+  /// Whether support surface `surface` (into surfaces()) is a stair tread.
+  [[nodiscard]] bool on_stairs(std::size_t surface) const;
   [[nodiscard]] const robot::Robot& robot() const noexcept { return robot_; }
   [[nodiscard]] const FootstepSet& footsteps() const noexcept { return steps_; }
   [[nodiscard]] const FootstepParams& params() const noexcept { return params_; }
