@@ -3,6 +3,8 @@
 // planner, as `mrmha plan` makes them) and the tunnels of their stairs
 // segments.
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "mrmha/footstep/footstep_set.h"
+#include "mrmha/fullbody/tracker.h"
 #include "mrmha/fullbody/tunnel.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/world/scene.h"
@@ -61,6 +64,16 @@ inline StairsSegment stairs_segment(const std::string& scene_file, const std::st
     return s;
   }
   throw std::runtime_error("the plan has no segment to track");
+}
+
+/// A tracking request with an expansion budget, `threads` search workers and no time limit (budgets in
+/// expansions: sanitizer builds run several times slower).
+inline fullbody::TrackRequest track_request(std::uint64_t max_expansions, unsigned threads) {
+  fullbody::TrackRequest q;
+  q.search.parallel.threads = threads;
+  q.max_expansions = max_expansions;
+  q.time_limit = std::numeric_limits<double>::infinity();
+  return q;
 }
 
 }  // namespace mrmha::test

@@ -49,13 +49,7 @@ Tunnel first_steps(Tunnel t, std::size_t steps) {
   return t;
 }
 
-TrackRequest serial(std::uint64_t budget) {
-  TrackRequest q;
-  q.search.parallel.threads = 1;
-  q.max_expansions = budget;
-  q.time_limit = std::numeric_limits<double>::infinity();
-  return q;
-}
+TrackRequest serial(std::uint64_t budget) { return test::track_request(budget, 1); }
 
 TEST(Tracking, FlightSegmentIsTheStairs) {
   EXPECT_EQ(flight().tunnel.element, "flight");

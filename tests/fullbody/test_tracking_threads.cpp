@@ -25,10 +25,7 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
   Tunnel t = s.tunnel;
   t.stances.resize(3);
   t.moving.resize(2);
-  TrackRequest q;
-  q.search.parallel.threads = GetParam();
-  q.max_expansions = 5000;
-  q.time_limit = std::numeric_limits<double>::infinity();
+  const TrackRequest q = test::track_request(5000, GetParam());
   const world::World& w = test::planner_of("stairs.yaml").world();
   const TrackResult r = track_segment(w, test::atlas(), t, q);
   ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
@@ -65,10 +62,7 @@ TEST_P(TrackingThreads, WholeFlightEqualsTheSerialSearch) {
 #endif
   const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
   const world::World& w = test::planner_of("stairs.yaml").world();
-  TrackRequest q;
-  q.max_expansions = 20000;
-  q.time_limit = std::numeric_limits<double>::infinity();
-  q.search.parallel.threads = 1;
+  TrackRequest q = test::track_request(20000, 1);
   const TrackResult r1 = track_segment(w, test::atlas(), s.tunnel, q);
   q.search.parallel.threads = GetParam();
   const TrackResult r = track_segment(w, test::atlas(), s.tunnel, q);
@@ -88,10 +82,7 @@ TEST_P(TrackingThreads, WholeFlightEqualsTheSerialSearch) {
 TEST(TrackSegments, ConcurrentEqualsSerialAndAFailureStopsTheOthers) {
   const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
   const world::World& w = test::planner_of("stairs.yaml").world();
-  TrackRequest q;
-  q.max_expansions = 5000;
-  q.time_limit = std::numeric_limits<double>::infinity();
-  q.search.parallel.threads = 2;
+  const TrackRequest q = test::track_request(5000, 2);
   const std::vector<Tunnel> two = {s.tunnel.window(0, 2), s.tunnel.window(2, 4)};
   const std::vector<TrackResult> both = track_segments(w, test::atlas(), two, q, 2);
   ASSERT_EQ(both.size(), 2u);
@@ -135,10 +126,7 @@ TEST(TrackPlan, ControllerAndSearchJoinedAndEqualAtAnyConcurrency) {
 #if !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
   segs.push_back({s.tunnel.window(2, 3), true});
 #endif
-  TrackRequest q;
-  q.max_expansions = 5000;
-  q.time_limit = std::numeric_limits<double>::infinity();
-  q.search.parallel.threads = 2;
+  const TrackRequest q = test::track_request(5000, 2);
   const PlanTrackResult two = track_plan(w, test::atlas(), segs, q, 2);
   ASSERT_TRUE(two.tracked) << two.message;
   ASSERT_EQ(two.segments.size(), segs.size());

@@ -132,10 +132,11 @@ std::size_t PackedBodyHash::operator()(const PackedBody& p) const noexcept {
 
 namespace {
 
-/// The world solid the foot's exact geometry hits with its sole frame at `sole`, raised by `clearance`
-/// ("staircase 'flight' step 3"), or empty.
-std::string foot_hits(const world::World& world, const robot::Robot& robot, const robot::EndEffector& ee,
-                      const Eigen::Isometry3d& sole, double clearance, world::WorldQueryContext& wctx) {
+/// Calls f(object) for each shape of the foot's exact geometry placed with its sole frame at `sole`, raised by
+/// `clearance`, until f returns true.
+template <class F>
+void for_each_foot_shape(const robot::Robot& robot, const robot::EndEffector& ee, const Eigen::Isometry3d& sole,
+                         double clearance, F&& f) {
   Eigen::Isometry3d link = sole * ee.frame.inverse();
   link.translation().z() += clearance;
   const robot::RobotCollisionModel& cm = robot.collision_model();
@@ -148,34 +149,34 @@ std::string foot_hits(const world::World& world, const robot::Robot& robot, cons
     fcl::CollisionObjectd obj(*shape.prototype);
     obj.setTransform(tf.linear(), tf.translation());
     obj.computeAABB();
-    if (world.collision().collides(obj, wctx)) {
-      const std::vector<std::size_t> hit = world.collision().colliding_solids(obj, wctx);
-      return hit.empty() ? std::string("the world")
-                         : world::describe(world.scene(), world.collision().solids()[hit.front()]);
-    }
+    if (f(obj)) return;
   }
-  return {};
+}
+
+/// The world solid the foot's exact geometry hits with its sole frame at `sole`, raised by `clearance`
+/// ("staircase 'flight' step 3"), or empty.
+std::string foot_hits(const world::World& world, const robot::Robot& robot, const robot::EndEffector& ee,
+                      const Eigen::Isometry3d& sole, double clearance, world::WorldQueryContext& wctx) {
+  std::string hit;
+  for_each_foot_shape(robot, ee, sole, clearance, [&](const fcl::CollisionObjectd& obj) {
+    if (!world.collision().collides(obj, wctx)) return false;
+    const std::vector<std::size_t> solids = world.collision().colliding_solids(obj, wctx);
+    hit = solids.empty() ? std::string("the world")
+                         : world::describe(world.scene(), world.collision().solids()[solids.front()]);
+    return true;
+  });
+  return hit;
 }
 
 /// The smallest distance from the foot's exact geometry, its sole frame at `sole` raised by `clearance`, to
 /// the world (FCL's distance; <= 0 in collision).
 double foot_distance(const world::World& world, const robot::Robot& robot, const robot::EndEffector& ee,
                      const Eigen::Isometry3d& sole, double clearance, world::WorldQueryContext& wctx) {
-  Eigen::Isometry3d link = sole * ee.frame.inverse();
-  link.translation().z() += clearance;
-  const robot::RobotCollisionModel& cm = robot.collision_model();
-  const auto [first, last] = cm.exact_range(ee.link);
   double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = first; i < last; ++i) {
-    const robot::ExactShape& shape = cm.exact_shapes()[i];
-    const Eigen::Isometry3d tf = link * shape.origin;
-    // A copy of the prototype: constructing an object from the shared geometry would recompute its local AABB,
-    // a write into the mesh every thread reads (ThreadSanitizer found it, segments tracked concurrently).
-    fcl::CollisionObjectd obj(*shape.prototype);
-    obj.setTransform(tf.linear(), tf.translation());
-    obj.computeAABB();
+  for_each_foot_shape(robot, ee, sole, clearance, [&](const fcl::CollisionObjectd& obj) {
     d = std::min(d, world.collision().distance(obj, wctx));
-  }
+    return false;
+  });
   return d;
 }
 

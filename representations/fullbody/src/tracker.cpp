@@ -78,6 +78,15 @@ PrimitiveKind edge_kind(const PackedBody& a, const PackedBody& b) {
   return changed == 1 ? PrimitiveKind::Joint : PrimitiveKind::Swing;
 }
 
+/// The request and a segment's tunnel (std::invalid_argument, `what` naming the caller).
+void validate_inputs(const TrackRequest& req, const Tunnel& tunnel, const char* what) {
+  validate_request(req);
+  tunnel.params.validate();
+  if (tunnel.steps() == 0 || tunnel.stances.size() != tunnel.steps() + 1)
+    throw std::invalid_argument(std::string(what) +
+                                ": the tunnel needs stances 0..n and one moving foot per step, n >= 1");
+}
+
 /// The time stamp of `next` after `prev`: the longest of base travel / base_speed, foot travel / foot_speed
 /// (`foot`: the larger of the soles' displacements, 0 when both feet stay) and the largest joint change /
 /// joint_speed, at least min_dt (TrackRequest).
@@ -306,10 +315,7 @@ void append_window(TrackResult& r, WindowRun& w, std::size_t first, const TrackR
 
 TrackResult track_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel_in,
                           const TrackRequest& req) {
-  validate_request(req);
-  tunnel_in.params.validate();
-  if (tunnel_in.steps() == 0 || tunnel_in.stances.size() != tunnel_in.steps() + 1)
-    throw std::invalid_argument("track: the tunnel needs stances 0..n and one moving foot per step, n >= 1");
+  validate_inputs(req, tunnel_in, "track");
   const auto t0 = std::chrono::steady_clock::now();
   TrackResult r;
 
@@ -445,10 +451,7 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
 
 TrackResult execute_segment(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
                             const TrackRequest& req) {
-  validate_request(req);
-  tunnel.params.validate();
-  if (tunnel.steps() == 0 || tunnel.stances.size() != tunnel.steps() + 1)
-    throw std::invalid_argument("execute: the tunnel needs stances 0..n and one moving foot per step, n >= 1");
+  validate_inputs(req, tunnel, "execute");
   const auto t0 = std::chrono::steady_clock::now();
   TrackResult r;
   auto rc = robot.make_context(&world.collision());
