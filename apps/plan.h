@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mrmha/adaptive/adaptive.h"
 #include "mrmha/cli/humanoid.h"
 #include "mrmha/cli/json_writer.h"
 #include "mrmha/cli/outputs.h"
@@ -42,6 +43,10 @@ struct PlanSetup {
   unsigned track_threads = 1;  // --track-threads (default: --threads): segments at once, workers per search
   std::uint64_t track_max_expansions = 200000;
   double track_time_limit = 60.0;
+  std::uint64_t track_window_expansions = 2000;  // fullbody::TrackRequest::window_max_expansions
+  /// The adaptive-dimensionality loop around the two phases (--iterations, --eps-track, --region-radius,
+  /// --region-growth, --start-goal-region, --region-step-expansions).
+  adaptive::AdaptiveParams adaptive;
   [[nodiscard]] bool text() const { return !(json && *json == "-"); }
 };
 

@@ -8,6 +8,7 @@
 // the expanded states (thesis Fig. 2.10). This file: parse, load, dispatch.
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include "mrmha/cli/args.h"
@@ -64,6 +65,24 @@ void declare_plan_options(Args& args) {
       "threads of the tracking phase: segments tracked at once and workers of each search (default: --threads)");
   args.option("track-max-expansions", "N", "expansion budget of each segment's tracking search", "200000");
   args.option("track-time-limit", "SEC", "time limit of each segment's tracking search (seconds)", "60");
+  args.option("track-window-expansions", "N",
+              "expansion budget of one window (one step) of a tracking search: past it the step is not tracked and "
+              "adaptive dimensionality plans again (0: the segment's budget)",
+              "2000");
+  args.option("iterations", "N",
+              "adaptive dimensionality: plans at most (each not tracked adds or grows a full-dimensional region and "
+              "plans again)",
+              "4");
+  args.option("eps-track", "E",
+              "adaptive dimensionality: a tracked cost (plan + full body) above E x the planned cost adds a region "
+              "(> 1; inf: none)",
+              "inf");
+  args.option("region-radius", "M", "adaptive dimensionality: radius of a new region (metres)", "0.25");
+  args.option("region-growth", "M", "adaptive dimensionality: metres a region grows by", "0.25");
+  args.option("start-goal-region", "M", "adaptive dimensionality: regions of radius M at the start and goal (0: none)",
+              "0");
+  args.option("region-step-expansions", "N",
+              "adaptive dimensionality: expansion budget of the full-body search of one step in a region", "150");
   args.flag("help", "this help");
 }
 
@@ -104,6 +123,21 @@ PlanSetup parse(const Args& args, bool& bipedal) {
   if (s.track_max_expansions == 0) throw UsageError("option --track-max-expansions: must be at least 1");
   s.track_time_limit = args.number("track-time-limit");
   if (!(s.track_time_limit > 0.0)) throw UsageError("option --track-time-limit: must be > 0");
+  s.track_window_expansions = args.integer("track-window-expansions");
+  adaptive::AdaptiveParams& a = s.adaptive;
+  a.max_iterations = args.integer("iterations", 1, 1000);
+  a.eps_track = args.str("eps-track") == "inf" ? std::numeric_limits<double>::infinity() : args.number("eps-track");
+  if (!(a.eps_track > 1.0)) throw UsageError("option --eps-track: must be > 1 (inf: no bound)");
+  a.region_radius = args.number("region-radius");
+  if (!(a.region_radius > 0.0) || a.region_radius > 100.0)
+    throw UsageError("option --region-radius: must lie in (0, 100] metres");
+  a.region_growth = args.number("region-growth");
+  if (!(a.region_growth > 0.0) || a.region_growth > 100.0)
+    throw UsageError("option --region-growth: must lie in (0, 100] metres");
+  a.start_goal_radius = args.number("start-goal-region");
+  if (!(a.start_goal_radius >= 0.0) || a.start_goal_radius > 100.0)
+    throw UsageError("option --start-goal-region: must lie in [0, 100] metres");
+  a.step_expansions = args.integer("region-step-expansions", 1, 10000000);
   return s;
 }
 

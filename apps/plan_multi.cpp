@@ -31,11 +31,21 @@ using multirep::Rep;
 struct MultiRun {
   Start start;
   MultiPlanReport report;
-  std::optional<RunTracking> tracking;  // the tracking phase (solved, without --no-track)
+  std::optional<RunTracking> tracking;  // the last tracking phase (solved, without --no-track)
+  /// The adaptive-dimensionality loop (without --no-track); report and tracking are its last iteration's
+  /// (moved out of it).
+  std::optional<adaptive::AdaptiveResult> adaptive;
   [[nodiscard]] bool solved() const { return report.status == footstep::PlanStatus::Solved; }
-  /// Solved, and tracked unless the phase did not run.
-  [[nodiscard]] bool complete() const { return solved() && (!tracking || tracking->ok()); }
-  [[nodiscard]] double total_seconds() const { return report.plan_seconds + (tracking ? tracking->seconds : 0.0); }
+  /// Solved, and tracked (within --eps-track) unless the phase did not run.
+  [[nodiscard]] bool complete() const {
+    return solved() && (!tracking || tracking->ok()) &&
+           (!adaptive || adaptive->status == adaptive::AdaptiveStatus::Solved ||
+            adaptive->status == adaptive::AdaptiveStatus::Partial);
+  }
+  [[nodiscard]] double total_seconds() const {
+    if (adaptive) return adaptive->plan_seconds + adaptive->track_seconds;
+    return report.plan_seconds + (tracking ? tracking->seconds : 0.0);
+  }
 };
 
 /// Colours of the drawing, per representation (docs/plan.md).
@@ -198,6 +208,51 @@ void write_state(JsonWriter& w, const multirep::MultiGraph& g, const JointState&
   w.end_object();
 }
 
+/// The "adaptive" object of a run's JSON (null: --no-track).
+void write_adaptive(JsonWriter& w, const MultiRun& run) {
+  if (!run.adaptive) {
+    w.value(std::nan(""));
+    return;
+  }
+  const adaptive::AdaptiveResult& a = *run.adaptive;
+  const auto u = [](std::size_t n) { return static_cast<std::uint64_t>(n); };
+  w.begin_object().field("status", adaptive::to_string(a.status)).field("message", a.message);
+  w.field("seconds", a.seconds).field("plan_seconds", a.plan_seconds).field("track_seconds", a.track_seconds);
+  w.key("iterations").begin_array();
+  for (std::size_t i = 0; i < a.iterations.size(); ++i) {
+    const adaptive::AdaptiveIteration& it = a.iterations[i];
+    const bool last = i + 1 == a.iterations.size();
+    const MultiPlanReport& p = last ? run.report : it.plan;
+    const std::optional<RunTracking>& t = last ? run.tracking : it.tracking;
+    const bool solved = p.status == footstep::PlanStatus::Solved;
+    w.begin_object().field("plan_status", footstep::to_string(p.status)).field("plan_message", p.message);
+    w.field("cost", solved ? p.cost : std::nan("")).field("route", p.route);
+    w.field("expansions", p.search.expansions).field("plan_seconds", p.plan_seconds);
+    w.field("tracking_status", t ? t->status : std::string()).field("tracking_message", t ? t->message : "");
+    w.field("tracking_seconds", t ? t->seconds : 0.0).field("tracking_expansions", t ? t->expansions : 0);
+    w.field("ad_cost", it.ad_cost);
+    w.key("failure");
+    if (it.failure) {
+      w.begin_object().field("segment", u(it.failure->segment)).field("from", u(it.failure->from));
+      w.field("to", u(it.failure->to)).field("message", it.failure->message).end_object();
+    } else {
+      w.value(std::nan(""));
+    }
+    w.field("region_change", it.region_change);
+    w.key("region_checks").begin_object().field("checked", it.region_checks.checked);
+    w.field("kept", it.region_checks.kept).field("cached", it.region_checks.cached);
+    w.field("seconds", it.region_checks.seconds).end_object();
+    w.end_object();
+  }
+  w.end_array().key("regions").begin_array();
+  for (const adaptive::Region& g : a.regions) {
+    w.begin_object().key("center").begin_array().value(g.center.x()).value(g.center.y()).value(g.center.z());
+    w.end_array().field("radius", g.radius).field("iteration", u(g.iteration)).field("reason", g.reason);
+    w.end_object();
+  }
+  w.end_array().end_object();
+}
+
 void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, const MultiRun& run,
                const std::vector<std::string>& joint_names) {
   const MultiPlanReport& r = run.report;
@@ -228,6 +283,8 @@ void write_run(JsonWriter& w, const multirep::MultiGraph& g, std::size_t index, 
   write_queues(w, r.search, false);
   w.key("tracking");
   write_tracking(w, run.tracking, r, joint_names);
+  w.key("adaptive");
+  write_adaptive(w, run);
   w.end_object();
 }
 
@@ -255,7 +312,7 @@ void print_header(const PlanSetup& setup, const HumanoidInputs& in, const multir
                 starts.starts.size(), static_cast<unsigned long long>(setup.seed), starts.redrawn, starts.never_valid);
     if (!setup.quiet)
       std::printf("%4s %8s %8s %7s %-16s %9s %10s %9s  %-24s%s\n", "run", "x", "y", "yaw", "status", "cost",
-                  "expansions", "plan ms", "route", setup.track ? " tracking     track s" : "");
+                  "expansions", "plan ms", "route", setup.track ? " adaptive         track s  it" : "");
   }
   std::fflush(stdout);
 }
@@ -266,16 +323,29 @@ std::vector<MultiRun> run_plans(const PlanSetup& setup, multirep::MultiPlanner& 
   for (std::size_t i = 0; i < starts.size(); ++i) {
     auto q = make_request<multirep::MultiPlanRequest>(setup.goal, starts[i], setup.search, setup.budget);
     q.record_expansions = i == 0 && setup.svg;
-    MultiRun run{starts[i], planner.plan(q), std::nullopt};
+    MultiRun run{starts[i], {}, std::nullopt, std::nullopt};
+    if (setup.track) {  // both phases in the adaptive-dimensionality loop (Fig. 2.2)
+      adaptive::AdaptiveRequest a;
+      a.plan = q;
+      a.track = track_request(setup);
+      a.track_concurrency = setup.track_threads;
+      a.params = setup.adaptive;
+      adaptive::AdaptiveResult ad = adaptive::adaptive_plan(planner, a);
+      run.report = std::move(ad.iterations.back().plan);
+      run.tracking = std::move(ad.iterations.back().tracking);
+      run.adaptive = std::move(ad);
+    } else {
+      run.report = planner.plan(q);
+    }
     const MultiPlanReport& p = run.report;
-    if (setup.track && run.solved())
-      run.tracking = track_run(planner.graph().world(), planner.graph().robot(), p, setup);
     if (setup.text() && starts.size() > 1 && !setup.quiet) {
       std::printf("%4zu %8.3f %8.3f %7.3f %-16s %9.3f %10llu %9.1f  %-24s", i, run.start.x, run.start.y, run.start.yaw,
                   footstep::to_string(p.status), run.solved() ? p.cost : std::nan(""),
                   static_cast<unsigned long long>(p.search.expansions), p.plan_seconds * 1e3,
                   run.solved() ? p.route.c_str() : "-");
-      if (run.tracking) std::printf(" %-12s %7.3f", run.tracking->status.c_str(), run.tracking->seconds);
+      if (run.adaptive)
+        std::printf(" %-16s %7.3f %3zu", adaptive::to_string(run.adaptive->status), run.adaptive->track_seconds,
+                    run.adaptive->iterations.size());
       std::printf("\n");
       std::fflush(stdout);
     }
@@ -301,6 +371,32 @@ void print_segments(const MultiPlanReport& p) {
   for (; t < p.transitions.size(); ++t) print_transition(p.transitions[t]);
 }
 
+/// The adaptive-dimensionality loop: its outcome, one line per iteration, the regions.
+void print_adaptive(const MultiRun& run) {
+  const adaptive::AdaptiveResult& a = *run.adaptive;
+  std::printf("adaptive     %s after %zu iteration%s, %zu region%s%s%s\n", adaptive::to_string(a.status),
+              a.iterations.size(), a.iterations.size() == 1 ? "" : "s", a.regions.size(),
+              a.regions.size() == 1 ? "" : "s", a.message.empty() ? "" : ": ", a.message.c_str());
+  for (std::size_t i = 0; i < a.iterations.size(); ++i) {
+    const adaptive::AdaptiveIteration& it = a.iterations[i];
+    const bool last = i + 1 == a.iterations.size();
+    const MultiPlanReport& p = last ? run.report : it.plan;
+    const std::optional<RunTracking>& t = last ? run.tracking : it.tracking;
+    std::printf("  iteration %zu: plan %s", i + 1, footstep::to_string(p.status));
+    if (p.status == footstep::PlanStatus::Solved) std::printf(" (cost %.3f, route %s)", p.cost, p.route.c_str());
+    std::printf(", %llu expansions, %.3f s", static_cast<unsigned long long>(p.search.expansions), p.plan_seconds);
+    if (it.region_checks.checked + it.region_checks.cached > 0)
+      std::printf(" (region edge checks %llu, %llu kept, %llu cached, %.3f s)",
+                  static_cast<unsigned long long>(it.region_checks.checked),
+                  static_cast<unsigned long long>(it.region_checks.kept),
+                  static_cast<unsigned long long>(it.region_checks.cached), it.region_checks.seconds);
+    if (t) std::printf("; tracking %s, %.3f s", t->status.c_str(), t->seconds);
+    if (std::isfinite(it.ad_cost)) std::printf(", c_ad %.3f", it.ad_cost);
+    std::printf("\n");
+    if (!it.region_change.empty()) std::printf("    %s\n", it.region_change.c_str());
+  }
+}
+
 void print_single(const MultiRun& run, const MultiLift& lifted, bool quiet) {
   const MultiPlanReport& p = run.report;
   std::printf("start        (%.3f, %.3f, %.3f), yaw %.3f\n", run.start.x, run.start.y, run.start.z, run.start.yaw);
@@ -322,10 +418,11 @@ void print_single(const MultiRun& run, const MultiLift& lifted, bool quiet) {
   if (run.solved())
     std::printf("full body    %zu/%zu states lift collision-free and stable (exact mode)%s%s\n", lifted.ok,
                 lifted.total, lifted.first_failure.empty() ? "" : "; first failure: ", lifted.first_failure.c_str());
-  if (run.tracking) {
-    print_tracking(*run.tracking, p);
-    std::printf("total time   %.3f s (planning %.3f s, tracking %.3f s)\n", run.total_seconds(), p.plan_seconds,
-                run.tracking->seconds);
+  if (run.tracking) print_tracking(*run.tracking, p);
+  if (run.adaptive) {
+    print_adaptive(run);
+    std::printf("total time   %.3f s (planning %.3f s, tracking %.3f s; all iterations)\n", run.total_seconds(),
+                run.adaptive->plan_seconds, run.adaptive->track_seconds);
   }
 }
 

@@ -19,38 +19,6 @@ using fullbody::TrackStatus;
 /// Robots drawn per tracked segment in the plan's SVG.
 constexpr std::size_t kRobotsPerSegment = 3;
 
-fullbody::TrackRequest track_request(const PlanSetup& setup) {
-  fullbody::TrackRequest q;
-  q.search.parallel.threads = setup.track_threads;
-  q.max_expansions = setup.track_max_expansions;
-  q.time_limit = setup.track_time_limit;
-  return q;
-}
-
-/// The chains of consecutive bipedal segments (a ladder or crawl segment ends one).
-std::vector<std::vector<std::size_t>> bipedal_chains(const multirep::MultiPlanReport& r) {
-  std::vector<std::vector<std::size_t>> chains;
-  bool open = false;
-  for (std::size_t k = 0; k < r.segments.size(); ++k) {
-    const multirep::Segment& s = r.segments[k];
-    if (s.rep != multirep::Rep::Bipedal) {
-      open = false;
-      continue;
-    }
-    if (!open || r.segments[chains.back().back()].last != s.first) chains.emplace_back();
-    chains.back().push_back(k);
-    open = true;
-  }
-  return chains;
-}
-
-fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::MultiPlanReport& r, std::size_t k) {
-  const multirep::Segment& s = r.segments[k];
-  std::vector<footstep::FootstepState> states;
-  for (std::size_t i = s.first; i <= s.last; ++i) states.push_back(r.states[i].bipedal);
-  return fullbody::make_bipedal_tunnel(world, states, {}, s.first, s.element);
-}
-
 /// The tracking outcome of segment k, when it was tracked (nullptr: a ladder or crawl segment).
 struct Found {
   const ChainTracking* chain = nullptr;
@@ -65,64 +33,13 @@ Found find_segment(const RunTracking& t, std::size_t k) {
 
 }  // namespace
 
-RunTracking track_run(const world::World& world, const robot::Robot& robot, const multirep::MultiPlanReport& r,
-                      const PlanSetup& setup) {
-  const auto t0 = std::chrono::steady_clock::now();
-  RunTracking out;
-  const fullbody::TrackRequest request = track_request(setup);
-  for (std::size_t k = 0; k < r.segments.size(); ++k)
-    if (r.segments[k].rep != multirep::Rep::Bipedal) out.not_built.push_back(k);
-  for (const std::vector<std::size_t>& chain : bipedal_chains(r)) {
-    ChainTracking c;
-    c.segments = chain;
-    std::vector<fullbody::PlanSegment> segs;
-    try {  // a plan the tracking phase cannot take (a malformed segment) fails this run, not the others
-      for (const std::size_t k : chain) {
-        c.tunnels.push_back(segment_tunnel(world, r, k));
-        segs.push_back({c.tunnels.back(), r.segments[k].executable});
-      }
-      c.result = fullbody::track_plan(world, robot, segs, request, setup.track_threads);
-    } catch (const std::invalid_argument& e) {
-      c.result = {};
-      c.result.segments.resize(chain.size());
-      c.result.message = std::string("the tracking phase refuses the plan: ") + e.what();
-    }
-    for (const fullbody::SegmentTrack& st : c.result.segments) out.expansions += st.result.search.expansions;
-    c.reports.resize(chain.size());
-    if (c.result.tracked) {
-      for (std::size_t j = 0; j < chain.size(); ++j)
-        c.reports[j] =
-            fullbody::validate_trajectory(world, robot, c.tunnels[j], c.result.segments[j].result.trajectory);
-    }
-    out.chains.push_back(std::move(c));
-    if (!out.chains.back().result.tracked) break;  // a failed chain ends the phase (Fig. 2.2: plan again)
-  }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const ChainTracking& c : out.chains) {
-    if (!c.result.tracked) {
-      out.status = "not_tracked";
-      out.message = c.result.message;
-      return out;
-    }
-    for (std::size_t j = 0; j < c.segments.size(); ++j) {
-      if (!c.reports[j]->ok()) {
-        out.status = "invalid";
-        out.message = "segment " + std::to_string(c.segments[j]) + ": the validator found " +
-                      std::to_string(c.reports[j]->violations.size()) +
-                      " violations: " + c.reports[j]->violations.front().message;
-        return out;
-      }
-    }
-  }
-  if (out.not_built.empty()) {
-    out.status = "tracked";
-  } else {
-    out.status = "partial";
-    out.message = std::to_string(out.not_built.size()) +
-                  " ladder or crawl segments have no full-body motion: the full-body models of the ladder and crawl "
-                  "controllers are not built (their states lift: 'full body' above)";
-  }
-  return out;
+fullbody::TrackRequest track_request(const PlanSetup& setup) {
+  fullbody::TrackRequest q;
+  q.search.parallel.threads = setup.track_threads;
+  q.max_expansions = setup.track_max_expansions;
+  q.time_limit = setup.track_time_limit;
+  q.window_max_expansions = setup.track_window_expansions;
+  return q;
 }
 
 void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {

@@ -7,6 +7,7 @@
 #   crawl       crawling on hands and knees (thesis 2.5.3)         world, robot, heuristics
 #   multirep    bipedal, ladder and crawl joined by transitions    footstep, ladder, crawl
 #   fullbody    full-body states, tunnel tracking (thesis 2.3-2.5)  footstep
+#   adaptive    the two phases joined, adaptive dimensionality      multirep, fullbody
 add_subdirectory(grid)
 add_subdirectory(multilevel)
 add_subdirectory(footstep)
@@ -14,3 +15,4 @@ add_subdirectory(ladder)
 add_subdirectory(crawl)
 add_subdirectory(multirep)
 add_subdirectory(fullbody)
+add_subdirectory(adaptive)

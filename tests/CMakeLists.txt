@@ -133,6 +133,7 @@ mrmha_representation_tests(crawl footstep)  # the crawl tests show where the wal
 mrmha_representation_tests(ladder)
 mrmha_representation_tests(multirep)
 mrmha_representation_tests(fullbody multirep)  # tracks segments of multirep plans
+mrmha_representation_tests(adaptive)  # the two phases in the adaptive-dimensionality loop
 
 # The command-line tool: exit codes and messages users see.
 if(TARGET mrmha_cli)
@@ -366,7 +367,14 @@ if(TARGET mrmha_cli)
   # A plan solved but not tracked (the tracking search's budget): exit 4, the failed segment named.
   mrmha_cli_expect(cli.plan_not_tracked EXIT 4 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
+    --iterations 1
     STDERR "" STDOUT_REGEX "tracking     not_tracked in [^\n]*: segment 1 \\(plan states 6..18\\): expansion_limit: expansion budget exhausted after 5 expansions")
+  # Adaptive dimensionality (docs/adaptive.md): the step where tracking stopped is marked, a region added there,
+  # and the second plan avoids the step (its flight starts one state later); still not tracked: exit 4.
+  mrmha_cli_expect(cli.plan_adaptive_region EXIT 4 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
+    --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
+    --iterations 2
+    STDERR "" STDOUT_REGEX "adaptive     not_tracked after 2 iterations, 1 region: iteration 2, tracking: segment 1 \\(plan states 7..19\\)[^\n]*\n  iteration 1: plan solved [^\n]*; tracking not_tracked[^\n]*\n    added region 0 at X_end = plan state 6 \\(3.683, 2.5, 0\\), radius 0.25 m \\(step 6 -> 7 marked infeasible\\)\n  iteration 2: plan solved [^\n]*region edge checks [1-9]")
   mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 1 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal deck_goal --start 1,2,0 --time-limit 0.001 --quiet
     STDERR "mrmha plan: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--time-limit 0.001 s)")

@@ -54,6 +54,11 @@ PlannerConfig default_tracking_search() {
 
 namespace {
 
+/// The expansions a window may use: what the segment has left, capped by window_max_expansions.
+std::uint64_t window_budget(const TrackRequest& req, std::uint64_t left) {
+  return req.window_max_expansions == 0 ? left : std::min(left, req.window_max_expansions);
+}
+
 std::string txt(double v) { return world::fixed_text(v, 3); }
 double seconds_from(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -370,7 +375,7 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     const std::size_t last = std::min(first + width, n);
     const Tunnel part = tunnel.window(first, last);
     Termination wt = term;
-    wt.with_expansion_budget(req.max_expansions - used);
+    wt.with_expansion_budget(window_budget(req, req.max_expansions - used));
     // A later window starts from a fresh lift of its first stance when a checked double-support transfer
     // reaches it from where the previous window ended (docs/fullbody.md, "Windows"), else from there.
     std::optional<robot::Configuration> fresh;
@@ -382,9 +387,41 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
     }
     const double lift_seconds = seconds_from(tl);
     WindowRun w = search_window(world, robot, part, fresh ? *fresh : q, first > 0 ? &q : nullptr, req, wt);
+    bool retried = false;
+    if (first == 0 && req.start && w.start_ok && !w.search.solved() && w.search.status != SearchStatus::Cancelled &&
+        w.search.status != SearchStatus::Timeout) {
+      // The first window from the given start (where the previous segment ended, its posture) failed: once more
+      // from a fresh lift of stance 0 in the tracking posture, as a segment of its own starts (and as a region
+      // check of adaptive dimensionality searches a step), reached from the given start's lattice state by a
+      // checked transfer.
+      const footstep::LiftResult l =
+          footstep::lift_stance(robot, tunnel.stances[0].left, tunnel.stances[0].right, *rc, lo);
+      FullBodyGraph g0(world, robot, part, req.graph);
+      const FullBodyStart s0 = g0.add_start(q);
+      if (l.ok() && s0.ok) {
+        Termination wt2 = term;
+        wt2.with_expansion_budget(
+            window_budget(req, req.max_expansions - std::min(req.max_expansions, w.search.expansions)));
+        WindowRun w2 = search_window(world, robot, part, with_tracking_posture(robot, l.q), &s0.q, req, wt2);
+        if (w2.start_ok && w2.search.solved() && !w2.transfer.waypoints.empty()) {
+          r.windows.push_back(TrackWindow{first, last, w.search.expansions, lift_seconds + w.setup_seconds,
+                                          w.search_seconds, w.search.status, 0, "from the given start"});
+          accumulate(r.search, w.search, true);
+          used += w.search.expansions;
+          r.start_h = w.start_h;
+          r.setup_seconds += lift_seconds + w.setup_seconds;
+          r.search_seconds += w.search_seconds;
+          Waypoint start_wp;
+          start_wp.q = s0.q;
+          r.trajectory.waypoints.push_back(std::move(start_wp));  // the transfer's first waypoint
+          w = std::move(w2);
+          retried = true;
+        }
+      }
+    }
     r.windows.push_back(TrackWindow{first, last, w.search.expansions, lift_seconds + w.setup_seconds, w.search_seconds,
                                     w.search.status, w.transfer.waypoints.size(), w.transfer_message});
-    if (first == 0) r.start_h = w.start_h;
+    if (first == 0 && !retried) r.start_h = w.start_h;
     r.setup_seconds += lift_seconds + w.setup_seconds;
     r.search_seconds += w.search_seconds;
     if (!w.start_ok) {
@@ -400,7 +437,7 @@ TrackResult track_segment(const world::World& world, const robot::Robot& robot, 
       }
       return r;
     }
-    accumulate(r.search, w.search, first == 0);
+    accumulate(r.search, w.search, first == 0 && !retried);
     used += w.search.expansions;
     if (!w.search.solved()) {
       r.furthest = TrackedState{first + w.furthest.stance, w.furthest.swinging, w.furthest.q,
@@ -490,8 +527,21 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
       const std::string step = "step " + std::to_string(i) + " (plan states " + std::to_string(tunnel.plan_first + i) +
                                " -> " + std::to_string(tunnel.plan_first + i + 1) + ")";
       r.controller_failures.push_back(step + ": " + why);
+      const std::uint64_t budget =
+          window_budget(req, req.max_expansions - std::min(req.max_expansions, r.search.expansions));
+      if (budget == 0) {  // nothing left to search it with (max_expansions 0: the controller model alone)
+        r.status = TrackStatus::ExpansionLimit;
+        r.message = "the controller model cannot execute " + step + ": " + why + "; no expansions left to search it";
+        r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
+        r.trajectory.waypoints.clear();
+        r.edge_kinds.clear();
+        r.edge_costs.clear();
+        r.cost = 0.0;
+        r.search_seconds = seconds_from(ts);
+        return r;
+      }
       Termination wt = term;
-      wt.with_expansion_budget(req.max_expansions - std::min(req.max_expansions, r.search.expansions));
+      wt.with_expansion_budget(budget);
       WindowRun w = search_window(world, robot, tunnel.window(i, i + 1), q, &q, req, wt);
       r.windows.push_back(TrackWindow{i, i + 1, w.search.expansions, w.setup_seconds, w.search_seconds, w.search.status,
                                       w.transfer.waypoints.size(), w.transfer_message});

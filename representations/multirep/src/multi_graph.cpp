@@ -25,6 +25,7 @@ struct MultiContext final : GraphContext {
   std::unique_ptr<GraphContext> crawl;
   std::vector<std::unique_ptr<GraphContext>> ladders;
   std::unique_ptr<robot::RobotContext> robot;
+  std::unique_ptr<GraphContext> edge_check;  // BipedalEdgeCheck's, when set
 };
 
 MultiContext& as_multi(GraphContext& ctx) { return context_cast<MultiContext>(ctx); }
@@ -469,6 +470,7 @@ std::unique_ptr<GraphContext> MultiGraph::make_context() const {
   if (crawl_) c->crawl = crawl_->make_context();
   for (const auto& l : ladders_) c->ladders.push_back(l->make_context());
   c->robot = robot_.make_context(&world_.collision());
+  if (edge_check_) c->edge_check = edge_check_->make_context();
   return c;
 }
 
@@ -548,6 +550,10 @@ bool MultiGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& gctx
   if (k < n) {
     Edge e;
     if (!sub->evaluate_candidate(l, k, *sub_ctx, e)) return false;
+    if (edge_check_ && rep(s) == Rep::Bipedal) {
+      if (!ctx.edge_check) throw std::logic_error("MultiGraph: the bipedal edge check was set after this context");
+      if (!edge_check_->keep(bipedal_->state(l), bipedal_->state(e.to), *ctx.edge_check)) return false;
+    }
     out.to = join(slot, e.to);
     out.cost = e.cost;
     return true;

@@ -69,6 +69,11 @@ struct TrackRequest {
   /// search, 757 in windows of 1 (docs/fullbody.md, "Windows"). The expansion budget and the time limit are
   /// the segment's, shared by its windows.
   std::size_t window = 1;
+  /// Expansions of one window at most (0, the default: the segment's budget left). A window that needs far
+  /// more than the others is stuck (a step the tunnel does not admit); with a cap the segment ends
+  /// `expansion_limit` there soon, and adaptive dimensionality plans again (`mrmha plan` sets 2000: measured
+  /// windows of tracked segments take 20-600). execute_segment's searched steps have the same cap.
+  std::uint64_t window_max_expansions = 0;
   /// Optional: cancel from another thread (Termination::request_cancel on a copy).
   std::optional<Termination> termination;
   /// Optional: start here instead of at stance 0 lifted (a configuration in double support on stance 0's

@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -104,6 +105,22 @@ struct PassagePortal {
   crawl::CrawlPose crawl_out;              // sources of StandUp: near this, heading out
 };
 
+/// A check a MultiGraph applies to its bipedal edges after its own (adaptive dimensionality,
+/// adaptive/adaptive.h: inside a full-dimensional region an edge exists only where a full-body motion of the
+/// step does). keep() runs on the search's threads at once, each with its own context (make_context()); it
+/// must not change an edge's cost, so the joint anchor stays consistent.
+class BipedalEdgeCheck {
+ public:
+  BipedalEdgeCheck() = default;
+  BipedalEdgeCheck(const BipedalEdgeCheck&) = delete;
+  BipedalEdgeCheck& operator=(const BipedalEdgeCheck&) = delete;
+  virtual ~BipedalEdgeCheck() = default;
+  [[nodiscard]] virtual std::unique_ptr<GraphContext> make_context() const = 0;
+  /// Whether the bipedal edge `from` -> `to` (valid in the footstep representation) is kept.
+  [[nodiscard]] virtual bool keep(const footstep::FootstepState& from, const footstep::FootstepState& to,
+                                  GraphContext& ctx) const = 0;
+};
+
 struct MultiGraphParams {
   footstep::FootstepParams footstep;
   ladder::LadderParams ladder;
@@ -159,6 +176,11 @@ class MultiGraph final : public Graph {
   /// Forgets every registered state of every part and registers the portals'
   /// target states again (the transitions name them). Not during a search.
   void clear_states();
+  /// The check of bipedal edges (nullptr: none, the default); not during a search. The graph shares it.
+  void set_bipedal_edge_check(std::shared_ptr<const BipedalEdgeCheck> check) { edge_check_ = std::move(check); }
+  [[nodiscard]] const std::shared_ptr<const BipedalEdgeCheck>& bipedal_edge_check() const noexcept {
+    return edge_check_;
+  }
   /// Places the robot standing (footstep::FootstepGraph::add_start) and gives the joint id.
   [[nodiscard]] footstep::StartResult add_start(double x, double y, double z, double yaw);
 
@@ -227,6 +249,7 @@ class MultiGraph final : public Graph {
   std::vector<LadderPortal> ladder_portals_;
   std::vector<PassagePortal> passage_portals_;
   std::vector<std::string> portal_log_;
+  std::shared_ptr<const BipedalEdgeCheck> edge_check_;
 
   // Registered after every clear_states(): joint ids of the transitions' targets.
   std::vector<std::vector<StateId>> mount_ids_;  // [ladder portal][mount state]

@@ -1,0 +1,65 @@
+#pragma once
+// track_multiplan(): the tracking phase of one multi-representation plan (docs/plan.md, "The tracking
+// phase"). The plan's bipedal segments, in maximal chains of consecutive ones, go to fullbody::track_plan
+// (the controller model for executable segments, a tracking search in the tunnel for the others, joined by
+// checked transfers); every segment's motion is then checked by the independent validator
+// (fullbody::validate_trajectory, exact mode). Ladder and crawl segments get no full-body motion: their
+// controllers' full-body models are not built (status `partial`). A failed chain ends the phase.
+// Threads: one call per caller thread; inside, up to `concurrency` segments at once (track_plan).
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrmha/fullbody/tracker.h"
+#include "mrmha/fullbody/validator.h"
+#include "mrmha/multirep/planner.h"
+
+namespace mrmha::adaptive {
+
+/// One chain of consecutive bipedal segments of a plan, tracked as one.
+struct ChainTracking {
+  std::vector<std::size_t> segments;  // indices into the plan's segments
+  std::vector<fullbody::Tunnel> tunnels;
+  fullbody::PlanTrackResult result;
+  std::vector<std::optional<fullbody::TrajectoryReport>> reports;  // per segment: the validator's (tracked only)
+};
+
+struct PlanTracking {
+  /// tracked: every segment has a validated motion; partial: every bipedal segment has one, ladder or crawl
+  /// segments have none (not built); not_tracked: a segment has no motion or two do not join; invalid: the
+  /// validator found a violation.
+  std::string status = "not_tracked";
+  std::string message;
+  std::vector<ChainTracking> chains;
+  std::vector<std::size_t> not_built;  // ladder and crawl segments
+  double seconds = 0.0;
+  std::uint64_t expansions = 0;
+  [[nodiscard]] bool ok() const { return status == "tracked" || status == "partial"; }
+  /// The full-body cost of every tracked chain (its trajectory's edges).
+  [[nodiscard]] double fullbody_cost() const;
+};
+
+/// The tunnel of bipedal segment k of `plan` (fullbody::make_bipedal_tunnel over its states).
+[[nodiscard]] fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::MultiPlanReport& plan,
+                                              std::size_t k);
+
+/// The tracking phase of the solved plan `plan` (see above); `request` per segment, `concurrency` segments at
+/// once. A plan the phase cannot take (a malformed segment: std::invalid_argument from the tunnel or the
+/// tracker) is `not_tracked` with the reason.
+[[nodiscard]] PlanTracking track_multiplan(const world::World& world, const robot::Robot& robot,
+                                           const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& request,
+                                           unsigned concurrency);
+
+/// Where the tracking phase stopped (X_end of Fig. 2.2): the plan states of the step it could not track.
+struct TrackingFailure {
+  std::size_t segment = 0;  // the plan's segment
+  std::size_t from = 0;     // index into the plan's states of X_end
+  std::size_t to = 0;       // ... and of the state after it (from + 1; from when the segment's start failed)
+  std::string message;
+};
+/// The failure of a phase that is not ok() (nullopt when it is, or when no segment names one).
+[[nodiscard]] std::optional<TrackingFailure> tracking_failure(const PlanTracking& t);
+
+}  // namespace mrmha::adaptive
