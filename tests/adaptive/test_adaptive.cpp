@@ -85,7 +85,7 @@ TEST(Adaptive, EpsTrackAddsARegionAtXrThenEndsBoundExceeded) {
   AdaptiveRequest q = request("floor");
   q.params.eps_track = 1.5;  // full-body costs are several times the footstep costs: never met
   q.params.max_iterations = 2;
-  q.params.region_radius = 0.3;
+  q.params.region_radius = 0.15;
   const AdaptiveResult r = adaptive_plan(stairs_planner(), q);
   EXPECT_EQ(r.status, AdaptiveStatus::BoundExceeded) << r.message;
   EXPECT_TRUE(has_motion(r.status));
@@ -95,7 +95,7 @@ TEST(Adaptive, EpsTrackAddsARegionAtXrThenEndsBoundExceeded) {
   EXPECT_EQ(first.region_change.rfind("added region 0 at X_r = plan state ", 0), 0u) << first.region_change;
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_EQ(r.regions[0].iteration, 1u);
-  EXPECT_DOUBLE_EQ(r.regions[0].radius, 0.3);
+  EXPECT_DOUBLE_EQ(r.regions[0].radius, 0.15);
   // X_r is a stance of the first plan, and the second plan was made with its region.
   bool at_a_stance = false;
   for (const multirep::JointState& s : first.plan.states)
@@ -175,7 +175,7 @@ TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion)
   const footstep::FootstepState b = p1.states[k + 1].bipedal;
   auto regions = std::make_shared<FullDimRegions>(planner.world(), test::atlas(), planner.graph().bipedal(),
                                                   test::track_request(10, 1));
-  (void)regions->add_or_grow(midpoint(a), 0.3, 0.3, 1, "test");
+  (void)regions->add_or_grow(midpoint(a), 0.15, 0.15, 1, "test");
   regions->forbid(a, b);
   planner.graph().set_bipedal_edge_check(regions);
   const multirep::MultiPlanReport p2 = planner.plan(plan_request("floor"));

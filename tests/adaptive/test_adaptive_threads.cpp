@@ -40,7 +40,7 @@ TEST(RegionsThreads, TwoWorkersShareTheChecks) {
   const footstep::FootstepState b = p1.states[k + 1].bipedal;
   auto regions = std::make_shared<FullDimRegions>(planner.world(), test::atlas(), planner.graph().bipedal(),
                                                   test::track_request(10, 1));
-  (void)regions->add_or_grow(midpoint(a), 0.3, 0.3, 1, "test");
+  (void)regions->add_or_grow(midpoint(a), 0.15, 0.15, 1, "test");
   regions->forbid(a, b);
   planner.graph().set_bipedal_edge_check(regions);
   const multirep::MultiPlanReport p2 = planner.plan(floor_request(2));
