@@ -22,6 +22,12 @@
 // Markdown (--markdown=FILE writes it to FILE). stderr: progress. Every run
 // goes to --csv / --json. The harness is mrmha/cli/experiment.h.
 //
+// --track runs both phases (thesis Fig. 2.2, Tables 2.1-2.3 complete): each plan is made inside the
+// adaptive-dimensionality loop (adaptive::adaptive_plan, docs/adaptive.md) and tracked in full body, every
+// motion validated; a run succeeds when the loop ends solved or partial. Planning time and expansions are
+// then summed over the loop's iterations, and tracking time, tracking expansions, total time and
+// iterations are reported beside them.
+//
 // One MultiPlanner serves the whole program: the route fields are built once,
 // each goal's fields on its first plan (field_seconds; planning times exclude
 // them).
@@ -41,6 +47,7 @@
 #include <utility>
 #include <vector>
 
+#include "mrmha/adaptive/adaptive.h"
 #include "mrmha/cli/args.h"
 #include "mrmha/cli/data_files.h"
 #include "mrmha/cli/experiment.h"
@@ -82,6 +89,13 @@ struct Record : cli::PlanRecord {
   std::string transition_list;  // "mount_ladder ladder_a; dismount_ladder ladder_a"
   int valid = -1;               // --validate: 1 / 0 whether MultiPlanValidator accepts the plan; -1 not checked
   std::string violation;        // the first violation when not valid
+  // --track: the loop (plan_seconds and expansions are then summed over its iterations).
+  std::string plan_status;  // the last plan's status
+  std::size_t iterations = 0;
+  std::size_t regions = 0;
+  double track_seconds = std::nan("");
+  std::uint64_t track_expansions = 0;
+  [[nodiscard]] double total_seconds() const { return plan_seconds + (std::isnan(track_seconds) ? 0.0 : track_seconds); }
 };
 using Trial = cli::Trial<Record>;
 
@@ -143,19 +157,45 @@ void solved_values(const Trial& c, std::vector<double>& secs, std::vector<double
   }
 }
 
-/// The summary table (text and Markdown): a row per planner and goal.
-cli::Table summary_table(const std::vector<Trial>& trials) {
-  cli::Table table({{"planner", 7, true, 1, "planner"},
-                    {"goal", 6, true, 1, "goal"},
-                    {"solved", 9, false, 1, "solved"},
-                    {"%", 6, false, 1, "success"},
-                    {"mean s", 9, false, 1, "time mean (s)"},
-                    {"median s", 9, false, 1, "time median (s)"},
-                    {"mean exp", 9, false, 1, "expansions mean"},
-                    {"med exp", 9, false, 1, "expansions median"},
-                    {"valid", 9, false, 1, "valid"},
-                    {"routes (solved runs)", 0, true, 2, "routes (solved runs)"},
-                    {"", 0, true, 1, "not solved"}});
+/// --track: the tracking seconds, tracking expansions, total seconds and iterations of the solved runs.
+struct PhaseValues {
+  std::vector<double> track_s, track_exp, total_s, iterations;
+};
+PhaseValues phase_values(const Trial& c) {
+  PhaseValues v;
+  for (const Record& r : c.runs) {
+    if (!r.solved()) continue;
+    v.track_s.push_back(r.track_seconds);
+    v.track_exp.push_back(static_cast<double>(r.track_expansions));
+    v.total_s.push_back(r.total_seconds());
+    v.iterations.push_back(static_cast<double>(r.iterations));
+  }
+  return v;
+}
+
+/// The summary table (text and Markdown): a row per planner and goal; with --track (`track`) the tracking
+/// phase's columns too, and "solved" counts runs whose loop ended solved or partial.
+cli::Table summary_table(const std::vector<Trial>& trials, bool track) {
+  std::vector<cli::Table::Column> cols = {{"planner", 7, true, 1, "planner"},
+                                          {"goal", 6, true, 1, "goal"},
+                                          {"solved", 9, false, 1, "solved"},
+                                          {"%", 6, false, 1, "success"},
+                                          {"mean s", 9, false, 1, track ? "planning mean (s)" : "time mean (s)"},
+                                          {"median s", 9, false, 1, track ? "planning median (s)" : "time median (s)"},
+                                          {"mean exp", 9, false, 1, "expansions mean"},
+                                          {"med exp", 9, false, 1, "expansions median"}};
+  if (track) {
+    cols.push_back({"trk mean", 9, false, 1, "tracking mean (s)"});
+    cols.push_back({"trk med", 9, false, 1, "tracking median (s)"});
+    cols.push_back({"trk exp", 9, false, 1, "tracking expansions mean"});
+    cols.push_back({"tot mean", 9, false, 1, "total mean (s)"});
+    cols.push_back({"tot med", 9, false, 1, "total median (s)"});
+    cols.push_back({"iters", 6, false, 1, "iterations mean"});
+  }
+  cols.push_back({"valid", 9, false, 1, "valid"});
+  cols.push_back({"routes (solved runs)", 0, true, 2, "routes (solved runs)"});
+  cols.push_back({"", 0, true, 1, "not solved"});
+  cli::Table table(cols);
   for (const Trial& c : trials) {
     std::vector<double> secs, exps;
     solved_values(c, secs, exps);
@@ -167,13 +207,21 @@ cli::Table summary_table(const std::vector<Trial>& trials) {
       ++checked;
       if (r.valid == 1) ++valid;
     }
-    table.add({planner_of(c), c.problem, std::to_string(solved) + "/" + std::to_string(c.runs.size()),
-               c.runs.empty()
-                   ? "n/a"
-                   : fixed(100.0 * static_cast<double>(solved) / static_cast<double>(c.runs.size()), 1) + "%",
-               fixed(mean(secs), 3), fixed(median(secs), 3), fixed(mean(exps), 0), fixed(median(exps), 0),
-               checked == 0 ? "-" : std::to_string(valid) + "/" + std::to_string(checked), join_counts(route_counts(c)),
-               join_counts(failure_counts(c))});
+    std::vector<std::string> row = {
+        planner_of(c), c.problem, std::to_string(solved) + "/" + std::to_string(c.runs.size()),
+        c.runs.empty() ? "n/a"
+                       : fixed(100.0 * static_cast<double>(solved) / static_cast<double>(c.runs.size()), 1) + "%",
+        fixed(mean(secs), 3), fixed(median(secs), 3), fixed(mean(exps), 0), fixed(median(exps), 0)};
+    if (track) {
+      const PhaseValues v = phase_values(c);
+      for (const std::string& x : {fixed(mean(v.track_s), 3), fixed(median(v.track_s), 3), fixed(mean(v.track_exp), 0),
+                                   fixed(mean(v.total_s), 3), fixed(median(v.total_s), 3), fixed(mean(v.iterations), 2)})
+        row.push_back(x);
+    }
+    row.push_back(checked == 0 ? "-" : std::to_string(valid) + "/" + std::to_string(checked));
+    row.push_back(join_counts(route_counts(c)));
+    row.push_back(join_counts(failure_counts(c)));
+    table.add(row);
   }
   return table;
 }
@@ -181,7 +229,8 @@ cli::Table summary_table(const std::vector<Trial>& trials) {
 void write_csv(const std::string& path, const std::vector<Start>& starts, const std::vector<Trial>& trials) {
   cli::CsvFile csv(path,
                    "start,x,y,yaw,goal,planner,status,cost,expansions,generated,plan_seconds,field_seconds,route,"
-                   "segments,transitions,bound,start_h,transition_list,message,valid,violation");
+                   "segments,transitions,bound,start_h,transition_list,message,valid,violation,plan_status,iterations,"
+                   "regions,track_seconds,track_expansions,total_seconds");
   // Start by start (the order the plans ran in).
   for (std::size_t i = 0; i < starts.size(); ++i) {
     for (const Trial& c : trials) {
@@ -192,6 +241,8 @@ void write_csv(const std::string& path, const std::vector<Start>& starts, const 
       csv.integer(r.generated).number(r.plan_seconds).number(r.field_seconds).text(r.route).integer(r.segments);
       csv.integer(r.transitions).general(r.bound).number(r.start_h).text(r.transition_list).text(r.message);
       csv.text(r.valid < 0 ? std::string() : std::to_string(r.valid)).text(r.violation);
+      csv.text(r.plan_status).integer(r.iterations).integer(r.regions).number(r.track_seconds);
+      csv.integer(r.track_expansions).number(r.total_seconds());
       csv.end_row();
     }
   }
@@ -208,10 +259,15 @@ void write_record(cli::JsonWriter& w, std::size_t start, const Start& s, const T
   w.field("transitions", static_cast<std::uint64_t>(r.transitions)).field("transition_list", r.transition_list);
   w.field("bound", r.bound).field("start_h", r.start_h);
   if (r.valid >= 0) w.field("valid", r.valid == 1).field("violation", r.violation);
+  if (r.iterations > 0) {
+    w.field("plan_status", r.plan_status).field("iterations", static_cast<std::uint64_t>(r.iterations));
+    w.field("regions", static_cast<std::uint64_t>(r.regions)).field("track_seconds", r.track_seconds);
+    w.field("track_expansions", r.track_expansions).field("total_seconds", r.total_seconds());
+  }
   w.end_object();
 }
 
-void write_summary(cli::JsonWriter& jw, const Trial& c) {
+void write_summary(cli::JsonWriter& jw, const Trial& c, bool track) {
   std::vector<double> secs, exps;
   solved_values(c, secs, exps);
   jw.begin_object().field("planner", planner_of(c)).field("goal", c.problem);
@@ -219,6 +275,12 @@ void write_summary(cli::JsonWriter& jw, const Trial& c) {
   jw.field("success_rate", static_cast<double>(c.solved()) / static_cast<double>(c.runs.size()));
   jw.field("plan_seconds_mean", mean(secs)).field("plan_seconds_median", median(secs));
   jw.field("expansions_mean", mean(exps)).field("expansions_median", median(exps));
+  if (track) {
+    const PhaseValues v = phase_values(c);
+    jw.field("track_seconds_mean", mean(v.track_s)).field("track_seconds_median", median(v.track_s));
+    jw.field("track_expansions_mean", mean(v.track_exp)).field("total_seconds_mean", mean(v.total_s));
+    jw.field("total_seconds_median", median(v.total_s)).field("iterations_mean", mean(v.iterations));
+  }
   jw.key("routes").begin_object();
   for (const auto& [route, n] : route_counts(c)) jw.field(route, static_cast<std::uint64_t>(n));
   jw.end_object().key("not_solved").begin_object();
@@ -235,6 +297,10 @@ struct Settings {
   PlannerConfig search;  // every planner's weights, sharing, scheduler and threads
   cli::Budget budget;
   std::optional<std::string> markdown;  // --markdown=FILE
+  bool track = false;                   // --track: both phases in the adaptive-dimensionality loop
+  mrmha::fullbody::TrackRequest track_request;
+  unsigned track_threads = 1;
+  mrmha::adaptive::AdaptiveParams adaptive;
 };
 
 /// What the program reports besides the runs.
@@ -275,7 +341,7 @@ void write_json(const std::string& path, const Context& cx, const cli::Experimen
   for (std::size_t i = 0; i < starts.size(); ++i)
     for (const Trial& t : experiment.trials()) write_record(jw, i, starts[i], t, t.runs[i]);
   jw.end_array().key("summary").begin_array();
-  for (const Trial& t : experiment.trials()) write_summary(jw, t);
+  for (const Trial& t : experiment.trials()) write_summary(jw, t, cx.settings.track);
   jw.end_array().end_object();
   out << "\n";
   file.commit();
@@ -302,6 +368,15 @@ void declare(cli::Args& args) {
   args.option("json", "FILE", "every run and the summary as JSON");
   args.flag("markdown", "also print the summary as a Markdown table (--markdown=FILE: write it to FILE)");
   args.flag("validate", "check every solved plan with the independent validator (multirep/validator.h)");
+  args.flag("track",
+            "both phases: every plan inside the adaptive-dimensionality loop, tracked in full body and validated "
+            "(docs/adaptive.md)");
+  args.option("track-threads", "T", "--track: segments tracked at once and workers of each search (default: --threads)");
+  args.option("track-max-expansions", "N", "--track: expansion budget of each segment's tracking search", "200000");
+  args.option("track-time-limit", "SEC", "--track: time limit of each segment's tracking search", "20");
+  args.option("track-window-expansions", "N", "--track: expansion budget of one window (step) of a tracking search",
+              "2000");
+  args.option("iterations", "N", "--track: plans of the adaptive-dimensionality loop at most", "4");
   args.flag("help", "this help");
 }
 
@@ -327,6 +402,16 @@ Settings parse(const cli::Args& args) {
   if (!(s.budget.time_limit > 0.0)) throw cli::UsageError("option --time-limit: must be > 0");
   s.goals = cli::split_list(args.str("goals"), "goals");
   s.markdown = args.flag_value("markdown");
+  s.track = args.has("track");
+  s.track_threads = args.has("track-threads")
+                        ? static_cast<unsigned>(args.integer("track-threads", 1, mrmha::kMaxPlannerThreads))
+                        : s.search.parallel.threads;
+  s.track_request.search.parallel.threads = s.track_threads;
+  s.track_request.max_expansions = args.integer("track-max-expansions", 1, UINT64_MAX);
+  s.track_request.time_limit = args.number("track-time-limit");
+  if (!(s.track_request.time_limit > 0.0)) throw cli::UsageError("option --track-time-limit: must be > 0");
+  s.track_request.window_max_expansions = args.integer("track-window-expansions");
+  s.adaptive.max_iterations = args.integer("iterations", 1, 1000);
   if (args.has("markdown") && s.markdown && s.markdown->empty())
     throw cli::UsageError("option --markdown=FILE: empty FILE");
   return s;
@@ -351,12 +436,17 @@ void print_summary(const Context& cx, const std::vector<Trial>& trials, bool mar
   std::uint64_t total_expansions = 0;
   for (const Trial& t : trials)
     for (const Record& r : t.runs) total_expansions += r.expansions;
-  const cli::Table table = summary_table(trials);
+  const cli::Table table = summary_table(trials, cx.settings.track);
   std::cout << "\n";
   table.write_text(std::cout);
   std::cout << "\nnot solved:";
   for (const Trial& t : trials) std::cout << "  " << label(t) << " " << join_counts(failure_counts(t));
   std::cout.flush();
+  if (cx.settings.track)
+    std::printf(
+        "\n\nboth phases (--track): solved = runs whose adaptive-dimensionality loop ended solved or partial (every "
+        "bipedal segment tracked and validated); planning time and expansions summed over the iterations; tracking "
+        "(trk), total (tot) and iterations over solved runs");
   std::printf(
       "\n\nsolved = runs solved of the starts; times (planning, goal fields excluded) and expansions over solved runs; "
       "routes = MultiPlanReport::route of the solved runs\n"
@@ -423,6 +513,36 @@ int run(int argc, char** argv) {
       cli::RunOrder::StartByStart,
       [&](const Trial& t, const Start& st) {
         const auto r = cli::make_request<mr::MultiPlanRequest>(t.problem, st, t.search, t.budget);
+        if (s.track) {
+          mrmha::adaptive::AdaptiveRequest a;
+          a.plan = r;
+          a.track = s.track_request;
+          a.track_concurrency = s.track_threads;
+          a.params = s.adaptive;
+          const mrmha::adaptive::AdaptiveResult ad = mrmha::adaptive::adaptive_plan(planner, a);
+          const mr::MultiPlanReport& rep = ad.last().plan;
+          Record rec = record_of(rep);
+          rec.plan_status = rec.status;
+          rec.status = mrmha::adaptive::to_string(ad.status);
+          rec.solved_plan = ad.status == mrmha::adaptive::AdaptiveStatus::Solved ||
+                            ad.status == mrmha::adaptive::AdaptiveStatus::Partial;
+          if (!rec.solved_plan) rec.message = ad.message;
+          rec.iterations = ad.iterations.size();
+          rec.regions = ad.regions.size();
+          rec.plan_seconds = ad.plan_seconds;
+          rec.track_seconds = ad.track_seconds;
+          rec.expansions = 0;
+          for (const mrmha::adaptive::AdaptiveIteration& it : ad.iterations) {
+            rec.expansions += it.plan.search.expansions;
+            if (it.tracking) rec.track_expansions += it.tracking->expansions;
+          }
+          if (validator && rep.status == fs::PlanStatus::Solved) {
+            const mr::MultiValidationReport v = validator->validate(rep, r);
+            rec.valid = v.ok ? 1 : 0;
+            if (!v.ok && !v.violations.empty()) rec.violation = v.violations.front().what;
+          }
+          return rec;
+        }
         const mr::MultiPlanReport rep = planner.plan(r);
         Record rec = record_of(rep);
         if (validator && rep.status == fs::PlanStatus::Solved) {
