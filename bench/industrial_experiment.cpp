@@ -95,7 +95,9 @@ struct Record : cli::PlanRecord {
   std::size_t regions = 0;
   double track_seconds = std::nan("");
   std::uint64_t track_expansions = 0;
-  [[nodiscard]] double total_seconds() const { return plan_seconds + (std::isnan(track_seconds) ? 0.0 : track_seconds); }
+  [[nodiscard]] double total_seconds() const {
+    return plan_seconds + (std::isnan(track_seconds) ? 0.0 : track_seconds);
+  }
 };
 using Trial = cli::Trial<Record>;
 
@@ -208,14 +210,20 @@ cli::Table summary_table(const std::vector<Trial>& trials, bool track) {
       if (r.valid == 1) ++valid;
     }
     std::vector<std::string> row = {
-        planner_of(c), c.problem, std::to_string(solved) + "/" + std::to_string(c.runs.size()),
+        planner_of(c),
+        c.problem,
+        std::to_string(solved) + "/" + std::to_string(c.runs.size()),
         c.runs.empty() ? "n/a"
                        : fixed(100.0 * static_cast<double>(solved) / static_cast<double>(c.runs.size()), 1) + "%",
-        fixed(mean(secs), 3), fixed(median(secs), 3), fixed(mean(exps), 0), fixed(median(exps), 0)};
+        fixed(mean(secs), 3),
+        fixed(median(secs), 3),
+        fixed(mean(exps), 0),
+        fixed(median(exps), 0)};
     if (track) {
       const PhaseValues v = phase_values(c);
-      for (const std::string& x : {fixed(mean(v.track_s), 3), fixed(median(v.track_s), 3), fixed(mean(v.track_exp), 0),
-                                   fixed(mean(v.total_s), 3), fixed(median(v.total_s), 3), fixed(mean(v.iterations), 2)})
+      for (const std::string& x :
+           {fixed(mean(v.track_s), 3), fixed(median(v.track_s), 3), fixed(mean(v.track_exp), 0),
+            fixed(mean(v.total_s), 3), fixed(median(v.total_s), 3), fixed(mean(v.iterations), 2)})
         row.push_back(x);
     }
     row.push_back(checked == 0 ? "-" : std::to_string(valid) + "/" + std::to_string(checked));
@@ -371,7 +379,8 @@ void declare(cli::Args& args) {
   args.flag("track",
             "both phases: every plan inside the adaptive-dimensionality loop, tracked in full body and validated "
             "(docs/adaptive.md)");
-  args.option("track-threads", "T", "--track: segments tracked at once and workers of each search (default: --threads)");
+  args.option("track-threads", "T",
+              "--track: segments tracked at once and workers of each search (default: --threads)");
   args.option("track-max-expansions", "N", "--track: expansion budget of each segment's tracking search", "200000");
   args.option("track-time-limit", "SEC", "--track: time limit of each segment's tracking search", "20");
   args.option("track-window-expansions", "N", "--track: expansion budget of one window (step) of a tracking search",

@@ -5,9 +5,13 @@
 //    every edge of a plan is in one representation or is a transition whose
 //    kind matches the representations it joins, costs add up, and the
 //    independent validator (validator.h) accepts every segment and transition;
+//  * the route constants chain portals: the rest after each portal is the cheapest of walking to the goal
+//    and walking to another portal and on (the fixed point of the relaxation), finite for every portal of
+//    industrial.yaml (the pump room's crawl_duct then ladder_a or the stairs);
 //  * h(s) <= c(s, s') + h(s') for the joint anchor on every edge out of every
 //    state of those plans (their transitions included: mount, dismount, kneel,
 //    stand) and of states sampled by seeded random walks; h = 0 at the goal.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include "mrmha/footstep/footstep_set.h"
+#include "mrmha/multirep/heuristics.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/multirep/validator.h"
 #include "mrmha/robot/robot.h"
@@ -211,6 +216,55 @@ void check_edges_of(const MultiGraph& g, const JointAnchor& h, StateId s, GraphC
     ++kinds[k];
   }
   if (out != nullptr) *out = std::move(edges);
+}
+
+TEST(MultiHeuristics, RouteConstantsChainPortals) {
+  MultiPlanner& planner = industrial();
+  const MultiGraph& g = planner.graph();
+  const RouteFields& routes = planner.routes();
+  const TransitionParams& tp = g.params().transitions;
+  const auto feet = [](const heuristics::WalkField& w, const footstep::FootstepState& s) {
+    return w.at(s.left.position()) + w.at(s.right.position());
+  };
+  const auto stance = [](const footstep::FootPose& l, const footstep::FootPose& r) {
+    footstep::FootstepState s;
+    s.left = l;
+    s.right = r;
+    return s;
+  };
+  for (const std::string goal : {"goal1", "goal2"}) {
+    const JointGoalFields& f = planner.fields(goal);
+    const footstep::FootHeuristic walk(g.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
+    // The rest from an exit stance: walking, or on through another portal at its constant.
+    const auto onward = [&](const footstep::FootstepState& st) {
+      double best = walk.evaluate(st);
+      for (std::size_t j = 0; j < g.ladder_portals().size(); ++j)
+        if (routes.approach[j])
+          best = std::min(best, feet(*routes.approach[j], st) + routes.ladder_climb[j] + f.after_ladder[j]);
+      for (std::size_t e = 0; e < g.passage_portals().size(); ++e)
+        if (routes.stand[e]) best = std::min(best, feet(*routes.stand[e], st) + f.via_passage[e]);
+      return best;
+    };
+    for (std::size_t i = 0; i < g.ladder_portals().size(); ++i) {
+      const LadderPortal& p = g.ladder_portals()[i];
+      ASSERT_TRUE(p.dismount);
+      EXPECT_TRUE(std::isfinite(f.after_ladder[i])) << goal << " " << p.name;
+      EXPECT_NEAR(f.after_ladder[i], tp.dismount_cost + onward(stance(p.top_left, p.top_right)), 1e-9) << p.name;
+    }
+    bool chained = false;
+    for (std::size_t o = 0; o < g.passage_portals().size(); ++o) {
+      const PassagePortal& p = g.passage_portals()[o];
+      const footstep::FootstepState out = stance(p.out_left, p.out_right);
+      EXPECT_TRUE(std::isfinite(f.after_passage[o])) << goal << " " << p.name;
+      EXPECT_NEAR(f.after_passage[o], tp.stand_cost + onward(out), 1e-9) << goal << " " << p.name;
+      EXPECT_LE(f.after_passage[o], tp.stand_cost + walk.evaluate(out) + 1e-9);
+      chained = chained || f.after_passage[o] < tp.stand_cost + walk.evaluate(out) - 1e-9;
+      EXPECT_TRUE(std::isfinite(f.via_passage[o])) << goal << " " << p.name;
+    }
+    if (goal == "goal1") {
+      EXPECT_TRUE(chained) << "no passage end leads on through the ladder more cheaply";
+    }
+  }
 }
 
 TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {

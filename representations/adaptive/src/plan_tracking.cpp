@@ -113,17 +113,18 @@ std::optional<TrackingFailure> tracking_failure(const PlanTracking& t) {
     const TrackStatus s = c.result.segments[j].result.status;
     if (s != TrackStatus::Tracked && s != TrackStatus::Cancelled) at = j;
   }
-  for (std::size_t j = 0; j < c.result.segments.size() && !at; ++j)
-    if (c.result.segments[j].restarted) at = j;
+  // A join that failed: X_end is the joined segment's stance 0 (the plan must reach it another way).
+  const bool join = !at && c.result.failed_join && *c.result.failed_join < c.segments.size();
+  if (join) at = *c.result.failed_join;
   if (!at) return std::nullopt;
   const fullbody::Tunnel& tunnel = c.tunnels[*at];
   const fullbody::TrackResult& r = c.result.segments[*at].result;
   TrackingFailure f;
   f.segment = c.segments[*at];
-  const std::size_t stance = r.furthest ? r.furthest->stance : 0;
+  const std::size_t stance = !join && r.furthest ? r.furthest->stance : 0;
   f.from = tunnel.plan_first + stance;
   f.to = stance < tunnel.steps() ? f.from + 1 : f.from;
-  f.message = r.message.empty() ? c.result.message : r.message;
+  f.message = join || r.message.empty() ? c.result.message : r.message;
   return f;
 }
 

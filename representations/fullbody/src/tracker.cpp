@@ -760,6 +760,7 @@ PlanTrackResult track_plan(const world::World& world, const robot::Robot& robot,
           why_again = std::string(to_string(again.status)) + ": " + again.message;
         }
         if (!st.restarted) {
+          out.failed_join = k;
           out.message = "segments " + std::to_string(k - 1) + " and " + std::to_string(k) +
                         " do not join: the double-support transfer at plan state " +
                         std::to_string(segments[k].tunnel.plan_first) + " fails (" + why + "), and segment " +

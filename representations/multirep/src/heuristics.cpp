@@ -97,20 +97,50 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
   f.bipedal = footstep::make_goal_fields(graph.bipedal(), f.point, foot_radius, options);
   const footstep::FootHeuristic walk(graph.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
   const TransitionParams& tp = graph.params().transitions;
-  for (const LadderPortal& p : graph.ladder_portals())
-    f.after_ladder.push_back(p.dismount ? tp.dismount_cost + walk.evaluate(stance(p.top_left, p.top_right)) : kInf);
-  for (const PassagePortal& p : graph.passage_portals())
-    f.after_passage.push_back(tp.stand_cost + walk.evaluate(stance(p.out_left, p.out_right)));
   const double per_metre = graph.params().crawl.costs.distance;
+  const auto& lp = graph.ladder_portals();
   const auto& pp = graph.passage_portals();
-  for (std::size_t e = 0; e < pp.size(); ++e) {
-    double best = kInf;
-    for (std::size_t o = 0; o < pp.size(); ++o) {
-      if (o == e || pp[o].passage != pp[e].passage) continue;
-      const double crawl = routes.crawl_to[o].walk->at(pp[e].crawl_in.position());
-      best = std::min(best, tp.kneel_cost + per_metre * crawl + f.after_passage[o]);
+  // Routes through any sequence of portals (a crawl then a ladder, stairs then a ladder, ...): the cost from
+  // each portal's exit stance to the goal, relaxed over the graph of portals (Bellman-Ford: every round may
+  // add one portal to a route; portals + 1 rounds reach the fixed point, every cost being > 0). From an exit
+  // stance the robot walks to the goal (the goal's walk field) or to another portal's entry (that portal's
+  // route field: RouteFields::approach and ::stand) and takes it.
+  std::vector<footstep::FootstepState> ladder_exit, passage_exit;
+  for (const LadderPortal& p : lp) ladder_exit.push_back(stance(p.top_left, p.top_right));
+  for (const PassagePortal& p : pp) passage_exit.push_back(stance(p.out_left, p.out_right));
+  f.after_ladder.assign(lp.size(), kInf);
+  f.after_passage.assign(pp.size(), kInf);
+  f.via_passage.assign(pp.size(), kInf);
+  // The cost of reaching the goal from `st`: walking, or through a portal at its current estimate.
+  const auto onward = [&](const footstep::FootstepState& st) {
+    double best = walk.evaluate(st);
+    for (std::size_t j = 0; j < lp.size(); ++j)
+      if (routes.approach[j] && std::isfinite(routes.ladder_climb[j]) && std::isfinite(f.after_ladder[j]))
+        best = std::min(best, feet_sum(*routes.approach[j], st) + routes.ladder_climb[j] + f.after_ladder[j]);
+    for (std::size_t e = 0; e < pp.size(); ++e)
+      if (routes.stand[e] && std::isfinite(f.via_passage[e]))
+        best = std::min(best, feet_sum(*routes.stand[e], st) + f.via_passage[e]);
+    return best;
+  };
+  for (std::size_t round = 0; round <= lp.size() + pp.size(); ++round) {
+    bool changed = false;
+    const auto lower = [&changed](double& v, double x) {
+      if (x < v - 1e-12) {
+        v = x;
+        changed = true;
+      }
+    };
+    for (std::size_t i = 0; i < lp.size(); ++i)
+      if (lp[i].dismount) lower(f.after_ladder[i], tp.dismount_cost + onward(ladder_exit[i]));
+    for (std::size_t o = 0; o < pp.size(); ++o) lower(f.after_passage[o], tp.stand_cost + onward(passage_exit[o]));
+    for (std::size_t e = 0; e < pp.size(); ++e) {
+      for (std::size_t o = 0; o < pp.size(); ++o) {
+        if (o == e || pp[o].passage != pp[e].passage || !std::isfinite(f.after_passage[o])) continue;
+        const double crawl = routes.crawl_to[o].walk->at(pp[e].crawl_in.position());
+        lower(f.via_passage[e], tp.kneel_cost + per_metre * crawl + f.after_passage[o]);
+      }
     }
-    f.via_passage.push_back(best);
+    if (!changed) break;
   }
   f.build_seconds = seconds_since(t0);
   return f;

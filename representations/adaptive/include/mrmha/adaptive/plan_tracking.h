@@ -59,7 +59,9 @@ struct TrackingFailure {
   std::size_t to = 0;       // ... and of the state after it (from + 1; from when the segment's start failed)
   std::string message;
 };
-/// The failure of a phase that is not ok() (nullopt when it is, or when no segment names one).
+/// The failure of a phase that is not ok() (nullopt when it is, or when no segment names one): the first
+/// segment not tracked (and not cancelled by another's failure) at its X_end, or the segment whose join failed
+/// (fullbody::PlanTrackResult::failed_join) at its stance 0.
 [[nodiscard]] std::optional<TrackingFailure> tracking_failure(const PlanTracking& t);
 
 }  // namespace mrmha::adaptive

@@ -192,6 +192,9 @@ struct SegmentTrack {
 struct PlanTrackResult {
   bool tracked = false;  // every segment has a motion and consecutive ones join
   std::string message;   // why not: the first segment that failed, or the join that did
+  /// The segment k whose join to segment k - 1 failed (its transfer, and the segment made again from the
+  /// previous end), when that is why the plan is not tracked.
+  std::optional<std::size_t> failed_join;
   std::vector<SegmentTrack> segments;
   /// The whole motion when tracked: the segments' trajectories in order (each from its second waypoint on,
   /// the first being the previous one's last), times continuous; edge kinds and costs per edge.

@@ -10,7 +10,8 @@
 //  Inadmissible (JointHeuristicKind): bipedal walk, walk_heading, walk_stairs,
 //    via_ladder, via_passage; ladder ladder_dijkstra; crawl crawl_dijkstra;
 //    goal-independent fields in RouteFields (built once per graph), the goal's
-//    in JointGoalFields. Routes through two portals are not estimated.
+//    in JointGoalFields, whose route constants chain portals (any sequence of
+//    ladders and passages, relaxed over the graph of portals).
 // The proof edge by edge and every heuristic's definition: docs/multirep.md,
 // "Heuristics".
 // Thread safety: immutable after construction; evaluate() is thread-safe.
@@ -54,8 +55,9 @@ struct JointGoalFields {
   Eigen::Vector3d point{0.0, 0.0, 0.0};
   double radius = 0.0;  // r of the anchor
   footstep::GoalFields bipedal;
-  std::vector<double> after_ladder;   // [ladder portal] dismount + walk at the top stance (+inf: none)
-  std::vector<double> after_passage;  // [passage portal] stand + walk at its out stance (+inf: none)
+  // Route constants, through any sequence of portals (the walk to the goal, or to another portal and on):
+  std::vector<double> after_ladder;   // [ladder portal] dismount + onward from the top stance (+inf: none)
+  std::vector<double> after_passage;  // [passage portal] stand + onward from its out stance (+inf: none)
   std::vector<double> via_passage;    // [passage portal] kneel + crawl to the best far end + its after_passage
   double build_seconds = 0.0;
 };
