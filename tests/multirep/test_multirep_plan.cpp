@@ -6,8 +6,8 @@
 //    kind matches the representations it joins, costs add up, and the
 //    independent validator (validator.h) accepts every segment and transition;
 //  * the route constants chain portals: the rest after each portal is the cheapest of walking to the goal
-//    and walking to another portal and on (the fixed point of the relaxation), finite for every portal of
-//    industrial.yaml (the pump room's crawl_duct then ladder_a or the stairs);
+//    and walking to another portal (not the one just left) and on, the fixed point of the relaxation; on
+//    industrial.yaml the hall's end of crawl_duct leads on, the pump room's does not (back through the duct);
 //  * h(s) <= c(s, s') + h(s') for the joint anchor on every edge out of every
 //    state of those plans (their transitions included: mount, dismount, kneel,
 //    stand) and of states sampled by seeded random walks; h = 0 at the goal.
@@ -235,35 +235,43 @@ TEST(MultiHeuristics, RouteConstantsChainPortals) {
   for (const std::string goal : {"goal1", "goal2"}) {
     const JointGoalFields& f = planner.fields(goal);
     const footstep::FootHeuristic walk(g.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
-    // The rest from an exit stance: walking, or on through another portal at its constant.
-    const auto onward = [&](const footstep::FootstepState& st) {
+    // The rest from an exit stance: walking, or on through another portal (not the ladder or passage just
+    // left) at its constant.
+    const auto onward = [&](const footstep::FootstepState& st, const LadderPortal* ladder,
+                            const PassagePortal* passage) {
       double best = walk.evaluate(st);
       for (std::size_t j = 0; j < g.ladder_portals().size(); ++j)
-        if (routes.approach[j])
+        if (routes.approach[j] && (ladder == nullptr || g.ladder_portals()[j].ladder != ladder->ladder))
           best = std::min(best, feet(*routes.approach[j], st) + routes.ladder_climb[j] + f.after_ladder[j]);
       for (std::size_t e = 0; e < g.passage_portals().size(); ++e)
-        if (routes.stand[e]) best = std::min(best, feet(*routes.stand[e], st) + f.via_passage[e]);
+        if (routes.stand[e] && (passage == nullptr || g.passage_portals()[e].passage != passage->passage))
+          best = std::min(best, feet(*routes.stand[e], st) + f.via_passage[e]);
       return best;
     };
     for (std::size_t i = 0; i < g.ladder_portals().size(); ++i) {
       const LadderPortal& p = g.ladder_portals()[i];
       ASSERT_TRUE(p.dismount);
       EXPECT_TRUE(std::isfinite(f.after_ladder[i])) << goal << " " << p.name;
-      EXPECT_NEAR(f.after_ladder[i], tp.dismount_cost + onward(stance(p.top_left, p.top_right)), 1e-9) << p.name;
+      EXPECT_NEAR(f.after_ladder[i], tp.dismount_cost + onward(stance(p.top_left, p.top_right), &p, nullptr), 1e-9)
+          << p.name;
     }
-    bool chained = false;
+    std::size_t finite = 0;
     for (std::size_t o = 0; o < g.passage_portals().size(); ++o) {
       const PassagePortal& p = g.passage_portals()[o];
       const footstep::FootstepState out = stance(p.out_left, p.out_right);
-      EXPECT_TRUE(std::isfinite(f.after_passage[o])) << goal << " " << p.name;
-      EXPECT_NEAR(f.after_passage[o], tp.stand_cost + onward(out), 1e-9) << goal << " " << p.name;
+      const double expected = tp.stand_cost + onward(out, nullptr, &p);
+      if (std::isinf(expected)) {  // the pump room's side: the only way on is back through the duct
+        EXPECT_TRUE(std::isinf(f.after_passage[o])) << goal << " " << p.name;
+        continue;
+      }
+      ++finite;
+      EXPECT_NEAR(f.after_passage[o], expected, 1e-9) << goal << " " << p.name;
       EXPECT_LE(f.after_passage[o], tp.stand_cost + walk.evaluate(out) + 1e-9);
-      chained = chained || f.after_passage[o] < tp.stand_cost + walk.evaluate(out) - 1e-9;
-      EXPECT_TRUE(std::isfinite(f.via_passage[o])) << goal << " " << p.name;
     }
-    if (goal == "goal1") {
-      EXPECT_TRUE(chained) << "no passage end leads on through the ladder more cheaply";
-    }
+    EXPECT_EQ(finite, 1u) << goal << ": one end of crawl_duct opens onto the hall";
+    std::size_t via = 0;
+    for (std::size_t e = 0; e < g.passage_portals().size(); ++e) via += std::isfinite(f.via_passage[e]) ? 1U : 0U;
+    EXPECT_EQ(via, 1u) << goal << ": only the pump room's end of crawl_duct leads on";
   }
 }
 

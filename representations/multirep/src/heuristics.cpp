@@ -111,14 +111,19 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
   f.after_ladder.assign(lp.size(), kInf);
   f.after_passage.assign(pp.size(), kInf);
   f.via_passage.assign(pp.size(), kInf);
-  // The cost of reaching the goal from `st`: walking, or through a portal at its current estimate.
-  const auto onward = [&](const footstep::FootstepState& st) {
+  // The cost of reaching the goal from `st`, the exit of ladder `from_ladder` or passage `from_passage`
+  // (kNone: neither): walking, or through another portal at its current estimate. Not back into the element
+  // just left: crawling back out of the room a passage led into is never a way on (with it, every hall start
+  // got a finite via_passage that led into the duct and out again, and 16 of 220 goal1 plans more failed).
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  const auto onward = [&](const footstep::FootstepState& st, std::size_t from_ladder, std::size_t from_passage) {
     double best = walk.evaluate(st);
     for (std::size_t j = 0; j < lp.size(); ++j)
-      if (routes.approach[j] && std::isfinite(routes.ladder_climb[j]) && std::isfinite(f.after_ladder[j]))
+      if (lp[j].ladder != from_ladder && routes.approach[j] && std::isfinite(routes.ladder_climb[j]) &&
+          std::isfinite(f.after_ladder[j]))
         best = std::min(best, feet_sum(*routes.approach[j], st) + routes.ladder_climb[j] + f.after_ladder[j]);
     for (std::size_t e = 0; e < pp.size(); ++e)
-      if (routes.stand[e] && std::isfinite(f.via_passage[e]))
+      if (pp[e].passage != from_passage && routes.stand[e] && std::isfinite(f.via_passage[e]))
         best = std::min(best, feet_sum(*routes.stand[e], st) + f.via_passage[e]);
     return best;
   };
@@ -131,8 +136,9 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
       }
     };
     for (std::size_t i = 0; i < lp.size(); ++i)
-      if (lp[i].dismount) lower(f.after_ladder[i], tp.dismount_cost + onward(ladder_exit[i]));
-    for (std::size_t o = 0; o < pp.size(); ++o) lower(f.after_passage[o], tp.stand_cost + onward(passage_exit[o]));
+      if (lp[i].dismount) lower(f.after_ladder[i], tp.dismount_cost + onward(ladder_exit[i], lp[i].ladder, kNone));
+    for (std::size_t o = 0; o < pp.size(); ++o)
+      lower(f.after_passage[o], tp.stand_cost + onward(passage_exit[o], kNone, pp[o].passage));
     for (std::size_t e = 0; e < pp.size(); ++e) {
       for (std::size_t o = 0; o < pp.size(); ++o) {
         if (o == e || pp[o].passage != pp[e].passage || !std::isfinite(f.after_passage[o])) continue;
