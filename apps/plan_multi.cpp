@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -55,6 +56,7 @@ constexpr const char* kTracking = "#ff7f0e";  // bipedal, not executable (stairs
 constexpr const char* kLadder = "#9467bd";    // ladder contacts
 constexpr const char* kCrawl = "#8c564b";     // crawl body box
 constexpr const char* kTransition = "#e377c2";
+constexpr const char* kRegion = "#bcbd22";  // full-dimensional regions (adaptive dimensionality)
 
 /// Lifts every state of a plan to the full body (exact mode).
 struct MultiLift {
@@ -121,6 +123,26 @@ void write_svg(const std::string& path, const world::Scene& scene, const multire
     for (const robot::Configuration& q : lifted.drawn) draw_robot(overlay, g.robot(), q, *ctx);
   }
   (void)draw_expanded(overlay, r.expanded);
+  if (run.adaptive) {  // the full-dimensional regions of adaptive dimensionality, as circles at their height
+    for (std::size_t k = 0; k < run.adaptive->regions.size(); ++k) {
+      const adaptive::Region& region = run.adaptive->regions[k];
+      world::OverlayPolyline circle;
+      constexpr int kSides = 36;
+      for (int i = 0; i <= kSides; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / kSides;
+        circle.points.push_back(region.center + region.radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+      }
+      circle.style.stroke = kRegion;
+      circle.style.stroke_width = 2.5;
+      overlay.polylines.push_back(circle);
+      world::OverlayPoint label;
+      label.position = region.center;
+      label.radius_px = 1.5;
+      label.style.stroke = kRegion;
+      label.label = "region " + std::to_string(k);
+      overlay.points.push_back(label);
+    }
+  }
   world::OverlayPolyline line;
   for (const JointState& s : r.states) line.points.push_back(g.anchor_point(s));
   line.style.stroke = "#7f7f7f";
@@ -181,6 +203,8 @@ void write_svg(const std::string& path, const world::Scene& scene, const multire
       scene.name + ": " + r.planner + ", " + footstep::to_string(r.status) + ", route " +
       (r.route.empty() ? "-" : r.route) + (run.tracking ? ", tracking " + run.tracking->status : std::string()) +
       " (bipedal blue/green, stairs orange, ladder purple, crawl brown" +
+      (run.adaptive && !run.adaptive->regions.empty() ? std::string(", full-dimensional regions olive")
+                                                      : std::string()) +
       (run.tracking && !run.tracking->chains.empty() ? "; full body: the soles' paths thin, the COM's red)" : ")");
   world::write_svg(path, scene, overlay, o);
 }
