@@ -25,6 +25,17 @@
 namespace mrmha::adaptive {
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+// Release only (CI time; 3-4 s each under ASan): the loop and the region checks stay under the sanitizer in the
+// other cases of this file.
+#define MRMHA_RELEASE_ONLY()                                                                                       \
+  if (kSanitized) GTEST_SKIP() << "Release only: the loop and region checks run under the sanitizer in the other " \
+                                  "cases"
+
 multirep::MultiPlanner& stairs_planner() { return test::planner_of("stairs.yaml"); }
 
 multirep::MultiPlanRequest plan_request(const std::string& goal) {
@@ -82,6 +93,7 @@ TEST(Adaptive, TrackedPlanEndsInOneIterationWithoutRegions) {
 }
 
 TEST(Adaptive, EpsTrackAddsARegionAtXrThenEndsBoundExceeded) {
+  MRMHA_RELEASE_ONLY();
   AdaptiveRequest q = request("floor");
   q.params.eps_track = 1.5;  // full-body costs are several times the footstep costs: never met
   q.params.max_iterations = 2;
@@ -167,6 +179,7 @@ TEST(Regions, EdgesInsideNeedAFullBodyMotionAndAreCached) {
 }
 
 TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion) {
+  MRMHA_RELEASE_ONLY();
   multirep::MultiPlanner& planner = stairs_planner();
   const multirep::MultiPlanReport p1 = planner.plan(plan_request("floor"));
   ASSERT_EQ(p1.status, footstep::PlanStatus::Solved) << p1.message;
@@ -198,6 +211,7 @@ TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion)
 }
 
 TEST(Bound, EveryFullBodyEdgeCostsAtLeastItsProjection) {
+  MRMHA_RELEASE_ONLY();
   const test::StairsSegment& s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
   fullbody::Tunnel t = s.tunnel;
   t.stances.resize(3);  // the flight's first two steps

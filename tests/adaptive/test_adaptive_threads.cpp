@@ -61,6 +61,10 @@ TEST(RegionsThreads, TwoWorkersShareTheChecks) {
 }
 
 TEST(AdaptiveThreads, TwoPlanningAndTwoTrackingThreads) {
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "not under ThreadSanitizer (CI time): the tracking phase's threads run under it in "
+                  "test_fullbody_threads (TrackPlan.*), the region checks' in RegionsThreads.*";
+#endif
   AdaptiveRequest q;
   q.plan = floor_request(2);
   q.track = test::track_request(20000, 2);
