@@ -735,15 +735,28 @@ PlanTrackResult track_plan(const world::World& world, const robot::Robot& robot,
       const FullBodyGraph graph(world, robot, segments[k].tunnel, request.graph);
       std::string why;
       FullBodyGraph::Transfer t = graph.transfer(end.q, r.trajectory.waypoints.front().q, 0, &why);
+      // The previous end is this segment's first waypoint once joined: it must lie in this segment's tunnel,
+      // whose base path at stance 0 runs through its own neighbouring stances (the validator's rule 8).
+      const Tunnel& tk = segments[k].tunnel;
+      const double off = tk.base_path_distance(end.q.base.translation().head<2>(), 0);
+      const bool outside = off > tk.params.base_radius;
+      if (outside) {
+        why = "the previous segment's end has its base " + txt(off) + " m from this segment's tunnel path (more than " +
+              txt(tk.params.base_radius) + " m)";
+        t = {};
+      }
       if (t.waypoints.empty()) {
-        // The segment again, from where the previous one ended (serial: it depends on that end).
+        // The segment again, from where the previous one ended (serial: it depends on that end); not when that
+        // end lies outside this segment's tunnel (no motion from it can be in the tunnel).
         TrackRequest from_end = request;
         from_end.start = end.q;
         const auto tr = std::chrono::steady_clock::now();
-        TrackResult again = st.motion == SegmentMotion::Controller
-                                ? execute_segment(world, robot, segments[k].tunnel, from_end)
-                                : track_segment(world, robot, segments[k].tunnel, from_end);
-        if (again.status != TrackStatus::Tracked && st.motion == SegmentMotion::Controller) {
+        TrackResult again;
+        again.message = "its end lies outside this segment's tunnel";
+        if (!outside)
+          again = st.motion == SegmentMotion::Controller ? execute_segment(world, robot, segments[k].tunnel, from_end)
+                                                         : track_segment(world, robot, segments[k].tunnel, from_end);
+        if (!outside && again.status != TrackStatus::Tracked && st.motion == SegmentMotion::Controller) {
           st.motion = SegmentMotion::Tracked;
           st.controller_message = "from the previous segment's end: " + again.message;
           again = track_segment(world, robot, segments[k].tunnel, from_end);
