@@ -32,9 +32,8 @@ constexpr bool kSanitized = false;
 #endif
 // Release only (CI time; 3-4 s each under ASan): the loop and the region checks stay under the sanitizer in the
 // other cases of this file.
-#define MRMHA_RELEASE_ONLY()                                                                                       \
-  if (kSanitized) GTEST_SKIP() << "Release only: the loop and region checks run under the sanitizer in the other " \
-                                  "cases"
+constexpr const char* kReleaseOnly =
+    "Release only: the loop and region checks run under the sanitizer in the other cases";
 
 multirep::MultiPlanner& stairs_planner() { return test::planner_of("stairs.yaml"); }
 
@@ -93,7 +92,9 @@ TEST(Adaptive, TrackedPlanEndsInOneIterationWithoutRegions) {
 }
 
 TEST(Adaptive, EpsTrackAddsARegionAtXrThenEndsBoundExceeded) {
-  MRMHA_RELEASE_ONLY();
+  if (kSanitized) {
+    GTEST_SKIP() << kReleaseOnly;
+  }
   AdaptiveRequest q = request("floor");
   q.params.eps_track = 1.5;  // full-body costs are several times the footstep costs: never met
   q.params.max_iterations = 2;
@@ -179,7 +180,9 @@ TEST(Regions, EdgesInsideNeedAFullBodyMotionAndAreCached) {
 }
 
 TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion) {
-  MRMHA_RELEASE_ONLY();
+  if (kSanitized) {
+    GTEST_SKIP() << kReleaseOnly;
+  }
   multirep::MultiPlanner& planner = stairs_planner();
   const multirep::MultiPlanReport p1 = planner.plan(plan_request("floor"));
   ASSERT_EQ(p1.status, footstep::PlanStatus::Solved) << p1.message;
@@ -211,7 +214,9 @@ TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion)
 }
 
 TEST(Bound, EveryFullBodyEdgeCostsAtLeastItsProjection) {
-  MRMHA_RELEASE_ONLY();
+  if (kSanitized) {
+    GTEST_SKIP() << kReleaseOnly;
+  }
   const test::StairsSegment& s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
   fullbody::Tunnel t = s.tunnel;
   t.stances.resize(3);  // the flight's first two steps
