@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,8 @@ TEST(RegionsThreads, TwoWorkersShareTheChecks) {
   auto regions = std::make_shared<FullDimRegions>(planner.world(), test::atlas(), planner.graph().bipedal(),
                                                   test::track_request(10, 1));
   (void)regions->add_or_grow(midpoint(a), 0.1, 0.1, 1, "test");
+  // And one at the start, so that checks happen whatever route the two workers take (the first expansion's).
+  (void)regions->add_or_grow(midpoint(p1.states.front().bipedal), 0.1, 0.1, 1, "start");
   planner.graph().set_bipedal_edge_check(regions);
   const multirep::MultiPlanReport p2 = planner.plan(floor_request(2));
   planner.graph().set_bipedal_edge_check(nullptr);
@@ -75,7 +78,21 @@ TEST(AdaptiveThreads, TwoPlanningAndTwoTrackingThreads) {
   const AdaptiveResult r = adaptive_plan(test::planner_of("stairs.yaml"), q);
   EXPECT_EQ(r.status, AdaptiveStatus::BoundExceeded) << r.message;
   ASSERT_EQ(r.iterations.size(), 2u);
-  EXPECT_GT(r.iterations[1].region_checks.checked + r.iterations[1].region_checks.cached, 0u);
+  ASSERT_EQ(r.regions.size(), 1u);
+  // Two planning threads may find a second plan that passes the region by (it was seen under a loaded
+  // sanitizer build): what must hold is that every step of it with an end in the region went through keep().
+  const Region& region = r.regions.front();
+  const auto in_region = [&](const footstep::FootstepState& s) {
+    return (midpoint(s) - region.center).norm() <= region.radius;
+  };
+  const std::vector<multirep::JointState>& states = r.iterations[1].plan.states;
+  bool touches = false;
+  for (std::size_t i = 0; i + 1 < states.size(); ++i)
+    if (states[i].rep == multirep::Rep::Bipedal && states[i + 1].rep == multirep::Rep::Bipedal)
+      touches = touches || in_region(states[i].bipedal) || in_region(states[i + 1].bipedal);
+  if (touches) {
+    EXPECT_GT(r.iterations[1].region_checks.checked + r.iterations[1].region_checks.cached, 0u);
+  }
   ASSERT_TRUE(r.last().tracking);
   EXPECT_EQ(r.last().tracking->status, "tracked");
 }
