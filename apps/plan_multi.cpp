@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "mrmha/cli/multi_planner.h"
 #include "mrmha/cli/stats.h"
 #include "mrmha/crawl/lift.h"
 #include "mrmha/engine/termination.h"
@@ -522,27 +523,10 @@ void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep
   out.commit();
 }
 
-/// The planner with its route fields, built within --time-limit (a whole-scene walk field per ladder and passage
-/// portal: a large scene took minutes); past it, an error.
-multirep::MultiPlanner make_planner_within(const PlanSetup& setup, const HumanoidInputs& in) {
-  multirep::RouteFieldLimits limits;
-  Termination t;
-  t.with_time_limit(setup.budget.time_limit);
-  if (t.has_deadline()) limits.deadline = t.deadline();
-  limits.progress = field_progress_printer("route fields", setup.budget.time_limit);
-  try {
-    return multirep::MultiPlanner(in.scene, in.robot, in.steps, {}, limits);
-  } catch (const heuristics::FieldTimeout& e) {
-    throw std::runtime_error(in.scene.file +
-                             ": the route fields (one walk field to every ladder and passage portal): " + e.what() +
-                             " (--time-limit " + world::trimmed_text(setup.budget.time_limit) + " s)");
-  }
-}
-
 }  // namespace
 
 int plan_multi(const PlanSetup& setup, const HumanoidInputs& in) {
-  multirep::MultiPlanner planner = make_planner_within(setup, in);
+  multirep::MultiPlanner planner = make_multi_planner(in, setup.budget.time_limit, "--time-limit");
   const Starts starts = plan_starts(setup, in.scene, [&](const Start& s) {
     return planner.graph().add_start(s.x, s.y, s.z, s.yaw).status == footstep::StartStatus::Ok;
   });

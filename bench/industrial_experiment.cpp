@@ -53,6 +53,7 @@
 #include "mrmha/cli/experiment.h"
 #include "mrmha/cli/humanoid.h"
 #include "mrmha/cli/json_writer.h"
+#include "mrmha/cli/multi_planner.h"
 #include "mrmha/cli/planner_options.h"
 #include "mrmha/cli/starts.h"
 #include "mrmha/cli/stats.h"
@@ -304,8 +305,9 @@ struct Settings {
   std::uint64_t seed = 1;
   PlannerConfig search;  // every planner's weights, sharing, scheduler and threads
   cli::Budget budget;
-  std::optional<std::string> markdown;  // --markdown=FILE
-  bool track = false;                   // --track: both phases in the adaptive-dimensionality loop
+  double route_fields_time_limit = 600.0;  // seconds
+  std::optional<std::string> markdown;     // --markdown=FILE
+  bool track = false;                      // --track: both phases in the adaptive-dimensionality loop
   mrmha::fullbody::TrackRequest track_request;
   unsigned track_threads = 1;
   mrmha::adaptive::AdaptiveParams adaptive;
@@ -372,6 +374,8 @@ void declare(cli::Args& args) {
   cli::declare_planner_option(args, "w", "inflation of weighted A*", preset);
   args.option("max-expansions", "N", "expansion budget of each plan", "30000");
   args.option("time-limit", "SEC", "time limit of each plan", "20");
+  args.option("route-fields-time-limit", "SEC",
+              "time limit of building the scene's route fields (once, before the first plan; exit 3 past it)", "600");
   args.option("csv", "FILE", "every run as CSV");
   args.option("json", "FILE", "every run and the summary as JSON");
   args.flag("markdown", "also print the summary as a Markdown table (--markdown=FILE: write it to FILE)");
@@ -409,6 +413,8 @@ Settings parse(const cli::Args& args) {
   s.budget = {args.integer("max-expansions"), args.number("time-limit")};
   if (s.budget.max_expansions == 0) throw cli::UsageError("option --max-expansions: must be at least 1");
   if (!(s.budget.time_limit > 0.0)) throw cli::UsageError("option --time-limit: must be > 0");
+  s.route_fields_time_limit = args.number("route-fields-time-limit");
+  if (!(s.route_fields_time_limit > 0.0)) throw cli::UsageError("option --route-fields-time-limit: must be > 0");
   s.goals = cli::split_list(args.str("goals"), "goals");
   s.markdown = args.flag_value("markdown");
   s.track = args.has("track");
@@ -486,7 +492,8 @@ int run(int argc, char** argv) {
   if (!scene.start) throw std::runtime_error(scene.file + ": the scene has no start region");
 
   const auto t_build = std::chrono::steady_clock::now();
-  mr::MultiPlanner planner(scene, robot, in.steps);  // the graph, its portals and the route fields
+  // The graph, its portals and the route fields.
+  mr::MultiPlanner planner = cli::make_multi_planner(in, s.route_fields_time_limit, "--route-fields-time-limit");
   Context cx{scene, in.robot_file, in.steps.name, s, planner};
   cx.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
 

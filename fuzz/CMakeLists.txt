@@ -22,3 +22,7 @@ mrmha_fuzzer(fuzz_robot_description mrmha::robot)
 mrmha_fuzzer(fuzz_pose_file mrmha::robot)
 mrmha_fuzzer(fuzz_urdf mrmha::robot)
 mrmha_fuzzer(fuzz_mesh mrmha::robot)
+# Plan JSON (`mrmha track`'s input): its reader lives in apps/ and uses nlohmann/json.
+find_package(nlohmann_json 3.10 REQUIRED)
+mrmha_fuzzer(fuzz_plan_json mrmha::footstep nlohmann_json::nlohmann_json)
+target_sources(fuzz_plan_json PRIVATE ${CMAKE_SOURCE_DIR}/apps/plan_file.cpp)

@@ -19,7 +19,7 @@ BUILD=$(cd "$1" && pwd)
 SECONDS_EACH=$2
 shift 2
 ALL=(fuzz_movingai_map fuzz_movingai_scen fuzz_multilevel_scene fuzz_scene_yaml fuzz_footstep_set
-  fuzz_robot_description fuzz_pose_file fuzz_urdf fuzz_mesh)
+  fuzz_robot_description fuzz_pose_file fuzz_urdf fuzz_mesh fuzz_plan_json)
 TARGETS=("$@")
 ((${#TARGETS[@]} > 0)) || TARGETS=("${ALL[@]}")
 JOBS=${JOBS:-2}
@@ -49,6 +49,9 @@ seed() {
         case $f in *.stl) p='\x00' ;; *.dae) p='\x01' ;; *.obj) p='\x02' ;; *.ply) p='\x03' ;; *) continue ;; esac
         { printf "$p"; cat "$f"; } >"$dir/seed_$i"; i=$((i + 1))
       done ;;
+    fuzz_plan_json) for f in "$ROOT"/tests/cli/*.json "$ROOT"/tests/fullbody/*.json; do
+        if [[ -f $f && $(stat -c %s "$f") -le 30000 ]]; then cp "$f" "$dir/"; fi; done
+      if [[ -z $(ls -A "$dir") ]]; then printf '{"scene": "s.yaml", "goal": "g", "robot": "r", "representations": "all", "runs": []}' >"$dir/min.json"; fi ;;
     *) echo "run_fuzzers.sh: unknown target $t" >&2; return 2 ;;
   esac
   # An `[[ ]] && cp` as the last command made seed() fail when the last file was skipped, and

@@ -10,7 +10,7 @@
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
 #   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan, -O0) built in
-#      build/fuzz and run 5 s each, two at a time (9 targets: about 25 s of
+#      build/fuzz and run 3 s each, two at a time (10 targets: about 15 s of
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
 #      input fails, except leaks allocated inside libassimp (fuzz/lsan.supp;
 #      docs/testing.md, "Fuzzing").
@@ -105,7 +105,7 @@ CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInf
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
 step_done "6 fuzz build (clang)"
 JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 3
-step_done "6 fuzzing (9 targets x 3 s, 2 at a time)"
+step_done "6 fuzzing (10 targets x 3 s, 2 at a time)"
 
 printf '\nscripts/test.sh: wall time per step\n'
 printf '  %s\n' "${timings[@]}"

@@ -375,7 +375,7 @@ if(TARGET mrmha_cli)
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
     --iterations 2
     STDERR "" STDOUT_REGEX "adaptive     not_tracked after 2 iterations, 1 region: iteration 2, tracking: segment 1 \\(plan states 7..19\\)[^\n]*\n  iteration 1: plan solved [^\n]*; tracking not_tracked[^\n]*\n    added region 0 at X_end = plan state 6 \\(3.683, 2.5, 0\\), radius 0.25 m \\(step 6 -> 7 marked infeasible\\)\n  iteration 2: plan solved [^\n]*region edge checks [1-9]")
-  mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 1 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
+  mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal deck_goal --start 1,2,0 --time-limit 0.001 --quiet
     STDERR "mrmha plan: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--time-limit 0.001 s)")
   mrmha_cli_expect(cli.hostile_empty_scenario EXIT 1
@@ -437,6 +437,11 @@ if(MRMHA_BUILD_BENCH)
     COMMAND --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml
     --csv ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/runs.csv
     STDERR "bench_industrial: option --csv: ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/runs.csv: the directory ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir does not exist")
+  # The route fields are built once, within their own limit (issue 15, point 3): past it, exit 3 naming it.
+  mrmha_cli_expect(cli.hostile_bench_route_fields_time_limit EXIT 3 PROGRAM bench_industrial
+    COMMAND --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
+    --goals deck_goal --starts 1 --route-fields-time-limit 1e-9
+    STDERR "bench_industrial: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--route-fields-time-limit 1e-09 s)")
   add_test(NAME cli.bench_footsteps_bad_threads COMMAND bench_footsteps --threads-list 1,300)
   set_tests_properties(cli.bench_footsteps_bad_threads PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "option --threads-list: MR-MHA\\*: threads must lie in \\[1, 256\\], got 300")

@@ -8,9 +8,10 @@ add_library(mrmha_cli_support STATIC
   src/digest.cpp
   src/experiment.cpp
   src/humanoid.cpp
+  src/multi_planner.cpp
   src/outputs.cpp
   src/planner_options.cpp
   src/starts.cpp
   src/stats.cpp)
 target_include_directories(mrmha_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mrmha_cli_support PUBLIC mrmha::engine mrmha::world mrmha::footstep PRIVATE mrmha_warnings)
+target_link_libraries(mrmha_cli_support PUBLIC mrmha::engine mrmha::world mrmha::footstep mrmha::multirep PRIVATE mrmha_warnings)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,26 @@
 #include "mrmha/world/voxel_grid.h"
 
 namespace mrmha::heuristics {
+
+FieldClock::FieldClock(const char* what, Clock::time_point deadline, const FieldProgress& progress, double every)
+    : what_(what),
+      deadline_(deadline),
+      progress_(progress),
+      every_(std::max(0.0, every)),
+      start_(Clock::now()),
+      next_report_(start_ + std::chrono::duration_cast<Clock::duration>(every_)) {}
+
+void FieldClock::check() {
+  if (deadline_ == kNoFieldDeadline && !progress_) return;
+  const Clock::time_point now = Clock::now();
+  if (deadline_ != kNoFieldDeadline && now > deadline_) {
+    throw FieldTimeout(std::string(what_) + ": not built within the time limit");
+  }
+  if (progress_ && now >= next_report_) {
+    progress_(what_, std::chrono::duration<double>(now - start_).count());
+    next_report_ = now + std::chrono::duration_cast<Clock::duration>(every_);
+  }
+}
 
 namespace {
 
@@ -88,45 +109,12 @@ struct Offset {
   int dy;
 };
 
-/// The deadline and the progress reports of one field's build (the options' deadline and progress):
-/// check() throws FieldTimeout "WHAT: not built within the time limit" past the deadline and calls
-/// progress(WHAT, seconds so far) every `every` seconds of a long build.
-class BuildClock {
- public:
-  BuildClock(const char* what, Clock::time_point deadline, const FieldProgress& progress, double every)
-      : what_(what),
-        deadline_(deadline),
-        progress_(progress),
-        every_(std::max(0.0, every)),
-        start_(Clock::now()),
-        next_report_(start_ + std::chrono::duration_cast<Clock::duration>(every_)) {}
-  void check() {
-    if (deadline_ == kNoFieldDeadline && !progress_) return;
-    const Clock::time_point now = Clock::now();
-    if (deadline_ != kNoFieldDeadline && now > deadline_) {
-      throw FieldTimeout(std::string(what_) + ": not built within the time limit");
-    }
-    if (progress_ && now >= next_report_) {
-      progress_(what_, std::chrono::duration<double>(now - start_).count());
-      next_report_ = now + std::chrono::duration_cast<Clock::duration>(every_);
-    }
-  }
-
- private:
-  const char* what_;
-  Clock::time_point deadline_;
-  const FieldProgress& progress_;
-  std::chrono::duration<double> every_;
-  Clock::time_point start_;
-  Clock::time_point next_report_;
-};
-
 /// Binary-heap Dijkstra with lazy deletion from `heap` (whose distances are already in nodes.dist) over the moves
 /// from a node to the nodes of the column (ix + dx, iy + dy) at most kz rows higher or lower, at cost
 /// weights[k * (2 kz + 1) + kz + dz] for move k and row difference dz (+inf: no edge). The clock is read every
-/// 4096 steps (BuildClock::check()).
+/// 4096 steps (FieldClock::check()).
 void dijkstra(detail::ColumnNodes& nodes, const std::vector<std::uint32_t>& node_column, std::vector<HeapEntry> heap,
-              std::span<const Offset> moves, const std::vector<double>& weights, int kz, BuildClock& clock) {
+              std::span<const Offset> moves, const std::vector<double>& weights, int kz, FieldClock& clock) {
   const auto zspan = 2 * static_cast<std::size_t>(kz) + 1;
   const auto nx = static_cast<std::uint32_t>(nodes.nx);
   std::make_heap(heap.begin(), heap.end(), HeapGreater{});
@@ -233,7 +221,7 @@ void anchor_grid(const std::vector<world::SupportSurface>& all, const Vector3d& 
 /// The cells each surface rectangle covers, at the row of height + r/2 (both rows when that falls within
 /// rounding of a cell boundary, so either rounding finds a node), as sorted unique keys.
 std::vector<std::uint64_t> surface_cells(const std::vector<world::SupportSurface>& all, const Vector3d& origin,
-                                         double r, const detail::ColumnNodes& nodes, BuildClock& clock) {
+                                         double r, const detail::ColumnNodes& nodes, FieldClock& clock) {
   std::vector<std::uint64_t> keys;
   const double tol = 1e-9;
   for (const world::SupportSurface& s : all) {
@@ -303,7 +291,7 @@ AnchorField::AnchorField(const world::Scene& /*scene*/, const world::SupportSurf
                          const Eigen::Vector3d& goal, const AnchorFieldOptions& options)
     : options_(options), goal_(goal) {
   const Clock::time_point t0 = Clock::now();
-  BuildClock clock("anchor field", options.deadline, options.progress, options.progress_seconds);
+  FieldClock clock("anchor field", options.deadline, options.progress, options.progress_seconds);
   options_.progress = {};  // used while building only (it may refer to the caller's locals)
   require_positive("anchor field", "resolution", options.resolution);
   require_positive("anchor field", "max_hop", options.max_hop);
@@ -377,9 +365,11 @@ void check_walk_options(const WalkFieldOptions& options, const Vector3d& goal) {
 
 /// The free voxels from each voxel upwards (saturating; the space above the grid is free).
 constexpr std::uint16_t kSky = std::numeric_limits<std::uint16_t>::max();
-std::vector<std::uint16_t> free_above(const world::VoxelGrid& grid, BuildClock& clock) {
+std::unique_ptr<std::uint16_t[]> free_above(const world::VoxelGrid& grid, FieldClock& clock) {
   const std::size_t layer = static_cast<std::size_t>(grid.nx()) * static_cast<std::size_t>(grid.ny());
-  std::vector<std::uint16_t> up(grid.size());
+  // Not value-initialised: every element is written below, and zeroing the array first (520 MB on a 100 m hall)
+  // ran for a second between two of the clock's checks.
+  auto up = std::make_unique_for_overwrite<std::uint16_t[]>(grid.size());
   for (int iz = grid.nz() - 1; iz >= 0; --iz) {
     for (int iy = 0; iy < grid.ny(); ++iy) {
       if ((iy & 63) == 0) clock.check();
@@ -406,8 +396,8 @@ struct WalkVoxels {
 
 /// The walk field's nodes as keys sorted by column (rows ascending): standable voxels with headroom and, with a
 /// clearance, no obstacle a step cannot climb within it.
-std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::vector<std::uint16_t>& up,
-                                      const WalkVoxels& v, double clearance, BuildClock& clock) {
+std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::uint16_t* up, const WalkVoxels& v,
+                                      double clearance, FieldClock& clock) {
   const double r = grid.resolution();
   const int nx = grid.nx();
   const int ny = grid.ny();
@@ -480,7 +470,7 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
                      const WalkFieldOptions& options)
     : options_(options), goal_(goal) {
   const Clock::time_point t0 = Clock::now();
-  BuildClock clock("walk field", options.deadline, options.progress, options.progress_seconds);
+  FieldClock clock("walk field", options.deadline, options.progress, options.progress_seconds);
   options_.progress = {};  // used while building only (it may refer to the caller's locals)
   check_walk_options(options, goal);
   const double r = options.resolution;
@@ -505,7 +495,7 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
                                 std::to_string(layer) + ", limit " + num(kMaxColumns) + ")");
   }
   const std::vector<std::uint32_t> node_column =
-      build_columns(walk_nodes(grid, free_above(grid, clock), v, options.clearance, clock), nodes_);
+      build_columns(walk_nodes(grid, free_above(grid, clock).get(), v, options.clearance, clock), nodes_);
   clock.check();
 
   // Moves to the 8 neighbouring columns, dz in [-rise, rise].

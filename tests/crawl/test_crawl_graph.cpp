@@ -2,6 +2,7 @@
 // contacts, body box, swept volume of a turn, limits, lattice moves and
 // costs; the parameter checks; and the consistency of the crawl anchor
 // heuristic on sampled edges of both scenes.
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -266,6 +267,26 @@ TEST(CrawlHeuristics, AnchorIsConsistentOnSampledEdgesAndZeroAtTheGoal) {
     EXPECT_GT(anchor.evaluate(pose(goal.point.x() + 0.5, goal.point.y(), 0.0, 0.0)), 0.2);
     EXPECT_LT(dijkstra.evaluate(pose(goal.point.x(), goal.point.y(), 0.0, 0.0)), 0.1);
   }
+}
+
+// The route fields of `mrmha plan` build one per passage portal: it honours --time-limit (issue 15, point 3).
+TEST(CrawlHeuristics, GoalFieldsStopAtTheirDeadline) {
+  const world::Scene scene = world::load_scene(kScenes / "crawl_only.yaml");
+  const world::World world(scene);
+  CrawlGraph g(world, atlas(), posture());
+  CrawlGoal goal;
+  goal.point = Eigen::Vector3d(6.5, 2.5, 0.0);
+  CrawlFieldOptions o;
+  o.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  try {
+    (void)make_crawl_goal_fields(g, goal, o);
+    ADD_FAILURE() << "no FieldTimeout";
+  } catch (const heuristics::FieldTimeout& e) {
+    EXPECT_STREQ(e.what(), "walk field: not built within the time limit");
+  }
+  o.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  EXPECT_EQ(make_crawl_goal_fields(g, goal, o).walk->reachable_count(),
+            make_crawl_goal_fields(g, goal).walk->reachable_count());
 }
 
 }  // namespace

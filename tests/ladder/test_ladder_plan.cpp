@@ -256,5 +256,38 @@ TEST(LadderHeuristics, StartChoicesAndUnsatisfiableGoals) {
   EXPECT_THROW((void)make_ladder_goal_fields(g, impossible), std::invalid_argument);
 }
 
+// The route fields of `mrmha plan` build these per ladder: they honour --time-limit (issue 15, point 3).
+TEST(LadderHeuristics, FieldsStopAtTheirDeadline) {
+  LadderGraph g(world_of("industrial.yaml"), "ladder_a", atlas());
+  const LadderGoal goal = LadderGoal::hands_on_top(g.space().rungs());
+  FreeSpaceFieldOptions past;
+  past.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  const auto timeout_of = [](const auto& build) {
+    try {
+      build();
+    } catch (const heuristics::FieldTimeout& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no FieldTimeout>");
+  };
+  EXPECT_EQ(timeout_of([&] { (void)make_ladder_goal_fields(g, goal, past); }),
+            "ladder goal states: not built within the time limit");
+  const LadderGoalFields f = make_ladder_goal_fields(g, goal);  // no deadline
+  const std::vector<Eigen::Vector3d>& seeds = f.points[index(Limb::LeftArm)];
+  const Eigen::AlignedBox3d region(seeds.front() - Eigen::Vector3d::Constant(1.0),
+                                   seeds.front() + Eigen::Vector3d::Constant(1.0));
+  EXPECT_EQ(timeout_of([&] { (void)FreeSpaceField(g.space().scene(), region, seeds, past); }),
+            "free space field: not built within the time limit");
+  FreeSpaceFieldOptions later;
+  later.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  std::vector<std::string> reports;
+  later.progress = [&](const char* field, double /*seconds*/) { reports.emplace_back(field); };
+  later.progress_seconds = 0.0;  // a report at every check
+  const FreeSpaceField built(g.space().scene(), region, seeds, later);
+  EXPECT_EQ(built.reachable_count(), FreeSpaceField(g.space().scene(), region, seeds).reachable_count());
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.front(), "free space field");
+}
+
 }  // namespace
 }  // namespace mrmha::ladder

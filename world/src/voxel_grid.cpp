@@ -153,7 +153,7 @@ VoxelGrid::VoxelGrid(const Eigen::Vector3d& origin, double resolution, const std
     throw std::invalid_argument(
         cat("voxel grid: ", dims[0], " x ", dims[1], " x ", dims[2], " voxels exceed the limit ", kMaxVoxels));
   }
-  cells_.assign(static_cast<std::size_t>(total), 0);
+  cells_.resize(static_cast<std::size_t>(total));  // zero (ZeroedAllocator), pages touched when filled
 }
 
 void VoxelGrid::set_occupied(int ix, int iy, int iz, bool occupied) noexcept {

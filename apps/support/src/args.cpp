@@ -17,6 +17,9 @@ int run_guarded(const std::string& program, const std::function<int()>& body, co
   } catch (const UsageError& e) {
     std::fprintf(stderr, "%s: %s\n%s", program.c_str(), e.what(), usage.c_str());
     return 2;
+  } catch (const TimeLimitError& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
     return 1;

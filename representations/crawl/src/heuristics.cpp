@@ -46,6 +46,8 @@ CrawlGoalFields make_crawl_goal_fields(const CrawlGraph& graph, const CrawlGoal&
   wo.clearance = options.clearance >= 0.0
                      ? options.clearance
                      : std::max(0.0, 0.5 * (p.body_max.y() - p.body_min.y()) - 2.0 * options.resolution);
+  wo.deadline = options.deadline;
+  wo.progress = options.progress;
   CrawlGoalFields f;
   f.goal = goal;
   f.walk = std::make_unique<heuristics::WalkField>(graph.scene(), graph.surfaces(), goal.point, wo);

@@ -42,13 +42,17 @@ FreeSpaceField::FreeSpaceField(const world::Scene& scene, const Eigen::AlignedBo
   for (const Eigen::Vector3d& s : seeds) {
     if (!s.allFinite()) throw std::invalid_argument("free space field: a seed is not finite");
   }
+  heuristics::FieldClock clock("free space field", options.deadline, options.progress, options.progress_seconds);
+  clock.check();
   const double r = options.resolution;
   const world::VoxelGrid grid = world::make_voxel_grid(scene, r, region);
+  clock.check();
   origin_ = grid.origin();
   dims_ = grid.dims();
   dist_.assign(grid.size(), kUnreachable);
   std::vector<bool> free(grid.size(), false);
   for (int z = 0; z < dims_[2]; ++z) {
+    clock.check();
     for (int y = 0; y < dims_[1]; ++y) {
       for (int x = 0; x < dims_[0]; ++x) {
         if (!grid.occupied(x, y, z)) {
@@ -96,7 +100,9 @@ FreeSpaceField::FreeSpaceField(const world::Scene& scene, const Eigen::AlignedBo
   const std::size_t nx = static_cast<std::size_t>(dims_[0]);
   const std::size_t nxy = nx * static_cast<std::size_t>(dims_[1]);
   std::make_heap(heap.begin(), heap.end(), HeapGreater{});
+  std::size_t pops = 0;
   while (!heap.empty()) {
+    if ((++pops & 4095U) == 0) clock.check();
     std::pop_heap(heap.begin(), heap.end(), HeapGreater{});
     const HeapEntry top = heap.back();
     heap.pop_back();
@@ -183,8 +189,10 @@ LadderGoalFields make_ladder_goal_fields(const LadderGraph& graph, const LadderG
   std::array<std::vector<bool>, robot::kLimbCount> seen{};
   for (auto& v : seen) v.assign(static_cast<std::size_t>(3 * n), false);
   LadderState s;
+  heuristics::FieldClock clock("ladder goal states", options.deadline, options.progress, options.progress_seconds);
   for (int la = lo[index(Limb::LeftArm)]; la <= hi[index(Limb::LeftArm)]; ++la) {
     for (int ra = lo[index(Limb::RightArm)]; ra <= hi[index(Limb::RightArm)]; ++ra) {
+      clock.check();
       if (std::abs(la - ra) > params.max_pair_spread) continue;
       const int foot_max = std::min(la, ra) - params.min_hand_foot_rungs;
       const int foot_min = std::max(la, ra) - span;

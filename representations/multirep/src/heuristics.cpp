@@ -44,6 +44,12 @@ RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& l
   wo.deadline = limits.deadline;
   wo.progress = limits.progress;
   const world::Scene& scene = graph.scene();
+  ladder::FreeSpaceFieldOptions ladder_options;
+  ladder_options.deadline = limits.deadline;
+  ladder_options.progress = limits.progress;
+  crawl::CrawlFieldOptions crawl_options;
+  crawl_options.deadline = limits.deadline;
+  crawl_options.progress = limits.progress;
   for (const LadderPortal& p : graph.ladder_portals()) {
     f.approach.push_back(
         p.mount ? std::make_unique<heuristics::WalkField>(scene, graph.bipedal().surfaces(), p.approach, wo) : nullptr);
@@ -51,7 +57,7 @@ RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& l
     double climb = kInf;
     if (p.dismount) {
       top = std::make_unique<ladder::LadderGoalFields>(
-          ladder::make_ladder_goal_fields(graph.ladder(p.ladder), p.top_region));
+          ladder::make_ladder_goal_fields(graph.ladder(p.ladder), p.top_region, ladder_options));
       if (p.mount && !p.mount_states.empty()) {
         const ladder::LadderHeuristic h(graph.ladder(p.ladder), *top, ladder::LadderHeuristicKind::Dijkstra);
         JointState a;
@@ -71,7 +77,7 @@ RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& l
     crawl::CrawlGoal g;
     g.point = p.crawl_in.position();
     g.yaw = p.crawl_in.yaw;
-    f.crawl_to.push_back(crawl::make_crawl_goal_fields(graph.crawl(), g));
+    f.crawl_to.push_back(crawl::make_crawl_goal_fields(graph.crawl(), g, crawl_options));
   }
   f.build_seconds = seconds_since(t0);
   return f;

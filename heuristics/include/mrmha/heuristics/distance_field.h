@@ -48,6 +48,25 @@ inline constexpr std::chrono::steady_clock::time_point kNoFieldDeadline = std::c
 using FieldProgress = std::function<void(const char* field, double seconds)>;
 inline constexpr double kFieldProgressSeconds = 2.0;
 
+/// The deadline and the progress reports of one field's build (every field of the project keeps one):
+/// check() throws FieldTimeout "WHAT: not built within the time limit" past `deadline` and calls
+/// progress(WHAT, seconds so far) every `every` seconds of a long build. `what` and `progress` must outlive it.
+/// One thread: the one that builds.
+class FieldClock {
+ public:
+  using Clock = std::chrono::steady_clock;
+  FieldClock(const char* what, Clock::time_point deadline, const FieldProgress& progress, double every);
+  void check();
+
+ private:
+  const char* what_;
+  Clock::time_point deadline_;
+  const FieldProgress& progress_;
+  std::chrono::duration<double> every_;
+  Clock::time_point start_;
+  Clock::time_point next_report_;
+};
+
 namespace detail {
 
 /// The storage of a distance field: nodes per x-y column of an nx x ny grid

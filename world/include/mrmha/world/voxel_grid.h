@@ -19,7 +19,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -27,6 +30,38 @@
 #include "mrmha/world/scene.h"
 
 namespace mrmha::world {
+
+namespace detail {
+
+/// The grid's cells' allocator: zeroed memory from calloc, and value-initialisation left to it. A large block's
+/// fresh pages are the kernel's zero pages, touched only when the fill writes them, so a 260 MB grid costs no
+/// time before the fields' clocks next check their deadline (a memset of it ran for 0.15 s between two checks).
+/// Sound only for a vector sized once, from empty (VoxelGrid's cells are): what it default-constructs is the
+/// zero calloc left there.
+template <class T>
+struct ZeroedAllocator {
+  using value_type = T;
+  ZeroedAllocator() = default;
+  template <class U>
+  explicit ZeroedAllocator(const ZeroedAllocator<U>& /*other*/) noexcept {}
+  [[nodiscard]] T* allocate(std::size_t n) {
+    void* p = std::calloc(n, sizeof(T));  // NOLINT(cppcoreguidelines-no-malloc): zero pages, see above
+    if (p == nullptr) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t /*n*/) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;  // default-initialised: the zero calloc wrote
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  friend bool operator==(const ZeroedAllocator& /*a*/, const ZeroedAllocator& /*b*/) noexcept { return true; }
+};
+
+}  // namespace detail
 
 struct VoxelIndex {
   int x = 0;
@@ -86,7 +121,7 @@ class VoxelGrid {
   Eigen::Vector3d origin_;
   double resolution_;
   std::array<int, 3> dims_;
-  std::vector<std::uint8_t> cells_;
+  std::vector<std::uint8_t, detail::ZeroedAllocator<std::uint8_t>> cells_;  // sized once, in the constructor
 };
 
 /// The scene voxelised at `resolution` over its default bounds (see above).

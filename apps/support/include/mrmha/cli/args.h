@@ -19,9 +19,16 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Work that ran out of its time limit before it had any result to report (the route fields of a scene built
+/// within --time-limit): exit status 3, as an unsolved plan's timeout.
+class TimeLimitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Runs `body` and returns its exit status; a UsageError prints "PROGRAM: message"
-/// (and `usage`, when not empty) on stderr and returns 2, any other exception
-/// prints "PROGRAM: message" and returns 1.
+/// (and `usage`, when not empty) on stderr and returns 2, a TimeLimitError prints
+/// "PROGRAM: message" and returns 3, any other exception prints "PROGRAM: message" and returns 1.
 [[nodiscard]] int run_guarded(const std::string& program, const std::function<int()>& body,
                               const std::string& usage = "");
 

@@ -14,6 +14,7 @@
 // All are immutable after construction; evaluate() is thread-safe (the
 // graph's state() takes its shared lock).
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -59,6 +60,8 @@ struct CrawlFieldOptions {
   double resolution = 0.05;  // voxel edge of the walk field, metres
   double headroom = -1.0;    // free height above a cell; < 0: the posture's height
   double clearance = -1.0;   // horizontal distance from obstacles; < 0: half the body box's width - 2 voxels
+  std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline;  // FieldTimeout past it
+  heuristics::FieldProgress progress;                                             // reports of a long build
 };
 
 /// The field of one goal, computed once and shared by every heuristic and thread.

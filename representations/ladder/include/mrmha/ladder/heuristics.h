@@ -14,6 +14,7 @@
 // from any number of threads (LadderGraph::state() takes its shared lock).
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -22,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include "mrmha/engine/heuristic.h"
+#include "mrmha/heuristics/distance_field.h"
 #include "mrmha/ladder/ladder_graph.h"
 #include "mrmha/world/scene.h"
 
@@ -30,6 +32,10 @@ namespace mrmha::ladder {
 struct FreeSpaceFieldOptions {
   double resolution = 0.05;  // voxel edge, metres
   double margin = 1.0;       // the region beyond the ladder's solids and the goal contacts, metres
+  /// heuristics::FieldTimeout past it (the goal states' enumeration and each field's build check it).
+  std::chrono::steady_clock::time_point deadline = heuristics::kNoFieldDeadline;
+  heuristics::FieldProgress progress;                           // reports of a long build
+  double progress_seconds = heuristics::kFieldProgressSeconds;  // between two reports
 };
 
 class FreeSpaceField {
