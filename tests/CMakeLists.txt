@@ -375,6 +375,10 @@ if(TARGET mrmha_cli)
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
     --iterations 2
     STDERR "" STDOUT_REGEX "adaptive     not_tracked after 2 iterations, 1 region: iteration 2, tracking: segment 1 \\(plan states 7..19\\)[^\n]*\n  iteration 1: plan solved [^\n]*; tracking not_tracked[^\n]*\n    added region 0 at X_end = plan state 6 \\(3.683, 2.5, 0\\), radius 0.25 m \\(step 6 -> 7 marked infeasible\\)\n  iteration 2: plan solved [^\n]*region edge checks [1-9]")
+  # A goal nothing leads to (docs/multirep.md, "Reachability"): no_solution before any expansion, exit 3.
+  mrmha_cli_expect(cli.plan_unreachable_goal EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/unreachable_island.yaml
+    --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal island_goal --start 1,2.5,0 --quiet
+    STDERR "" STDOUT_REGEX "status       no_solution\nmessage      goal 'island_goal' cannot be reached from the start: no sequence of steps, ladders and passages joins them \\(reachability analysis: 0 of 2 portal points reach the goal\\)[^\n]*\n[^\n]*\nexpansions   0\n")
   mrmha_cli_expect(cli.hostile_route_fields_time_limit EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal deck_goal --start 1,2,0 --time-limit 0.001 --quiet
     STDERR "mrmha plan: ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml: the route fields (one walk field to every ladder and passage portal): walk field: not built within the time limit (--time-limit 0.001 s)")

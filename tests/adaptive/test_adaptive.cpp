@@ -21,15 +21,11 @@
 #include "mrmha/fullbody/tracker.h"
 
 #include "fullbody/fullbody_test_support.h"
+#include "sanitizer_test_support.h"
 
 namespace mrmha::adaptive {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
 // Release only (CI time; 3-4 s each under ASan): the loop and the region checks stay under the sanitizer in the
 // other cases of this file.
 constexpr const char* kReleaseOnly =
@@ -92,7 +88,7 @@ TEST(Adaptive, TrackedPlanEndsInOneIterationWithoutRegions) {
 }
 
 TEST(Adaptive, EpsTrackAddsARegionAtXrThenEndsBoundExceeded) {
-  if (kSanitized) {
+  if (test::kSanitized) {
     GTEST_SKIP() << kReleaseOnly;
   }
   AdaptiveRequest q = request("floor");
@@ -180,7 +176,7 @@ TEST(Regions, EdgesInsideNeedAFullBodyMotionAndAreCached) {
 }
 
 TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion) {
-  if (kSanitized) {
+  if (test::kSanitized) {
     GTEST_SKIP() << kReleaseOnly;
   }
   multirep::MultiPlanner& planner = stairs_planner();
@@ -214,7 +210,7 @@ TEST(Regions, TheNextPlanAvoidsAForbiddenStepAndHasAMotionForEveryStepInARegion)
 }
 
 TEST(Bound, EveryFullBodyEdgeCostsAtLeastItsProjection) {
-  if (kSanitized) {
+  if (test::kSanitized) {
     GTEST_SKIP() << kReleaseOnly;
   }
   const test::StairsSegment& s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);

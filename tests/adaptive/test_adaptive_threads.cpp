@@ -15,6 +15,7 @@
 #include "mrmha/fullbody/tracker.h"
 
 #include "fullbody/fullbody_test_support.h"
+#include "sanitizer_test_support.h"
 
 namespace mrmha::adaptive {
 namespace {
@@ -64,10 +65,9 @@ TEST(RegionsThreads, TwoWorkersShareTheChecks) {
 }
 
 TEST(AdaptiveThreads, TwoPlanningAndTwoTrackingThreads) {
-#if defined(__SANITIZE_THREAD__)
-  GTEST_SKIP() << "not under ThreadSanitizer (CI time): the tracking phase's threads run under it in "
-                  "test_fullbody_threads (TrackPlan.*), the region checks' in RegionsThreads.*";
-#endif
+  if (test::kThreadSanitized)
+    GTEST_SKIP() << "not under ThreadSanitizer (CI time): the tracking phase's threads run under it in "
+                    "test_fullbody_threads (TrackPlan.*), the region checks' in RegionsThreads.*";
   AdaptiveRequest q;
   q.plan = floor_request(2);
   q.track = test::track_request(20000, 2);

@@ -27,15 +27,10 @@
 #include "mrmha/fullbody/validator.h"
 
 #include "fullbody_test_support.h"
+#include "sanitizer_test_support.h"
 
 namespace mrmha::fullbody {
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
 
 const test::StairsSegment& flight() {
   static const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
@@ -122,7 +117,7 @@ TEST(Tracking, FirstThreeStepsTrackedAndValid) {
 }
 
 TEST(Tracking, WholeFlightTrackedAndValid) {
-  if (kSanitized) GTEST_SKIP() << "Release only: the 10-step flight takes minutes under a sanitizer";
+  if (test::kSanitized) GTEST_SKIP() << "Release only: the 10-step flight takes minutes under a sanitizer";
   const TrackResult r = track_segment(stairs_world(), test::atlas(), flight().tunnel, serial(20000));
   ASSERT_EQ(r.status, TrackStatus::Tracked) << r.message;
   const TrajectoryReport v = validate_trajectory(stairs_world(), test::atlas(), flight().tunnel, r.trajectory);
@@ -165,7 +160,7 @@ TEST(Tracking, WindowsAreSearchesJoinedByTransfers) {
   const TrajectoryReport v = validate_trajectory(stairs_world(), test::atlas(), t, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
 
-  if (kSanitized) return;  // the one-search comparison in Release only (CI time)
+  if (test::kSanitized) return;  // the one-search comparison in Release only (CI time)
   TrackRequest one = serial(20000);
   one.window = 0;
   const TrackResult w0 = track_segment(stairs_world(), test::atlas(), t, one);
@@ -194,7 +189,7 @@ struct SegmentStart {
 class TrackedSegments : public ::testing::TestWithParam<SegmentStart> {};
 
 TEST_P(TrackedSegments, TrackedWholeAndValid) {
-  if (kSanitized) GTEST_SKIP() << "Release only: whole flights take minutes under a sanitizer";
+  if (test::kSanitized) GTEST_SKIP() << "Release only: whole flights take minutes under a sanitizer";
   const SegmentStart& st = GetParam();
   const test::StairsSegment seg = test::stairs_segment(st.scene, st.goal, st.x, st.y, st.yaw);
   if (st.steps > 0) {

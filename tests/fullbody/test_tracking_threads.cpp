@@ -14,6 +14,7 @@
 #include "mrmha/fullbody/validator.h"
 
 #include "fullbody_test_support.h"
+#include "sanitizer_test_support.h"
 
 namespace mrmha::fullbody {
 namespace {
@@ -37,9 +38,7 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
   EXPECT_TRUE(v.ok()) << v.summary();
   // One expansion in flight, its candidates in their order: the serial search's trajectory, bit for bit
   // (under a sanitizer at 2 workers only: CI time).
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-  if (GetParam() != 2U) return;
-#endif
+  if (test::kSanitized && GetParam() != 2U) return;
   TrackRequest serial = q;
   serial.search.parallel.threads = 1;
   const TrackResult r1 = track_segment(w, test::atlas(), t, serial);
@@ -57,9 +56,7 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
 // The whole flight (10 steps, 10 windows) on 2 and 4 workers equals the serial search's result. Release only
 // (the flight takes minutes under ThreadSanitizer; the two steps above run there).
 TEST_P(TrackingThreads, WholeFlightEqualsTheSerialSearch) {
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "Release only: the whole flight takes minutes under a sanitizer";
-#endif
+  if (test::kSanitized) GTEST_SKIP() << "Release only: the whole flight takes minutes under a sanitizer";
   const test::StairsSegment s = test::stairs_segment("stairs.yaml", "upstairs", 1.5, 2.5, 0.0);
   const world::World& w = test::planner_of("stairs.yaml").world();
   TrackRequest q = test::track_request(20000, 1);
@@ -88,9 +85,7 @@ TEST(TrackSegments, ConcurrentEqualsSerialAndAFailureStopsTheOthers) {
   ASSERT_EQ(both.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     ASSERT_EQ(both[i].status, TrackStatus::Tracked) << both[i].message;
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-    if (i > 0) break;  // one comparison under a sanitizer (CI time)
-#endif
+    if (test::kSanitized && i > 0) break;  // one comparison under a sanitizer (CI time)
     const TrackResult alone = track_segment(w, test::atlas(), two[i], q);
     EXPECT_EQ(both[i].cost, alone.cost);
     EXPECT_EQ(both[i].search.expansions, alone.search.expansions);
@@ -123,9 +118,7 @@ TEST(TrackPlan, ControllerAndSearchJoinedAndEqualAtAnyConcurrency) {
   for (std::size_t i = g.first; i <= g.last; ++i) ground.push_back(s.plan.states[i].bipedal);
   std::vector<PlanSegment> segs = {{make_bipedal_tunnel(w, ground, {}, g.first, g.element), true},
                                    {s.tunnel.window(0, 2), false}};
-#if !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
-  segs.push_back({s.tunnel.window(2, 3), true});
-#endif
+  if (!test::kSanitized) segs.push_back({s.tunnel.window(2, 3), true});
   const TrackRequest q = test::track_request(5000, 2);
   const PlanTrackResult two = track_plan(w, test::atlas(), segs, q, 2);
   ASSERT_TRUE(two.tracked) << two.message;

@@ -40,6 +40,7 @@ namespace {
 using test::atlas;
 using test::kRobots;
 using test::kScenes;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 MultiPlanner& industrial() {
   static const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
@@ -285,8 +286,12 @@ TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {
     const MultiPlanReport r = p.plan(request("goal1", x, y, yaw));
     ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
     const JointGoalFields& f = p.fields("goal1");
-    const JointAnchor h(g, f.point, f.radius);
+    ASSERT_TRUE(f.reach.has_value());  // the planner's anchor, with its reachability analysis
+    EXPECT_EQ(f.reach->points, 4u);    // ladder_a's foot and top, crawl_duct's two ends
+    EXPECT_EQ(f.reach->live_points, 4u);
+    const JointAnchor h(g, f.point, f.radius, &*f.reach);
     EXPECT_EQ(h.evaluate(r.search.path.back()), 0.0);
+    for (const StateId s : r.search.path) EXPECT_LT(h.evaluate(s), kInfinity) << g.describe(s);
     for (const StateId s : r.search.path) check_edges_of(g, h, s, *ctx, kinds);
     // Random walks from the plan's states (seeded): 40 steps from every 10th.
     std::mt19937_64 rng(7);
@@ -302,6 +307,50 @@ TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {
   }
   for (const auto& [k, n] : kinds) std::printf("edges checked: %-16s %d\n", k.c_str(), n);
   for (const char* k : {"bipedal", "ladder", "crawl", "mount_ladder", "dismount_ladder", "kneel_down", "stand_up"})
+    EXPECT_GT(kinds[k], 0) << "no " << k << " edge was checked";
+}
+
+// Issue 16, point 4: a goal no representation reaches ends as no_solution before any expansion (the joint
+// anchor is +inf on dead states); a goal reached through a passage keeps every state of its plan live, and
+// the anchor with the analysis stays consistent on the edges around the plan (every kind of edge there).
+TEST(MultiReach, AnIslandGoalIsNoSolutionBeforeAnyExpansion) {
+  const world::Scene scene = world::load_scene(kScenes / "unreachable_island.yaml");
+  MultiPlanner p(scene, atlas(), footstep::default_footstep_set(atlas()));
+  const MultiPlanReport dead = p.plan(request("island_goal", 1.0, 2.5, 0.0));
+  EXPECT_EQ(dead.status, PlanStatus::NoSolution);
+  EXPECT_EQ(dead.search.expansions, 0u);
+  EXPECT_EQ(dead.message,
+            "goal 'island_goal' cannot be reached from the start: no sequence of steps, ladders and passages joins "
+            "them (reachability analysis: 0 of 2 portal points reach the goal)");
+  const JointGoalFields& island = p.fields("island_goal");
+  ASSERT_TRUE(island.reach.has_value());
+  EXPECT_FALSE(island.reach->crawl_live);
+
+  const MultiPlanReport r = p.plan(request("east", 1.0, 2.5, 0.0));
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_EQ(r.route, "crawl_gap");
+  const JointGoalFields& f = p.fields("east");
+  ASSERT_TRUE(f.reach.has_value());
+  EXPECT_EQ(f.reach->live_points, 2u);
+  EXPECT_TRUE(f.reach->crawl_live);
+  const MultiGraph& g = p.graph();
+  const JointAnchor h(g, f.point, f.radius, &*f.reach);
+  const JointAnchor none(g, island.point, island.radius, &*island.reach);
+  std::map<std::string, int> kinds;
+  auto ctx = g.make_context();
+  std::mt19937_64 rng(11);
+  for (std::size_t i = 0; i < r.search.path.size(); ++i) {
+    EXPECT_LT(h.evaluate(r.search.path[i]), kInfinity) << g.describe(r.search.path[i]);
+    EXPECT_EQ(none.evaluate(r.search.path[i]), kInfinity) << g.describe(r.search.path[i]);
+    StateId s = r.search.path[i];
+    for (int k = 0; k < 20; ++k) {
+      std::vector<Edge> edges;
+      check_edges_of(g, h, s, *ctx, kinds, &edges);
+      if (edges.empty()) break;
+      s = edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)].to;
+    }
+  }
+  for (const char* k : {"bipedal", "crawl", "kneel_down", "stand_up"})
     EXPECT_GT(kinds[k], 0) << "no " << k << " edge was checked";
 }
 

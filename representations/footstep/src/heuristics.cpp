@@ -6,16 +6,21 @@
 
 namespace mrmha::footstep {
 
+heuristics::AnchorFieldOptions anchor_field_options(const FootstepSet& set, double goal_radius,
+                                                    heuristics::AnchorFieldOptions base) {
+  base.max_hop = std::max(set.max_foot_travel(), goal_radius);
+  base.max_rise = set.limits.max_step_up + set.limits.max_step_down;
+  return base;
+}
+
 GoalFields make_goal_fields(const FootstepGraph& graph, const Eigen::Vector3d& goal, double goal_radius,
                             const FieldOptions& options) {
   const FootstepSet& set = graph.footsteps();
   GoalFields f;
   f.goal = goal;
   f.goal_radius = goal_radius;
-  heuristics::AnchorFieldOptions ao = options.anchor;
-  ao.max_hop = std::max(set.max_foot_travel(), goal_radius);
-  ao.max_rise = set.limits.max_step_up + set.limits.max_step_down;
-  f.anchor = std::make_unique<heuristics::AnchorField>(graph.scene(), graph.surfaces(), goal, ao);
+  f.anchor = std::make_unique<heuristics::AnchorField>(graph.scene(), graph.surfaces(), goal,
+                                                       anchor_field_options(set, goal_radius, options.anchor));
   if (set.costs.step < f.anchor->quantization()) {
     throw std::invalid_argument("footstep set '" + set.name + "': costs.step " + std::to_string(set.costs.step) +
                                 " is below the anchor field's quantisation " +

@@ -509,6 +509,17 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
     const Eigen::Isometry3d t = robot.end_effector_pose(c, graph.foot_effector(f), *rc);
     return t.translation();
   };
+  // The segment stops at step i (q: where it stands): no motion, only how far it came.
+  const auto stop_at = [&](std::size_t i, TrackStatus status, std::string message) {
+    r.status = status;
+    r.message = std::move(message);
+    r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
+    r.trajectory.waypoints.clear();
+    r.edge_kinds.clear();
+    r.edge_costs.clear();
+    r.cost = 0.0;
+    r.search_seconds = seconds_from(ts);
+  };
   for (std::size_t i = 0; i < tunnel.steps(); ++i) {
     std::string why;
     // Each step from a fresh lift of its stance (as tracking windows do), reached by a transfer when it can be.
@@ -530,14 +541,8 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
       const std::uint64_t budget =
           window_budget(req, req.max_expansions - std::min(req.max_expansions, r.search.expansions));
       if (budget == 0) {  // nothing left to search it with (max_expansions 0: the controller model alone)
-        r.status = TrackStatus::ExpansionLimit;
-        r.message = "the controller model cannot execute " + step + ": " + why + "; no expansions left to search it";
-        r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
-        r.trajectory.waypoints.clear();
-        r.edge_kinds.clear();
-        r.edge_costs.clear();
-        r.cost = 0.0;
-        r.search_seconds = seconds_from(ts);
+        stop_at(i, TrackStatus::ExpansionLimit,
+                "the controller model cannot execute " + step + ": " + why + "; no expansions left to search it");
         return r;
       }
       Termination wt = term;
@@ -547,20 +552,15 @@ TrackResult execute_segment(const world::World& world, const robot::Robot& robot
                                       w.transfer.waypoints.size(), w.transfer_message});
       if (w.start_ok) accumulate(r.search, w.search, r.windows.size() == 1);
       if (!w.start_ok || !w.search.solved()) {
-        r.status = !w.start_ok                                       ? TrackStatus::TunnelExhausted
-                   : w.search.status == SearchStatus::Timeout        ? TrackStatus::Timeout
-                   : w.search.status == SearchStatus::Cancelled      ? TrackStatus::Cancelled
-                   : w.search.status == SearchStatus::ExpansionLimit ? TrackStatus::ExpansionLimit
-                                                                     : TrackStatus::TunnelExhausted;
-        r.message = "the controller model cannot execute " + step + ": " + why + "; the search of that step ends " +
+        const TrackStatus st = !w.start_ok                                       ? TrackStatus::TunnelExhausted
+                               : w.search.status == SearchStatus::Timeout        ? TrackStatus::Timeout
+                               : w.search.status == SearchStatus::Cancelled      ? TrackStatus::Cancelled
+                               : w.search.status == SearchStatus::ExpansionLimit ? TrackStatus::ExpansionLimit
+                                                                                 : TrackStatus::TunnelExhausted;
+        stop_at(i, st,
+                "the controller model cannot execute " + step + ": " + why + "; the search of that step ends " +
                     (w.start_ok ? std::string(to_string(w.search.status)) + ": " + w.search.message
-                                : "at its start: " + w.start_message);
-        r.furthest = TrackedState{i, false, q, tunnel.remaining_events(i, false)};
-        r.trajectory.waypoints.clear();
-        r.edge_kinds.clear();
-        r.edge_costs.clear();
-        r.cost = 0.0;
-        r.search_seconds = seconds_from(ts);
+                                : "at its start: " + w.start_message));
         return r;
       }
       append_window(r, w, i, req);

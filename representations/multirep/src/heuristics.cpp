@@ -79,9 +79,96 @@ RouteFields make_route_fields(const MultiGraph& graph, const RouteFieldLimits& l
     g.yaw = p.crawl_in.yaw;
     f.crawl_to.push_back(crawl::make_crawl_goal_fields(graph.crawl(), g, crawl_options));
   }
+  // The reachability analysis' fields: from every portal point, steps between support cells (obstacles ignored).
+  heuristics::AnchorFieldOptions ao = footstep::anchor_field_options(graph.bipedal().footsteps(), 0.0);
+  ao.deadline = limits.deadline;
+  ao.progress = limits.progress;
+  const auto add_point = [&](ReachPoint::Kind kind, std::size_t portal, const Eigen::Vector3d& at) {
+    ReachPoint r;
+    r.kind = kind;
+    r.portal = portal;
+    r.point = at;
+    r.field = std::make_unique<heuristics::AnchorField>(scene, graph.bipedal().surfaces(), at, ao);
+    f.reach.push_back(std::move(r));
+  };
+  try {
+    for (std::size_t j = 0; j < graph.ladder_portals().size(); ++j) {
+      const LadderPortal& p = graph.ladder_portals()[j];
+      if (p.mount) add_point(ReachPoint::Kind::LadderFoot, j, p.approach);
+      if (p.dismount) add_point(ReachPoint::Kind::LadderTop, j, p.top);
+    }
+    for (std::size_t e = 0; e < graph.passage_portals().size(); ++e)
+      add_point(ReachPoint::Kind::Passage, e, graph.passage_portals()[e].point);
+    f.reach_complete = true;
+  } catch (const std::invalid_argument&) {
+    // A portal point off the support cells: no reachability analysis (the joint anchor is never infinite).
+    f.reach.clear();
+    f.reach_complete = false;
+  }
   f.build_seconds = seconds_since(t0);
   return f;
 }
+
+bool JointReach::live(const JointState& s) const {
+  switch (s.rep) {
+    case Rep::Bipedal: {
+      const Eigen::Vector3d l = s.bipedal.left.position();
+      const Eigen::Vector3d r = s.bipedal.right.position();
+      for (const heuristics::AnchorField* field : live_fields)
+        if (field->at(l) < kInf || field->at(r) < kInf) return true;
+      return false;
+    }
+    case Rep::Ladder: return s.ladder >= ladder_live.size() || ladder_live[s.ladder];
+    case Rep::Crawl: return crawl_live;
+  }
+  return true;
+}
+
+namespace {
+
+/// The live points and fields of the goal whose anchor field is `goal` (JointReach's definition: a fixpoint
+/// over the portal points, each round marking the points a live field is finite at).
+JointReach make_reach(const MultiGraph& graph, const RouteFields& routes, const heuristics::AnchorField& goal) {
+  JointReach out;
+  out.points = routes.reach.size();
+  out.live_fields.push_back(&goal);
+  out.ladder_live.assign(graph.scene().ladders.size(), false);
+  std::vector<bool> live(routes.reach.size(), false);
+  const auto same_group = [&](const ReachPoint& a, const ReachPoint& b) {
+    if (a.kind == ReachPoint::Kind::Passage || b.kind == ReachPoint::Kind::Passage)
+      return a.kind == b.kind;  // every passage point with every other: a crawl state may crawl to any
+    return graph.ladder_portals()[a.portal].ladder == graph.ladder_portals()[b.portal].ladder;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < routes.reach.size(); ++i) {
+      if (live[i]) continue;
+      bool reached = false;
+      for (const heuristics::AnchorField* field : out.live_fields)
+        reached = reached || field->at(routes.reach[i].point) < kInf;
+      if (!reached) continue;
+      for (std::size_t k = 0; k < routes.reach.size(); ++k) {
+        if (live[k] || !same_group(routes.reach[i], routes.reach[k])) continue;
+        live[k] = true;
+        out.live_fields.push_back(routes.reach[k].field.get());
+        ++out.live_points;
+      }
+      changed = true;
+    }
+  }
+  for (std::size_t k = 0; k < routes.reach.size(); ++k) {
+    if (!live[k]) continue;
+    const ReachPoint& p = routes.reach[k];
+    if (p.kind == ReachPoint::Kind::Passage) {
+      out.crawl_live = true;
+    } else {
+      out.ladder_live.at(graph.ladder_portals()[p.portal].ladder) = true;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteFields& routes, const std::string& name,
                                        std::chrono::steady_clock::time_point deadline,
@@ -154,11 +241,13 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
     }
     if (!changed) break;
   }
+  if (routes.reach_complete) f.reach = make_reach(graph, routes, *f.bipedal.anchor);
   f.build_seconds = seconds_since(t0);
   return f;
 }
 
 double JointAnchor::evaluate(const JointState& s) const {
+  if (reach_ != nullptr && !reach_->live(s)) return kInf;
   return 2.0 * std::max(0.0, (graph_.anchor_point(s) - goal_).norm() - radius_);
 }
 

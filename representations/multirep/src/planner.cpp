@@ -98,7 +98,7 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
     return rep;
   }
 
-  const JointAnchor anchor(*graph_, f.point, f.radius);
+  const JointAnchor anchor(*graph_, f.point, f.radius, f.reach ? &*f.reach : nullptr);
   std::vector<std::vector<JointHeuristicKind>> kinds =
       req.inadmissible.empty() ? default_heuristic_kinds(*graph_) : req.inadmissible;
   if (kinds.size() != kRepCount)
@@ -137,8 +137,16 @@ MultiPlanReport MultiPlanner::plan(const MultiPlanRequest& req) {
   rep.status = footstep::plan_status(rep.search.status);
   if (rep.status != PlanStatus::Solved) {
     rep.message = rep.search.message;
-    if (rep.status == PlanStatus::NoSolution)
-      rep.message = "goal '" + req.goal + "' cannot be reached from the start: " + rep.search.message;
+    if (rep.status == PlanStatus::NoSolution) {
+      JointState s0;
+      s0.bipedal = start.state;
+      rep.message = "goal '" + req.goal + "' cannot be reached from the start: " +
+                    (f.reach && !f.reach->live(s0)
+                         ? "no sequence of steps, ladders and passages joins them (reachability analysis: " +
+                               std::to_string(f.reach->live_points) + " of " + std::to_string(f.reach->points) +
+                               " portal points reach the goal)"
+                         : rep.search.message);
+    }
     JointState js;
     js.bipedal = start.state;
     rep.states.push_back(js);

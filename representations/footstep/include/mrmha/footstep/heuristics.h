@@ -41,6 +41,11 @@ struct FieldOptions {
   double ladder_gain = 4.0;
 };
 
+/// The anchor field's options for `set` (max_hop: the longest foot travel of a primitive, at least
+/// `goal_radius`; max_rise: a step up plus a step down), the rest from `base`.
+[[nodiscard]] heuristics::AnchorFieldOptions anchor_field_options(const FootstepSet& set, double goal_radius,
+                                                                  heuristics::AnchorFieldOptions base = {});
+
 /// Builds the fields for `goal` (the point between the feet on its surface).
 /// Throws std::invalid_argument when the set's step cost is below the anchor
 /// field's quantisation (the anchor would not be consistent).
