@@ -31,6 +31,18 @@ Found find_segment(const RunTracking& t, std::size_t k) {
   return {};
 }
 
+/// The ladder segment k's full-body motion, when the phase ran its model (nullptr: none).
+const adaptive::LadderTracking* find_ladder(const RunTracking& t, std::size_t k) {
+  for (const adaptive::LadderTracking& l : t.ladders)
+    if (l.segment == k) return &l;
+  return nullptr;
+}
+
+/// "tracked" (with its dismount), "climbed" (mount and climb, no dismount), "not_tracked".
+const char* ladder_status(const adaptive::LadderTracking& l) {
+  return !l.tracked ? "not_tracked" : l.dismount ? "tracked" : "climbed";
+}
+
 }  // namespace
 
 fullbody::TrackRequest track_request(const PlanSetup& setup) {
@@ -51,6 +63,12 @@ void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
     waypoints += c.result.trajectory.waypoints.size();
     if (!c.result.trajectory.waypoints.empty()) duration += c.result.trajectory.waypoints.back().time;
   }
+  for (const adaptive::LadderTracking& l : t.ladders) {
+    if (!l.tracked) continue;
+    cost += l.cost;
+    waypoints += l.trajectory.waypoints.size();
+    if (!l.trajectory.waypoints.empty()) duration += l.trajectory.waypoints.back().time;
+  }
   std::printf("tracking     %s in %.3f s, %llu expansions%s%s\n", t.status.c_str(), t.seconds,
               static_cast<unsigned long long>(t.expansions), t.message.empty() ? "" : ": ", t.message.c_str());
   std::printf("  %-7s %-8s %-24s %5s %-10s %-16s %8s %10s  %s\n", "segment", "rep", "element", "steps", "motion",
@@ -58,6 +76,18 @@ void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
   for (std::size_t k = 0; k < r.segments.size(); ++k) {
     const multirep::Segment& s = r.segments[k];
     const Found f = find_segment(t, k);
+    if (const adaptive::LadderTracking* l = find_ladder(t, k)) {
+      std::printf("  %-7zu %-8s %-24s %5zu %-10s %-16s %8.3f %10d  %s\n", k, multirep::to_string(s.rep),
+                  s.element.c_str(), s.last - s.first, "controller", ladder_status(*l), l->seconds, 0,
+                  l->report
+                      ? (l->report->ok() ? "ok" : std::to_string(l->report->violations.size()) + " violations").c_str()
+                      : "-");
+      if (!l->tracked) std::printf("          %s\n", l->message.c_str());
+      if (l->tracked && !l->dismount) std::printf("          no dismount: %s\n", l->dismount_message.c_str());
+      if (l->report && !l->report->ok())
+        std::printf("          validator %s\n", validator_text(*l->report, "            ").c_str());
+      continue;
+    }
     if (f.chain == nullptr) {
       const bool reached = s.rep != multirep::Rep::Bipedal;
       std::printf("  %-7zu %-8s %-24s %5zu %-10s %-16s\n", k, multirep::to_string(s.rep), s.element.c_str(),
@@ -96,6 +126,16 @@ void write_tracking(JsonWriter& w, const std::optional<RunTracking>& t, const mu
   for (std::size_t k = 0; k < r.segments.size(); ++k) {
     const Found f = find_segment(*t, k);
     w.begin_object().field("segment", u(k));
+    if (const adaptive::LadderTracking* l = find_ladder(*t, k)) {
+      w.field("motion", "controller").field("status", ladder_status(*l)).field("message", l->message);
+      w.field("dismount", l->dismount).field("dismount_message", l->dismount_message);
+      w.field("seconds", l->seconds).field("samples", u(l->samples));
+      w.field("cost", l->tracked ? l->cost : std::nan("")).field("waypoints", u(l->trajectory.waypoints.size()));
+      w.key("validator");
+      write_validator(w, l->report);
+      w.end_object();
+      continue;
+    }
     if (f.chain == nullptr) {
       w.field("motion", "none").field("status", r.segments[k].rep != multirep::Rep::Bipedal ? "not_built" : "not_run");
       w.end_object();
@@ -134,6 +174,17 @@ void write_tracking(JsonWriter& w, const std::optional<RunTracking>& t, const mu
       w.value(std::nan(""));
     w.end_object();
   }
+  // The ladder segments' motions (the ladder controller's model): from the chain before's last waypoint
+  // (excluded) to the chain after's first (included), or to the last ladder state without the dismount.
+  w.end_array().key("ladders").begin_array();
+  for (const adaptive::LadderTracking& l : t->ladders) {
+    w.begin_object().field("segment", u(l.segment)).field("status", ladder_status(l)).key("trajectory");
+    if (l.tracked)
+      write_trajectory(w, l.trajectory, {}, {}, joint_names);
+    else
+      w.value(std::nan(""));
+    w.end_object();
+  }
   w.end_array().end_object();
 }
 
@@ -143,6 +194,8 @@ void draw_tracking(world::SvgOverlay& overlay, const robot::Robot& robot, const 
     for (const fullbody::SegmentTrack& st : c.result.segments)
       draw_motion(overlay, robot, st.result.trajectory.waypoints, kRobotsPerSegment);
   }
+  for (const adaptive::LadderTracking& l : t.ladders)
+    if (l.tracked) draw_motion(overlay, robot, l.trajectory.waypoints, kRobotsPerSegment);
 }
 
 }  // namespace mrmha::cli

@@ -180,9 +180,10 @@ if(TARGET mrmha_cli)
   # The default mode plans over all representations: the ladder-only scene is solved through its ladder.
   add_test(NAME cli.plan_ladder_route COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml ${_atlas}
                                              --goal deck_goal --start 1.5,2.0,0 --quiet)
-  # Its ladder segment gets no full-body motion (not built): tracking status partial, said, exit 0.
+  # Its ladder segment: the ladder controller's model mounts and climbs part of the vertical ladder, then a foot
+  # would cross a rung (docs/fullbody.md, "Ladder segments"): no full-body motion, status partial, said, exit 0.
   set_tests_properties(cli.plan_ladder_route PROPERTIES LABELS "cli"
-                       PASS_REGULAR_EXPRESSION "route        ladder_v\n.*full body    [0-9]+/[0-9]+ states lift[^\n]*\ntracking     partial in [^\n]*: 1 ladder or crawl segments have no full-body motion: the full-body models of the ladder and crawl controllers are not built[^\n]*\n.*  1 +ladder +ladder_v +10 none +not_built")
+                       PASS_REGULAR_EXPRESSION "route        ladder_v\n.*full body    [0-9]+/[0-9]+ states lift[^\n]*\ntracking     partial in [^\n]*: segment 1 \\(ladder 'ladder_v', plan states 4..14\\) has no full-body motion: the ladder controller's model fails at the climb from plan state [^\n]*\n.*  1 +ladder +ladder_v +10 controller +not_tracked")
   add_test(NAME cli.plan_bad_representations COMMAND mrmha_cli plan --scene ${_stairs} --goal upstairs --start 1.5,2.5,0
                                                     --representations legs)
   set_tests_properties(cli.plan_bad_representations PROPERTIES LABELS "cli"

@@ -17,8 +17,10 @@
 #include <gtest/gtest.h>
 
 #include "mrmha/adaptive/adaptive.h"
+#include "mrmha/adaptive/plan_tracking.h"
 #include "mrmha/fullbody/fullbody_graph.h"
 #include "mrmha/fullbody/tracker.h"
+#include "mrmha/fullbody/validator.h"
 
 #include "fullbody/fullbody_test_support.h"
 #include "sanitizer_test_support.h"
@@ -270,6 +272,53 @@ TEST(Bound, EveryFullBodyEdgeCostsAtLeastItsProjection) {
     frontier = next;
   }
   EXPECT_GT(edges, 50u);
+}
+
+// The ladder controller's model (fullbody::contact_motion, adaptive::track_ladder_segment) on industrial.yaml's
+// ladder_a: the mount and the twelve climbing moves have a full-body motion the independent validator accepts,
+// continuous with the bipedal chain before it; the planner's dismount (1.4 m from the feet's top rung to the top
+// stance) is not one step, so the segment stays partial, saying why. The validator catches a jump and an end
+// that is not its last key.
+TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
+  multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
+  multirep::MultiPlanRequest q = plan_request("goal1");
+  q.x = 10.0;
+  q.y = 4.0;
+  const multirep::MultiPlanReport plan = planner.plan(q);
+  ASSERT_EQ(plan.status, footstep::PlanStatus::Solved) << plan.message;
+  ASSERT_EQ(plan.route, "ladder_a");
+  ASSERT_EQ(plan.segments.size(), 3u);
+  const PlanTracking t = track_multiplan(planner.graph(), plan, test::track_request(20000, 1), 1);
+  EXPECT_EQ(t.status, "partial") << t.message;
+  EXPECT_EQ(t.message.rfind("segment 1 (ladder 'ladder_a', plan states 73..85): mount and climb in full body, "
+                            "the dismount not: the dismount (plan states 85 -> 86): ",
+                            0),
+            0u)
+      << t.message;
+  EXPECT_NE(t.message.find("m up: more than one step from the rungs onto the top)"), std::string::npos) << t.message;
+  ASSERT_EQ(t.ladders.size(), 1u);
+  const LadderTracking& l = t.ladders.front();
+  ASSERT_TRUE(l.tracked) << l.message;
+  EXPECT_FALSE(l.dismount);
+  ASSERT_TRUE(l.report.has_value());
+  EXPECT_TRUE(l.report->ok()) << l.report->summary();
+  EXPECT_EQ(l.keys.size(), 1u + (85u - 73u + 1u));  // the chain's last configuration and the 13 ladder states
+  ASSERT_FALSE(l.trajectory.waypoints.empty());
+  EXPECT_GT(l.cost, 0.0);
+  // Continuous with the chain before: its first waypoint within a sample of the chain's last configuration.
+  ASSERT_FALSE(t.chains.empty());
+  const robot::Configuration& before = t.chains.front().result.segments.back().result.trajectory.waypoints.back().q;
+  EXPECT_TRUE(before.joints == l.keys.front().joints);
+  EXPECT_LE((l.trajectory.waypoints.front().q.joints - before.joints).cwiseAbs().maxCoeff(), 0.2);
+  // The validator, on tampered copies.
+  fullbody::ContactTrajectoryOptions vo;
+  vo.end_at_last_key = false;
+  fullbody::FullBodyTrajectory jump = l.trajectory;
+  jump.waypoints[jump.waypoints.size() / 2].q.joints[0] += 0.5;
+  EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, jump, vo).has("a jump of"));
+  vo.end_at_last_key = true;
+  EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, l.trajectory, vo)
+                  .has("the motion does not end at its last key configuration"));
 }
 
 }  // namespace

@@ -268,7 +268,7 @@ AdaptiveResult adaptive_plan(multirep::MultiPlanner& planner, const AdaptiveRequ
       out.iterations.push_back(std::move(iter));
       break;
     }
-    iter.tracking = track_multiplan(world, robot, iter.plan, request.track, request.track_concurrency);
+    iter.tracking = track_multiplan(planner.graph(), iter.plan, request.track, request.track_concurrency);
     out.track_seconds += iter.tracking->seconds;
     const PlanTracking& t = *iter.tracking;
     allow_tracked_steps(*regions, t, iter.plan);

@@ -1,10 +1,15 @@
 #include "mrmha/adaptive/plan_tracking.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
 #include "mrmha/fullbody/tunnel.h"
+#include "mrmha/fullbody/validator.h"
+#include "mrmha/ladder/lift.h"
+#include "mrmha/world/text.h"
 
 namespace mrmha::adaptive {
 namespace {
@@ -28,11 +33,128 @@ std::vector<std::vector<std::size_t>> bipedal_chains(const multirep::MultiPlanRe
   return chains;
 }
 
+/// The limbs whose contacts differ from a to b, in the ladder controller's order.
+std::vector<fullbody::LimbMove> ladder_moves(const ladder::LadderState& a, const ladder::LadderState& b) {
+  std::vector<fullbody::LimbMove> out;
+  for (const robot::Limb l : robot::kAllLimbs)
+    if (!(a[l] == b[l])) out.push_back({l, false, false});
+  return out;
+}
+
+/// The path length of a motion: per waypoint the largest end-effector displacement plus the base's (metres).
+double motion_length(const robot::Robot& robot, const robot::Configuration& from, const fullbody::FullBodyTrajectory& t,
+                     robot::RobotContext& ctx) {
+  const robot::RobotDescription& d = robot.description();
+  double len = 0.0;
+  std::vector<Eigen::Isometry3d> prev = robot.forward_kinematics(from, ctx);
+  Eigen::Vector3d base = from.base.translation();
+  for (const fullbody::Waypoint& w : t.waypoints) {
+    const std::vector<Eigen::Isometry3d> p = robot.forward_kinematics(w.q, ctx);
+    double ee = 0.0;
+    for (const robot::EndEffector& e : d.end_effectors)
+      ee = std::max(ee, (p[e.link].translation() - prev[e.link].translation()).norm());
+    len += ee + (w.q.base.translation() - base).norm();
+    prev = p;
+    base = w.q.base.translation();
+  }
+  return len;
+}
+
 }  // namespace
+
+LadderTracking track_ladder_segment(const multirep::MultiGraph& g, const multirep::MultiPlanReport& plan, std::size_t k,
+                                    const robot::Configuration& before, const robot::Configuration& after) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LadderTracking out;
+  out.segment = k;
+  const multirep::Segment& seg = plan.segments.at(k);
+  const robot::Robot& robot = g.robot();
+  const auto finish = [&](std::string message) {
+    out.message = std::move(message);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  // The lifted ladder states, then the motions between them.
+  out.keys.push_back(before);
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    const multirep::JointState& s = plan.states.at(i);
+    if (s.rep != multirep::Rep::Ladder) return finish("plan state " + std::to_string(i) + " is not a ladder state");
+    const ladder::LadderSpace& sp = g.ladder(s.ladder).space();
+    auto lctx = robot.make_context(&sp.world().collision());
+    const ladder::LadderLiftResult l = ladder::lift_ladder_state(robot, sp.contacts(s.climb), *lctx);
+    if (!l.ok()) return finish("plan state " + std::to_string(i) + " does not lift: " + l.message);
+    out.keys.push_back(l.q);
+  }
+  out.keys.push_back(after);
+  auto ctx = robot.make_context(&g.world().collision());
+  const std::size_t n = out.keys.size();
+  // Away from the rungs: the ladder climbs along its yaw, the robot stands behind its rung plane.
+  const double yaw = g.scene().ladders.at(plan.states[seg.first].ladder).pose.yaw;
+  const Eigen::Vector3d away(-std::cos(yaw), -std::sin(yaw), 0.0);
+  double time = 0.0;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    std::vector<fullbody::LimbMove> moves;
+    std::string what;
+    if (j == 0) {  // the mount: the hands to their rungs, then the feet
+      moves = {{robot::Limb::LeftArm, true, false},
+               {robot::Limb::RightArm, true, false},
+               {robot::Limb::LeftLeg, false, false},
+               {robot::Limb::RightLeg, false, false}};
+      what = "the mount onto the ladder (plan states " + std::to_string(seg.first - 1) + " -> " +
+             std::to_string(seg.first) + ")";
+    } else if (j + 2 == n) {  // the dismount: the feet onto the top, then the hands off the rungs
+      moves = {{robot::Limb::LeftLeg, false, false},
+               {robot::Limb::RightLeg, false, false},
+               {robot::Limb::LeftArm, false, true},
+               {robot::Limb::RightArm, false, true}};
+      what = "the dismount (plan states " + std::to_string(seg.last) + " -> " + std::to_string(seg.last + 1) + ")";
+    } else {
+      const std::size_t i = seg.first + j - 1;
+      moves = ladder_moves(plan.states[i].climb, plan.states[i + 1].climb);
+      what = "the climb from plan state " + std::to_string(i) + " to " + std::to_string(i + 1);
+    }
+    // Between lifted ladder states the motion holds their contacts on its own IK branch (the lifts are
+    // independent: an arm's elbow may differ by 0.6 rad); it ends at `after` itself.
+    fullbody::ContactMotionOptions mo;
+    mo.snap = j + 2 == n;
+    mo.away = away;
+    if (j == 0) mo.base_share = 0.25;  // the mount: the base takes its climbing posture as the first hand reaches up
+    const robot::Configuration from = out.trajectory.waypoints.empty() ? before : out.trajectory.waypoints.back().q;
+    const fullbody::ContactMotion m =
+        fullbody::contact_motion(robot, g.world().collision(), from, out.keys[j + 1], moves, *ctx, mo);
+    out.samples += m.samples;
+    if (!m.ok && j + 2 == n) {  // the dismount: the climb stands, the segment is partial
+      const Eigen::Vector3d d = out.keys[j + 1].base.translation() - from.base.translation();
+      out.dismount_message = what + ": " + m.message + " (the base goes " +
+                             world::trimmed_text(std::hypot(d.x(), d.y()), 2) + " m across and " +
+                             world::trimmed_text(d.z(), 2) + " m up: more than one step from the rungs onto the top)";
+      out.keys.pop_back();  // the motion ends at the last ladder state
+      break;
+    }
+    if (!m.ok) return finish(what + ": " + m.message);
+    if (m.trajectory.waypoints.empty()) return finish(what + ": no motion");
+    out.cost += motion_length(robot, from, m.trajectory, *ctx);
+    for (fullbody::Waypoint w : m.trajectory.waypoints) {
+      w.time += time;
+      w.stance = seg.first + j;  // the plan state the motion leaves (the mount: the ladder's first)
+      out.trajectory.waypoints.push_back(std::move(w));
+    }
+    time = out.trajectory.waypoints.back().time;
+    if (j + 2 == n) out.dismount = true;
+  }
+  fullbody::ContactTrajectoryOptions vo;
+  vo.end_at_last_key = out.dismount;  // without the dismount the motion ends on the ladder, on its own IK branch
+  out.report = fullbody::validate_contact_trajectory(g.world(), robot, out.keys, out.trajectory, vo);
+  out.tracked = out.report->ok();
+  return finish(out.tracked ? ""
+                            : "the validator found " + std::to_string(out.report->violations.size()) +
+                                  " violations: " + out.report->first_message());
+}
 
 double PlanTracking::fullbody_cost() const {
   double c = 0.0;
   for (const ChainTracking& ch : chains) c += ch.result.cost;
+  for (const LadderTracking& l : ladders) c += l.cost;
   return c;
 }
 
@@ -43,13 +165,16 @@ fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::Multi
   return fullbody::make_bipedal_tunnel(world, states, {}, s.first, s.element);
 }
 
-PlanTracking track_multiplan(const world::World& world, const robot::Robot& robot,
-                             const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& request,
-                             unsigned concurrency) {
+namespace {
+
+PlanTracking track(const world::World& world, const robot::Robot& robot, const multirep::MultiGraph* graph,
+                   const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& request, unsigned concurrency) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanTracking out;
-  for (std::size_t k = 0; k < plan.segments.size(); ++k)
-    if (plan.segments[k].rep != multirep::Rep::Bipedal) out.not_built.push_back(k);
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    const multirep::Rep r = plan.segments[k].rep;
+    if (r == multirep::Rep::Crawl || (r == multirep::Rep::Ladder && graph == nullptr)) out.not_built.push_back(k);
+  }
   for (const std::vector<std::size_t>& chain : bipedal_chains(plan)) {
     ChainTracking c;
     c.segments = chain;
@@ -75,6 +200,33 @@ PlanTracking track_multiplan(const world::World& world, const robot::Robot& robo
     out.chains.push_back(std::move(c));
     if (!out.chains.back().result.tracked) break;  // a failed chain ends the phase (Fig. 2.2: plan again)
   }
+  const bool chains_tracked =
+      std::all_of(out.chains.begin(), out.chains.end(), [](const ChainTracking& c) { return c.result.tracked; });
+  // Ladder segments between two tracked chains: from the one's last configuration to the other's first.
+  if (graph != nullptr && chains_tracked) {
+    const auto chain_of = [&](std::size_t segment) -> const ChainTracking* {
+      for (const ChainTracking& c : out.chains)
+        if (std::find(c.segments.begin(), c.segments.end(), segment) != c.segments.end()) return &c;
+      return nullptr;
+    };
+    for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+      if (plan.segments[k].rep != multirep::Rep::Ladder) continue;
+      const ChainTracking* before = k > 0 ? chain_of(k - 1) : nullptr;
+      const ChainTracking* after = chain_of(k + 1);
+      if (before == nullptr || after == nullptr || before->result.segments.empty() || after->result.segments.empty() ||
+          before->result.segments.back().result.trajectory.waypoints.empty() ||
+          after->result.segments.front().result.trajectory.waypoints.empty()) {
+        LadderTracking l;
+        l.segment = k;
+        l.message = "no tracked bipedal segment on both sides of the ladder";
+        out.ladders.push_back(std::move(l));
+        break;
+      }
+      out.ladders.push_back(track_ladder_segment(*graph, plan, k,
+                                                 before->result.segments.back().result.trajectory.waypoints.back().q,
+                                                 after->result.segments.front().result.trajectory.waypoints.front().q));
+    }
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const ChainTracking& c : out.chains) {
     if (!c.result.tracked) {
@@ -92,15 +244,51 @@ PlanTracking track_multiplan(const world::World& world, const robot::Robot& robo
       }
     }
   }
-  if (out.not_built.empty()) {
+  // A motion the validator refuses is invalid; a ladder segment whose model fails, or whose dismount it cannot
+  // execute, has no (whole) motion: partial, with the reason.
+  std::string ladder_gap;
+  for (const LadderTracking& l : out.ladders) {
+    const multirep::Segment& seg = plan.segments[l.segment];
+    const std::string which = "segment " + std::to_string(l.segment) + " (ladder '" + seg.element + "', plan states " +
+                              std::to_string(seg.first) + ".." + std::to_string(seg.last) + ")";
+    if (l.report && !l.report->ok()) {
+      out.status = "invalid";
+      out.message = which + ": " + l.message;
+      return out;
+    }
+    if (!ladder_gap.empty()) continue;
+    if (!l.tracked)
+      ladder_gap = which + " has no full-body motion: the ladder controller's model fails at " + l.message;
+    else if (!l.dismount)
+      ladder_gap = which + ": mount and climb in full body, the dismount not: " + l.dismount_message;
+  }
+  if (out.not_built.empty() && ladder_gap.empty()) {
     out.status = "tracked";
+  } else if (out.not_built.empty()) {
+    out.status = "partial";
+    out.message = ladder_gap;
   } else {
     out.status = "partial";
     out.message = std::to_string(out.not_built.size()) +
-                  " ladder or crawl segments have no full-body motion: the full-body models of the ladder and crawl "
-                  "controllers are not built (their states lift: 'full body' above)";
+                  (graph != nullptr ? " crawl segments have no full-body motion: the full-body model of the crawl "
+                                      "controller is not built (their states lift: 'full body' above)"
+                                    : " ladder or crawl segments have no full-body motion: without the plan's graph "
+                                      "their controllers' full-body models are not run");
   }
   return out;
+}
+
+}  // namespace
+
+PlanTracking track_multiplan(const world::World& world, const robot::Robot& robot,
+                             const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& request,
+                             unsigned concurrency) {
+  return track(world, robot, nullptr, plan, request, concurrency);
+}
+
+PlanTracking track_multiplan(const multirep::MultiGraph& graph, const multirep::MultiPlanReport& plan,
+                             const fullbody::TrackRequest& request, unsigned concurrency) {
+  return track(graph.world(), graph.robot(), &graph, plan, request, concurrency);
 }
 
 std::optional<TrackingFailure> tracking_failure(const PlanTracking& t) {

@@ -42,6 +42,26 @@ constexpr std::size_t index_of(Foot f) noexcept { return static_cast<std::size_t
 
 /// Numbers in messages: 4 decimals.
 std::string num(double v) { return world::fixed_text(v, 4); }
+
+/// "joint 'l_leg_kny' = 2.4100 rad is outside its limits [0.0000, 2.3500]" for every joint of q out of them.
+std::vector<std::string> limit_violations(const robot::Robot& robot, const Configuration& q, double tolerance) {
+  std::vector<std::string> out;
+  const robot::RobotModel& m = robot.model();
+  for (std::size_t d = 0; d < m.dof_count(); ++d) {
+    const robot::Joint& j = m.joint(m.dof_joint(d));
+    if (j.type == robot::JointType::Continuous) continue;
+    const auto i = static_cast<Eigen::Index>(d);
+    const double v = q.joints[i];
+    const double lo = m.lower_limits()[i];
+    const double hi = m.upper_limits()[i];
+    if (v < lo - tolerance || v > hi + tolerance) {
+      const char* unit = j.type == robot::JointType::Prismatic ? " m" : " rad";
+      out.push_back("joint '" + j.name + "' = " + num(v) + unit + " is outside its limits [" + num(lo) + ", " +
+                    num(hi) + "]");
+    }
+  }
+  return out;
+}
 std::string pose_text(const FootPose& p) { return world::pose_text(p); }
 
 bool finite_pose(const FootPose& p) {
@@ -268,22 +288,8 @@ class Checker {
   // ---- rule 2: joint limits
 
   void check_limits(std::size_t k) {
-    const Configuration& q = trajectory_.waypoints[k].q;
-    const robot::RobotModel& m = robot_.model();
-    for (std::size_t d = 0; d < m.dof_count(); ++d) {
-      const robot::Joint& j = m.joint(m.dof_joint(d));
-      if (j.type == robot::JointType::Continuous) continue;
-      const auto i = static_cast<Eigen::Index>(d);
-      const double v = q.joints[i];
-      const double lo = m.lower_limits()[i];
-      const double hi = m.upper_limits()[i];
-      if (v < lo - o_.tolerance || v > hi + o_.tolerance) {
-        const char* unit = j.type == robot::JointType::Prismatic ? " m" : " rad";
-        add(k, 0,
-            label(k) + ": joint '" + j.name + "' = " + num(v) + unit + " is outside its limits [" + num(lo) + ", " +
-                num(hi) + "]");
-      }
-    }
+    for (const std::string& m : limit_violations(robot_, trajectory_.waypoints[k].q, o_.tolerance))
+      add(k, 0, label(k) + ": " + m);
   }
 
   // ---- rule 3: contacts
@@ -660,6 +666,86 @@ class Checker {
   std::vector<std::array<char, 2>> support_checked_;  // [stance][foot]: rule 5 done
 };
 
+/// validate_contact_trajectory's rules C1-C5 (validator.h).
+TrajectoryReport check_contact_trajectory(const world::World& world, const robot::Robot& robot,
+                                          const std::vector<Configuration>& keys, const FullBodyTrajectory& t,
+                                          const ContactTrajectoryOptions& o) {
+  TrajectoryReport rep;
+  const auto add = [&](std::size_t k, const std::string& m) {
+    rep.violations.push_back({k, 0, "waypoint " + std::to_string(k) + ": " + m});
+  };
+  if (keys.empty()) throw std::invalid_argument("validate_contact_trajectory: no key configurations");
+  if (t.waypoints.empty()) {
+    rep.violations.push_back({0, 0, "the motion has no waypoint"});
+    return rep;
+  }
+  const robot::RobotDescription& d = robot.description();
+  std::vector<std::size_t> ee;  // end effectors of the limbs
+  for (const robot::Limb l : robot::kAllLimbs) {
+    const robot::LimbChain& c = d.limb(l);
+    if (!c.joints.empty() && c.end_effector < d.end_effectors.size()) ee.push_back(c.end_effector);
+  }
+  auto ctx = robot.make_context(&world.collision());
+  const auto wctx = world.collision().make_context();
+  // The contact poses: every end effector's frame in every key configuration.
+  std::vector<std::vector<Eigen::Vector3d>> contact(ee.size());
+  for (const Configuration& q : keys) {
+    const std::vector<Eigen::Isometry3d> p = robot.forward_kinematics(q, *ctx);
+    for (std::size_t e = 0; e < ee.size(); ++e) contact[e].push_back(robot.end_effector_pose(p, ee[e]).translation());
+  }
+  std::vector<std::size_t> exempt;
+  for (const std::size_t e : ee) exempt.push_back(d.end_effectors[e].link);
+  const Configuration* prev = &keys.front();
+  double prev_time = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
+    const Waypoint& w = t.waypoints[k];
+    const Configuration& q = w.q;
+    ++rep.configurations_checked;
+    if (static_cast<std::size_t>(q.joints.size()) != robot.dof_count() || !q.joints.allFinite() ||
+        !q.base.matrix().allFinite()) {
+      add(k, "malformed configuration");
+      continue;
+    }
+    for (const std::string& m : limit_violations(robot, q, o.tolerance)) add(k, m);  // C1
+    robot::CollisionQuery body;                                                      // C2
+    body.mode = robot::CollisionMode::Exact;
+    body.world_exempt_links = exempt;
+    const robot::CollisionReport c = robot.check_collision(q, *ctx, body);
+    if (c.collision) add(k, robot::describe_collision(robot, q, *ctx, c, robot::CollisionMode::Exact).message);
+    Configuration raised = q;  // C3
+    raised.base.translation().z() += o.sole_clearance;
+    const std::vector<Eigen::Isometry3d> p = robot.forward_kinematics(q, *ctx);
+    const std::vector<Eigen::Isometry3d> up = robot.forward_kinematics(raised, *ctx);
+    for (std::size_t e = 0; e < ee.size(); ++e) {
+      const robot::EndEffector& eff = d.end_effectors[ee[e]];
+      const bool foot = eff.kind == robot::EndEffectorKind::Foot;
+      const std::vector<std::size_t> hits = robot::link_world_hits(
+          robot, eff.link, (foot ? up : p)[eff.link], robot::CollisionMode::Exact, world.collision(), *wctx);
+      if (hits.empty()) continue;
+      const Eigen::Vector3d at = robot.end_effector_pose(p, ee[e]).translation();
+      bool in_contact = false;
+      for (const Eigen::Vector3d& x : contact[e]) in_contact = in_contact || (x - at).norm() <= o.contact_radius;
+      if (!in_contact)
+        add(k, "end effector '" + eff.name + "' touches " + robot::solid_names(world.collision(), hits) +
+                   " away from every contact of the motion (" + num((at - contact[e].front()).norm()) +
+                   " m from the first)");
+    }
+    double jump = 0.0;  // C4
+    for (Eigen::Index i = 0; i < q.joints.size(); ++i) jump = std::max(jump, std::abs(q.joints[i] - prev->joints[i]));
+    const double base = (q.base.translation() - prev->base.translation()).norm();
+    if (jump > o.max_joint_jump + o.tolerance || base > o.max_base_jump + o.tolerance)
+      add(k, "a jump of " + num(jump) + " rad and " + num(base) + " m from the configuration before (at most " +
+                 num(o.max_joint_jump) + " rad and " + num(o.max_base_jump) + " m)");
+    if (!(w.time > prev_time)) add(k, "its time " + num(w.time) + " s does not increase");
+    prev_time = w.time;
+    prev = &q;
+  }
+  const Configuration& last = t.waypoints.back().q;  // C5
+  if (o.end_at_last_key && (!(last.joints == keys.back().joints) || !last.base.isApprox(keys.back().base, 0.0)))
+    add(t.waypoints.size() - 1, "the motion does not end at its last key configuration");
+  return rep;
+}
+
 }  // namespace trajectory_check
 }  // namespace
 
@@ -696,6 +782,13 @@ bool TrajectoryReport::has(const std::string& text) const {
 TrajectoryReport validate_trajectory(const world::World& world, const robot::Robot& robot, const Tunnel& tunnel,
                                      const FullBodyTrajectory& trajectory, const TrajectoryValidatorOptions& options) {
   return trajectory_check::Checker(world, robot, tunnel, trajectory, options).run();
+}
+
+TrajectoryReport validate_contact_trajectory(const world::World& world, const robot::Robot& robot,
+                                             const std::vector<robot::Configuration>& keys,
+                                             const FullBodyTrajectory& trajectory,
+                                             const ContactTrajectoryOptions& options) {
+  return trajectory_check::check_contact_trajectory(world, robot, keys, trajectory, options);
 }
 
 }  // namespace mrmha::fullbody

@@ -3,8 +3,9 @@
 // phase"). The plan's bipedal segments, in maximal chains of consecutive ones, go to fullbody::track_plan
 // (the controller model for executable segments, a tracking search in the tunnel for the others, joined by
 // checked transfers); every segment's motion is then checked by the independent validator
-// (fullbody::validate_trajectory, exact mode). Ladder and crawl segments get no full-body motion: their
-// controllers' full-body models are not built (status `partial`). A failed chain ends the phase.
+// (fullbody::validate_trajectory, exact mode). With the plan's graph, ladder segments get the ladder
+// controller's model (LadderTracking, validated by fullbody::validate_contact_trajectory); crawl segments get no
+// full-body motion: the crawl controller's model is not built (status `partial`). A failed chain ends the phase.
 // Threads: one call per caller thread; inside, up to `concurrency` segments at once (track_plan).
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "mrmha/fullbody/contact_motion.h"
 #include "mrmha/fullbody/tracker.h"
 #include "mrmha/fullbody/validator.h"
 #include "mrmha/multirep/planner.h"
@@ -26,20 +28,48 @@ struct ChainTracking {
   std::vector<std::optional<fullbody::TrajectoryReport>> reports;  // per segment: the validator's (tracked only)
 };
 
+/// A ladder segment in full body (the ladder controller's model, fullbody::contact_motion): the mount from
+/// the chain before's last configuration, one contact change per plan edge between the lifted ladder states,
+/// the dismount to the chain after's first configuration; checked by fullbody::validate_contact_trajectory.
+/// A dismount the model cannot execute (the planner's DismountLadder spans more than one step: industrial's
+/// ladder_a's top stance is 1.4 m beyond the feet's top rung) leaves the segment partial: the motion ends at the
+/// last ladder state.
+struct LadderTracking {
+  std::size_t segment = 0;                  // the plan's segment
+  bool tracked = false;                     // the mount and the climb have a validated motion
+  bool dismount = false;                    // ... and the dismount too (else the motion ends on the ladder)
+  std::string message;                      // why not tracked
+  std::string dismount_message;             // why no dismount
+  fullbody::FullBodyTrajectory trajectory;  // the chain before's last configuration excluded, the next's included
+  std::vector<robot::Configuration> keys;   // before, the lifted ladder states, after
+  std::optional<fullbody::TrajectoryReport> report;
+  std::size_t samples = 0;  // configurations the model checked
+  double seconds = 0.0;
+  double cost = 0.0;  // the end effectors' and the base's path length (metres), the motion's full-body cost
+};
+
 struct PlanTracking {
-  /// tracked: every segment has a validated motion; partial: every bipedal segment has one, ladder or crawl
-  /// segments have none (not built); not_tracked: a segment has no motion or two do not join; invalid: the
-  /// validator found a violation.
+  /// tracked: every segment has a validated motion; partial: every bipedal and ladder segment has one but
+  /// crawl segments have none (not built) or a ladder's dismount is not built; not_tracked: a segment has no motion or
+  /// two do not join; invalid: the validator found a violation.
   std::string status = "not_tracked";
   std::string message;
   std::vector<ChainTracking> chains;
-  std::vector<std::size_t> not_built;  // ladder and crawl segments
+  std::vector<LadderTracking> ladders;  // ladder segments, in plan order (with a graph: track_multiplan)
+  std::vector<std::size_t> not_built;   // crawl segments (and ladder segments without a graph)
   double seconds = 0.0;
   std::uint64_t expansions = 0;
   [[nodiscard]] bool ok() const { return status == "tracked" || status == "partial"; }
   /// The full-body cost of every tracked chain (its trajectory's edges).
   [[nodiscard]] double fullbody_cost() const;
 };
+
+/// Ladder segment k of `plan` in full body (LadderTracking): `before` the configuration the robot stands in
+/// before the mount (the chain before's last), `after` the one after the dismount (the next chain's first).
+[[nodiscard]] LadderTracking track_ladder_segment(const multirep::MultiGraph& graph,
+                                                  const multirep::MultiPlanReport& plan, std::size_t k,
+                                                  const robot::Configuration& before,
+                                                  const robot::Configuration& after);
 
 /// The tunnel of bipedal segment k of `plan` (fullbody::make_bipedal_tunnel over its states).
 [[nodiscard]] fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::MultiPlanReport& plan,
@@ -51,6 +81,9 @@ struct PlanTracking {
 [[nodiscard]] PlanTracking track_multiplan(const world::World& world, const robot::Robot& robot,
                                            const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& request,
                                            unsigned concurrency);
+/// The same with the plan's graph: its ladder segments get their full-body motion too (LadderTracking).
+[[nodiscard]] PlanTracking track_multiplan(const multirep::MultiGraph& graph, const multirep::MultiPlanReport& plan,
+                                           const fullbody::TrackRequest& request, unsigned concurrency);
 
 /// Where the tracking phase stopped (X_end of Fig. 2.2): the plan states of the step it could not track.
 struct TrackingFailure {

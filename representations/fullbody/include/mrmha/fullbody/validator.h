@@ -104,4 +104,30 @@ struct TrajectoryReport {
                                                    const Tunnel& tunnel, const FullBodyTrajectory& trajectory,
                                                    const TrajectoryValidatorOptions& options = {});
 
+/// The independent check of a contact-change motion (contact_motion.h: ladder segments and their
+/// transitions), written apart from its generator. `keys` are the configurations the motion is made to pass
+/// through (its start, the lifted states, its end). Per waypoint, exact mode:
+///  C1 joints within their limits (+ tolerance);
+///  C2 no self-collision, and no link but the end effectors' touching the world;
+///  C3 an end-effector link touches the world only where its end-effector frame is within `contact_radius`
+///     of its pose in some key configuration (a contact of the motion), feet raised by sole_clearance;
+///  C4 continuity: no joint moves more than `max_joint_jump` and the base no more than `max_base_jump`
+///     between consecutive waypoints, the first waypoint being compared with keys.front();
+///  C5 the last waypoint is keys.back() (exactly; unless end_at_last_key is false) and times increase.
+/// Stability is not checked (the climbing and mounting controllers keep it; the lifted states are stable).
+struct ContactTrajectoryOptions {
+  /// Metres. The robot's hands are rigid meshes with closed fingers, which overlap a rung well before the
+  /// grasp frame reaches it (a real hand opens its fingers): within this of a contact is its grasp.
+  double contact_radius = 0.10;
+  double sole_clearance = 0.002;
+  double max_joint_jump = 0.2;
+  double max_base_jump = 0.06;
+  bool end_at_last_key = true;  // C5's first half (false: a motion that ends where it ends, e.g. on a ladder)
+  double tolerance = 1e-9;
+};
+[[nodiscard]] TrajectoryReport validate_contact_trajectory(const world::World& world, const robot::Robot& robot,
+                                                           const std::vector<robot::Configuration>& keys,
+                                                           const FullBodyTrajectory& trajectory,
+                                                           const ContactTrajectoryOptions& options = {});
+
 }  // namespace mrmha::fullbody
