@@ -280,6 +280,8 @@ TEST(Bound, EveryFullBodyEdgeCostsAtLeastItsProjection) {
 // stance) is not one step, so the segment stays partial, saying why. The validator catches a jump and an end
 // that is not its last key.
 TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
+  if (test::kSanitized)
+    GTEST_SKIP() << "Release only (17 s under ASan): LadderMotion.VerticalLadder runs the model there";
   multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
   multirep::MultiPlanRequest q = plan_request("goal1");
   q.x = 10.0;
@@ -319,6 +321,32 @@ TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
   vo.end_at_last_key = true;
   EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, l.trajectory, vo)
                   .has("the motion does not end at its last key configuration"));
+}
+
+// The same model on ladder_only.yaml's vertical ladder (cheap enough for the sanitizer builds): the mount and
+// the first climbing moves pass, then a move fails; the segment has no motion, the phase is partial and says
+// where, the bipedal segments keep theirs.
+TEST(LadderMotion, VerticalLadderFailsAtAMoveAndSaysWhere) {
+  multirep::MultiPlanner& planner = test::planner_of("ladder_only.yaml");
+  multirep::MultiPlanRequest q = plan_request("deck_goal");
+  q.x = 1.5;
+  q.y = 2.0;
+  const multirep::MultiPlanReport plan = planner.plan(q);
+  ASSERT_EQ(plan.status, footstep::PlanStatus::Solved) << plan.message;
+  ASSERT_EQ(plan.segments.size(), 3u);
+  const PlanTracking t = track_multiplan(planner.graph(), plan, test::track_request(20000, 1), 1);
+  EXPECT_EQ(t.status, "partial") << t.message;
+  EXPECT_EQ(t.message.rfind("segment 1 (ladder 'ladder_v', plan states 4..14) has no full-body motion: the ladder "
+                            "controller's model fails at the climb from plan state ",
+                            0),
+            0u)
+      << t.message;
+  ASSERT_EQ(t.ladders.size(), 1u);
+  EXPECT_FALSE(t.ladders.front().tracked);
+  EXPECT_FALSE(t.ladders.front().report.has_value());
+  EXPECT_GT(t.ladders.front().samples, 50u);
+  EXPECT_TRUE(t.chains.front().result.tracked);
+  EXPECT_TRUE(t.chains.back().result.tracked);
 }
 
 }  // namespace
