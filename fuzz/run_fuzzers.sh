@@ -74,7 +74,8 @@ run_one() {
     LSAN_OPTIONS=suppressions="$ROOT/fuzz/lsan.supp":print_suppressions=0 \
     "$exe" "${opts[@]}" "$BUILD/corpus/$t" >"$BUILD/logs/$t.log" 2>&1 || status=$?
   local runs
-  runs=$(grep -E 'stat::number_of_executed_units|^#[0-9]+.*DONE' "$BUILD/logs/$t.log" | tail -n 1 || true)
+  # The executions: libFuzzer's final stats, or (fork mode, FUZZ_FORK=1) its last "#N: cov: ..." line.
+  runs=$(grep -E 'stat::number_of_executed_units|^#[0-9]+.*DONE|^#[0-9]+: cov:' "$BUILD/logs/$t.log" | tail -n 1 || true)
   local found
   found=$(find "$BUILD/artifacts/$t" -type f | wc -l)
   if ((status != 0)) || ((found > 0)); then
