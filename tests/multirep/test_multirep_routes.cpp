@@ -17,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -151,6 +152,30 @@ TEST(MultiRoutes, LadderOnlyClimbsTheLadder) {
   // Bipedal on the ground, the ladder, bipedal on the deck.
   EXPECT_EQ(r.states.front().rep, Rep::Bipedal);
   EXPECT_NEAR(r.states.back().bipedal.left.z, 2.1, 1e-6);
+}
+
+// Two portals in sequence (issue 16, point 3): the only route crawls through the duct, walks to the ladder,
+// climbs it and steps off; the route constants chain the portals, so the guiding heuristics lead the whole way
+// (measured: 10 seeded random starts, 10 solved, median 162 expansions; wA* on the joint anchor: 0 of 10).
+TEST(MultiRoutes, DuctThenLadderChainsTwoPortals) {
+  const world::Scene scene = world::load_scene(kScenes / "duct_then_ladder.yaml");
+  MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{1.5, 2.5}, {0.8, 4.0}, {2.8, 0.8}}) {
+    MultiPlanRequest q = mrmha_request("deck_goal", x, y);
+    q.max_expansions = 5000;
+    const MultiPlanReport r = planner.plan(q);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << "(" << x << ", " << y << "): " << r.message;
+    EXPECT_EQ(r.route, "duct, ladder_east");
+    expect_consistent_report(planner, r, "deck_goal");
+    EXPECT_EQ(count_segments(r, Rep::Crawl), 1U);
+    EXPECT_EQ(count_segments(r, Rep::Ladder), 1U);
+    ASSERT_EQ(r.transitions.size(), 4U);
+    EXPECT_EQ(r.transitions[0].kind, TransitionKind::KneelDown);
+    EXPECT_EQ(r.transitions[1].kind, TransitionKind::StandUp);
+    EXPECT_EQ(r.transitions[2].kind, TransitionKind::MountLadder);
+    EXPECT_EQ(r.transitions[3].kind, TransitionKind::DismountLadder);
+    EXPECT_LT(r.search.expansions, 5000U);
+  }
 }
 
 TEST(MultiRoutes, StairsOnlyTakesTheFlight) {
