@@ -9,5 +9,6 @@ int multi_command(int argc, char** argv);
 int plan_command(int argc, char** argv);
 int scene_command(int argc, char** argv);
 int track_command(int argc, char** argv);
+int view_command(int argc, char** argv);
 
 }  // namespace mrmha::cli

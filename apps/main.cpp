@@ -18,9 +18,10 @@ void usage(std::FILE* f) {
                "commands:\n"
                "  grid    plan on a Moving AI map over its scenario; check paths and costs\n"
                "  multi   random starts on a multi-level scene (stairs, ladders): wA*, SMHA*, MR-MHA*\n"
-               "  plan    footstep plan on a YAML scene to a goal with wA* or MR-MHA* (text, JSON, SVG)\n"
-               "  scene   draw a YAML scene (scenes/industrial.yaml) from the top and the side as SVG\n"
-               "  track   full-body tracking of one segment of a saved plan (stairs), checked by the validator\n");
+               "  plan    footstep plan on a YAML scene to a goal with wA* or MR-MHA* (text, JSON, SVG, 3D page)\n"
+               "  scene   draw a YAML scene (scenes/industrial.yaml) from the top and the side as SVG or a 3D page\n"
+               "  track   full-body tracking of one segment of a saved plan (stairs), checked by the validator\n"
+               "  view    a saved plan (JSON) as a self-contained 3D page: scene, plan, full-body motion (HTML)\n");
 }
 
 }  // namespace
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (cmd == "plan") return mrmha::cli::plan_command(argc, argv);
     if (cmd == "scene") return mrmha::cli::scene_command(argc, argv);
     if (cmd == "track") return mrmha::cli::track_command(argc, argv);
+    if (cmd == "view") return mrmha::cli::view_command(argc, argv);
     std::fprintf(stderr, "mrmha: unknown command '%s'\n", cmd.c_str());
     usage(stderr);
     return 2;

@@ -21,9 +21,11 @@
 #include "mrmha/world/scene.h"
 #include "mrmha/world/svg.h"
 
+#include "viewer_html.h"
+
 namespace mrmha::cli {
 
-/// At most this many expanded states are drawn in the SVG (evenly thinned beyond).
+/// At most this many expanded states are drawn in the SVG and the 3D page (evenly thinned beyond).
 constexpr std::size_t kMaxDrawnExpansions = 20000;
 
 /// The options of one `mrmha plan`, parsed and checked.
@@ -36,6 +38,8 @@ struct PlanSetup {
   Budget budget;                    // of each plan
   std::optional<std::string> json;  // "-": standard output (and no text)
   std::optional<std::string> svg;
+  std::optional<std::string> html;  // --html: the 3D page (viewer_html.h) of the first run
+  ViewerScripts viewer_scripts;     // three.js, read before planning when --html is given
   double ppm = 50.0;
   bool quiet = false;
   /// The tracking phase (plan_track.h; --no-track: off): each segment's search budget and time limit.
@@ -68,6 +72,9 @@ void draw_robot(world::SvgOverlay& overlay, const robot::Robot& robot, const rob
 [[nodiscard]] world::OverlayPolyline sole_outline(const footstep::FootPose& pose,
                                                   const std::vector<Eigen::Vector2d>& sole, const std::string& colour,
                                                   const std::string& label = "");
+/// Every k-th point, k = size / max + 1 (evenly thinned: at most `max`, all when fewer); the SVG and the 3D
+/// viewer draw the expanded states thinned by it.
+[[nodiscard]] std::vector<Eigen::Vector3d> thin_points(const std::vector<Eigen::Vector3d>& points, std::size_t max);
 /// Small red dots at the expanded states, at most kMaxDrawnExpansions (evenly thinned); returns how many.
 std::size_t draw_expanded(world::SvgOverlay& overlay, const std::vector<Eigen::Vector3d>& points);
 /// The search's queues as a JSON array (name, expansions, generated, insertions, skipped_by_sharing[, seconds]).

@@ -55,6 +55,8 @@ void declare_plan_options(Args& args) {
   args.option("time-limit", "SEC", "time limit of each plan (seconds)", "60");
   args.option("json", "FILE", "write every run and the summary as JSON to FILE ('-': standard output)");
   args.option("svg", "FILE", "draw the (first) plan with its expanded states over the scene as SVG");
+  args.option("html", "FILE",
+              "write the (first) plan as a 3D page: scene, plan, expanded states, full-body motion (docs/viewer.md)");
   args.option("ppm", "N", "SVG scale in pixels per metre", "50");
   args.flag("quiet", "no step table (one start) or no line per start (several)");
   args.flag("no-track",
@@ -114,6 +116,10 @@ PlanSetup parse(const Args& args, bool& bipedal) {
   if (args.has("start")) s.given = parse_start(args.str("start"));
   if (args.has("json")) s.json = args.str("json");
   if (args.has("svg")) s.svg = args.str("svg");
+  if (args.has("html")) {
+    if (bipedal) throw UsageError("option --html: needs --representations all (the 3D page draws its plan document)");
+    s.html = args.str("html");
+  }
   s.quiet = args.has("quiet");
   s.track = !args.has("no-track") && !bipedal;
   s.track_threads = args.has("track-threads")
@@ -165,7 +171,8 @@ int plan_command(int argc, char** argv) {
                       "output), 1 error, 2 usage\n"))
     return 0;
   bool bipedal = false;
-  const PlanSetup setup = parse(args, bipedal);  // usage errors before any file is read
+  PlanSetup setup = parse(args, bipedal);                        // usage errors before any file is read
+  if (setup.html) setup.viewer_scripts = load_viewer_scripts();  // a missing libjs-three before any work
 
   const HumanoidInputs in = load_humanoid(args);
   require_goal(in.scene, setup.goal);

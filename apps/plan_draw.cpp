@@ -1,9 +1,11 @@
 // The pieces both modes of `mrmha plan` draw and write (plan.h).
+#include <algorithm>
 #include <cstdio>
 
 #include "mrmha/footstep/footstep_graph.h"
 
 #include "plan.h"
+#include "plan_colours.h"
 
 namespace mrmha::cli {
 
@@ -33,20 +35,25 @@ world::OverlayPolyline sole_outline(const footstep::FootPose& pose, const std::v
   return p;
 }
 
+std::vector<Eigen::Vector3d> thin_points(const std::vector<Eigen::Vector3d>& points, std::size_t max) {
+  const std::size_t stride = points.size() / std::max<std::size_t>(max, 1) + 1;
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < points.size(); i += stride) out.push_back(points[i]);
+  return out;
+}
+
 std::size_t draw_expanded(world::SvgOverlay& overlay, const std::vector<Eigen::Vector3d>& points) {
-  const std::size_t stride = points.size() / kMaxDrawnExpansions + 1;
-  std::size_t drawn = 0;
-  for (std::size_t i = 0; i < points.size(); i += stride) {
+  const std::vector<Eigen::Vector3d> drawn = thin_points(points, kMaxDrawnExpansions);
+  for (const Eigen::Vector3d& q : drawn) {
     world::OverlayPoint p;
-    p.position = points[i];
+    p.position = q;
     p.radius_px = 1.0;
     p.style.stroke = "none";
-    p.style.fill = "#d62728";
+    p.style.fill = kExpanded;
     p.style.opacity = 0.6;
     overlay.points.push_back(p);
-    ++drawn;
   }
-  return drawn;
+  return drawn.size();
 }
 
 void write_queues(JsonWriter& w, const SearchResult& search, bool with_seconds) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -21,7 +22,9 @@
 #include "mrmha/world/text.h"
 
 #include "plan.h"
+#include "plan_colours.h"
 #include "plan_track.h"
+#include "viewer_html.h"
 
 namespace mrmha::cli {
 namespace {
@@ -49,15 +52,6 @@ struct MultiRun {
     return report.plan_seconds + (tracking ? tracking->seconds : 0.0);
   }
 };
-
-/// Colours of the drawing, per representation (docs/plan.md).
-constexpr const char* kLeft = "#1f77b4";      // bipedal, left sole, executable
-constexpr const char* kRight = "#2ca02c";     // bipedal, right sole, executable
-constexpr const char* kTracking = "#ff7f0e";  // bipedal, not executable (stairs): tracking needed
-constexpr const char* kLadder = "#9467bd";    // ladder contacts
-constexpr const char* kCrawl = "#8c564b";     // crawl body box
-constexpr const char* kTransition = "#e377c2";
-constexpr const char* kRegion = "#bcbd22";  // full-dimensional regions (adaptive dimensionality)
 
 /// Lifts every state of a plan to the full body (exact mode).
 struct MultiLift {
@@ -146,7 +140,7 @@ void write_svg(const std::string& path, const world::Scene& scene, const multire
   }
   world::OverlayPolyline line;
   for (const JointState& s : r.states) line.points.push_back(g.anchor_point(s));
-  line.style.stroke = "#7f7f7f";
+  line.style.stroke = kPath;
   line.style.stroke_width = 1.0;
   if (line.points.size() > 1) overlay.polylines.push_back(line);
   const std::vector<Eigen::Vector2d>& outline = g.bipedal().volumes().sole;
@@ -223,6 +217,13 @@ void write_state(JsonWriter& w, const multirep::MultiGraph& g, const JointState&
       break;
     case Rep::Ladder:
       w.field("ladder", g.scene().ladders.at(s.ladder).name).field("contacts", ladder::to_string(s.climb));
+      w.key("contact_points").begin_array();  // where each limb holds, in the world (the 3D viewer draws them)
+      for (const ladder::Limb l : ladder::kAllLimbs) {
+        const Eigen::Vector3d c = g.ladder(s.ladder).space().contact_point(l, s.climb[l]);
+        w.begin_object().field("limb", ladder::short_name(l)).field("arm", ladder::is_arm(l));
+        w.key("point").begin_array().value(c.x()).value(c.y()).value(c.z()).end_array().end_object();
+      }
+      w.end_array();
       break;
     case Rep::Crawl: {
       const crawl::CrawlPose& c = s.crawl.pose;
@@ -347,7 +348,7 @@ std::vector<MultiRun> run_plans(const PlanSetup& setup, multirep::MultiPlanner& 
   std::vector<MultiRun> runs;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     auto q = make_request<multirep::MultiPlanRequest>(setup.goal, starts[i], setup.search, setup.budget);
-    q.record_expansions = i == 0 && setup.svg;
+    q.record_expansions = i == 0 && (setup.svg || setup.html);
     MultiRun run{starts[i], {}, std::nullopt, std::nullopt};
     if (setup.track) {  // both phases in the adaptive-dimensionality loop (Fig. 2.2)
       adaptive::AdaptiveRequest a;
@@ -495,15 +496,25 @@ void print_summary(const std::vector<MultiRun>& runs, const MultiSummary& s) {
   }
 }
 
-void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiGraph& g,
+/// The plan document (docs/plan.md, "JSON"), to `os`.
+void write_json(std::ostream& os, const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiGraph& g,
                 const std::vector<MultiRun>& runs, const MultiSummary& s) {
-  OutputStream out(*setup.json == "-" ? std::nullopt : setup.json);
-  std::ostream& os = out.stream();
   JsonWriter w(os);
   w.begin_object().field("scene", in.scene.file).field("scene_digest", in.scene_digest);
   w.field("goal", setup.goal).field("robot", in.robot_file);
   w.field("representations", "all").field("footsteps", in.steps_text());
   write_planner_fields(w, setup);
+  w.key("sole").begin_array();  // the sole polygon in the foot frame (x, y)
+  for (const Eigen::Vector2d& p : g.bipedal().volumes().sole) w.begin_array().value(p.x()).value(p.y()).end_array();
+  w.end_array().key("crawl_body");  // the crawling posture's body box in its COM frame (null: no crawl)
+  if (g.has_crawl()) {
+    const crawl::CrawlPosture& c = g.posture();
+    w.begin_object().key("min").begin_array().value(c.body_min.x()).value(c.body_min.y()).value(c.body_min.z());
+    w.end_array().key("max").begin_array().value(c.body_max.x()).value(c.body_max.y()).value(c.body_max.z());
+    w.end_array().end_object();
+  } else {
+    w.value(std::nan(""));
+  }
   w.key("portals").begin_array();
   for (const std::string& l : g.portal_log()) w.value(l);
   w.end_array().key("runs").begin_array();
@@ -520,7 +531,30 @@ void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep
   for (const auto& [route, n] : s.routes) w.field(route, static_cast<std::uint64_t>(n));
   w.end_object().end_object().end_object();
   os << "\n";
+}
+
+void write_json(const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiGraph& g,
+                const std::vector<MultiRun>& runs, const MultiSummary& s) {
+  OutputStream out(*setup.json == "-" ? std::nullopt : setup.json);
+  write_json(out.stream(), setup, in, g, runs, s);
   out.commit();
+}
+
+/// The 3D page of the first run: its plan document (the JSON above) through the viewer, as `mrmha view` of
+/// the JSON would make it, plus the expanded states (not in the JSON).
+void write_html(const PlanSetup& setup, const HumanoidInputs& in, const multirep::MultiGraph& g,
+                const std::vector<MultiRun>& runs, const MultiSummary& s) {
+  std::ostringstream text;
+  write_json(text, setup, in, g, runs, s);
+  const nlohmann::json doc = nlohmann::json::parse(text.str());
+  ViewerInput v;
+  v.scene = &in.scene;
+  v.robot = &g.robot().model();
+  v.plan = &doc;
+  v.expanded = thin_points(runs.front().report.expanded, kMaxDrawnExpansions);
+  v.expanded_total = runs.front().report.expanded.size();
+  const ViewerSummary done = write_viewer_html(*setup.html, v, setup.viewer_scripts);
+  if (setup.text()) std::printf("html         %s (%s)\n", setup.html->c_str(), done.text().c_str());
 }
 
 }  // namespace
@@ -545,6 +579,7 @@ int plan_multi(const PlanSetup& setup, const HumanoidInputs& in) {
     });
   }
   if (setup.json) outputs.attempt([&] { write_json(setup, in, planner.graph(), runs, summary); });
+  if (setup.html) outputs.attempt([&] { write_html(setup, in, planner.graph(), runs, summary); });
   outputs.finish();
   if (summary.solved != runs.size()) return 3;
   return summary.complete == runs.size() ? 0 : 4;

@@ -1,6 +1,6 @@
 // `mrmha scene`: load and check a humanoid scene (scenes/*.yaml, docs/scenes.md),
 // print what it holds (which staircase or ladder leads where, goals, start
-// region), optionally voxelise it, and draw it as SVG (top and side views).
+// region), optionally voxelise it, and draw it as SVG (top and side views) or as a 3D page (--html).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +25,8 @@
 #include "mrmha/world/svg.h"
 #include "mrmha/world/voxel_grid.h"
 
+#include "viewer_html.h"
+
 namespace mrmha::cli {
 
 namespace {
@@ -43,6 +45,7 @@ int scene_command(int argc, char** argv) {
   Args args;
   args.option("scene", "FILE", "humanoid scene (scenes/*.yaml, format in docs/scenes.md)", "scenes/industrial.yaml");
   args.option("svg", "FILE", "write the top and side views as SVG to FILE");
+  args.option("html", "FILE", "write the scene (and the robot at --pose) as a 3D page to FILE (docs/viewer.md)");
   args.option("pose", "FILE", "robot pose to draw over the scene: 'base X Y Z YAW' and 'joint NAME VALUE' lines");
   args.option("robot", "FILE", "robot description (YAML naming its URDF)", "robots/atlas_v3.yaml");
   args.option("voxels", "RES", "also voxelise the scene at RES metres and report the counts");
@@ -59,6 +62,8 @@ int scene_command(int argc, char** argv) {
   }
 
   check_outputs(args);
+  ViewerScripts scripts;
+  if (args.has("html")) scripts = load_viewer_scripts();  // a missing libjs-three before any work
   const world::Scene scene = world::load_scene(data_option(args, "scene"));
   const world::CollisionWorld collision(scene);
   const world::SupportSurfaces surfaces(scene);
@@ -116,10 +121,13 @@ int scene_command(int argc, char** argv) {
   }
   // The robot at --pose: its fast-mode capsules in the world, collision and stability.
   world::SvgOverlay overlay;
+  std::optional<robot::Robot> robot_at_pose;
+  std::optional<robot::Configuration> pose;
   if (args.has("pose")) {
     const std::string robot_file = data_option(args, "robot");
-    const robot::Robot robot = robot::load_robot(robot_file);
+    const robot::Robot& robot = robot_at_pose.emplace(robot::load_robot(robot_file));
     const robot::Configuration q = robot::load_pose_file(args.str("pose"), robot);
+    pose = q;
     auto ctx = robot.make_context(&collision);
     const std::vector<Eigen::Isometry3d>& poses = robot.forward_kinematics(q, *ctx);
     for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
@@ -151,6 +159,14 @@ int scene_command(int argc, char** argv) {
     o.labels = !args.has("no-labels");
     world::write_svg(args.str("svg"), scene, overlay, o);
     std::printf("svg          %s\n", args.str("svg").c_str());
+  }
+  if (args.has("html")) {
+    ViewerInput v;
+    v.scene = &scene;
+    if (robot_at_pose) v.robot = &robot_at_pose->model();
+    v.pose = pose;
+    const ViewerSummary done = write_viewer_html(args.str("html"), v, scripts);
+    std::printf("html         %s (%s)\n", args.str("html").c_str(), done.text().c_str());
   }
   return 0;
 }

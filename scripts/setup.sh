@@ -35,6 +35,8 @@ PACKAGES=(
   libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for clang (-fsanitize=fuzzer)
   lld                 # LLVM linker: every build tree links with it (scripts/build_common.sh)
   nlohmann-json3-dev  # nlohmann/json (header-only): `mrmha track` reads plan JSON (apps/plan_file.cpp)
+  libjs-three         # three.js (MIT): inlined into the 3D viewer pages of `--html` (apps/viewer_html.cpp)
+  chromium-headless-shell # headless Chromium: the viewer's browser test (tests/viewer/), test only
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

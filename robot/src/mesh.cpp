@@ -4,14 +4,17 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -423,6 +426,47 @@ TriangleMesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d&
                          std::to_string(kMaxMeshTriangles) + ")");
   }
   return mesh;
+}
+
+TriangleMesh decimate_mesh(const TriangleMesh& mesh, double cell) {
+  if (!(cell > 0.0) || !std::isfinite(cell)) throw std::invalid_argument("decimate_mesh: cell must be > 0");
+  using Key = std::array<long long, 3>;
+  std::map<Key, std::uint32_t> cluster_of;  // cube -> cluster
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<std::size_t> counts;
+  std::vector<std::uint32_t> vertex_cluster(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& v = mesh.vertices[i];
+    const Key key = {static_cast<long long>(std::floor(v.x() / cell)), static_cast<long long>(std::floor(v.y() / cell)),
+                     static_cast<long long>(std::floor(v.z() / cell))};
+    const auto [it, added] = cluster_of.try_emplace(key, static_cast<std::uint32_t>(sums.size()));
+    if (added) {
+      sums.emplace_back(Eigen::Vector3d::Zero());
+      counts.push_back(0);
+    }
+    sums[it->second] += v;
+    ++counts[it->second];
+    vertex_cluster[i] = it->second;
+  }
+  TriangleMesh out;
+  std::vector<std::uint32_t> new_index(sums.size(), std::numeric_limits<std::uint32_t>::max());
+  std::set<std::array<std::uint32_t, 3>> seen;
+  for (const std::array<std::uint32_t, 3>& t : mesh.triangles) {
+    std::array<std::uint32_t, 3> c = {vertex_cluster.at(t[0]), vertex_cluster.at(t[1]), vertex_cluster.at(t[2])};
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
+    std::array<std::uint32_t, 3> sorted = c;
+    std::sort(sorted.begin(), sorted.end());
+    if (!seen.insert(sorted).second) continue;
+    for (std::uint32_t& k : c) {
+      if (new_index[k] == std::numeric_limits<std::uint32_t>::max()) {
+        new_index[k] = static_cast<std::uint32_t>(out.vertices.size());
+        out.vertices.push_back(sums[k] / static_cast<double>(counts[k]));
+      }
+      k = new_index[k];
+    }
+    out.triangles.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace mrmha::robot

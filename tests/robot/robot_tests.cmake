@@ -10,6 +10,7 @@ add_executable(test_robot
   robot/test_loading.cpp
   robot/test_kinematics.cpp
   robot/test_capsules.cpp
+  robot/test_decimate.cpp
   robot/test_ik.cpp
   robot/test_collision.cpp
   robot/test_stability.cpp

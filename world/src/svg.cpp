@@ -46,13 +46,9 @@ std::string escape(std::string_view text) {
   return out;
 }
 
-struct Colours {
-  const char* fill;
-  const char* stroke;
-  double opacity;
-};
+}  // namespace
 
-Colours colours_of(SolidRole r) {
+SolidColours solid_colours(SolidRole r) noexcept {
   switch (r) {
     case SolidRole::Ground: return {"#ececec", "#b4b4b4", 1.0};
     case SolidRole::Box: return {"#d9b38c", "#8c6239", 1.0};
@@ -69,6 +65,8 @@ Colours colours_of(SolidRole r) {
   }
   return {"#cccccc", "#000000", 1.0};
 }
+
+namespace {
 
 /// Treads get darker the higher they are (1 at the top of the scene).
 std::string step_fill(double t) {
@@ -288,7 +286,7 @@ void draw_solids(Writer& w, const View& v, const std::vector<Solid>& solids, dou
   });
   for (const std::size_t i : order) {
     const Solid& s = solids[i];
-    const Colours c = colours_of(s.role);
+    const SolidColours c = solid_colours(s.role);
     const std::string fill = s.role == SolidRole::Step ? step_fill(boxes[i].max().z() / std::max(1.0, top_z)) : c.fill;
     w.polygon(v, projected_hull(v, hull_points(s, 24)), fill, c.stroke, 0.8,
               v.side ? std::min(c.opacity, 0.9) : c.opacity);

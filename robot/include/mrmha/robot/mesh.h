@@ -52,4 +52,11 @@ struct TriangleMesh {
 /// non-finite vertex.
 void validate_mesh(const TriangleMesh& mesh, const std::string& what);
 
+/// A coarser copy of `mesh` by vertex clustering (for drawing, never for collision checking): space is cut
+/// into cubes of side `cell` (from the origin); the vertices of one cube become one, at their mean; a
+/// triangle whose corners fall into fewer than three cubes is dropped, and so is a second triangle on the
+/// same three cubes (either orientation). Vertices no triangle uses are dropped. The result may be empty
+/// (a mesh smaller than a cell). Throws std::invalid_argument unless cell > 0 and finite.
+[[nodiscard]] TriangleMesh decimate_mesh(const TriangleMesh& mesh, double cell);
+
 }  // namespace mrmha::robot

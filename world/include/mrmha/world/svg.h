@@ -15,9 +15,18 @@
 
 #include <Eigen/Geometry>
 
+#include "mrmha/world/geometry.h"
 #include "mrmha/world/scene.h"
 
 namespace mrmha::world {
+
+/// The colours a solid of each role is drawn in: by the SVG views and by the 3D viewer (apps/viewer_html.cpp).
+struct SolidColours {
+  const char* fill;
+  const char* stroke;
+  double opacity;
+};
+[[nodiscard]] SolidColours solid_colours(SolidRole role) noexcept;
 
 struct SvgStyle {
   std::string stroke = "#d62728";  // any SVG colour; "none" for no outline

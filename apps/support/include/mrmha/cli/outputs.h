@@ -1,5 +1,5 @@
 #pragma once
-// The output files of the mrmha tool's commands and of the experiment programs (--svg, --json, --csv,
+// The output files of the mrmha tool's commands and of the experiment programs (--svg, --json, --html, --csv,
 // --markdown FILE), in one place for all of them:
 //
 //  * check_outputs(): before any work starts, every output path is checked
@@ -24,7 +24,7 @@
 namespace mrmha::cli {
 
 /// The options that name output files (those a command declares) and the ones that name inputs.
-inline const std::vector<std::string> kOutputOptions = {"svg", "json", "csv", "markdown"};
+inline const std::vector<std::string> kOutputOptions = {"svg", "json", "html", "csv", "markdown"};
 inline const std::vector<std::string> kInputOptions = {"scene", "robot", "footsteps", "plan", "pose", "map", "scen"};
 
 /// One output file a command was asked to write.
