@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -49,9 +50,10 @@ int view_command(int argc, char** argv) {
     throw UsageError("option --run: " + plan.path + " has " + std::to_string(plan.runs.size()) + " run(s)");
   const std::string scene_file = args.has("scene") ? args.str("scene") : plan.scene;
   const std::string robot_file = args.has("robot") ? args.str("robot") : plan.robot;
-  for (const std::string& input : {scene_file, robot_file})
+  for (const auto& [what, input] : {std::pair{"scene", scene_file}, std::pair{"robot", robot_file}})
     if (same_file(input, args.str("html")))
-      throw std::runtime_error("option --html: " + args.str("html") + ": is an input file");
+      throw std::runtime_error("option --html: " + args.str("html") + ": is the plan's " + what +
+                               "; writing it would destroy the input");
   const std::string digest = file_digest(scene_file);
   if (plan.scene_digest && *plan.scene_digest != digest)
     throw std::runtime_error(plan.path + " was planned on scene '" + plan.scene + "' (digest " + *plan.scene_digest +

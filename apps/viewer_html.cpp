@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -369,7 +370,10 @@ std::string default_title(const ViewerInput& in) {
 
 }  // namespace
 
-std::string three_js_dir() { return MRMHA_THREE_JS_DIR; }
+std::string three_js_dir() {
+  const char* env = std::getenv("MRMHA_THREE_JS_DIR");
+  return env != nullptr && *env != '\0' ? std::string(env) : std::string(MRMHA_THREE_JS_DIR);
+}
 
 ViewerScripts load_viewer_scripts() {
   const std::string dir = three_js_dir();

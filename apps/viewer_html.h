@@ -3,7 +3,7 @@
 // (decimated), a plan (footsteps coloured by representation and executable flag, ladder contacts, crawl
 // poses, labelled transitions, the expanded states as a point cloud that can be hidden) and the full-body
 // trajectory as an animation (play/pause, time slider, the current segment shown). three.js and its
-// OrbitControls (Debian's libjs-three, read at run time from kThreeJsDir) are inlined: the page fetches
+// OrbitControls (Debian's libjs-three, read at run time from three_js_dir()) are inlined: the page fetches
 // nothing when it is viewed. `mrmha plan --html`, `mrmha scene --html` and `mrmha view` write it.
 //
 // The plan comes as its JSON document (`mrmha plan --json`, docs/plan.md): `mrmha plan --html` renders its
@@ -33,7 +33,8 @@
 
 namespace mrmha::cli {
 
-/// Where libjs-three installs three.js (MRMHA_THREE_JS_DIR at configure time).
+/// Where libjs-three installs three.js: $MRMHA_THREE_JS_DIR when set and not empty, else the CMake cache
+/// variable MRMHA_THREE_JS_DIR (default /usr/share/javascript/three).
 [[nodiscard]] std::string three_js_dir();
 
 /// The scripts a page inlines.

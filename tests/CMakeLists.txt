@@ -446,3 +446,8 @@ if(MRMHA_BUILD_BENCH)
   set_tests_properties(cli.bench_footsteps_bad_threads PROPERTIES LABELS "cli"
                        PASS_REGULAR_EXPRESSION "option --threads-list: MR-MHA\\*: threads must lie in \\[1, 256\\], got 300")
 endif()
+
+# The 3D viewer in headless Chromium, and its refusals (tests/viewer/viewer_tests.cmake).
+if(TARGET mrmha_cli)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_tests.cmake)
+endif()

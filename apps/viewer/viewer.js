@@ -1,6 +1,6 @@
 // The 3D viewer of mrmha (docs/viewer.md): draws the data apps/viewer_html.cpp puts into the page
 // (<script id="mrmha-data">) with three.js. Embedded into the tool at build time (cmake/embed_text.cmake).
-// It reports what it drew in <pre id="viewer-status"> (the browser test, tests/viewer/, reads it):
+// It reports what it drew in the pre element viewer-status (the browser test, tests/viewer/, reads it):
 //   footsteps=N frames=M solids=S expanded=E ladder=L crawl=C transitions=T fk=ok|... errors=K ready=1
 // URL fragment: #frame=N shows frame N paused (the README screenshot); #play starts the animation.
 (function () {
@@ -93,8 +93,9 @@
     ctx.fillText(text, 6, 28);
     var tex = new THREE.CanvasTexture(canvas);
     tex.minFilter = THREE.LinearFilter;
-    var s = new THREE.Sprite(new THREE.SpriteMaterial({map: tex, depthTest: false}));
-    s.scale.set(0.012 * canvas.width, 0.012 * canvas.height, 1);
+    // The same size on the screen at any distance (about half the canvas's pixels).
+    var s = new THREE.Sprite(new THREE.SpriteMaterial({map: tex, depthTest: false, sizeAttenuation: false}));
+    s.scale.set(0.0006 * canvas.width, 0.0006 * canvas.height, 1);
     s.position.copy(position);
     s.renderOrder = 10;
     return s;
@@ -289,7 +290,7 @@
   lo.z = Math.max(lo.z, -0.1);
   var mid = lo.clone().add(hi).multiplyScalar(0.5);
   var extent = hi.clone().sub(lo).length();
-  camera.position.set(mid.x - 0.45 * extent, mid.y - 0.75 * extent, mid.z + 0.6 * extent);
+  camera.position.set(mid.x - 0.3 * extent, mid.y - 0.6 * extent, mid.z + 0.5 * extent);
   camera.far = 20 * extent + 100;
   camera.updateProjectionMatrix();
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
@@ -323,6 +324,7 @@
       playing = !playing;
       button.textContent = playing ? 'pause' : 'play';
       clock = times[frame];
+      if (playing) window.requestAnimationFrame(tick);
     });
     slider = el('input', anim);
     slider.type = 'range';
@@ -341,16 +343,19 @@
   if (hash.indexOf('play') >= 0 && frames.length > 0) button.click();
 
   function render() { renderer.render(scene, camera); }
+  // Frames are drawn only while playing (a paused page draws on a change: no busy loop).
   var last = null;
   function tick(now) {
-    if (playing && frames.length > 0) {
-      if (last !== null) clock += (now - last) / 1000;
-      if (clock > duration) clock = 0;
-      var k = frame;
-      if (times[k] > clock) k = 0;
-      while (k + 1 < times.length && times[k + 1] <= clock) k++;
-      setFrame(k);
+    if (!playing) {
+      last = null;
+      return;
     }
+    if (last !== null) clock += (now - last) / 1000;
+    if (clock > duration) clock = 0;
+    var k = frame;
+    if (times[k] > clock) k = 0;
+    while (k + 1 < times.length && times[k + 1] <= clock) k++;
+    setFrame(k);
     last = now;
     render();
     window.requestAnimationFrame(tick);
@@ -363,7 +368,6 @@
     render();
   });
   render();
-  window.requestAnimationFrame(tick);
 
   function report() {
     status.textContent = 'footsteps=' + drawnFootsteps + ' frames=' + frames.length + ' solids=' + drawnSolids +
