@@ -46,7 +46,7 @@ struct ViewerScripts {
 [[nodiscard]] ViewerScripts load_viewer_scripts();
 
 /// The robot meshes are decimated with cubes of this side (robot::decimate_mesh).
-inline constexpr double kViewerMeshCell = 0.015;
+inline constexpr double kViewerMeshCell = 0.025;
 
 /// What a page shows.
 struct ViewerInput {

@@ -10,7 +10,8 @@
 # tracked in full body (`mrmha plan`'s tracking phase, docs/plan.md): the segments
 # a controller executes by the controller model, the stairs by the full-body
 # search (2 threads), joined, every motion checked by the validator; the whole
-# trajectory goes into the JSON, tracked configurations into the SVG.
+# trajectory goes into the JSON, tracked configurations into the SVG, and build/plan_goal1.html / _goal2.html
+# show it all in 3D, animated (docs/viewer.md: open the file in a browser, it fetches nothing).
 #
 # Usage: bash scripts/run.sh [extra options of `mrmha plan`]
 #        bash scripts/run.sh grid [extra options of `mrmha grid`]   the Moving AI benchmark:
@@ -36,7 +37,7 @@ for goal in goal1 goal2; do
   # Planning on one thread: two threads make a different plan on every run (issue 16), and about half of those
   # goal2 plans are not tracked yet (docs/fullbody.md, "Known gaps"); the tracking phase on two.
   build/release/apps/mrmha plan --scene scenes/industrial.yaml --goal "$goal" --start 10,4,0 --threads 1 --track-threads 2 \
-    --svg "build/plan_$goal.svg" --json "build/plan_$goal.json" "$@" | tee "build/plan_$goal.txt" || status=$?
+    --svg "build/plan_$goal.svg" --json "build/plan_$goal.json" --html "build/plan_$goal.html" "$@" | tee "build/plan_$goal.txt" || status=$?
   echo
 done
 exit "$status"

@@ -61,7 +61,7 @@ TEST(DecimateMesh, AtlasMeshesShrinkAndStayClose) {
   const RobotModel model = load_urdf(MRMHA_ATLAS_URDF);
   std::size_t before = 0;
   std::size_t after = 0;
-  constexpr double kCell = 0.015;
+  constexpr double kCell = 0.025;
   for (const Link& link : model.links()) {
     for (const CollisionShape& shape : link.collision) {
       if (shape.type != ShapeType::Mesh || !shape.mesh) continue;
