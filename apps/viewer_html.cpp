@@ -75,6 +75,24 @@ std::array<double, 4> numbers4(const json& j, const std::string& path) {
   for (std::size_t i = 0; i < j.size() && i < 4; ++i) out[i] = number(j[i], path);
   return out;
 }
+/// three.js's notice (libjs-three's copyright file: Files: *, Expat), put before the inlined scripts: the
+/// license asks for it in every copy, and a page is one.
+constexpr const char* kThreeNotice =
+    "/* three.js r111 and its OrbitControls, from Debian's libjs-three 111+dfsg1-3.\n"
+    "   Copyright (c) 2010-2017 three.js authors. License: MIT (Expat):\n"
+    "   Permission is hereby granted, free of charge, to any person obtaining a copy of this software and\n"
+    "   associated documentation files (the \"Software\"), to deal in the Software without restriction, including\n"
+    "   without limitation the rights to use, copy, modify, merge, publish, distribute, sublicense, and/or sell\n"
+    "   copies of the Software, and to permit persons to whom the Software is furnished to do so, subject to the\n"
+    "   following conditions:\n"
+    "   The above copyright notice and this permission notice shall be included in all copies or substantial\n"
+    "   portions of the Software.\n"
+    "   THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR IMPLIED, INCLUDING BUT NOT\n"
+    "   LIMITED TO THE WARRANTIES OF MERCHANTABILITY, FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO\n"
+    "   EVENT SHALL THE AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER\n"
+    "   IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN CONNECTION WITH THE SOFTWARE OR\n"
+    "   THE USE OR OTHER DEALINGS IN THE SOFTWARE. */\n";
+
 std::string text_of(const json& j, const char* key) {
   return j.is_object() && j.contains(key) && j.at(key).is_string() ? j.at(key).get<std::string>() : std::string();
 }
@@ -457,7 +475,8 @@ std::string viewer_html(const ViewerInput& in, const ViewerScripts& scripts, Vie
       "mrmhaErrors.join('\\n');});</script>\n";
   html += "</head>\n<body>\n<script type=\"application/json\" id=\"mrmha-data\">";
   html += script_json(data);
-  html += "</script>\n<!-- three.js r111 and OrbitControls (MIT), Debian's libjs-three -->\n<script>";
+  html += "</script>\n<script>\n";
+  html += kThreeNotice;
   html += scripts.three;
   html += "\n</script>\n<script>";
   html += scripts.orbit;

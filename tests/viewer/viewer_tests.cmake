@@ -19,33 +19,38 @@ function(mrmha_viewer_test name timeout)
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 
-# A tracked plan of Atlas up the stairs (21 states, 1137 frames): every count of the page against its JSON.
-mrmha_viewer_test(viewer.plan_stairs 60 ${_check} --html ${_v}/stairs.html --plan ${_v}/stairs.json
-  --expect solids=23 --expect expanded=37
-  -- ${_tool} plan --scene scenes/stairs.yaml --goal upstairs --start 1.5,2.5,0 --quiet
-     --json ${_v}/stairs.json --html ${_v}/stairs.html)
-set_tests_properties(viewer.plan_stairs PROPERTIES FIXTURES_SETUP viewer_stairs)
 # Walk, crawl under the lintel, walk (crawl poses and two labelled transitions; the crawl segment has no motion).
 mrmha_viewer_test(viewer.plan_crawl 60 ${_check} --html ${_v}/crawl.html --plan ${_v}/crawl.json
-  --expect crawl=13 --expect transitions=2 -- ${_tool} plan --scene scenes/crawl_only.yaml --goal east
-  --start 1.5,2.5,0 --quiet --json ${_v}/crawl.json --html ${_v}/crawl.html)
+  --expect crawl=13 --expect transitions=2 --expect solids=7 -- ${_tool} plan --scene scenes/crawl_only.yaml
+  --goal east --start 1.5,2.5,0 --quiet --json ${_v}/crawl.json --html ${_v}/crawl.html)
+set_tests_properties(viewer.plan_crawl PROPERTIES FIXTURES_SETUP viewer_crawl)
 # `mrmha view` of that JSON: the same page data as `mrmha plan --html` made (the expanded states aside).
-mrmha_viewer_test(viewer.view_same_as_plan 30 ${_check} --same-data ${_v}/stairs.html ${_v}/stairs_view.html
-  -- ${_tool} view ${_v}/stairs.json --html ${_v}/stairs_view.html)
-set_tests_properties(viewer.view_same_as_plan PROPERTIES FIXTURES_REQUIRED viewer_stairs)
+mrmha_viewer_test(viewer.view_same_as_plan 30 ${_check} --same-data ${_v}/crawl.html ${_v}/crawl_view.html
+  -- ${_tool} view ${_v}/crawl.json --html ${_v}/crawl_view.html)
+set_tests_properties(viewer.view_same_as_plan PROPERTIES FIXTURES_REQUIRED viewer_crawl)
 # A scene whose name holds </script>, <!--, &, both quotes and a non-ASCII letter, with the robot at a pose
 # (one frame): the page works and shows the name unchanged.
 mrmha_viewer_test(viewer.scene_odd_name 30 ${_check} --html ${_v}/odd.html
   --title "mrmha: odd </script><!-- & \"quoted\" 'x' ü" --expect footsteps=0 --expect frames=1 --expect solids=23
   -- ${_tool} scene --scene tests/viewer/odd_name.yaml --pose scenes/atlas_start.pose --html ${_v}/odd.html)
-# The main job's first plan (scripts/run.sh: industrial, goal1 from (10, 4), planning on 1 thread, tracking on
-# 2): ladder contacts and transitions too. Its screenshot is the README's (scripts/viewer_screenshot.sh copies
-# it to docs/images/viewer_industrial.png).
-mrmha_viewer_test(viewer.industrial_goal1 90 ${_check} --html ${_v}/industrial_goal1.html
-  --plan ${_v}/industrial_goal1.json --expect transitions=2 --expect ladder=16 --frame 3000 --size 1200,800
-  --screenshot ${_v}/industrial_goal1.png
-  -- ${_tool} plan --scene scenes/industrial.yaml --goal goal1 --start 10,4,0 --threads 1 --track-threads 2 --quiet
-     --json ${_v}/industrial_goal1.json --html ${_v}/industrial_goal1.html)
+# The plans of Atlas up the stairs and of the main job take a few seconds to plan and track in a Release build,
+# many more under the sanitizers: Release (unsanitized) builds only. The three tests above run everywhere.
+if(NOT MRMHA_SANITIZER)
+  # A tracked plan of Atlas up the stairs (21 states, 1137 frames): every count of the page against its JSON.
+  mrmha_viewer_test(viewer.plan_stairs 60 ${_check} --html ${_v}/stairs.html --plan ${_v}/stairs.json
+    --expect solids=23 --expect expanded=37
+    -- ${_tool} plan --scene scenes/stairs.yaml --goal upstairs --start 1.5,2.5,0 --quiet
+       --json ${_v}/stairs.json --html ${_v}/stairs.html)
+  # The main job's first plan (scripts/run.sh: industrial, goal1 from (10, 4), planning on 1 thread, tracking on
+  # 2): ladder contacts and transitions too. Its screenshot is the README's (scripts/viewer_screenshot.sh copies
+  # it to docs/images/viewer_industrial.png).
+  mrmha_viewer_test(viewer.industrial_goal1 90 ${_check} --html ${_v}/industrial_goal1.html
+    --plan ${_v}/industrial_goal1.json --expect transitions=2 --expect ladder=16 --frame 3000 --size 1200,800
+    --screenshot ${_v}/industrial_goal1.png
+    -- ${_tool} plan --scene scenes/industrial.yaml --goal goal1 --start 10,4,0 --threads 1 --track-threads 2 --quiet
+       --json ${_v}/industrial_goal1.json --html ${_v}/industrial_goal1.html)
+  set_tests_properties(viewer.industrial_goal1 viewer.plan_stairs PROPERTIES COST 20)  # start them first
+endif()
 
 # Refusals, exactly (tests/cli/expect.cmake).
 mrmha_cli_expect(cli.view_no_plan EXIT 2 COMMAND view --html ${_v}/none.html
