@@ -70,6 +70,7 @@ int view_command(int argc, char** argv) {
   v.robot = &robot.model();
   v.plan = &doc;
   v.run = run;
+  v.plan_name = plan.path;
   const ViewerSummary done = write_viewer_html(args.str("html"), v, scripts);
   std::printf("plan         %s, run %zu: %s\n", plan.path.c_str(), run, plan.runs[run].status.c_str());
   std::printf("html         %s (%s)\n", args.str("html").c_str(), done.text().c_str());

@@ -240,9 +240,9 @@ struct PlanData {
 };
 
 PlanData plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* model, ViewerSummary& sum) {
-  const json& runs = at(doc, "runs", "plan");
+  const json& runs = at(doc, "runs", "the document");
   if (!runs.is_array() || run_index >= runs.size())
-    throw std::runtime_error("plan: runs: there is no run " + std::to_string(run_index));
+    throw std::runtime_error("runs: there is no run " + std::to_string(run_index));
   const std::string rp = "runs[" + std::to_string(run_index) + "]";
   const json& run = runs[run_index];
   const json& states = at(run, "states", rp);
@@ -306,8 +306,10 @@ PlanData plan_data(const json& doc, std::size_t run_index, const robot::RobotMod
   json transitions = json::array();
   if (run.contains("transitions")) {
     for (const json& t : run.at("transitions")) {
-      const std::size_t to = static_cast<std::size_t>(number(at(t, "from", rp + ".transitions[]"), rp)) + 1;
-      if (to >= states.size()) throw std::runtime_error(rp + ".transitions[]: from is past the states");
+      const json& from = at(t, "from", rp + ".transitions[]");
+      if (!from.is_number_unsigned() || states.empty() || from.get<std::size_t>() >= states.size() - 1)
+        throw std::runtime_error(rp + ".transitions[].from: expected the index of a state before the last");
+      const std::size_t to = from.get<std::size_t>() + 1;
       const std::array<double, 4> p = numbers4(at(states[to], "point", rp), rp + ".states[].point");
       transitions.push_back(
           {{"label", text_of(t, "kind") + " " + text_of(t, "portal")}, {"p", json::array({p[0], p[1], p[2]})}});
@@ -452,7 +454,15 @@ std::string viewer_html(const ViewerInput& in, const ViewerScripts& scripts, Vie
   data["expanded"] = std::move(points);
   data["expanded_total"] = in.expanded_total;
   if (in.plan != nullptr) {
-    PlanData p = plan_data(*in.plan, in.run, in.robot, sum);
+    PlanData p = [&] {
+      try {
+        return plan_data(*in.plan, in.run, in.robot, sum);
+      } catch (const json::exception& e) {  // a value of the wrong type where no check above looked
+        throw std::runtime_error(in.plan_name + ": " + e.what());
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(in.plan_name + ": " + e.what());
+      }
+    }();
     if (!p.first.empty() && in.robot != nullptr) data["fk"] = fk_check(*in.robot, p.first.front());
     data["plan"] = std::move(p.data);
   } else {

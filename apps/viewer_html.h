@@ -17,8 +17,9 @@
 //               chains one after the other in time
 // The page writes them into <pre id="viewer-status"> ("footsteps=N frames=M ... errors=E ready=1").
 //
-// Errors: std::runtime_error (a plan document of the wrong shape names the JSON path; a missing three.js
-// names the file and the package). Threads: the functions are reentrant.
+// Errors: std::runtime_error (a plan document of the wrong shape: "PLAN: runs[0].states[3].left: expected 3
+// or 4 numbers", PLAN being ViewerInput::plan_name; a missing three.js names the file and the package). Threads: the
+// functions are reentrant.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -54,6 +55,7 @@ struct ViewerInput {
   const world::Scene* scene = nullptr;       // required
   const robot::RobotModel* robot = nullptr;  // null: no robot
   const nlohmann::json* plan = nullptr;      // a plan document (`mrmha plan --json`); null: none
+  std::string plan_name = "plan";            // names the document in errors (its file)
   std::size_t run = 0;                       // which of its runs
   std::vector<Eigen::Vector3d> expanded;     // the expanded states drawn (thinned already)
   std::size_t expanded_total = 0;            // of how many

@@ -314,8 +314,9 @@
     frame = Math.max(0, Math.min(frames.length - 1, k));
     showFrame(frame);
     if (slider) slider.value = String(frame);
+    var seg = segmentText(frame);
     if (info) info.textContent = 't ' + times[frame].toFixed(2) + ' / ' + duration.toFixed(2) + ' s, frame ' +
-                                 (frame + 1) + ' of ' + frames.length + '; ' + segmentText(frame);
+                                 (frame + 1) + ' of ' + frames.length + (seg ? '; ' + seg : '');
   }
   if (frames.length > 0) {
     button = el('button', anim, 'play');

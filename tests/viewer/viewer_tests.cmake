@@ -72,6 +72,12 @@ add_test(NAME cli.html_no_three_js COMMAND ${CMAKE_COMMAND} -E env MRMHA_THREE_J
 file(WRITE ${_v}/no_three.stderr
      "mrmha scene: ${_v}/no_three/three.min.js not found: install libjs-three (scripts/setup.sh)")
 set_tests_properties(cli.html_no_three_js PROPERTIES LABELS "cli")
+# A plan document of the wrong shape where `mrmha track`'s reader does not look (a transition from state -1):
+# refused, named by its JSON path, and no page written.
+mrmha_cli_expect(cli.view_bad_transition EXIT 1 COMMAND view ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bad_transition.json
+  --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
+  --html ${_v}/bad_transition.html MISSING ${_v}/bad_transition.html
+  STDERR "mrmha view: ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bad_transition.json: runs[0].transitions[].from: expected the index of a state before the last")
 unset(_v)
 unset(_check)
 unset(_tool)
