@@ -78,6 +78,12 @@ mrmha_cli_expect(cli.view_bad_transition EXIT 1 COMMAND view ${CMAKE_CURRENT_SOU
   --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
   --html ${_v}/bad_transition.html MISSING ${_v}/bad_transition.html
   STDERR "mrmha view: ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bad_transition.json: runs[0].transitions[].from: expected the index of a state before the last")
+# A plan of another scene (its scene_digest differs from the file's): refused, both digests named.
+add_test(NAME cli.view_other_scene COMMAND ${_tool} view ${CMAKE_CURRENT_SOURCE_DIR}/viewer/other_scene.json
+         --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
+         --html ${_v}/other_scene.html)
+set_tests_properties(cli.view_other_scene PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION
+  "mrmha view: [^\n]*/other_scene.json was planned on scene 'scenes/stairs.yaml' \\(digest 0000000000000000\\), not on [^\n]*/scenes/stairs.yaml \\(digest [0-9a-f]+\\)")
 unset(_v)
 unset(_check)
 unset(_tool)
