@@ -1,7 +1,7 @@
 // The 3D viewer of mrmha (docs/viewer.md): draws the data apps/viewer_html.cpp puts into the page
 // (<script id="mrmha-data">) with three.js. Embedded into the tool at build time (cmake/embed_text.cmake).
 // It reports what it drew in the pre element viewer-status (the browser test, tests/viewer/, reads it):
-//   footsteps=N frames=M solids=S expanded=E ladder=L crawl=C transitions=T fk=ok|... errors=K ready=1
+//   footsteps=N not_executable=X frames=M solids=S expanded=E ladder=L crawl=C transitions=T fk=ok|... errors=K ready=1
 // URL fragment: #frame=N shows frame N paused (the README screenshot); #play starts the animation.
 (function () {
   'use strict';
@@ -144,7 +144,7 @@
 
   // --- the plan: footsteps, ladder contacts, crawl poses, transitions, the line through the states ---
   var steps = group('footsteps', 'plan', true);
-  var drawnFootsteps = 0, drawnLadder = 0, drawnCrawl = 0, drawnTransitions = 0;
+  var drawnFootsteps = 0, drawnNotExecutable = 0, drawnLadder = 0, drawnCrawl = 0, drawnTransitions = 0;
   var sole = plan.sole || [[0.13, 0.065], [-0.09, 0.065], [-0.09, -0.065], [0.13, -0.065]];
   var soleShape = new THREE.Shape(sole.map(function (p) { return new THREE.Vector2(p[0], p[1]); }));
   var soleGeometry = new THREE.ShapeBufferGeometry(soleShape);
@@ -161,6 +161,7 @@
     holder.userData = f;
     steps.add(holder);
     drawnFootsteps++;
+    if (!f.executable) drawnNotExecutable++;
   });
   var armGeometry = new THREE.SphereBufferGeometry(0.03, 12, 8);
   var legGeometry = new THREE.SphereBufferGeometry(0.045, 12, 8);
@@ -371,7 +372,8 @@
   render();
 
   function report() {
-    status.textContent = 'footsteps=' + drawnFootsteps + ' frames=' + frames.length + ' solids=' + drawnSolids +
+    status.textContent = 'footsteps=' + drawnFootsteps + ' not_executable=' + drawnNotExecutable +
+                         ' frames=' + frames.length + ' solids=' + drawnSolids +
                          ' expanded=' + data.expanded.length / 3 + ' ladder=' + drawnLadder + ' crawl=' + drawnCrawl +
                          ' transitions=' + drawnTransitions + ' fk=' + fk.replace(' ', ':') + ' errors=' +
                          window.mrmhaErrors.length + ' ready=1';

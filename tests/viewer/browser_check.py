@@ -6,9 +6,9 @@ what the page reports it drew (<pre id="viewer-status">: footsteps=N frames=M ..
 takes a screenshot.
 Checks that the page finished (ready=1) with no JavaScript error, that its own forward kinematics agree with
 the tool's (fk=ok when it has frames), that the counts equal those computed here from the plan's JSON
-(independently of the tool: distinct (foot, pose) over the run's bipedal states; the waypoints of the tracked
-chains; distinct ladder contacts; crawl states; transitions), and that the screenshot is not blank where only WebGL draws (the right and lower part of the window,
-away from the HTML panel).
+(independently of the tool: distinct (foot, pose) over the run's bipedal states and those of them in
+non-executable segments; the waypoints of the tracked chains; distinct ladder contacts; crawl states;
+transitions), and that the screenshot is not blank where only WebGL draws (right of the HTML panel).
 
 Usage: browser_check.py --html PAGE [--plan PLAN.json] [--run R] [--expect KEY=VALUE ...] [--title TEXT]
                         [--screenshot OUT.png] [--frame N] [--size W,H] [-- COMMAND...]
@@ -31,6 +31,7 @@ import tempfile
 import zlib
 
 SKIP = 77
+PANEL_RIGHT = 460  # pixels: right of the page's panel (left 8 + max-width 420 + padding 20)
 
 
 def fail(message):
@@ -112,11 +113,21 @@ def expected_counts(plan_path, run):
     with open(plan_path, encoding="utf-8") as f:
         doc = json.load(f)
     r = doc["runs"][run]
-    feet = set()
-    for s in r["states"]:
+    # A state's executable flag is its segment's: the segment with first < i <= last (a segment's first state
+    # is the previous one's last); a foot placement takes the flag of the first state that has it.
+    def executable(i):
+        for seg in r["segments"]:
+            if seg["first"] < i <= seg["last"]:
+                return seg["executable"]
+        return True
+    feet, not_executable = set(), 0
+    for i, s in enumerate(r["states"]):
         if s["rep"] == "bipedal":
-            feet.add(("left",) + tuple(s["left"]))
-            feet.add(("right",) + tuple(s["right"]))
+            for foot in ("left", "right"):
+                key = (foot,) + tuple(s[foot])
+                if key not in feet:
+                    feet.add(key)
+                    not_executable += 0 if executable(i) else 1
     frames = 0
     tracking = r.get("tracking")
     if isinstance(tracking, dict):
@@ -128,7 +139,7 @@ def expected_counts(plan_path, run):
         for c in s.get("contact_points", []) if s["rep"] == "ladder" else []:
             contacts.add(tuple(c["point"]) + (c["arm"],))
     crawl = sum(1 for s in r["states"] if s["rep"] == "crawl")
-    return {"footsteps": len(feet), "frames": frames, "transitions": len(r.get("transitions", [])),
+    return {"footsteps": len(feet), "not_executable": not_executable, "frames": frames, "transitions": len(r.get("transitions", [])),
             "ladder": len(contacts), "crawl": crawl}
 
 
@@ -150,7 +161,7 @@ def main():
     ap.add_argument("--title")
     ap.add_argument("--screenshot")
     ap.add_argument("--frame", type=int)
-    ap.add_argument("--size", default="800,600")
+    ap.add_argument("--size", default="640,480")
     ap.add_argument("--budget-ms", type=int, default=500)
     ap.add_argument("--same-data", nargs=2)
     argv = sys.argv[1:]
@@ -183,6 +194,8 @@ def main():
         return 0
 
     size = tuple(int(v) for v in a.size.split(","))
+    if size[0] < PANEL_RIGHT + 100:
+        fail("--size: at least %d pixels wide (the 3D view right of the panel is checked)" % (PANEL_RIGHT + 100))
     url = "file://" + os.path.abspath(a.html) + ("#frame=%d" % a.frame if a.frame is not None else "")
     shot = a.screenshot or os.path.join(tempfile.gettempdir(), "mrmha-viewer-%d.png" % os.getpid())
     if os.path.exists(shot):
@@ -227,8 +240,8 @@ def main():
     w, h, rows = read_png(shot)
     if (w, h) != size:
         fail("screenshot %dx%d, expected %dx%d" % (w, h, size[0], size[1]))
-    # Only WebGL draws right of x = 40 % and below y = 30 % (the panel is at the top left).
-    region = [rows[y][x] for y in range(int(0.3 * h), h, 2) for x in range(int(0.4 * w), w, 2)]
+    # Only WebGL draws right of the HTML panel (at the top left, at most 448 px wide: viewer.js).
+    region = [rows[y][x] for y in range(0, h, 2) for x in range(PANEL_RIGHT, w, 2)]
     background = max(set(region), key=region.count)
     other = sum(1 for p in region if p != background) / len(region)
     colours = len(set(region))
