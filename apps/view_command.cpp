@@ -35,6 +35,7 @@ int view_command(int argc, char** argv) {
   std::vector<std::string> words(argv, argv + argc);
   if (words.size() > 2 && !words[2].empty() && words[2][0] != '-') words.insert(words.begin() + 2, "--plan");
   std::vector<char*> ptrs;
+  ptrs.reserve(words.size());
   for (std::string& w : words) ptrs.push_back(w.data());
   if (args.parse_help(static_cast<int>(ptrs.size()), ptrs.data(), 2,
                       "usage: mrmha view PLAN.json --html FILE [--scene F] [--robot F] [--run R]"))

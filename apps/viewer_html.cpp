@@ -234,12 +234,9 @@ robot::Configuration configuration_of(const json& w, const robot::RobotModel& mo
   return q;
 }
 
-struct PlanData {
-  json data;
-  std::vector<robot::Configuration> first;  // frame 0's configuration, when there are frames
-};
-
-PlanData plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* model, ViewerSummary& sum) {
+/// The plan's part of the page; `frame0` becomes frame 0's configuration when there are frames.
+json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* model, ViewerSummary& sum,
+               std::optional<robot::Configuration>& frame0) {
   const json& runs = at(doc, "runs", "the document");
   if (!runs.is_array() || run_index >= runs.size())
     throw std::runtime_error("runs: there is no run " + std::to_string(run_index));
@@ -329,7 +326,6 @@ PlanData plan_data(const json& doc, std::size_t run_index, const robot::RobotMod
   out["sole"] = doc.contains("sole") ? doc.at("sole") : json(nullptr);
 
   // The frames: every waypoint of every tracked chain, the chains one after the other.
-  PlanData result;
   json frames = json::array();
   json frame_segment = json::array();
   const json* tracking = run.contains("tracking") && run.at("tracking").is_object() ? &run.at("tracking") : nullptr;
@@ -359,7 +355,7 @@ PlanData plan_data(const json& doc, std::size_t run_index, const robot::RobotMod
         const std::string wp = cp + ".trajectory.waypoints[" + std::to_string(k) + "]";
         const double t = number(at(way[k], "t", wp), wp + ".t");
         const robot::Configuration q = configuration_of(way[k], *model, wp);
-        if (result.first.empty()) result.first.push_back(q);
+        if (!frame0) frame0 = q;
         frames.push_back(frame_of(offset + t, q));
         frame_segment.push_back(seg_of[k]);
         last = t;
@@ -370,8 +366,7 @@ PlanData plan_data(const json& doc, std::size_t run_index, const robot::RobotMod
   sum.frames = frames.size();
   out["frames"] = std::move(frames);
   out["frame_segment"] = std::move(frame_segment);
-  result.data = std::move(out);
-  return result;
+  return out;
 }
 
 std::string default_title(const ViewerInput& in) {
@@ -454,17 +449,18 @@ std::string viewer_html(const ViewerInput& in, const ViewerScripts& scripts, Vie
   data["expanded"] = std::move(points);
   data["expanded_total"] = in.expanded_total;
   if (in.plan != nullptr) {
-    PlanData p = [&] {
+    std::optional<robot::Configuration> first;
+    json p = [&] {
       try {
-        return plan_data(*in.plan, in.run, in.robot, sum);
+        return plan_data(*in.plan, in.run, in.robot, sum, first);
       } catch (const json::exception& e) {  // a value of the wrong type where no check above looked
         throw std::runtime_error(in.plan_name + ": " + e.what());
       } catch (const std::runtime_error& e) {
         throw std::runtime_error(in.plan_name + ": " + e.what());
       }
     }();
-    if (!p.first.empty() && in.robot != nullptr) data["fk"] = fk_check(*in.robot, p.first.front());
-    data["plan"] = std::move(p.data);
+    if (first && in.robot != nullptr) data["fk"] = fk_check(*in.robot, *first);
+    data["plan"] = std::move(p);
   } else {
     json plan = {{"frames", json::array()}, {"frame_segment", json::array()}};
     if (in.pose && in.robot != nullptr) {

@@ -460,7 +460,7 @@ TriangleMesh decimate_mesh(const TriangleMesh& mesh, double cell) {
     for (std::uint32_t& k : c) {
       if (new_index[k] == std::numeric_limits<std::uint32_t>::max()) {
         new_index[k] = static_cast<std::uint32_t>(out.vertices.size());
-        out.vertices.push_back(sums[k] / static_cast<double>(counts[k]));
+        out.vertices.emplace_back(sums[k] / static_cast<double>(counts[k]));
       }
       k = new_index[k];
     }
