@@ -8,7 +8,8 @@ Checks that the page finished (ready=1) with no JavaScript error, that its own f
 the tool's (fk=ok when it has frames), that the counts equal those computed here from the plan's JSON
 (independently of the tool: distinct (foot, pose) over the run's bipedal states and those of them in
 non-executable segments; the waypoints of the tracked chains; distinct ladder contacts; crawl states;
-transitions), and that the screenshot is not blank where only WebGL draws (right of the HTML panel).
+transitions), that the page loads no other file (no src or href outside its inline scripts), and that the
+screenshot is not blank where only WebGL draws (right of the HTML panel).
 
 Usage: browser_check.py --html PAGE [--plan PLAN.json] [--run R] [--expect KEY=VALUE ...] [--title TEXT]
                         [--screenshot OUT.png] [--frame N] [--size W,H] [-- COMMAND...]
@@ -193,6 +194,12 @@ def main():
         print("ok: %s and %s hold the same data (expanded states aside)" % tuple(a.same_data))
         return 0
 
+    # Self-contained: outside its inline scripts the page names no file or address to load.
+    with open(a.html, encoding="utf-8") as f:
+        markup = re.sub(r"(<script[^>]*>).*?</script>", r"\1</script>", f.read(), flags=re.S)
+    loads = re.findall(r"""<[^>]*\b(?:src|href|srcset|data)\s*=[^>]*>""", markup)
+    if loads:
+        fail("the page loads other files: %s" % loads[:3])
     size = tuple(int(v) for v in a.size.split(","))
     if size[0] < PANEL_RIGHT + 100:
         fail("--size: at least %d pixels wide (the 3D view right of the panel is checked)" % (PANEL_RIGHT + 100))
