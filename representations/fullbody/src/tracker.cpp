@@ -613,7 +613,11 @@ void run_concurrently(const std::vector<std::size_t>& items, unsigned concurrenc
   tbb::task_arena arena(static_cast<int>(std::min<std::size_t>(concurrency, items.size())));
   arena.execute([&] {
     tbb::task_group group;
-    for (const std::size_t i : items) group.run([&f, i] { f(i); });
+    // Spawned last to first: the calling thread takes its newest task first (LIFO) and a thief the oldest, so
+    // the first item starts at once. In order, the caller ran the last one first whenever no worker was free
+    // (a 2-core machine has one), and a first segment that fails at once could not stop it: the test
+    // TrackSegments.ConcurrentEqualsSerialAndAFailureStopsTheOthers saw the second segment tracked.
+    for (auto it = items.rbegin(); it != items.rend(); ++it) group.run([&f, i = *it] { f(i); });
     group.wait();
   });
 }
