@@ -325,7 +325,8 @@ json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* 
   out["transitions"] = std::move(transitions);
   out["sole"] = doc.contains("sole") ? doc.at("sole") : json(nullptr);
 
-  // The frames: every waypoint of every tracked chain, the chains one after the other.
+  // The frames: every waypoint of every tracked chain and ladder motion (runs[].tracking.ladders), in the
+  // order of their first segments.
   json frames = json::array();
   json frame_segment = json::array();
   const json* tracking = run.contains("tracking") && run.at("tracking").is_object() ? &run.at("tracking") : nullptr;
@@ -333,22 +334,40 @@ json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* 
     const json& chains = at(*tracking, "chains", rp + ".tracking");
     const json empty = json::array();
     const json& tsegs = tracking->contains("segments") ? tracking->at("segments") : empty;
-    double offset = 0.0;
+    const json& ladders = tracking->contains("ladders") ? tracking->at("ladders") : empty;
+    struct Motion {
+      long long segment = 0;     // its first segment
+      const json* item = nullptr;  // the chain or ladder object
+      std::size_t index = 0;
+      bool ladder = false;
+    };
+    std::vector<Motion> motions;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      const std::string cp = rp + ".tracking.chains[" + std::to_string(c) + "]";
-      const json& traj = at(chains[c], "trajectory", cp);
+      const json& chain_segs = chains[c].contains("segments") ? chains[c].at("segments") : empty;
+      motions.push_back({chain_segs.empty() ? 0 : chain_segs.at(0).get<long long>(), &chains[c], c, false});
+    }
+    for (std::size_t l = 0; l < ladders.size(); ++l)
+      motions.push_back({ladders[l].at("segment").get<long long>(), &ladders[l], l, true});
+    std::stable_sort(motions.begin(), motions.end(),
+                     [](const Motion& a, const Motion& b) { return a.segment < b.segment; });
+    double offset = 0.0;
+    for (const Motion& m : motions) {
+      const std::string cp =
+          rp + ".tracking." + (m.ladder ? "ladders[" : "chains[") + std::to_string(m.index) + "]";
+      const json& traj = at(*m.item, "trajectory", cp);
       if (!traj.is_object()) continue;  // not tracked
       const json& way = at(traj, "waypoints", cp + ".trajectory");
-      // Which segment each waypoint belongs to: the tracking segments of this chain, first_waypoint on.
-      std::vector<long long> seg_of(way.size(), -1);
-      if (chains[c].contains("segments") && !chains[c].at("segments").empty())
-        std::fill(seg_of.begin(), seg_of.end(), chains[c].at("segments").at(0).get<long long>());
-      for (const json& ts : tsegs) {
-        if (!ts.contains("chain") || !ts.contains("first_waypoint") || !ts.contains("waypoints")) continue;
-        if (ts.at("chain").get<std::size_t>() != c) continue;
-        const std::size_t first = ts.at("first_waypoint").get<std::size_t>();
-        const std::size_t n = ts.at("waypoints").get<std::size_t>();
-        for (std::size_t k = first; k < first + n && k < way.size(); ++k) seg_of[k] = ts.at("segment").get<long long>();
+      // Which segment each waypoint belongs to: a ladder's, or the tracking segments of this chain, first_waypoint on.
+      std::vector<long long> seg_of(way.size(), m.segment);
+      if (!m.ladder) {
+        for (const json& ts : tsegs) {
+          if (!ts.contains("chain") || !ts.contains("first_waypoint") || !ts.contains("waypoints")) continue;
+          if (ts.at("chain").get<std::size_t>() != m.index) continue;
+          const std::size_t first = ts.at("first_waypoint").get<std::size_t>();
+          const std::size_t n = ts.at("waypoints").get<std::size_t>();
+          for (std::size_t k = first; k < first + n && k < way.size(); ++k)
+            seg_of[k] = ts.at("segment").get<long long>();
+        }
       }
       double last = 0.0;
       for (std::size_t k = 0; k < way.size(); ++k) {

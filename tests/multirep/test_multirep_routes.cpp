@@ -28,6 +28,7 @@
 #include "mrmha/engine/problem.h"
 #include "mrmha/engine/termination.h"
 #include "mrmha/footstep/footstep_set.h"
+#include "mrmha/footstep/heuristics.h"
 #include "mrmha/footstep/planner.h"
 #include "mrmha/multirep/heuristics.h"
 #include "mrmha/multirep/planner.h"
@@ -175,6 +176,32 @@ TEST(MultiRoutes, DuctThenLadderChainsTwoPortals) {
     EXPECT_EQ(r.transitions[2].kind, TransitionKind::MountLadder);
     EXPECT_EQ(r.transitions[3].kind, TransitionKind::DismountLadder);
     EXPECT_LT(r.search.expansions, 5000U);
+  }
+}
+
+// Overhead structure below head height (issue 16, point 1): the walk field's headroom comes from the robot's
+// body (1.82 m for Atlas, was a fixed 1.0 m), so the guiding heuristics lead round the cable tray's open end
+// instead of under it (measured: 10 seeded starts, 10 solved, median 603 expansions; with 1.0 m, 0 of 10).
+TEST(MultiRoutes, CableTrayIsWalkedRound) {
+  const world::Scene scene = world::load_scene(kScenes / "cable_tray.yaml");
+  MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));
+  const footstep::FootstepGraph& steps = planner.graph().bipedal();
+  const heuristics::WalkFieldOptions wo = footstep::walk_field_options(steps);
+  EXPECT_DOUBLE_EQ(wo.headroom, steps.volumes().body_max.z() - 2.0 * wo.resolution);
+  EXPECT_GT(wo.headroom, 1.8);
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{1.5, 2.5}, {1.0, 1.0}, {1.8, 4.0}}) {
+    MultiPlanRequest q = mrmha_request("east", x, y);
+    q.max_expansions = 20000;
+    const MultiPlanReport r = planner.plan(q);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << "(" << x << ", " << y << "): " << r.message;
+    expect_consistent_report(planner, r, "east");
+    // Round the tray's north end (y 5..6): some state passes x = 5 there.
+    bool round = false;
+    for (const JointState& s : r.states) {
+      const Eigen::Vector3d p = planner.graph().anchor_point(s);
+      round = round || (std::abs(p.x() - 5.0) < 0.3 && p.y() > 5.0);
+    }
+    EXPECT_TRUE(round) << "(" << x << ", " << y << ")";
   }
 }
 

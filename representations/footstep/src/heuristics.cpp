@@ -13,6 +13,13 @@ heuristics::AnchorFieldOptions anchor_field_options(const FootstepSet& set, doub
   return base;
 }
 
+heuristics::WalkFieldOptions walk_field_options(const FootstepGraph& graph, heuristics::WalkFieldOptions base) {
+  const FootstepSet& set = graph.footsteps();
+  base.max_rise = std::min(base.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
+  if (!(base.headroom > 0.0)) base.headroom = graph.volumes().body_max.z() - 2.0 * base.resolution;
+  return base;
+}
+
 GoalFields make_goal_fields(const FootstepGraph& graph, const Eigen::Vector3d& goal, double goal_radius,
                             const FieldOptions& options) {
   const FootstepSet& set = graph.footsteps();
@@ -27,9 +34,8 @@ GoalFields make_goal_fields(const FootstepGraph& graph, const Eigen::Vector3d& g
                                 std::to_string(f.anchor->quantization()) +
                                 " (sqrt(3) x its resolution): the anchor heuristic would not be consistent");
   }
-  heuristics::WalkFieldOptions wo = options.walk;
-  wo.max_rise = std::min(wo.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
-  f.walk = std::make_unique<heuristics::WalkField>(graph.scene(), graph.surfaces(), goal, wo);
+  f.walk = std::make_unique<heuristics::WalkField>(graph.scene(), graph.surfaces(), goal,
+                                                   walk_field_options(graph, options.walk));
   f.stairs = std::make_unique<heuristics::StairInflation>(graph.scene(), options.stair_gain);
   f.ladder = std::make_unique<heuristics::LadderPlatformInflation>(graph.scene(), options.ladder_gain);
   return f;

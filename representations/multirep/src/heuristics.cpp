@@ -16,12 +16,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// The walk field options of footstep::make_goal_fields for this graph's footstep set.
+/// The walk field options of footstep::make_goal_fields for this graph's robot and footstep set.
 heuristics::WalkFieldOptions walk_options(const MultiGraph& graph) {
-  const footstep::FootstepSet& set = graph.bipedal().footsteps();
-  heuristics::WalkFieldOptions wo = footstep::FieldOptions{}.walk;
-  wo.max_rise = std::min(wo.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
-  return wo;
+  return footstep::walk_field_options(graph.bipedal());
 }
 
 double feet_sum(const heuristics::WalkField& w, const footstep::FootstepState& s) {

@@ -34,9 +34,16 @@ struct GoalFields {
   std::unique_ptr<heuristics::LadderPlatformInflation> ladder;
 };
 
+/// WalkFieldOptions whose headroom (0) walk_field_options() derives from the robot.
+[[nodiscard]] inline heuristics::WalkFieldOptions body_walk_options() {
+  heuristics::WalkFieldOptions w;
+  w.headroom = 0.0;
+  return w;
+}
+
 struct FieldOptions {
   heuristics::AnchorFieldOptions anchor;  // max_hop and max_rise are set from the footstep set
-  heuristics::WalkFieldOptions walk;
+  heuristics::WalkFieldOptions walk = body_walk_options();  // see walk_field_options()
   double stair_gain = 4.0;
   double ladder_gain = 4.0;
 };
@@ -45,6 +52,15 @@ struct FieldOptions {
 /// `goal_radius`; max_rise: a step up plus a step down), the rest from `base`.
 [[nodiscard]] heuristics::AnchorFieldOptions anchor_field_options(const FootstepSet& set, double goal_radius,
                                                                   heuristics::AnchorFieldOptions base = {});
+
+/// The walk field's options for `graph`'s robot and footstep set, the rest from `base`: max_rise at most the
+/// set's larger step (up or down); when base.headroom <= 0, the headroom from the robot's body: the top of
+/// its body box above the soles (BodyVolumes::body_max.z, Atlas 1.92 m) less two voxels (the box's 3 cm margin
+/// and the voxels' quantisation), so that the field never drops a column the body passes under, and keeps
+/// the search out from under decks, landings and cable trays it cannot pass (with a fixed 1.0 m it piled up
+/// there until its budget ran out).
+[[nodiscard]] heuristics::WalkFieldOptions walk_field_options(const FootstepGraph& graph,
+                                                              heuristics::WalkFieldOptions base = body_walk_options());
 
 /// Builds the fields for `goal` (the point between the feet on its surface).
 /// Throws std::invalid_argument when the set's step cost is below the anchor
