@@ -336,7 +336,7 @@ json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* 
     const json& tsegs = tracking->contains("segments") ? tracking->at("segments") : empty;
     const json& ladders = tracking->contains("ladders") ? tracking->at("ladders") : empty;
     struct Motion {
-      long long segment = 0;     // its first segment
+      long long segment = 0;       // its first segment
       const json* item = nullptr;  // the chain or ladder object
       std::size_t index = 0;
       bool ladder = false;
@@ -352,8 +352,7 @@ json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* 
                      [](const Motion& a, const Motion& b) { return a.segment < b.segment; });
     double offset = 0.0;
     for (const Motion& m : motions) {
-      const std::string cp =
-          rp + ".tracking." + (m.ladder ? "ladders[" : "chains[") + std::to_string(m.index) + "]";
+      const std::string cp = rp + ".tracking." + (m.ladder ? "ladders[" : "chains[") + std::to_string(m.index) + "]";
       const json& traj = at(*m.item, "trajectory", cp);
       if (!traj.is_object()) continue;  // not tracked
       const json& way = at(traj, "waypoints", cp + ".trajectory");

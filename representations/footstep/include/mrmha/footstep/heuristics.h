@@ -42,7 +42,7 @@ struct GoalFields {
 }
 
 struct FieldOptions {
-  heuristics::AnchorFieldOptions anchor;  // max_hop and max_rise are set from the footstep set
+  heuristics::AnchorFieldOptions anchor;                    // max_hop and max_rise are set from the footstep set
   heuristics::WalkFieldOptions walk = body_walk_options();  // see walk_field_options()
   double stair_gain = 4.0;
   double ladder_gain = 4.0;
