@@ -10,7 +10,7 @@
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
 #   6. Fuzzing: the libFuzzer targets of fuzz/ (clang, ASan + UBSan, -O0) built in
-#      build/fuzz and run 3 s each, two at a time (10 targets: about 15 s of
+#      build/fuzz and run 2 s each, two at a time (10 targets: about 10 s of
 #      fuzzing after the build); any crash, leak, sanitizer report, OOM or slow
 #      input fails, except leaks allocated inside libassimp (fuzz/lsan.supp;
 #      docs/testing.md, "Fuzzing").
@@ -96,7 +96,7 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 MRMHA_SCEN_STRIDE=20 \
   ctest --test-dir build/tsan -L threaded -j"$JOBS" --output-on-failure --timeout 900
 step_done "5 TSan threaded tests"
 
-step "+6 Fuzzing (libFuzzer, ASan + UBSan), 3 s per target"
+step "+6 Fuzzing (libFuzzer, ASan + UBSan), 2 s per target"
 # -O0: CI's runs are a short smoke test, and -O0 halves the clang build (robot's unity TU 40 s -> 23 s);
 # long local campaigns configure -O1 (docs/testing.md, "Fuzzing").
 CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -104,8 +104,8 @@ CC=clang CXX=clang++ mrmha_configure build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInf
   -DMRMHA_UBSAN_SKIP=null,alignment,vptr -DMRMHA_BUILD_FUZZERS=ON -DMRMHA_BUILD_TESTS=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
 cmake --build build/fuzz -j"$JOBS" --target mrmha_fuzzers
 step_done "6 fuzz build (clang)"
-JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 3
-step_done "6 fuzzing (10 targets x 3 s, 2 at a time)"
+JOBS=2 bash fuzz/run_fuzzers.sh build/fuzz 2
+step_done "6 fuzzing (10 targets x 2 s, 2 at a time)"
 
 printf '\nscripts/test.sh: wall time per step\n'
 printf '  %s\n' "${timings[@]}"

@@ -37,8 +37,8 @@ TEST_P(TrackingThreads, TwoStepsAreValid) {
   const TrajectoryReport v = validate_trajectory(w, test::atlas(), t, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
   // One expansion in flight, its candidates in their order: the serial search's trajectory, bit for bit
-  // (under a sanitizer at 2 workers only: CI time).
-  if (test::kSanitized && GetParam() != 2U) return;
+  // (Release only: CI time).
+  if (test::kSanitized) return;  // the serial comparison in Release only (CI time)
   TrackRequest serial = q;
   serial.search.parallel.threads = 1;
   const TrackResult r1 = track_segment(w, test::atlas(), t, serial);
@@ -85,7 +85,7 @@ TEST(TrackSegments, ConcurrentEqualsSerialAndAFailureStopsTheOthers) {
   ASSERT_EQ(both.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     ASSERT_EQ(both[i].status, TrackStatus::Tracked) << both[i].message;
-    if (test::kSanitized && i > 0) break;  // one comparison under a sanitizer (CI time)
+    if (test::kSanitized) break;  // the serial comparisons in Release only (CI time)
     const TrackResult alone = track_segment(w, test::atlas(), two[i], q);
     EXPECT_EQ(both[i].cost, alone.cost);
     EXPECT_EQ(both[i].search.expansions, alone.search.expansions);

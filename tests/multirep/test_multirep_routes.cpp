@@ -36,6 +36,7 @@
 #include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
+#include "sanitizer_test_support.h"
 
 namespace mrmha::multirep {
 namespace {
@@ -159,6 +160,7 @@ TEST(MultiRoutes, LadderOnlyClimbsTheLadder) {
 // climbs it and steps off; the route constants chain the portals, so the guiding heuristics lead the whole way
 // (measured: 10 seeded random starts, 10 solved, median 162 expansions; wA* on the joint anchor: 0 of 10).
 TEST(MultiRoutes, DuctThenLadderChainsTwoPortals) {
+  if (test::kSanitized) GTEST_SKIP() << "Release only (CI time): a heuristic's guidance, not memory or threads";
   const world::Scene scene = world::load_scene(kScenes / "duct_then_ladder.yaml");
   MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));
   for (const auto& [x, y] : std::vector<std::pair<double, double>>{{1.5, 2.5}, {0.8, 4.0}, {2.8, 0.8}}) {
@@ -183,6 +185,7 @@ TEST(MultiRoutes, DuctThenLadderChainsTwoPortals) {
 // body (1.82 m for Atlas, was a fixed 1.0 m), so the guiding heuristics lead round the cable tray's open end
 // instead of under it (measured: 10 seeded starts, 10 solved, median 603 expansions; with 1.0 m, 0 of 10).
 TEST(MultiRoutes, CableTrayIsWalkedRound) {
+  if (test::kSanitized) GTEST_SKIP() << "Release only (CI time): a heuristic's guidance, not memory or threads";
   const world::Scene scene = world::load_scene(kScenes / "cable_tray.yaml");
   MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));
   const footstep::FootstepGraph& steps = planner.graph().bipedal();
