@@ -413,22 +413,6 @@ ViewerScripts load_viewer_scripts() {
   return {read_script(dir + "/three.min.js"), read_script(dir + "/examples/js/controls/OrbitControls.js")};
 }
 
-std::string html_escape(const std::string& text) {
-  const std::string s = world::valid_utf8(text, true);
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string script_json(const json& j) {
   const std::string text = j.dump(-1, ' ', false, json::error_handler_t::replace);
   std::string out;
@@ -491,7 +475,7 @@ std::string viewer_html(const ViewerInput& in, const ViewerScripts& scripts, Vie
   }
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
-  html += html_escape(data["title"].get<std::string>());
+  html += world::markup_text(data["title"].get<std::string>());
   html += "</title>\n<meta name=\"generator\" content=\"mrmha (docs/viewer.md)\">\n";
   html +=
       "<script>window.mrmhaErrors=[];window.addEventListener('error',function(e){window.mrmhaErrors.push("

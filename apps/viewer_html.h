@@ -84,8 +84,6 @@ struct ViewerSummary {
 /// viewer_html() written to `path` (world::write_output_file: all or nothing).
 ViewerSummary write_viewer_html(const std::string& path, const ViewerInput& in, const ViewerScripts& scripts);
 
-/// Text for HTML: invalid UTF-8 as U+FFFD, & < > " ' as entities.
-[[nodiscard]] std::string html_escape(const std::string& text);
 /// JSON for inside a <script> element: '<', '>' and '&' (which JSON text holds only inside strings) as
 /// \u003c, \u003e, \u0026, so that no "</script" or "<!--" can end or confuse the element.
 [[nodiscard]] std::string script_json(const nlohmann::json& j);

@@ -274,6 +274,24 @@ TEST(Bound, EveryFullBodyEdgeCostsAtLeastItsProjection) {
   EXPECT_GT(edges, 50u);
 }
 
+/// A plan from (x, y) to `goal` on `scene` (MR-MHA*, one thread) and, when solved, its tracking phase with the
+/// plan's graph: ladder segments get the ladder controller's model.
+struct LadderRun {
+  multirep::MultiPlanReport plan;
+  PlanTracking tracking;
+};
+LadderRun run_ladder(const std::string& scene, const std::string& goal, double x, double y) {
+  multirep::MultiPlanner& planner = test::planner_of(scene);
+  multirep::MultiPlanRequest q = plan_request(goal);
+  q.x = x;
+  q.y = y;
+  LadderRun r;
+  r.plan = planner.plan(q);
+  if (r.plan.status == footstep::PlanStatus::Solved)
+    r.tracking = track_multiplan(planner.graph(), r.plan, test::track_request(20000, 1), 1);
+  return r;
+}
+
 // The ladder controller's model (fullbody::contact_motion, adaptive::track_ladder_segment) on industrial.yaml's
 // ladder_a: the mount and the twelve climbing moves have a full-body motion the independent validator accepts,
 // continuous with the bipedal chain before it; the planner's dismount (1.4 m from the feet's top rung to the top
@@ -283,14 +301,12 @@ TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
   if (test::kSanitized)
     GTEST_SKIP() << "Release only (17 s under ASan): LadderMotion.VerticalLadder runs the model there";
   multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
-  multirep::MultiPlanRequest q = plan_request("goal1");
-  q.x = 10.0;
-  q.y = 4.0;
-  const multirep::MultiPlanReport plan = planner.plan(q);
+  const LadderRun run = run_ladder("industrial.yaml", "goal1", 10.0, 4.0);
+  const multirep::MultiPlanReport& plan = run.plan;
   ASSERT_EQ(plan.status, footstep::PlanStatus::Solved) << plan.message;
   ASSERT_EQ(plan.route, "ladder_a");
   ASSERT_EQ(plan.segments.size(), 3u);
-  const PlanTracking t = track_multiplan(planner.graph(), plan, test::track_request(20000, 1), 1);
+  const PlanTracking& t = run.tracking;
   EXPECT_EQ(t.status, "partial") << t.message;
   EXPECT_EQ(t.message.rfind("segment 1 (ladder 'ladder_a', plan states 73..85): mount and climb in full body, "
                             "the dismount not: the dismount (plan states 85 -> 86): ",
@@ -327,14 +343,10 @@ TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
 // the first climbing moves pass, then a move fails; the segment has no motion, the phase is partial and says
 // where, the bipedal segments keep theirs.
 TEST(LadderMotion, VerticalLadderFailsAtAMoveAndSaysWhere) {
-  multirep::MultiPlanner& planner = test::planner_of("ladder_only.yaml");
-  multirep::MultiPlanRequest q = plan_request("deck_goal");
-  q.x = 1.5;
-  q.y = 2.0;
-  const multirep::MultiPlanReport plan = planner.plan(q);
-  ASSERT_EQ(plan.status, footstep::PlanStatus::Solved) << plan.message;
-  ASSERT_EQ(plan.segments.size(), 3u);
-  const PlanTracking t = track_multiplan(planner.graph(), plan, test::track_request(20000, 1), 1);
+  const LadderRun run = run_ladder("ladder_only.yaml", "deck_goal", 1.5, 2.0);
+  ASSERT_EQ(run.plan.status, footstep::PlanStatus::Solved) << run.plan.message;
+  ASSERT_EQ(run.plan.segments.size(), 3u);
+  const PlanTracking& t = run.tracking;
   EXPECT_EQ(t.status, "partial") << t.message;
   EXPECT_EQ(t.message.rfind("segment 1 (ladder 'ladder_v', plan states 4..14) has no full-body motion: the ladder "
                             "controller's model fails at the climb from plan state ",

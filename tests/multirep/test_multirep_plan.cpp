@@ -219,6 +219,17 @@ void check_edges_of(const MultiGraph& g, const JointAnchor& h, StateId s, GraphC
   if (out != nullptr) *out = std::move(edges);
 }
 
+/// Checks the anchor on every edge out of the states of a seeded random walk of `steps` steps from `s`.
+void check_random_walk(const MultiGraph& g, const JointAnchor& h, StateId s, int steps, std::mt19937_64& rng,
+                       GraphContext& ctx, std::map<std::string, int>& kinds) {
+  for (int k = 0; k < steps; ++k) {
+    std::vector<Edge> edges;
+    check_edges_of(g, h, s, ctx, kinds, &edges);
+    if (edges.empty()) return;
+    s = edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)].to;
+  }
+}
+
 TEST(MultiHeuristics, RouteConstantsChainPortals) {
   MultiPlanner& planner = industrial();
   const MultiGraph& g = planner.graph();
@@ -295,15 +306,8 @@ TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {
     for (const StateId s : r.search.path) check_edges_of(g, h, s, *ctx, kinds);
     // Random walks from the plan's states (seeded): 40 steps from every 10th.
     std::mt19937_64 rng(7);
-    for (std::size_t i = 0; i < r.search.path.size(); i += 10) {
-      StateId s = r.search.path[i];
-      for (int k = 0; k < 40; ++k) {
-        std::vector<Edge> edges;
-        check_edges_of(g, h, s, *ctx, kinds, &edges);
-        if (edges.empty()) break;
-        s = edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)].to;
-      }
-    }
+    for (std::size_t i = 0; i < r.search.path.size(); i += 10)
+      check_random_walk(g, h, r.search.path[i], 40, rng, *ctx, kinds);
   }
   for (const auto& [k, n] : kinds) std::printf("edges checked: %-16s %d\n", k.c_str(), n);
   for (const char* k : {"bipedal", "ladder", "crawl", "mount_ladder", "dismount_ladder", "kneel_down", "stand_up"})
@@ -342,13 +346,7 @@ TEST(MultiReach, AnIslandGoalIsNoSolutionBeforeAnyExpansion) {
   for (std::size_t i = 0; i < r.search.path.size(); ++i) {
     EXPECT_LT(h.evaluate(r.search.path[i]), kInfinity) << g.describe(r.search.path[i]);
     EXPECT_EQ(none.evaluate(r.search.path[i]), kInfinity) << g.describe(r.search.path[i]);
-    StateId s = r.search.path[i];
-    for (int k = 0; k < 20; ++k) {
-      std::vector<Edge> edges;
-      check_edges_of(g, h, s, *ctx, kinds, &edges);
-      if (edges.empty()) break;
-      s = edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)].to;
-    }
+    check_random_walk(g, h, r.search.path[i], 20, rng, *ctx, kinds);
   }
   for (const char* k : {"bipedal", "crawl", "kneel_down", "stand_up"})
     EXPECT_GT(kinds[k], 0) << "no " << k << " edge was checked";

@@ -29,23 +29,6 @@ std::string px(double v) {
   return std::string(buf, end);
 }
 
-/// Text for SVG: invalid UTF-8 and control characters as U+FFFD, the XML specials as entities.
-std::string escape(std::string_view text) {
-  const std::string s = valid_utf8(text, true);
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 SolidColours solid_colours(SolidRole r) noexcept {
@@ -153,8 +136,8 @@ class Writer {
     // A white halo keeps labels readable over any fill.
     out_ += cat("<text x=\"", px(p.x()), "\" y=\"", px(p.y()), "\" font-size=\"", px(size), "\" text-anchor=\"", anchor,
                 "\" font-weight=\"", weight, "\" fill=\"", fill,
-                R"(" stroke="#ffffff" stroke-width="3" paint-order="stroke" stroke-linejoin="round">)", escape(text),
-                "</text>\n");
+                R"(" stroke="#ffffff" stroke-width="3" paint-order="stroke" stroke-linejoin="round">)",
+                markup_text(text), "</text>\n");
   }
   [[nodiscard]] std::string take() { return std::move(out_); }
 

@@ -183,6 +183,25 @@ inline std::string valid_utf8(std::string_view s, bool controls = false) {
   return out;
 }
 
+/// Text for XML and HTML (SVG drawings, the 3D viewer's page): valid_utf8(s, true), then & < > " ' as entities
+/// (&#39; for the apostrophe, which both read).
+inline std::string markup_text(std::string_view s) {
+  const std::string valid = valid_utf8(s, true);
+  std::string out;
+  out.reserve(valid.size());
+  for (const char c : valid) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 /// What is wrong with `name` as a name, or nullopt: it must be valid UTF-8 and
 /// hold no control character (U+0000..U+001F, U+007F..U+009F: tabs, newlines,
 /// escape sequences). The message names the byte offset.
