@@ -293,11 +293,11 @@ LadderRun run_ladder(const std::string& scene, const std::string& goal, double x
 }
 
 // The ladder controller's model (fullbody::contact_motion, adaptive::track_ladder_segment) on industrial.yaml's
-// ladder_a: the mount and the twelve climbing moves have a full-body motion the independent validator accepts,
-// continuous with the bipedal chain before it; the planner's dismount (1.4 m from the feet's top rung to the top
-// stance) is not one step, so the segment stays partial, saying why. The validator catches a jump and an end
-// that is not its last key.
-TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
+// ladder_a: the mount, the twelve climbing moves and the dismount (ladder_dismount.h: the hands onto the rails,
+// the feet up to the top rung, onto the top's edge, the hands off, the walk to the top stance) have a full-body
+// motion the independent validator accepts, continuous with the bipedal chains on both sides: the phase is
+// tracked. The validator catches a jump and an end that is not its last key.
+TEST(LadderMotion, MountClimbAndDismountOfLadderAAreValid) {
   if (test::kSanitized)
     GTEST_SKIP() << "Release only (17 s under ASan): LadderMotion.VerticalLadder runs the model there";
   multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
@@ -307,35 +307,35 @@ TEST(LadderMotion, MountAndClimbOfLadderAAreValidTheDismountIsSaid) {
   ASSERT_EQ(plan.route, "ladder_a");
   ASSERT_EQ(plan.segments.size(), 3u);
   const PlanTracking& t = run.tracking;
-  EXPECT_EQ(t.status, "partial") << t.message;
-  EXPECT_EQ(t.message.rfind("segment 1 (ladder 'ladder_a', plan states 73..85): mount and climb in full body, "
-                            "the dismount not: the dismount (plan states 85 -> 86): ",
-                            0),
-            0u)
-      << t.message;
-  EXPECT_NE(t.message.find("m up: more than one step from the rungs onto the top)"), std::string::npos) << t.message;
+  EXPECT_EQ(t.status, "tracked") << t.message;
   ASSERT_EQ(t.ladders.size(), 1u);
   const LadderTracking& l = t.ladders.front();
   ASSERT_TRUE(l.tracked) << l.message;
-  EXPECT_FALSE(l.dismount);
+  EXPECT_TRUE(l.dismount) << l.dismount_message;
   ASSERT_TRUE(l.report.has_value());
   EXPECT_TRUE(l.report->ok()) << l.report->summary();
-  EXPECT_EQ(l.keys.size(), 1u + (85u - 73u + 1u));  // the chain's last configuration and the 13 ladder states
+  // The chain's last configuration, the 13 ladder states, the dismount's keys (hands to the rails 2, feet up
+  // to the top rung 5 with the hands' slides before them, the feet onto the edge 2, the hands off 1) and after.
+  EXPECT_GE(l.keys.size(), 1u + (85u - 73u + 1u) + 10u + 1u);
   ASSERT_FALSE(l.trajectory.waypoints.empty());
   EXPECT_GT(l.cost, 0.0);
+  // It ends at the platform chain's first configuration.
+  ASSERT_EQ(t.chains.size(), 2u);
+  const robot::Configuration& next = t.chains.back().result.segments.front().result.trajectory.waypoints.front().q;
+  EXPECT_TRUE(l.trajectory.waypoints.back().q.joints == next.joints);
+  EXPECT_TRUE(l.trajectory.waypoints.back().q.base.isApprox(next.base, 1e-12));
   // Continuous with the chain before: its first waypoint within a sample of the chain's last configuration.
   ASSERT_FALSE(t.chains.empty());
   const robot::Configuration& before = t.chains.front().result.segments.back().result.trajectory.waypoints.back().q;
   EXPECT_TRUE(before.joints == l.keys.front().joints);
   EXPECT_LE((l.trajectory.waypoints.front().q.joints - before.joints).cwiseAbs().maxCoeff(), 0.2);
   // The validator, on tampered copies.
-  fullbody::ContactTrajectoryOptions vo;
-  vo.end_at_last_key = false;
   fullbody::FullBodyTrajectory jump = l.trajectory;
   jump.waypoints[jump.waypoints.size() / 2].q.joints[0] += 0.5;
-  EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, jump, vo).has("a jump of"));
-  vo.end_at_last_key = true;
-  EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, l.trajectory, vo)
+  EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, jump).has("a jump of"));
+  fullbody::FullBodyTrajectory cut = l.trajectory;
+  cut.waypoints.pop_back();
+  EXPECT_TRUE(fullbody::validate_contact_trajectory(planner.world(), test::atlas(), l.keys, cut)
                   .has("the motion does not end at its last key configuration"));
 }
 

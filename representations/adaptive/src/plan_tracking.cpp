@@ -11,6 +11,8 @@
 #include "mrmha/ladder/lift.h"
 #include "mrmha/world/text.h"
 
+#include "ladder_dismount.h"
+
 namespace mrmha::adaptive {
 namespace {
 
@@ -102,12 +104,50 @@ LadderTracking track_ladder_segment(const multirep::MultiGraph& g, const multire
                {robot::Limb::RightLeg, false, false}};
       what = "the mount onto the ladder (plan states " + std::to_string(seg.first - 1) + " -> " +
              std::to_string(seg.first) + ")";
-    } else if (j + 2 == n) {  // the dismount: the feet onto the top, then the hands off the rungs
-      moves = {{robot::Limb::LeftLeg, false, false},
-               {robot::Limb::RightLeg, false, false},
-               {robot::Limb::LeftArm, false, true},
-               {robot::Limb::RightArm, false, true}};
-      what = "the dismount (plan states " + std::to_string(seg.last) + " -> " + std::to_string(seg.last + 1) + ")";
+    } else if (j + 2 == n) {  // the dismount: the ladder controller's (ladder_dismount.h)
+      const std::string what_d =
+          "the dismount (plan states " + std::to_string(seg.last) + " -> " + std::to_string(seg.last + 1) + ")";
+      const multirep::JointState& s = plan.states.at(seg.last);
+      const robot::Configuration& from = out.trajectory.waypoints.back().q;
+      // The rails' grip heights tried in order; a motion counts when the validator accepts it on its own (a
+      // hand leaving a rail near its top may touch it beyond the contact radius).
+      DismountMotion d;
+      std::string tried;
+      for (const double margin : {0.07, 0.05, 0.09, 0.11}) {
+        DismountOptions dopt;
+        dopt.rail_top_margin = margin;
+        d = ladder_dismount(robot, g.ladder(s.ladder).space(), s.climb, from, out.keys[j + 1], away, *ctx, dopt);
+        out.samples += d.samples;
+        if (d.ok) {
+          std::vector<robot::Configuration> keys{from};
+          keys.insert(keys.end(), d.keys.begin(), d.keys.end());
+          keys.push_back(out.keys[j + 1]);
+          const fullbody::TrajectoryReport r =
+              fullbody::validate_contact_trajectory(g.world(), robot, keys, d.trajectory, {});
+          if (r.ok()) break;
+          d.ok = false;
+          d.message = "the validator refuses it: " + r.first_message();
+        }
+        tried += (tried.empty() ? "" : "; ") +
+                 ("rails held " + world::trimmed_text(margin, 2) + " m below their top: " + d.message);
+      }
+      if (!d.ok) d.message = tried;
+      if (!d.ok) {
+        out.dismount_message = what_d + ": " + d.message;
+        out.keys.pop_back();  // the motion ends at the last ladder state
+        break;
+      }
+      out.cost += motion_length(robot, from, d.trajectory, *ctx);
+      for (std::size_t w = 0; w < d.trajectory.waypoints.size(); ++w) {
+        fullbody::Waypoint wp = std::move(d.trajectory.waypoints[w]);
+        wp.time += time;
+        wp.stance = seg.last;
+        out.trajectory.waypoints.push_back(std::move(wp));
+      }
+      // The dismount's keys before `after`, for the validator's contacts.
+      out.keys.insert(out.keys.end() - 1, d.keys.begin(), d.keys.end());
+      out.dismount = true;
+      break;
     } else {
       const std::size_t i = seg.first + j - 1;
       moves = ladder_moves(plan.states[i].climb, plan.states[i + 1].climb);
@@ -116,21 +156,13 @@ LadderTracking track_ladder_segment(const multirep::MultiGraph& g, const multire
     // Between lifted ladder states the motion holds their contacts on its own IK branch (the lifts are
     // independent: an arm's elbow may differ by 0.6 rad); it ends at `after` itself.
     fullbody::ContactMotionOptions mo;
-    mo.snap = j + 2 == n;
+    mo.snap = false;
     mo.away = away;
     if (j == 0) mo.base_share = 0.25;  // the mount: the base takes its climbing posture as the first hand reaches up
     const robot::Configuration from = out.trajectory.waypoints.empty() ? before : out.trajectory.waypoints.back().q;
     const fullbody::ContactMotion m =
         fullbody::contact_motion(robot, g.world().collision(), from, out.keys[j + 1], moves, *ctx, mo);
     out.samples += m.samples;
-    if (!m.ok && j + 2 == n) {  // the dismount: the climb stands, the segment is partial
-      const Eigen::Vector3d d = out.keys[j + 1].base.translation() - from.base.translation();
-      out.dismount_message = what + ": " + m.message + " (the base goes " +
-                             world::trimmed_text(std::hypot(d.x(), d.y()), 2) + " m across and " +
-                             world::trimmed_text(d.z(), 2) + " m up: more than one step from the rungs onto the top)";
-      out.keys.pop_back();  // the motion ends at the last ladder state
-      break;
-    }
     if (!m.ok) return finish(what + ": " + m.message);
     if (m.trajectory.waypoints.empty()) return finish(what + ": no motion");
     out.cost += motion_length(robot, from, m.trajectory, *ctx);
@@ -140,7 +172,6 @@ LadderTracking track_ladder_segment(const multirep::MultiGraph& g, const multire
       out.trajectory.waypoints.push_back(std::move(w));
     }
     time = out.trajectory.waypoints.back().time;
-    if (j + 2 == n) out.dismount = true;
   }
   fullbody::ContactTrajectoryOptions vo;
   vo.end_at_last_key = out.dismount;  // without the dismount the motion ends on the ladder, on its own IK branch

@@ -112,7 +112,8 @@ class Motion {
       if (!i.present) continue;
       if (l != moving && i.free) continue;  // a free limb keeps its joints
       const Eigen::Isometry3d& goal = l == moving ? target : (i.moved ? i.t1 : i.t0);
-      const robot::IkResult ik = robot::solve_limb_ik(robot_, l, goal, c, ctx_, o_.ik);
+      const robot::IkResult ik = robot::solve_limb_ik(
+          robot_, l, goal, c, ctx_, (l != moving || o_.arm_ik_moving) && o_.arm_ik && !is_leg(l) ? *o_.arm_ik : o_.ik);
       // The moving limb's path away from its contacts is a guide: it may miss it by via_tolerance.
       const double tolerance = l == moving && allowed.empty() ? o_.via_tolerance : o_.ik_tolerance;
       if (ik.position_error > tolerance) {

@@ -30,10 +30,9 @@ struct ChainTracking {
 
 /// A ladder segment in full body (the ladder controller's model, fullbody::contact_motion): the mount from
 /// the chain before's last configuration, one contact change per plan edge between the lifted ladder states,
-/// the dismount to the chain after's first configuration; checked by fullbody::validate_contact_trajectory.
-/// A dismount the model cannot execute (the planner's DismountLadder spans more than one step: industrial's
-/// ladder_a's top stance is 1.4 m beyond the feet's top rung) leaves the segment partial: the motion ends at the
-/// last ladder state.
+/// the dismount to the chain after's first configuration (the controller's sequence: src/ladder_dismount.h,
+/// docs/fullbody.md "The dismount"); checked by fullbody::validate_contact_trajectory. A dismount the model
+/// cannot execute leaves the segment partial: the motion ends at the last ladder state, the reason said.
 struct LadderTracking {
   std::size_t segment = 0;                  // the plan's segment
   bool tracked = false;                     // the mount and the climb have a validated motion
@@ -41,7 +40,7 @@ struct LadderTracking {
   std::string message;                      // why not tracked
   std::string dismount_message;             // why no dismount
   fullbody::FullBodyTrajectory trajectory;  // the chain before's last configuration excluded, the next's included
-  std::vector<robot::Configuration> keys;   // before, the lifted ladder states, after
+  std::vector<robot::Configuration> keys;   // before, the lifted ladder states, the dismount's keys, after
   std::optional<fullbody::TrajectoryReport> report;
   std::size_t samples = 0;  // configurations the model checked
   double seconds = 0.0;
@@ -50,7 +49,7 @@ struct LadderTracking {
 
 struct PlanTracking {
   /// tracked: every segment has a validated motion; partial: every bipedal and ladder segment has one but
-  /// crawl segments have none (not built) or a ladder's dismount is not built; not_tracked: a segment has no motion or
+  /// crawl segments have none (not built) or a ladder's dismount failed; not_tracked: a segment has no motion or
   /// two do not join; invalid: the validator found a violation.
   std::string status = "not_tracked";
   std::string message;

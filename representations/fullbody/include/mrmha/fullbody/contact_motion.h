@@ -14,6 +14,7 @@
 // their soles. With `snap`, the last waypoint is q1 itself (see ContactMotionOptions::snap); without, the last sample,
 // which holds q1's contacts. Threads: a pure function of its arguments and the caller's context.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,11 @@ struct ContactMotionOptions {
   double snap_joint = 0.15;
   double snap_base = 0.03;
   robot::IkOptions ik;
+  /// The IK of the arms that hold their contacts (not the moving one), when given (else `ik`): e.g. position
+  /// only (orientation_weight 0: the grasp turns about the bar it holds), as the ladder lifts place hands
+  /// (ladder::default_ladder_arm_ik()).
+  std::optional<robot::IkOptions> arm_ik;
+  bool arm_ik_moving = false;  // arm_ik for the moving arm too
 };
 
 struct ContactMotion {
