@@ -44,6 +44,7 @@ void declare_plan_options(Args& args) {
   declare_planner_option(args, "sharing", "always | never | on_demand (mrmha)", modes);
   declare_planner_option(args, "scheduler", "round_robin (rr) | dts (dynamic Thompson sampling) (mrmha)", modes);
   declare_planner_option(args, "threads", "worker threads of the search", modes);
+  args.flag("reproducible", kReproducibleHelp);
   args.option("representations", "SET", "all (bipedal, ladder and crawl with transitions) | bipedal (footsteps only)",
               "all");
   declare_planner_option(args, "w", "weight of wastar, its bound", modes);

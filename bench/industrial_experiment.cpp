@@ -367,6 +367,7 @@ void declare(cli::Args& args) {
   args.option("starts", "N", "valid random starts on the ground, in the scene's start region", "220");
   args.option("seed", "S", "seed of the starts", "1");
   cli::declare_planner_option(args, "threads", "search threads of each plan", preset);
+  args.flag("reproducible", cli::kReproducibleHelp);
   cli::declare_planner_option(args, "sharing", "MR-MHA* sharing: always, never, on_demand", preset);
   cli::declare_planner_option(args, "scheduler", "MR-MHA* queue scheduler: round_robin (rr), dts", preset);
   cli::declare_planner_option(args, "w1", "heuristic inflation of MR-MHA*", preset);

@@ -91,5 +91,27 @@ TEST(MultiThreads, TwoThreadPlansTakeTheOnlyRouteAndValidate) {
   }
 }
 
+// The reproducible parallel plan (`--reproducible`: expansions_in_flight 1): two workers, one expansion at a
+// time picked as the serial search picks, its candidate steps checked on both; two runs give the serial plan
+// state for state, on both routes (transitions included).
+TEST(MultiThreads, ReproduciblePlansOnTwoThreadsEqualTheSerialPlan) {
+  for (const Case& c : {kLadder, kCrawl}) {
+    const world::Scene scene = world::load_scene(kScenes / c.scene);
+    MultiPlanner p(scene, atlas(), footstep::default_footstep_set(atlas()));
+    const MultiPlanReport serial = p.plan(request(c, 1));
+    ASSERT_EQ(serial.status, PlanStatus::Solved) << c.scene << ": " << serial.message;
+    for (int run = 0; run < 2; ++run) {
+      MultiPlanRequest q = request(c, 2);
+      q.search.parallel.expansions_in_flight = 1;
+      const MultiPlanReport r = p.plan(q);
+      ASSERT_EQ(r.status, PlanStatus::Solved) << c.scene << ": " << r.message;
+      EXPECT_EQ(r.search.threads_used, 2U);
+      EXPECT_EQ(r.search.expansions, serial.search.expansions) << c.scene << " run " << run;
+      EXPECT_EQ(r.search.path, serial.search.path) << c.scene << " run " << run;
+      EXPECT_EQ(r.search.cost, serial.search.cost) << c.scene << " run " << run;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mrmha::multirep
