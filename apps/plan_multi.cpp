@@ -16,6 +16,7 @@
 #include "mrmha/cli/stats.h"
 #include "mrmha/crawl/lift.h"
 #include "mrmha/engine/termination.h"
+#include "mrmha/footstep/heuristics.h"
 #include "mrmha/footstep/lift.h"
 #include "mrmha/ladder/lift.h"
 #include "mrmha/multirep/planner.h"
@@ -330,6 +331,9 @@ void print_header(const PlanSetup& setup, const HumanoidInputs& in, const multir
               planner.graph().ladder_count(), planner.graph().has_crawl() ? "yes" : "no scene passage",
               planner.route_seconds());
   for (const std::string& l : planner.graph().portal_log()) std::printf("portal       %s\n", l.c_str());
+  const heuristics::WalkFieldOptions wf = footstep::walk_field_options(planner.graph().bipedal());
+  std::printf("walk field   headroom %.2f m (from the robot's body), clearance %.2f m up to %.2f m, %.2f m above\n",
+              wf.headroom, wf.clearance, wf.knee_height, wf.body_clearance);
   std::printf("planner      %s\n", planner_text(setup.search).c_str());
   std::printf("goal         '%s' at (%.3f, %.3f, %.3f), yaw %.3f\n", goal.name.c_str(), goal.pose.x, goal.pose.y,
               goal.pose.z, goal.pose.yaw);

@@ -116,6 +116,18 @@ Record record_of(const mr::MultiPlanReport& r) {
   return rec;
 }
 
+/// Whether the run's first plan proved that no path exists (the search exhausted the graph: no_solution, in the
+/// first iteration with --track): a correct answer of the planner about the start, not a failure of it.
+bool no_path(const Record& r) { return r.status == "no_solution" && r.iterations <= 1; }
+std::size_t no_path_count(const Trial& c) {
+  return static_cast<std::size_t>(std::count_if(c.runs.begin(), c.runs.end(), no_path));
+}
+/// Solved runs over the runs without a proven no_solution, percent ("n/a" when none).
+std::string solvable_success(const Trial& c) {
+  const std::size_t n = c.runs.size() - no_path_count(c);
+  return n == 0 ? "n/a" : fixed(100.0 * static_cast<double>(c.solved()) / static_cast<double>(n), 1) + "%";
+}
+
 std::string planner_of(const Trial& t) { return std::string(mrmha::to_string(t.search.kind)); }
 std::string label(const Trial& t) { return planner_of(t) + "/" + t.problem; }
 
@@ -183,6 +195,8 @@ cli::Table summary_table(const std::vector<Trial>& trials, bool track) {
                                           {"goal", 6, true, 1, "goal"},
                                           {"solved", 9, false, 1, "solved"},
                                           {"%", 6, false, 1, "success"},
+                                          {"no path", 7, false, 1, "proven no_solution"},
+                                          {"% rest", 7, false, 1, "success without them"},
                                           {"mean s", 9, false, 1, track ? "planning mean (s)" : "time mean (s)"},
                                           {"median s", 9, false, 1, track ? "planning median (s)" : "time median (s)"},
                                           {"mean exp", 9, false, 1, "expansions mean"},
@@ -216,6 +230,8 @@ cli::Table summary_table(const std::vector<Trial>& trials, bool track) {
         std::to_string(solved) + "/" + std::to_string(c.runs.size()),
         c.runs.empty() ? "n/a"
                        : fixed(100.0 * static_cast<double>(solved) / static_cast<double>(c.runs.size()), 1) + "%",
+        std::to_string(no_path_count(c)),
+        solvable_success(c),
         fixed(mean(secs), 3),
         fixed(median(secs), 3),
         fixed(mean(exps), 0),
@@ -282,6 +298,10 @@ void write_summary(cli::JsonWriter& jw, const Trial& c, bool track) {
   jw.begin_object().field("planner", planner_of(c)).field("goal", c.problem);
   jw.field("runs", static_cast<std::uint64_t>(c.runs.size())).field("solved", static_cast<std::uint64_t>(c.solved()));
   jw.field("success_rate", static_cast<double>(c.solved()) / static_cast<double>(c.runs.size()));
+  const std::size_t rest = c.runs.size() - no_path_count(c);
+  jw.field("proven_no_solution", static_cast<std::uint64_t>(no_path_count(c)));
+  jw.field("success_rate_without_no_solution",
+           rest == 0 ? std::nan("") : static_cast<double>(c.solved()) / static_cast<double>(rest));
   jw.field("plan_seconds_mean", mean(secs)).field("plan_seconds_median", median(secs));
   jw.field("expansions_mean", mean(exps)).field("expansions_median", median(exps));
   if (track) {
@@ -465,6 +485,8 @@ void print_summary(const Context& cx, const std::vector<Trial>& trials, bool mar
         "(trk), total (tot) and iterations over solved runs");
   std::printf(
       "\n\nsolved = runs solved of the starts; times (planning, goal fields excluded) and expansions over solved runs; "
+      "no path = runs whose (first) plan proved that no path exists (no_solution: the search exhausted the graph; "
+      "a correct answer, e.g. a start boxed in between crates), %% rest = solved of the other runs; "
       "routes = MultiPlanReport::route of the solved runs\n"
       "goal fields %.2f s (once per goal), all plans %.1f s wall, %llu expansions in total\n",
       cx.field_seconds, cx.wall, static_cast<unsigned long long>(total_expansions));

@@ -357,6 +357,10 @@ void check_walk_options(const WalkFieldOptions& options, const Vector3d& goal) {
   require_positive("walk field", "headroom", options.headroom);
   require_positive("walk field", "max_rise", options.max_rise);
   require_positive("walk field", "knee_height", options.knee_height);
+  if (!std::isfinite(options.body_clearance) || options.body_clearance < 0.0) {
+    throw std::invalid_argument("walk field: body_clearance must be finite and >= 0, got " +
+                                num(options.body_clearance));
+  }
   if (!std::isfinite(options.clearance) || options.clearance < 0.0) {
     throw std::invalid_argument("walk field: clearance must be finite and >= 0, got " + num(options.clearance));
   }
@@ -392,36 +396,48 @@ struct WalkVoxels {
   int head = 0;  // headroom
   int rise = 0;  // max_rise
   int band = 0;  // layers [rise, knee) above a node's own layer where obstacles are looked for
+  int knee = 0;  // layers [knee, head): the body's band (body_clearance)
 };
+
+/// The voxel offsets whose centres are within `radius` horizontally of a voxel's.
+std::vector<Offset> clearance_disk(double radius, double r) {
+  std::vector<Offset> disk;
+  if (!(radius > 0.0)) return disk;
+  const int m = static_cast<int>(std::floor(radius / r + 1e-9));
+  for (int dy = -m; dy <= m; ++dy) {
+    for (int dx = -m; dx <= m; ++dx) {
+      if (r * r * static_cast<double>(dx * dx + dy * dy) <= radius * radius + 1e-12) disk.push_back({dx, dy});
+    }
+  }
+  return disk;
+}
 
 /// The walk field's nodes as keys sorted by column (rows ascending): standable voxels with headroom and, with a
 /// clearance, no obstacle a step cannot climb within it.
 std::vector<std::uint64_t> walk_nodes(const world::VoxelGrid& grid, const std::uint16_t* up, const WalkVoxels& v,
-                                      double clearance, FieldClock& clock) {
+                                      double clearance, double body_clearance, FieldClock& clock) {
   const double r = grid.resolution();
   const int nx = grid.nx();
   const int ny = grid.ny();
   const std::size_t layer = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
-  // Clearance disk (voxel centres within `clearance` horizontally).
-  std::vector<Offset> disk;
-  if (clearance > 0.0 && v.band > 0) {
-    const int m = static_cast<int>(std::floor(clearance / r + 1e-9));
-    for (int dy = -m; dy <= m; ++dy) {
-      for (int dx = -m; dx <= m; ++dx) {
-        if (r * r * static_cast<double>(dx * dx + dy * dy) <= clearance * clearance + 1e-12) disk.push_back({dx, dy});
-      }
-    }
-  }
-  const auto clear = [&](int ix, int iy, int iz) {
-    const int z = iz + v.rise;
+  // Clearance disks (voxel centres within `clearance`, `body_clearance` horizontally).
+  const std::vector<Offset> disk = v.band > 0 ? clearance_disk(clearance, r) : std::vector<Offset>{};
+  const int body_band = v.head - v.knee;
+  const std::vector<Offset> body_disk = body_band > 0 ? clearance_disk(body_clearance, r) : std::vector<Offset>{};
+  // No obstacle in the layers [from, from + band) above iz within the disk.
+  const auto clear_band = [&](const std::vector<Offset>& d, int ix, int iy, int iz, int from, int band) {
+    const int z = iz + from;
     if (z >= grid.nz()) return true;
-    for (const Offset& o : disk) {
+    for (const Offset& o : d) {
       const int x = ix + o.dx;
       const int y = iy + o.dy;
       if (x < 0 || y < 0 || x >= nx || y >= ny) continue;  // outside the grid: empty space
-      if (up[grid.linear(x, y, z)] < v.band) return false;
+      if (up[grid.linear(x, y, z)] < band) return false;
     }
     return true;
+  };
+  const auto clear = [&](int ix, int iy, int iz) {
+    return clear_band(disk, ix, iy, iz, v.rise, v.band) && clear_band(body_disk, ix, iy, iz, v.knee, body_band);
   };
   // Nodes, found layer by layer (rows ascending), then sorted by column (stable).
   std::vector<std::uint64_t> keys;
@@ -477,10 +493,13 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
   WalkVoxels v;
   v.head = voxel_count("headroom", options.headroom, r, 1);
   v.rise = voxel_count("max_rise", options.max_rise, r, 1);
-  v.band = voxel_count("knee_height", options.knee_height, r, 1) - v.rise;
-  if (options.clearance / r > 1000.0) {
-    throw std::invalid_argument("walk field: clearance " + num(options.clearance) + " is more than 1000 voxels of " +
-                                num(r));
+  v.knee = voxel_count("knee_height", options.knee_height, r, 1);
+  v.band = v.knee - v.rise;
+  for (const auto& [name, value] :
+       {std::pair{"clearance", options.clearance}, {"body_clearance", options.body_clearance}}) {
+    if (value / r > 1000.0)
+      throw std::invalid_argument("walk field: " + std::string(name) + " " + num(value) +
+                                  " is more than 1000 voxels of " + num(r));
   }
 
   clock.check();
@@ -494,8 +513,8 @@ WalkField::WalkField(const world::Scene& scene, const world::SupportSurfaces& /*
     throw std::invalid_argument("walk field: resolution " + num(r) + " gives too many columns (" +
                                 std::to_string(layer) + ", limit " + num(kMaxColumns) + ")");
   }
-  const std::vector<std::uint32_t> node_column =
-      build_columns(walk_nodes(grid, free_above(grid, clock).get(), v, options.clearance, clock), nodes_);
+  const std::vector<std::uint32_t> node_column = build_columns(
+      walk_nodes(grid, free_above(grid, clock).get(), v, options.clearance, options.body_clearance, clock), nodes_);
   clock.check();
 
   // Moves to the 8 neighbouring columns, dz in [-rise, rise].

@@ -512,6 +512,39 @@ TEST(WalkField, CrateTopAndRaisedDeckAreUnreachableByWalking) {
   }
 }
 
+// A wall across the hall with one slot; `shelf`: the slot's sides are 0.7 m apart up to 1 m and 0.42 m apart
+// above (a shelf on each side), else 0.42 m apart from the floor up.
+world::Scene slot_scene(bool shelf) {
+  world::Scene s = flat_scene(10.0, 6.0);
+  const double low = shelf ? 0.35 : 0.21;  // half the slot's width below 1 m
+  s.boxes.push_back(make_box("wall_s", Vector3d(5.0, 0.5 * (3.0 - low), 1.0), Vector3d(0.2, 3.0 - low, 2.0)));
+  s.boxes.push_back(make_box("wall_n", Vector3d(5.0, 6.0 - 0.5 * (3.0 - low), 1.0), Vector3d(0.2, 3.0 - low, 2.0)));
+  if (shelf) {
+    s.boxes.push_back(make_box("shelf_s", Vector3d(5.0, 3.0 - 0.35 + 0.07, 1.5), Vector3d(0.2, 0.14, 1.0)));
+    s.boxes.push_back(make_box("shelf_n", Vector3d(5.0, 3.0 + 0.35 - 0.07, 1.5), Vector3d(0.2, 0.14, 1.0)));
+  }
+  return s;
+}
+
+// body_clearance: obstacles between knee_height and headroom within it of a node drop the node. A 0.42 m slot
+// passes feet kept 0.15 m from its sides at knee height; a body that reaches 0.25 m beyond a foot does not pass
+// it, nor a slot 0.7 m wide at the knees and 0.42 m wide higher up (which the knee band does not see).
+TEST(WalkField, BodyClearanceDropsSlotsNarrowerThanTheBody) {
+  const Vector3d goal(8.0, 3.0, 0.0);
+  const Vector3d behind(2.0, 3.0, 0.0);
+  for (const bool shelf : {false, true}) {
+    const world::Scene scene = slot_scene(shelf);
+    const world::SupportSurfaces surfaces(scene);
+    WalkFieldOptions o;
+    o.headroom = 1.8;
+    EXPECT_LT(WalkField(scene, surfaces, goal, o).at(behind), 6.5) << "shelf " << shelf;  // through the slot
+    o.body_clearance = 0.25;
+    EXPECT_EQ(WalkField(scene, surfaces, goal, o).at(behind), kInf) << "shelf " << shelf;
+    o.body_clearance = 0.05;  // a narrow body passes
+    EXPECT_LT(WalkField(scene, surfaces, goal, o).at(behind), 6.5) << "shelf " << shelf;
+  }
+}
+
 TEST(WalkField, RejectsBadOptionsAndGoals) {
   const world::Scene scene = wall_scene(true);
   const world::SupportSurfaces surfaces(scene);
@@ -535,6 +568,9 @@ TEST(WalkField, RejectsBadOptionsAndGoals) {
   EXPECT_NE(error_of([&] { (void)WalkField(scene, surfaces, goal, o); }).find("clearance"), std::string::npos);
   o.clearance = 0.0;  // no clearance is fine
   EXPECT_EQ(error_of([&] { (void)WalkField(scene, surfaces, goal, o); }), "<no error>");
+  o.body_clearance = std::nan("");
+  EXPECT_EQ(error_of([&] { (void)WalkField(scene, surfaces, goal, o); }),
+            "walk field: body_clearance must be finite and >= 0, got nan");
   EXPECT_EQ(error_of([&] { (void)WalkField(scene, surfaces, Vector3d(8.0, 1.0, 1.5), {}); }),
             "walk field: goal (8, 1, 1.5) is not on a support surface of the field");
 }

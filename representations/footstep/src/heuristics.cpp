@@ -17,6 +17,15 @@ heuristics::WalkFieldOptions walk_field_options(const FootstepGraph& graph, heur
   const FootstepSet& set = graph.footsteps();
   base.max_rise = std::min(base.max_rise, std::max(set.limits.max_step_up, set.limits.max_step_down));
   if (!(base.headroom > 0.0)) base.headroom = graph.volumes().body_max.z() - 2.0 * base.resolution;
+  if (base.body_clearance < 0.0) {
+    // How far the body box reaches beyond a foot: sideways, its half width less half the stance (Atlas 0.24 m);
+    // walking sideways through a gap, its half depth (0.49 m). The smaller: feet that close to an obstacle above
+    // the knees are where the body box touches it.
+    const BodyVolumes& b = graph.volumes();
+    const double lateral = std::max(b.body_max.y(), -b.body_min.y()) - 0.5 * b.nominal_width;
+    const double sagittal = std::max(b.body_max.x(), -b.body_min.x());
+    base.body_clearance = std::max(0.0, std::min(lateral, sagittal));
+  }
   return base;
 }
 

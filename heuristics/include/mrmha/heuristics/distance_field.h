@@ -135,6 +135,9 @@ struct WalkFieldOptions {
   double max_rise = 0.25;    // largest height change of one move, metres
   double clearance = 0.15;   // horizontal distance kept from obstacles, metres (0: none)
   double knee_height = 0.5;  // obstacles are looked for up to this above the node's floor, metres
+  /// Horizontal distance kept from obstacles between knee_height and headroom above the node's floor, metres (0:
+  /// none): how far the body reaches beyond a foot (footstep::walk_field_options derives it from the robot).
+  double body_clearance = 0.0;
   std::chrono::steady_clock::time_point deadline = kNoFieldDeadline;  // FieldTimeout beyond it
   FieldProgress progress;                                             // reports of a long build
   double progress_seconds = kFieldProgressSeconds;                    // between two reports

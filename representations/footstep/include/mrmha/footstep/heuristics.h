@@ -34,10 +34,12 @@ struct GoalFields {
   std::unique_ptr<heuristics::LadderPlatformInflation> ladder;
 };
 
-/// WalkFieldOptions whose headroom (0) walk_field_options() derives from the robot.
+/// WalkFieldOptions whose headroom (0) walk_field_options() derives from the robot (and the body clearance when
+/// set below 0).
 [[nodiscard]] inline heuristics::WalkFieldOptions body_walk_options() {
   heuristics::WalkFieldOptions w;
   w.headroom = 0.0;
+  w.body_clearance = 0.0;  // not derived by default: see walk_field_options()
   return w;
 }
 
@@ -58,7 +60,12 @@ struct FieldOptions {
 /// its body box above the soles (BodyVolumes::body_max.z, Atlas 1.92 m) less two voxels (the box's 3 cm margin
 /// and the voxels' quantisation), so that the field never drops a column the body passes under, and keeps
 /// the search out from under decks, landings and cable trays it cannot pass (with a fixed 1.0 m it piled up
-/// there until its budget ran out).
+/// there until its budget ran out). When base.body_clearance < 0, the body clearance from the robot's body too:
+/// how far its body box reaches beyond a foot (sideways its half width less half the stance, Atlas 0.24 m;
+/// sideways walking its half depth, 0.49 m; the smaller), kept from obstacles between the knees and the headroom.
+/// Not the default (body_walk_options() leaves it 0): measured in docs/heuristics.md, it solves hard industrial
+/// starts in a tenth of the expansions but changes the main job's goal2 plan on stairs_b into one the tracking
+/// phase does not track within its budget.
 [[nodiscard]] heuristics::WalkFieldOptions walk_field_options(const FootstepGraph& graph,
                                                               heuristics::WalkFieldOptions base = body_walk_options());
 
