@@ -37,6 +37,8 @@ PACKAGES=(
   nlohmann-json3-dev  # nlohmann/json (header-only): `mrmha track` reads plan JSON (apps/plan_file.cpp)
   libjs-three         # three.js (MIT): inlined into the 3D viewer pages of `--html` (apps/viewer_html.cpp)
   chromium-headless-shell # headless Chromium: the viewer's browser test (tests/viewer/), test only
+  libnlopt-cxx-dev    # NLopt (+ runtime libnlopt-cxx0): SLSQP of the macro-actions (representations/macro)
+  libnlopt-cxx0       # NLopt's runtime library (libnlopt_cxx.so.0), named so a missing runtime is noticed
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }
