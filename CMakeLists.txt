@@ -43,6 +43,9 @@ find_package(urdfdom REQUIRED)
 find_package(urdfdom_headers REQUIRED)
 find_package(console_bridge REQUIRED)
 find_package(assimp REQUIRED)
+# NLopt's C++ build (libnlopt-cxx-dev): SLSQP of the macro-actions (representations/macro, PRIVATE). The hint
+# picks its config (cmake/nlopt_cxx) over the C build's (cmake/nlopt) that libnlopt-dev installs beside it.
+find_package(NLopt 2.7 REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 
 # Where the Moving AI data shipped with the project lives (tests, apps, bench).
 set(MRMHA_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

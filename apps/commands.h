@@ -5,6 +5,7 @@
 namespace mrmha::cli {
 
 int grid_command(int argc, char** argv);
+int macro_command(int argc, char** argv);
 int multi_command(int argc, char** argv);
 int plan_command(int argc, char** argv);
 int scene_command(int argc, char** argv);

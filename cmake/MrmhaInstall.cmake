@@ -163,6 +163,12 @@ foreach(_dep_pair "fcl|fcl" "ccd|ccd" "yaml-cpp|yaml-cpp" "urdfdom::urdfdom_mode
   endif()
 endforeach()
 
+# NLopt (mrmha::macro, PRIVATE): its C++ build's config, which a plain find_dependency(NLopt) would miss
+# for the C build's that libnlopt-dev installs beside it (third_party_notes/nlopt.md).
+if(TARGET NLopt::nlopt_cxx)
+  string(APPEND MRMHA_CONFIG_EXTRA_DEPENDENCIES "find_dependency(NLopt 2.7 CONFIG HINTS \"${NLopt_DIR}\")\n")
+endif()
+
 install(EXPORT mrmhaTargets
   NAMESPACE mrmha::
   FILE mrmhaTargets.cmake

@@ -8,6 +8,7 @@
 #   multirep    bipedal, ladder and crawl joined by transitions    footstep, ladder, crawl
 #   fullbody    full-body states, tunnel tracking (thesis 2.3-2.5)  footstep
 #   adaptive    the two phases joined, adaptive dimensionality      multirep, fullbody
+#   macro       macro-actions, bilinear bases + SLSQP (thesis ch. 3) fullbody (NLopt private)
 add_subdirectory(grid)
 add_subdirectory(multilevel)
 add_subdirectory(footstep)
@@ -16,3 +17,4 @@ add_subdirectory(crawl)
 add_subdirectory(multirep)
 add_subdirectory(fullbody)
 add_subdirectory(adaptive)
+add_subdirectory(macro)
