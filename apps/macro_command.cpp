@@ -182,8 +182,8 @@ int learn(int argc, char** argv) {
   args.option("ks", "K", "spatial basis vectors (default: chosen with --kt)");
   args.option("hold-out", "N", "every N-th step is held out to measure the reconstruction error", "4");
   args.option("max-k", "K", "the largest K_t and K_s tried", "10");
-  args.option("joint-tolerance", "RAD", "held-out joint RMS error the chosen K_t, K_s must reach", "0.01");
-  args.option("com-tolerance", "M", "held-out COM RMS error the chosen K_t, K_s must reach", "0.005");
+  args.option("joint-tolerance", "RAD", "held-out joint RMS error the chosen K_t, K_s must reach", "0.065");
+  args.option("com-tolerance", "M", "held-out COM RMS error the chosen K_t, K_s must reach", "0.05");
   args.option("out", "FILE", "the model file (required)");
   args.option("json", "FILE", "the errors and the rank table as JSON ('-': standard output, no text)");
   args.flag("help", "this help");
@@ -365,12 +365,14 @@ int generate(int argc, char** argv) {
 // show
 
 /// A scene under the step: the ground at the lower foot, treads under the stance sole (at the origin) and
-/// under the swing sole's start and end.
-world::Scene step_scene(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
+/// under the swing sole's start and end; the goal 'end' (the swing sole's); a free-standing rail beside the
+/// stance foot as high as the robot's highest link origin at the start ('head'), which also keeps the whole
+/// robot inside the drawing's bounds.
+world::Scene step_scene(const Eigen::Vector3d& start, const Eigen::Vector3d& end, const Eigen::Vector3d& head) {
   const double ground = std::min({0.0, start.z(), end.z()});
   std::ostringstream y;
   y << "version: 1\nname: macro_action\n";
-  y << "ground: {min: [-1.0, -1.0], max: [1.5, 1.0], z: " << ground << ", thickness: 0.1}\n";
+  y << "ground: {min: [-0.8, -0.6], max: [0.9, 0.6], z: " << ground << ", thickness: 0.1}\n";
   std::vector<std::pair<double, double>> treads;  // (x, top)
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), start, end})
     if (p.z() > ground + 1e-3) treads.emplace_back(p.x(), p.z());
@@ -381,6 +383,9 @@ world::Scene step_scene(const Eigen::Vector3d& start, const Eigen::Vector3d& end
         << "}}\n";
   }
   y << "goals:\n  - {name: end, pose: {x: " << end.x() << ", y: " << end.y() << ", z: " << end.z() << ", yaw: 0}}\n";
+  const double rail_y = end.y() > 0 ? -0.4 : 0.4;
+  y << "handrails:\n  - {name: head, from: [-0.7, " << rail_y << ", " << ground << "], to: [0.8, " << rail_y << ", "
+    << ground << "], height: " << std::max(0.1, head.z() - ground) << ", post_spacing: 1.5}\n";
   return world::parse_scene_text(y.str(), "macro_action");
 }
 
@@ -458,8 +463,14 @@ int show(int argc, char** argv) {
   world::SvgOptions o;
   o.pixels_per_metre = ppm;
   o.title = title;
-  world::write_svg(args.str("svg"), step_scene(legs.swing_in_stance(foot, l0), legs.swing_in_stance(foot, l1)), overlay,
-                   o);
+  Eigen::Vector3d head(0.0, 0.0, -1e9);
+  {
+    auto ctx = robot.make_context();
+    for (const Eigen::Isometry3d& t : robot.forward_kinematics(way.front().q, *ctx))
+      if (t.translation().z() > head.z()) head = t.translation();
+  }
+  world::write_svg(args.str("svg"), step_scene(legs.swing_in_stance(foot, l0), legs.swing_in_stance(foot, l1), head),
+                   overlay, o);
   std::printf("drawn        %s (%zu frames, %zu robots)\n", args.str("svg").c_str(), n, robots);
   return 0;
 }

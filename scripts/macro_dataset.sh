@@ -11,6 +11,9 @@
 #        (default OUT build/release/macro_steps.txt, SCENE_DIR build/release/macro_flights)
 #        MACRO_THREADS=T: threads of each tracking search (default 1).
 #        MRMHA=path: use this mrmha binary instead of building build/release.
+#        SMALL=FILE: also write the small data set of the tests to FILE (data/macro/steps_small.txt is made so):
+#            steps 0, 1, 4 and 5 (the first left and right step off the floor, two in the middle of the flight)
+#            of the flights of runs 0.28 and 0.30 m.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
@@ -40,5 +43,12 @@ for rise in 0.10 0.12 0.14 0.16 0.18 0.20; do
     }' > "$SCENES/flight_r$(printf '%03d' "$(awk -v r="$rise" 'BEGIN{printf "%d", r*1000+0.5}')")_t$(awk -v r="$run" 'BEGIN{printf "%03d", r*1000+0.5}').yaml"
   done
 done
-exec "$MRMHA" macro dataset --scenes "$SCENES" --goal upstairs --start 2.0,2.5,0 --threads "${MACRO_THREADS:-1}" \
+"$MRMHA" macro dataset --scenes "$SCENES" --goal upstairs --start 2.0,2.5,0 --threads "${MACRO_THREADS:-1}" \
   --out "$OUT"
+if [[ -n ${SMALL:-} ]]; then
+  # A record is its 'step' line and the frame lines up to the next one; the header is kept.
+  awk '/^step / { started = 1; n = split($3, p, ":"); k = p[n]
+                   keep = ($3 ~ /_t(280|300):/) && (k == 0 || k == 1 || k == 4 || k == 5) }
+       keep || !started { print }' "$OUT" > "$SMALL"
+  echo "small data set: $(grep -c '^step ' "$SMALL") steps -> $SMALL"
+fi

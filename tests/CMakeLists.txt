@@ -23,7 +23,7 @@ include(GoogleTest)
 # (measured: test_world's unity TU 16.7 s at -O3, 11.2 s at -O1).
 set(MRMHA_HEAVY_TESTS test_multirep test_planners test_ladder test_footstep test_robot test_multirep_threads
                       test_parallel_bounds test_fullbody test_fullbody_threads)
-set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl)
+set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl test_macro)
 function(mrmha_register_gtest target labels)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "DISCOVERY_TIMEOUT" "")
   if(NOT arg_DISCOVERY_TIMEOUT)
@@ -134,6 +134,14 @@ mrmha_representation_tests(ladder)
 mrmha_representation_tests(multirep)
 mrmha_representation_tests(fullbody multirep)  # tracks segments of multirep plans
 mrmha_representation_tests(adaptive)  # the two phases in the adaptive-dimensionality loop
+# The macro-actions (representations/macro, docs/macro_actions.md): one program on the shipped small data set,
+# one process (Atlas loads once).
+add_executable(test_macro macro/test_macro.cpp)
+target_include_directories(test_macro PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_macro PRIVATE MRMHA_ROBOTS_DIR="${CMAKE_SOURCE_DIR}/robots"
+                                              MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes" MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
+target_link_libraries(test_macro PRIVATE mrmha::macro GTest::gtest_main mrmha_warnings)
+mrmha_register_gtest(test_macro "unit;macro")
 
 # The command-line tool: exit codes and messages users see.
 if(TARGET mrmha_cli)
