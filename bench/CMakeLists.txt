@@ -5,6 +5,7 @@
 #   bench_grid      A* on the 200 longest brc202d problems: mrmha vs Boost.Graph astar_search
 #   bench_parallel  threads 1 vs 2 on slow edges (CpuBurningGraph) and on cheap grid edges
 #   bench_tracking  the full-body tracking search on two stairs segments, threads 1 and 2
+#   bench_macro     generating a macro-action by SLSQP (thesis Eq. 3.1, Table 3.1), learning the bases
 find_package(benchmark REQUIRED)
 find_package(Boost REQUIRED)
 
@@ -28,6 +29,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot_bench.cmake OPTIONAL)
 
 add_executable(bench_tracking tracking_bench.cpp)
 target_link_libraries(bench_tracking PRIVATE mrmha_cli_support mrmha::mrmha benchmark::benchmark mrmha_warnings)
+
+add_executable(bench_macro macro_bench.cpp)
+target_link_libraries(bench_macro PRIVATE mrmha_cli_support mrmha::mrmha benchmark::benchmark mrmha_warnings)
 
 # The footstep experiment (thesis Fig. 2.11) and the industrial experiment
 # (thesis Tables 2.1-2.3, planning phase: MR-MHA* and wA* over the bipedal,
