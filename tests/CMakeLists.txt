@@ -439,6 +439,41 @@ if(TARGET mrmha_cli)
     STDOUT_REGEX "status       expansion_limit")
 endif()
 
+# mrmha macro (docs/macro_actions.md): a model learnt from the shipped small data set, a generated and an
+# infeasible macro-action, the drawing, and the errors (file and line, usage).
+if(TARGET mrmha_cli)
+  set(_macro ${CMAKE_CURRENT_BINARY_DIR}/cli_macro)
+  file(MAKE_DIRECTORY ${_macro})
+  set(_steps ${MRMHA_DATA_DIR}/macro/steps_small.txt)
+  set(_mrobot --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml)
+  mrmha_cli_expect(cli.macro_learn EXIT 0 COMMAND macro learn --data ${_steps} --foot left --kt 6 --ks 6
+    --out ${_macro}/left.model EXISTS ${_macro}/left.model STDERR ""
+    STDOUT_REGEX "bases        K_t 6, K_s 6 \\(given\\)\nheld out     joint RMS 0\\.0[0-9]+ rad")
+  set_tests_properties(cli.macro_learn PROPERTIES FIXTURES_SETUP macro_model)
+  mrmha_cli_expect(cli.macro_generate EXIT 0 COMMAND macro generate --model ${_macro}/left.model ${_mrobot}
+    --length 0.3 --height 0.25 --json - STDERR "" STDOUT_REGEX "^{\"status\":\"generated\",\"message\":\"\"")
+  mrmha_cli_expect(cli.macro_generate_infeasible EXIT 3 COMMAND macro generate --model ${_macro}/left.model ${_mrobot}
+    --length 2 STDERR "" STDOUT_REGEX "status       infeasible: the step's end \\(2, [-0-9.]+, 0.25\\) is [0-9.]+ m from the stance sole, beyond the legs' reach")
+  mrmha_cli_expect(cli.macro_show EXIT 0 COMMAND macro show --model ${_macro}/left.model ${_mrobot}
+    --svg ${_macro}/step.svg EXISTS ${_macro}/step.svg STDERR "" STDOUT_REGEX "drawn        .*step.svg \\(50 frames, 5 robots\\)")
+  set_tests_properties(cli.macro_generate cli.macro_generate_infeasible cli.macro_show PROPERTIES
+                       FIXTURES_REQUIRED macro_model)
+  mrmha_cli_expect(cli.macro_bad_steps EXIT 1
+    COMMAND macro learn --data ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt --foot left --out ${_macro}/bad.model
+    MISSING ${_macro}/bad.model
+    STDERR "mrmha macro: ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt:6: frame 1 of step 's:0' has 3 numbers, expected 15")
+  mrmha_cli_expect(cli.macro_bad_foot EXIT 2 COMMAND macro learn --data ${_steps} --foot middle --out ${_macro}/x.model
+    STDERR "mrmha macro: option --foot: 'left' or 'right', not 'middle'")
+  mrmha_cli_expect(cli.macro_no_model EXIT 2 COMMAND macro generate STDERR "mrmha macro: option --model is required")
+  mrmha_cli_expect(cli.macro_unknown EXIT 2 COMMAND macro bogus
+    STDERR "mrmha macro: unknown subcommand 'bogus' (dataset, learn, generate, show)")
+  mrmha_cli_expect(cli.macro_bad_model EXIT 1 COMMAND macro generate --model ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt
+    STDERR "mrmha macro: ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt:1: not a macro-action model (expected 'mrmha-macro-model 1')")
+  get_property(_macro_tests DIRECTORY PROPERTY TESTS)
+  list(FILTER _macro_tests INCLUDE REGEX "^cli\\.macro_")
+  set_tests_properties(${_macro_tests} PROPERTIES LABELS "cli;macro")
+endif()
+
 # The experiment programs: the help shows the relative defaults, never the source tree.
 if(MRMHA_BUILD_BENCH)
   add_test(NAME cli.bench_industrial_help COMMAND bench_industrial --help)
