@@ -25,10 +25,12 @@
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/fullbody/tracker.h"
 #include "mrmha/fullbody/tunnel.h"
+#include "mrmha/fullbody/validator.h"
 #include "mrmha/macro/dataset.h"
 #include "mrmha/macro/generate.h"
 #include "mrmha/macro/leg_kinematics.h"
 #include "mrmha/macro/model.h"
+#include "mrmha/macro/pursuit.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/output_file.h"
@@ -49,7 +51,8 @@ constexpr const char* kUsage =
     "  dataset   plan and track every stair flight scene of a directory, cut the motions into steps\n"
     "  learn     learn the bilinear bases of one foot's steps (K_t, K_s by held-out reconstruction error)\n"
     "  generate  generate a macro-action for a step length and height with SLSQP\n"
-    "  show      draw a generated macro-action (or a data set's step) as SVG\n";
+    "  show      draw a generated macro-action (or a data set's step) as SVG\n"
+    "  track     plan a scene and track its stairs in full body without and with the macro-action heuristic\n";
 
 Foot parse_foot(const std::string& s) {
   if (s == "left") return Foot::Left;
@@ -475,6 +478,122 @@ int show(int argc, char** argv) {
   return 0;
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// track
+
+struct TrackRun {
+  fullbody::TrackResult result;
+  double seconds = 0.0;
+  std::string validator;
+};
+
+TrackRun run_track(const world::World& world, const robot::Robot& robot, const fullbody::Tunnel& tunnel,
+                   const fullbody::TrackRequest& q) {
+  TrackRun r;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.result = fullbody::track_segment(world, robot, tunnel, q);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.result.status == fullbody::TrackStatus::Tracked) {
+    const fullbody::TrajectoryReport v = fullbody::validate_trajectory(world, robot, tunnel, r.result.trajectory);
+    r.validator = v.ok() ? "ok" : v.first_message();
+  }
+  return r;
+}
+
+int track(int argc, char** argv) {
+  Args args;
+  args.option("scene", "FILE", "the humanoid scene (required)");
+  args.option("goal", "NAME", "its goal (required)");
+  args.option("start", "X,Y,THETA", "the start of the plan", "2.0,2.5,0");
+  args.option("models", "LEFT,RIGHT", "the left and right models (`mrmha macro learn`; required)");
+  args.option("robot", "FILE", "robot description (YAML naming its URDF)", "robots/atlas_v3.yaml");
+  args.option("threads", "T", "worker threads of each tracking search", "1");
+  args.option("max-expansions", "N", "expansion budget of each tracking search", "200000");
+  args.option("time-limit", "SEC", "time limit of each tracking search", "60");
+  args.option("window", "W", "steps per search (0: one search for the segment)", "1");
+  args.option("json", "FILE", "both runs of every segment as JSON ('-': standard output, no text)");
+  args.flag("help", "this help");
+  if (args.parse_help(
+          argc, argv, 3, "usage: mrmha macro track --scene FILE --goal NAME --models LEFT,RIGHT [options]",
+          "Plans the goal (all representations, MR-MHA* w1 10 w2 100), then tracks every segment that\n"
+          "needs tracking twice with the same budget: with the six full-body heuristics, and with them\n"
+          "and the macro-actions' pure-pursuit heuristic (docs/macro_actions.md). Anchor and bound are\n"
+          "the same in both; each tracked motion is checked by the trajectory validator.\n"
+          "exit status: 0 done (whatever the tracking outcomes), 3 the plan is not solved, 1 error, 2 usage"))
+    return 0;
+  for (const char* o : {"scene", "goal", "models"})
+    if (!args.has(o)) throw UsageError(std::string("option --") + o + " is required");
+  const std::string models = args.str("models");
+  const std::size_t comma = models.find(',');
+  if (comma == std::string::npos) throw UsageError("option --models: LEFT,RIGHT (two model files)");
+  const Start start = parse_start(args.str("start"));
+  fullbody::TrackRequest tq;
+  tq.search.parallel.threads = static_cast<unsigned>(args.integer("threads", 1, 64));
+  tq.max_expansions = args.integer("max-expansions", 1, 100000000);
+  tq.time_limit = args.number("time-limit");
+  if (!(tq.time_limit > 0.0)) throw UsageError("option --time-limit: must be > 0");
+  tq.window = static_cast<std::size_t>(args.integer("window", 0, 1000));
+  const std::optional<std::string> json = args.has("json") ? std::optional(args.str("json")) : std::nullopt;
+  const robot::Robot robot = robot::load_robot(find_data_file(args.str("robot")));
+  const macro::LegKinematics legs(robot);
+  const auto set = std::make_shared<const macro::MacroActionSet>(macro::read_model(models.substr(0, comma)),
+                                                                 macro::read_model(models.substr(comma + 1)), legs);
+  const world::Scene scene = world::load_scene(args.str("scene"));
+  multirep::MultiPlanner planner(scene, robot, footstep::default_footstep_set(robot));
+  multirep::MultiPlanRequest q;
+  q.goal = args.str("goal");
+  q.x = start.x;
+  q.y = start.y;
+  q.yaw = start.yaw;
+  q.search.w1 = 10.0;
+  q.search.w2 = 100.0;
+  const multirep::MultiPlanReport plan = planner.plan(q);
+  if (plan.status != footstep::PlanStatus::Solved) {
+    std::printf("plan         not solved: %s\n", plan.message.c_str());
+    return 3;
+  }
+  std::ostringstream js;
+  JsonWriter w(js);
+  w.begin_object().field("scene", args.str("scene")).field("goal", q.goal);
+  w.field("threads", static_cast<double>(tq.search.parallel.threads)).key("segments").begin_array();
+  const bool text = !json || *json != "-";
+  for (const multirep::Segment& s : plan.segments) {
+    if (s.executable || s.rep != multirep::Rep::Bipedal) continue;
+    std::vector<footstep::FootstepState> states;
+    for (std::size_t i = s.first; i <= s.last; ++i) states.push_back(plan.states[i].bipedal);
+    const fullbody::Tunnel tunnel = fullbody::make_bipedal_tunnel(planner.world(), states, {}, s.first, s.element);
+    const TrackRun without = run_track(planner.world(), robot, tunnel, tq);
+    fullbody::TrackRequest mq = tq;
+    mq.extra_heuristics.push_back(macro::pursuit_heuristic(set));
+    const std::size_t generated_before = set->generated();
+    const double gen_before = set->generation_seconds();
+    const TrackRun with = run_track(planner.world(), robot, tunnel, mq);
+    const std::size_t generated = set->generated() - generated_before;
+    const double gen_seconds = set->generation_seconds() - gen_before;
+    w.begin_object().field("element", s.element).field("steps", static_cast<double>(tunnel.steps()));
+    w.field("macro_actions_generated", static_cast<double>(generated)).field("generation_seconds", gen_seconds);
+    for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}}) {
+      w.key(name).begin_object().field("status", std::string(fullbody::to_string(r->result.status)));
+      w.field("expansions", static_cast<double>(r->result.search.expansions)).field("seconds", r->seconds);
+      w.field("cost", r->result.cost).field("bound", r->result.bound).field("validator", r->validator).end_object();
+    }
+    w.end_object();
+    if (text) {
+      std::printf("segment      %s (%zu steps; %zu macro-actions generated in %.1f ms)\n", s.element.c_str(),
+                  tunnel.steps(), generated, gen_seconds * 1e3);
+      for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}})
+        std::printf("  %-8s   %-16s %7llu expansions %8.2f s  cost %.3f  bound %g  validator %s\n", name,
+                    fullbody::to_string(r->result.status), static_cast<unsigned long long>(r->result.search.expansions),
+                    r->seconds, r->result.cost, r->result.bound, r->validator.empty() ? "-" : r->validator.c_str());
+      std::fflush(stdout);
+    }
+  }
+  w.end_array().end_object();
+  js << '\n';
+  if (json) write_text(json, js.str());
+  return 0;
+}
+
 }  // namespace macro_cmd
 
 int macro_command(int argc, char** argv) {
@@ -487,7 +606,8 @@ int macro_command(int argc, char** argv) {
   if (sub == "learn") return macro_cmd::learn(argc, argv);
   if (sub == "generate") return macro_cmd::generate(argc, argv);
   if (sub == "show") return macro_cmd::show(argc, argv);
-  throw UsageError("unknown subcommand '" + sub + "' (dataset, learn, generate, show)");
+  if (sub == "track") return macro_cmd::track(argc, argv);
+  throw UsageError("unknown subcommand '" + sub + "' (dataset, learn, generate, show, track)");
 }
 
 }  // namespace mrmha::cli

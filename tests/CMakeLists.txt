@@ -140,7 +140,7 @@ add_executable(test_macro macro/test_macro.cpp)
 target_include_directories(test_macro PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_macro PRIVATE MRMHA_ROBOTS_DIR="${CMAKE_SOURCE_DIR}/robots"
                                               MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes" MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
-target_link_libraries(test_macro PRIVATE mrmha::macro GTest::gtest_main mrmha_warnings)
+target_link_libraries(test_macro PRIVATE mrmha::macro mrmha::multirep GTest::gtest_main mrmha_warnings)
 mrmha_register_gtest(test_macro "unit;macro")
 
 # The command-line tool: exit codes and messages users see.
@@ -466,7 +466,7 @@ if(TARGET mrmha_cli)
     STDERR "mrmha macro: option --foot: 'left' or 'right', not 'middle'")
   mrmha_cli_expect(cli.macro_no_model EXIT 2 COMMAND macro generate STDERR "mrmha macro: option --model is required")
   mrmha_cli_expect(cli.macro_unknown EXIT 2 COMMAND macro bogus
-    STDERR "mrmha macro: unknown subcommand 'bogus' (dataset, learn, generate, show)")
+    STDERR "mrmha macro: unknown subcommand 'bogus' (dataset, learn, generate, show, track)")
   mrmha_cli_expect(cli.macro_bad_model EXIT 1 COMMAND macro generate --model ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt
     STDERR "mrmha macro: ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt:1: not a macro-action model (expected 'mrmha-macro-model 1')")
   get_property(_macro_tests DIRECTORY PROPERTY TESTS)

@@ -11,10 +11,16 @@
 
 #include <gtest/gtest.h>
 
+#include "mrmha/footstep/footstep_set.h"
+#include "mrmha/fullbody/tracker.h"
+#include "mrmha/fullbody/validator.h"
 #include "mrmha/macro/dataset.h"
 #include "mrmha/macro/generate.h"
 #include "mrmha/macro/leg_kinematics.h"
 #include "mrmha/macro/model.h"
+#include "mrmha/macro/pursuit.h"
+#include "mrmha/multirep/planner.h"
+#include "mrmha/world/scene.h"
 
 #include "humanoid_test_support.h"
 
@@ -336,6 +342,75 @@ TEST(MacroGenerate, InfeasibleRequestsEndWithTheirStatus) {
   r = macro::generate_macro_action(model(Foot::Left), legs(), q);
   EXPECT_EQ(r.status, macro::MacroStatus::InvalidRequest);
   EXPECT_EQ(r.frames.size(), 0);
+}
+
+/// scenes/stairs.yaml's flight (the plan from (1.5, 2.5)), its first `steps` steps as a tunnel.
+struct FlightCase {
+  std::unique_ptr<multirep::MultiPlanner> planner;
+  fullbody::Tunnel tunnel;
+};
+const FlightCase& flight() {
+  static const FlightCase c = [] {
+    FlightCase f;
+    static const world::Scene scene = world::load_scene(test::kScenes / "stairs.yaml");
+    f.planner =
+        std::make_unique<multirep::MultiPlanner>(scene, test::atlas(), footstep::default_footstep_set(test::atlas()));
+    multirep::MultiPlanRequest q;
+    q.goal = "upstairs";
+    q.x = 1.5;
+    q.y = 2.5;
+    q.search.w1 = 10.0;
+    q.search.w2 = 100.0;
+    const multirep::MultiPlanReport r = f.planner->plan(q);
+    for (const multirep::Segment& s : r.segments) {
+      if (s.executable) continue;
+      std::vector<footstep::FootstepState> states;
+      for (std::size_t i = s.first; i <= s.last; ++i) states.push_back(r.states[i].bipedal);
+      f.tunnel = fullbody::make_bipedal_tunnel(f.planner->world(), states, {}, s.first, s.element);
+      break;
+    }
+    return f;
+  }();
+  return c;
+}
+
+TEST(MacroPursuit, GuidesFollowTheTunnelsSteps) {
+  const fullbody::Tunnel& t = flight().tunnel;
+  ASSERT_GE(t.steps(), 8U);
+  const macro::MacroActionSet set(model(Foot::Left), model(Foot::Right), legs());
+  for (std::size_t i = 1; i + 1 < t.steps(); ++i) {  // the climbing steps (the first starts level)
+    const macro::StepGuide g = set.guide(t, i);
+    ASSERT_TRUE(g.generated) << "step " << i << ": " << g.message;
+    ASSERT_EQ(g.sole.size(), 50U);
+    // The path runs from the moving foot's foothold to its next one (start corrected, end by the constraint).
+    EXPECT_LT((g.sole.front() - t.stances[i].foot(t.moving[i]).position()).norm(), 1e-9) << i;
+    EXPECT_LT((g.sole.back() - t.stances[i + 1].foot(t.moving[i]).position()).norm(), 2e-4) << i;
+  }
+  // The flight's climbing steps repeat: one macro-action per foot and step shape, from the cache.
+  EXPECT_LE(set.generated(), 8U);
+}
+
+TEST(MacroPursuit, TrackingWithItKeepsTheAnchorAndTheBound) {
+  const fullbody::Tunnel t = flight().tunnel.window(2, 4);  // two climbing steps
+  const auto set = std::make_shared<const macro::MacroActionSet>(model(Foot::Left), model(Foot::Right), legs());
+  fullbody::TrackRequest q;
+  q.max_expansions = 20000;
+  q.time_limit = 120.0;
+  const fullbody::TrackResult without = fullbody::track_segment(flight().planner->world(), test::atlas(), t, q);
+  q.extra_heuristics.push_back(macro::pursuit_heuristic(set));
+  const fullbody::TrackResult with = fullbody::track_segment(flight().planner->world(), test::atlas(), t, q);
+  ASSERT_EQ(without.status, fullbody::TrackStatus::Tracked) << without.message;
+  ASSERT_EQ(with.status, fullbody::TrackStatus::Tracked) << with.message;
+  EXPECT_EQ(with.bound, without.bound);
+  EXPECT_EQ(with.start_h, without.start_h);  // the same anchor at the same start
+  ASSERT_EQ(with.search.queues.size(), without.search.queues.size() + 1);
+  EXPECT_EQ(with.search.queues.front().name, without.search.queues.front().name);  // the anchor first
+  EXPECT_NE(with.search.queues.back().name.find("macro_pursuit"), std::string::npos) << with.search.queues.back().name;
+  EXPECT_GT(with.search.queues.back().expansions, 0U);
+  // The motion found with it is checked like any other.
+  const fullbody::TrajectoryReport v =
+      fullbody::validate_trajectory(flight().planner->world(), test::atlas(), t, with.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
 }
 
 }  // namespace

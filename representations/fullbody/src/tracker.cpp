@@ -192,10 +192,15 @@ WindowRun search_window(const world::World& world, const robot::Robot& robot, co
   w.start_ok = true;
   const FullBodyAnchor anchor(graph);
   const FullBodyFields fields(graph, req.heuristic);
-  std::vector<std::unique_ptr<FullBodyHeuristic>> owned;
+  std::vector<std::unique_ptr<Heuristic>> owned;
   std::vector<const Heuristic*> list;
   for (const FullBodyHeuristicKind k : req.heuristics) {
     owned.push_back(std::make_unique<FullBodyHeuristic>(graph, fields, k));
+    list.push_back(owned.back().get());
+  }
+  for (const ExtraHeuristicFactory& make : req.extra_heuristics) {
+    owned.push_back(make(graph, tunnel));
+    if (!owned.back()) throw std::invalid_argument("track: an extra heuristic factory made no heuristic");
     list.push_back(owned.back().get());
   }
   const HeuristicLists lists = HeuristicLists::single(anchor, list);

@@ -25,6 +25,8 @@
 // concurrently). threads = 1 is the serial search.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,9 +49,17 @@ enum class TrackStatus { Tracked, TunnelExhausted, Timeout, ExpansionLimit, Canc
 /// expansion in flight (ParallelOptions::expansions_in_flight: threads check the candidates of that expansion).
 [[nodiscard]] PlannerConfig default_tracking_search();
 
+/// An extra inadmissible heuristic of a tracking search (the macro-actions' pure pursuit, docs/macro_actions.md):
+/// called once per search window with that window's graph and tunnel; its heuristic is queued after the
+/// listed ones (the anchor and the bound are unchanged). Called from the thread that runs the window; the
+/// heuristic must be thread-safe to evaluate (Heuristic's contract).
+using ExtraHeuristicFactory = std::function<std::unique_ptr<Heuristic>(const FullBodyGraph&, const Tunnel&)>;
+
 struct TrackRequest {
   PlannerConfig search = default_tracking_search();
   std::vector<FullBodyHeuristicKind> heuristics = all_fullbody_heuristics();
+  /// Extra inadmissible heuristics, each after `heuristics` (empty: none, the default).
+  std::vector<ExtraHeuristicFactory> extra_heuristics;
   FullBodyParams graph;
   FullBodyHeuristicParams heuristic;
   std::uint64_t max_expansions = 200000;
