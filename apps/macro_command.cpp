@@ -22,6 +22,7 @@
 #include "mrmha/cli/data_files.h"
 #include "mrmha/cli/json_writer.h"
 #include "mrmha/cli/starts.h"
+#include "mrmha/cli/stats.h"
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/fullbody/tracker.h"
 #include "mrmha/fullbody/tunnel.h"
@@ -575,16 +576,21 @@ int track(int argc, char** argv) {
     for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}}) {
       w.key(name).begin_object().field("status", std::string(fullbody::to_string(r->result.status)));
       w.field("expansions", static_cast<double>(r->result.search.expansions)).field("seconds", r->seconds);
-      w.field("cost", r->result.cost).field("bound", r->result.bound).field("validator", r->validator).end_object();
+      const bool ok = r->result.status == fullbody::TrackStatus::Tracked;
+      w.field("cost", ok ? r->result.cost : std::nan("")).field("bound", ok ? r->result.bound : std::nan(""));
+      w.field("validator", r->validator).end_object();
     }
     w.end_object();
     if (text) {
       std::printf("segment      %s (%zu steps; %zu macro-actions generated in %.1f ms)\n", s.element.c_str(),
                   tunnel.steps(), generated, gen_seconds * 1e3);
-      for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}})
-        std::printf("  %-8s   %-16s %7llu expansions %8.2f s  cost %.3f  bound %g  validator %s\n", name,
+      for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}}) {
+        const bool ok = r->result.status == fullbody::TrackStatus::Tracked;
+        std::printf("  %-8s   %-16s %7llu expansions %8.2f s  cost %s  bound %s  validator %s\n", name,
                     fullbody::to_string(r->result.status), static_cast<unsigned long long>(r->result.search.expansions),
-                    r->seconds, r->result.cost, r->result.bound, r->validator.empty() ? "-" : r->validator.c_str());
+                    r->seconds, ok ? number_text(r->result.cost).c_str() : "-",
+                    ok ? number_text(r->result.bound).c_str() : "-", r->validator.empty() ? "-" : r->validator.c_str());
+      }
       std::fflush(stdout);
     }
   }

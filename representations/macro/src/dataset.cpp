@@ -199,8 +199,8 @@ StepDataset parse_dataset(const std::string& text, const std::string& name) {
         }
         s.source = t[2];
         for (int i = 0; i < 3; ++i) {
-          s.start[i] = number(t[static_cast<std::size_t>(3 + i)], name, ln, "start");
-          s.end[i] = number(t[static_cast<std::size_t>(6 + i)], name, ln, "end");
+          s.start[i] = number(t[3 + static_cast<std::size_t>(i)], name, ln, "start");
+          s.end[i] = number(t[6 + static_cast<std::size_t>(i)], name, ln, "end");
         }
         s.frames.resize(static_cast<Eigen::Index>(d.frames), static_cast<Eigen::Index>(kStepDofs));
         d.steps.push_back(std::move(s));

@@ -103,7 +103,7 @@ using detail::idx;
 Eigen::MatrixXd dct_basis(std::size_t frames, std::size_t k) {
   if (frames == 0 || k == 0 || k > frames) throw std::invalid_argument("macro: DCT basis needs 1 <= K <= F");
   Eigen::MatrixXd t(idx(frames), idx(k));
-  const double f = static_cast<double>(frames);
+  const auto f = static_cast<double>(frames);
   for (std::size_t a = 0; a < k; ++a) {
     const double s = std::sqrt((a == 0 ? 1.0 : 2.0) / f);
     for (std::size_t i = 0; i < frames; ++i)
