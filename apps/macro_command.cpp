@@ -3,8 +3,9 @@
 //   learn     the bilinear model of one foot's steps, with K_t, K_s chosen by held-out reconstruction error
 //   generate  a new macro-action for a step length and height (SLSQP)
 //   show      a generated (or a data set's) step drawn as SVG
-// Exit status: 0 done; 3 generate/show: the request is infeasible (no motion); 1 error (files name their line);
-// 2 usage.
+//   track     a scene's stairs tracked in full body without and with the macro-actions' pursuit heuristic
+// Exit status: 0 done; 3 generate/show: the request is infeasible (no motion), track: the plan is not solved;
+// 1 error (files name their line); 2 usage.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
