@@ -46,6 +46,8 @@ double pursue(const std::vector<Eigen::Vector3d>& path, const std::vector<double
 
 }  // namespace pursuit_detail
 
+using detail::idx;
+
 MacroActionSet::MacroActionSet(BilinearModel left, BilinearModel right, const LegKinematics& legs,
                                MacroRequest defaults)
     : left_(std::move(left)), right_(std::move(right)), legs_(&legs), defaults_(std::move(defaults)) {
@@ -81,7 +83,7 @@ StepGuide MacroActionSet::guide(const fullbody::Tunnel& tunnel, std::size_t step
   g.seconds = r.seconds;
   if (r.status != MacroStatus::Generated) {
     g.message = std::string(to_string(r.status)) + ": " + r.message;
-    for (int k = 0; k <= 10; ++k) g.sole.push_back(from + (to - from) * (k / 10.0));
+    for (int k = 0; k <= 10; ++k) g.sole.emplace_back(from + (to - from) * (k / 10.0));
     g.com = {st.translation() + Eigen::Vector3d(0, 0, 0.9)};
     return g;
   }
