@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,9 @@
 #include "mrmha/fullbody/tracker.h"
 #include "mrmha/fullbody/tunnel.h"
 #include "mrmha/fullbody/validator.h"
+#include "mrmha/macro/leg_kinematics.h"
+#include "mrmha/macro/model.h"
+#include "mrmha/macro/pursuit.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/svg.h"
 #include "mrmha/world/world.h"
@@ -82,6 +86,9 @@ void declare_track_options(Args& args) {
               "steps per search: a fresh search every W steps, from a fresh lift of its first stance (0: one search)",
               std::to_string(defaults.window));
   args.option("json", "FILE", "write the outcome and the trajectory as JSON to FILE ('-': standard output, no text)");
+  args.option("macro-actions", "LEFT,RIGHT",
+              "add the macro-actions' pure-pursuit heuristic of these two models (`mrmha macro learn`; "
+              "docs/macro_actions.md)");
   args.option("svg", "FILE", "draw the segment's footholds and the tracked motion over the scene as SVG");
   args.option("ppm", "N", "SVG scale in pixels per metre", "100");
   args.flag("help", "this help");
@@ -411,6 +418,16 @@ int track_command(int argc, char** argv) {
 
   const HumanoidInputs in = load_humanoid(args);
   const world::World world(in.scene);
+  // The macro-actions (docs/macro_actions.md): one more inadmissible queue; the anchor and the bound are unchanged.
+  std::optional<macro::LegKinematics> legs;
+  if (args.has("macro-actions")) {
+    const std::string models = args.str("macro-actions");
+    const std::size_t comma = models.find(',');
+    if (comma == std::string::npos) throw UsageError("option --macro-actions: LEFT,RIGHT (two model files)");
+    legs.emplace(in.robot);
+    request.extra_heuristics.push_back(macro::pursuit_heuristic(std::make_shared<const macro::MacroActionSet>(
+        macro::read_model(models.substr(0, comma)), macro::read_model(models.substr(comma + 1)), *legs)));
+  }
   fullbody::Tunnel tunnel;
   try {
     tunnel = fullbody::make_bipedal_tunnel(world, states, {}, seg.first, seg.element);

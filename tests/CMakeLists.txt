@@ -449,7 +449,9 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.macro_learn EXIT 0 COMMAND macro learn --data ${_steps} --foot left --kt 6 --ks 6
     --out ${_macro}/left.model EXISTS ${_macro}/left.model STDERR ""
     STDOUT_REGEX "bases        K_t 6, K_s 6 \\(given\\)\nheld out     joint RMS 0\\.0[0-9]+ rad")
-  set_tests_properties(cli.macro_learn PROPERTIES FIXTURES_SETUP macro_model)
+  mrmha_cli_expect(cli.macro_learn_right EXIT 0 COMMAND macro learn --data ${_steps} --foot right --kt 6 --ks 6
+    --out ${_macro}/right.model EXISTS ${_macro}/right.model STDERR "" STDOUT_REGEX "bases        K_t 6, K_s 6")
+  set_tests_properties(cli.macro_learn cli.macro_learn_right PROPERTIES FIXTURES_SETUP macro_model)
   mrmha_cli_expect(cli.macro_generate EXIT 0 COMMAND macro generate --model ${_macro}/left.model ${_mrobot}
     --length 0.3 --height 0.25 --json - STDERR "" STDOUT_REGEX "^{\"status\":\"generated\",\"message\":\"\"")
   mrmha_cli_expect(cli.macro_generate_infeasible EXIT 3 COMMAND macro generate --model ${_macro}/left.model ${_mrobot}
@@ -469,8 +471,17 @@ if(TARGET mrmha_cli)
     STDERR "mrmha macro: unknown subcommand 'bogus' (dataset, learn, generate, show, track)")
   mrmha_cli_expect(cli.macro_bad_model EXIT 1 COMMAND macro generate --model ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt
     STDERR "mrmha macro: ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt:1: not a macro-action model (expected 'mrmha-macro-model 1')")
+  # mrmha track --macro-actions: the pursuit queue is searched (a short budget: a few windows of the flight).
+  add_test(NAME cli.track_macro_actions COMMAND ${_track} --segment 1 --max-expansions 150
+                                                --macro-actions ${_macro}/left.model,${_macro}/right.model)
+  set_tests_properties(cli.track_macro_actions PROPERTIES FIXTURES_REQUIRED "cli_stairs_plan;macro_model"
+                       PASS_REGULAR_EXPRESSION "queue        fullbody/macro_pursuit +[1-9][0-9]* expansions")
+  mrmha_cli_expect(cli.track_macro_actions_two_left EXIT 1 COMMAND track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan}
+    --segment 1 --macro-actions ${_macro}/left.model,${_macro}/left.model
+    STDERR "mrmha track: macro: the macro-action set needs a left and a right model")
+  set_tests_properties(cli.track_macro_actions_two_left PROPERTIES FIXTURES_REQUIRED "cli_stairs_plan;macro_model")
   get_property(_macro_tests DIRECTORY PROPERTY TESTS)
-  list(FILTER _macro_tests INCLUDE REGEX "^cli\\.macro_")
+  list(FILTER _macro_tests INCLUDE REGEX "^cli\\.(macro_|track_macro_)")
   set_tests_properties(${_macro_tests} PROPERTIES LABELS "cli;macro")
 endif()
 
