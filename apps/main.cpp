@@ -17,7 +17,7 @@ void usage(std::FILE* f) {
                "usage: mrmha COMMAND [options]   (mrmha COMMAND --help for the options)\n"
                "commands:\n"
                "  grid    plan on a Moving AI map over its scenario; check paths and costs\n"
-               "  macro   macro-actions (thesis ch. 3): step data set, bilinear bases, SLSQP generation, drawing, tracking\n"
+               "  macro   macro-actions (thesis ch. 3): step data, bilinear bases, SLSQP, drawing, tracking\n"
                "  multi   random starts on a multi-level scene (stairs, ladders): wA*, SMHA*, MR-MHA*\n"
                "  plan    footstep plan on a YAML scene to a goal with wA* or MR-MHA* (text, JSON, SVG, 3D page)\n"
                "  scene   draw a YAML scene (scenes/industrial.yaml) from the top and the side as SVG or a 3D page\n"
