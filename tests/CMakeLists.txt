@@ -23,7 +23,7 @@ include(GoogleTest)
 # (measured: test_world's unity TU 16.7 s at -O3, 11.2 s at -O1).
 set(MRMHA_HEAVY_TESTS test_multirep test_planners test_ladder test_footstep test_robot test_multirep_threads
                       test_parallel_bounds test_fullbody test_fullbody_threads)
-set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl)
+set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl test_macro)
 function(mrmha_register_gtest target labels)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "DISCOVERY_TIMEOUT" "")
   if(NOT arg_DISCOVERY_TIMEOUT)
@@ -134,6 +134,14 @@ mrmha_representation_tests(ladder)
 mrmha_representation_tests(multirep)
 mrmha_representation_tests(fullbody multirep)  # tracks segments of multirep plans
 mrmha_representation_tests(adaptive)  # the two phases in the adaptive-dimensionality loop
+# The macro-actions (representations/macro, docs/macro_actions.md): one program on the shipped small data set,
+# one process (Atlas loads once).
+add_executable(test_macro macro/test_macro.cpp)
+target_include_directories(test_macro PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_macro PRIVATE MRMHA_ROBOTS_DIR="${CMAKE_SOURCE_DIR}/robots"
+                                              MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes" MRMHA_DATA_DIR="${MRMHA_DATA_DIR}")
+target_link_libraries(test_macro PRIVATE mrmha::macro mrmha::multirep GTest::gtest_main mrmha_warnings)
+mrmha_register_gtest(test_macro "unit;macro")
 
 # The command-line tool: exit codes and messages users see.
 if(TARGET mrmha_cli)
@@ -429,6 +437,52 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.hostile_outputs_written EXIT 3 COMMAND plan ${_biped} --start 1.5,2.5,0
     --svg ${_out}/plan.svg --json ${_out}/plan.json EXISTS ${_out}/plan.svg ${_out}/plan.json STDERR ""
     STDOUT_REGEX "status       expansion_limit")
+endif()
+
+# mrmha macro (docs/macro_actions.md): a model learnt from the shipped small data set, a generated and an
+# infeasible macro-action, the drawing, and the errors (file and line, usage).
+if(TARGET mrmha_cli)
+  set(_macro ${CMAKE_CURRENT_BINARY_DIR}/cli_macro)
+  file(MAKE_DIRECTORY ${_macro})
+  set(_steps ${MRMHA_DATA_DIR}/macro/steps_small.txt)
+  set(_mrobot --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml)
+  mrmha_cli_expect(cli.macro_learn EXIT 0 COMMAND macro learn --data ${_steps} --foot left --kt 6 --ks 6
+    --out ${_macro}/left.model EXISTS ${_macro}/left.model STDERR ""
+    STDOUT_REGEX "bases        K_t 6, K_s 6 \\(given\\)\nheld out     joint RMS 0\\.0[0-9]+ rad")
+  mrmha_cli_expect(cli.macro_learn_right EXIT 0 COMMAND macro learn --data ${_steps} --foot right --kt 6 --ks 6
+    --out ${_macro}/right.model EXISTS ${_macro}/right.model STDERR "" STDOUT_REGEX "bases        K_t 6, K_s 6")
+  set_tests_properties(cli.macro_learn cli.macro_learn_right PROPERTIES FIXTURES_SETUP macro_model)
+  mrmha_cli_expect(cli.macro_generate EXIT 0 COMMAND macro generate --model ${_macro}/left.model ${_mrobot}
+    --length 0.3 --height 0.25 --json - STDERR "" STDOUT_REGEX "^{\"status\":\"generated\",\"message\":\"\"")
+  mrmha_cli_expect(cli.macro_generate_infeasible EXIT 3 COMMAND macro generate --model ${_macro}/left.model ${_mrobot}
+    --length 2 STDERR "" STDOUT_REGEX "status       infeasible: the step's end \\(2, [-0-9.]+, 0.25\\) is [0-9.]+ m from the stance sole, beyond the legs' reach")
+  mrmha_cli_expect(cli.macro_show EXIT 0 COMMAND macro show --model ${_macro}/left.model ${_mrobot}
+    --svg ${_macro}/step.svg EXISTS ${_macro}/step.svg STDERR "" STDOUT_REGEX "drawn        .*step.svg \\(50 frames, 5 robots\\)")
+  set_tests_properties(cli.macro_generate cli.macro_generate_infeasible cli.macro_show PROPERTIES
+                       FIXTURES_REQUIRED macro_model)
+  mrmha_cli_expect(cli.macro_bad_steps EXIT 1
+    COMMAND macro learn --data ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt --foot left --out ${_macro}/bad.model
+    MISSING ${_macro}/bad.model
+    STDERR "mrmha macro: ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt:6: frame 1 of step 's:0' has 3 numbers, expected 15")
+  mrmha_cli_expect(cli.macro_bad_foot EXIT 2 COMMAND macro learn --data ${_steps} --foot middle --out ${_macro}/x.model
+    STDERR "mrmha macro: option --foot: 'left' or 'right', not 'middle'")
+  mrmha_cli_expect(cli.macro_no_model EXIT 2 COMMAND macro generate STDERR "mrmha macro: option --model is required")
+  mrmha_cli_expect(cli.macro_unknown EXIT 2 COMMAND macro bogus
+    STDERR "mrmha macro: unknown subcommand 'bogus' (dataset, learn, generate, show, track)")
+  mrmha_cli_expect(cli.macro_bad_model EXIT 1 COMMAND macro generate --model ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt
+    STDERR "mrmha macro: ${CMAKE_CURRENT_SOURCE_DIR}/macro/bad_steps.txt:1: not a macro-action model (expected 'mrmha-macro-model 1')")
+  # mrmha track --macro-actions: the pursuit queue is searched (a short budget: a few windows of the flight).
+  add_test(NAME cli.track_macro_actions COMMAND ${_track} --segment 1 --max-expansions 150
+                                                --macro-actions ${_macro}/left.model,${_macro}/right.model)
+  set_tests_properties(cli.track_macro_actions PROPERTIES FIXTURES_REQUIRED "cli_stairs_plan;macro_model"
+                       PASS_REGULAR_EXPRESSION "queue        fullbody/macro_pursuit +[1-9][0-9]* expansions")
+  mrmha_cli_expect(cli.track_macro_actions_two_left EXIT 1 COMMAND track --scene ${_stairs} ${_atlas} --plan ${_stairs_plan}
+    --segment 1 --macro-actions ${_macro}/left.model,${_macro}/left.model
+    STDERR "mrmha track: macro: the macro-action set needs a left and a right model")
+  set_tests_properties(cli.track_macro_actions_two_left PROPERTIES FIXTURES_REQUIRED "cli_stairs_plan;macro_model")
+  get_property(_macro_tests DIRECTORY PROPERTY TESTS)
+  list(FILTER _macro_tests INCLUDE REGEX "^cli\\.(macro_|track_macro_)")
+  set_tests_properties(${_macro_tests} PROPERTIES LABELS "cli;macro")
 endif()
 
 # The experiment programs: the help shows the relative defaults, never the source tree.
