@@ -4,8 +4,10 @@
 #   2. Formatting check (clang-format) of every project source.
 #   3. The installed CMake package: a consumer project builds and plans against it.
 #   4. AddressSanitizer + UndefinedBehaviorSanitizer build (UBSan without its null
-#      and alignment checks, below); every test, with the Moving AI sweeps thinned
-#      to every 20th problem (MRMHA_SCEN_STRIDE; the Release run does every 2nd).
+#      and alignment checks, below); every test but the threaded ones and the CLI
+#      tool's (both run in step 1; the threaded ones in step 5 too), with the Moving
+#      AI sweeps thinned to every 20th problem (MRMHA_SCEN_STRIDE; the Release run
+#      does every 2nd).
 #   5. ThreadSanitizer: libtbb rebuilt with TSan from Debian's own source
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
@@ -66,12 +68,15 @@ SAN_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-
 # call and downcast) cost another 18 s of robot's 63 s TU; the one downcast the engine makes per edge
 # (context_cast) is checked by dynamic_cast in sanitizer builds instead (MRMHA_CHECKED_CASTS; docs/testing.md, "CI time"). The test
 # programs' own sources get no ASan stack instrumentation (MRMHA_ASAN_TEST_STACK, tests/CMakeLists.txt).
+# The libraries and every test program but the threaded ones (those run in step 1 and under ThreadSanitizer
+# in step 5), without the command-line tool (its parsers are fuzzed under ASan in step 6; its CLI tests run in
+# step 1): docs/testing.md, "CI time".
 mrmha_configure build/asan "${SAN_FLAGS[@]}" -DMRMHA_SANITIZER=address,undefined -DMRMHA_WERROR=ON \
-  -DMRMHA_UBSAN_SKIP=null,alignment,vptr -DMRMHA_ASAN_TEST_STACK=OFF -DMRMHA_BUILD_BENCH=OFF
-cmake --build build/asan -j"$JOBS"
+  -DMRMHA_UBSAN_SKIP=null,alignment,vptr -DMRMHA_ASAN_TEST_STACK=OFF -DMRMHA_BUILD_BENCH=OFF -DMRMHA_BUILD_APPS=OFF
+cmake --build build/asan -j"$JOBS" --target mrmha_unthreaded_tests
 step_done "4 ASan+UBSan build"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 MRMHA_SCEN_STRIDE=20 \
-  ctest --test-dir build/asan -j"$JOBS" --output-on-failure --timeout 900
+  ctest --test-dir build/asan -LE threaded -j"$JOBS" --output-on-failure --timeout 900
 step_done "4 ASan+UBSan tests"
 
 step "5/5 ThreadSanitizer (instrumented libtbb), threaded tests"

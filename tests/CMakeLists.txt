@@ -24,10 +24,22 @@ include(GoogleTest)
 set(MRMHA_HEAVY_TESTS test_multirep test_planners test_ladder test_footstep test_robot test_multirep_threads
                       test_parallel_bounds test_fullbody test_fullbody_threads)
 set(MRMHA_ONE_PROCESS_TESTS test_multirep test_footstep test_robot test_ladder test_crawl test_macro)
+# Every test program whose labels do not include "threaded" is part of mrmha_unthreaded_tests: the
+# AddressSanitizer build of scripts/test.sh builds that target and runs `ctest -LE threaded` (the threaded
+# programs run in the Release build and under ThreadSanitizer; docs/testing.md, "CI time").
+# In sanitizer builds the test programs' own sources are compiled with -g0: the libraries keep their line
+# tables for the reports, the fixtures and assertions do not need them (docs/testing.md, "CI time").
+add_custom_target(mrmha_unthreaded_tests)
 function(mrmha_register_gtest target labels)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "DISCOVERY_TIMEOUT" "")
   if(NOT arg_DISCOVERY_TIMEOUT)
     set(arg_DISCOVERY_TIMEOUT 120)
+  endif()
+  if(NOT "threaded" IN_LIST labels)
+    add_dependencies(mrmha_unthreaded_tests ${target})
+  endif()
+  if(MRMHA_SANITIZER)
+    target_compile_options(${target} PRIVATE -g0)
   endif()
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   if(NOT MRMHA_ASAN_TEST_STACK AND MRMHA_SANITIZER MATCHES "address")
