@@ -91,9 +91,11 @@ TEST(MultiThreads, TwoThreadPlansTakeTheOnlyRouteAndValidate) {
   }
 }
 
-// The reproducible parallel plan (`--reproducible`: expansions_in_flight 1): two workers, one expansion at a
-// time picked as the serial search picks, its candidate steps checked on both; two runs give the serial plan
-// state for state, on both routes (transitions included).
+// The reproducible plan on two threads (`--reproducible`: expansions_in_flight 1, edge_parallel off): one
+// expansion at a time in the serial search's order, its candidates checked in order; two runs give the serial
+// plan state for state, on both routes (transitions included). With the candidates checked on both threads
+// (edge_parallel) the state numbers, and so the open lists' tie-breaking, follow the interleaving: the path's
+// state ids differed from the serial ones here.
 TEST(MultiThreads, ReproduciblePlansOnTwoThreadsEqualTheSerialPlan) {
   for (const Case& c : {kLadder, kCrawl}) {
     const world::Scene scene = world::load_scene(kScenes / c.scene);
@@ -103,6 +105,7 @@ TEST(MultiThreads, ReproduciblePlansOnTwoThreadsEqualTheSerialPlan) {
     for (int run = 0; run < 2; ++run) {
       MultiPlanRequest q = request(c, 2);
       q.search.parallel.expansions_in_flight = 1;
+      q.search.parallel.edge_parallel = false;
       const MultiPlanReport r = p.plan(q);
       ASSERT_EQ(r.status, PlanStatus::Solved) << c.scene << ": " << r.message;
       EXPECT_EQ(r.search.threads_used, 2U);

@@ -148,9 +148,14 @@ PlannerConfig planner_config(const Args& args, const Preset& preset, const Kinds
   if (given("w2")) c.w2 = args.number("w2");
   if (given("threshold")) c.on_demand_threshold = args.number("threshold");
   if (given("threads")) c.parallel.threads = thread_count(args);
-  // One expansion at a time, picked as the serial search picks, its candidate edges checked on every thread:
-  // the same plan on every run (engine/parallel/parallel_options.h, expansions_in_flight).
-  if (given("reproducible")) c.parallel.expansions_in_flight = 1;
+  // One expansion at a time, picked as the serial search picks, its candidate edges checked in order: the same
+  // plan on every run. With the candidates checked on several threads the successors get their state numbers in
+  // the order the threads finish, and the open lists break ties by state number, so the expansion order (and
+  // the plan) could differ (docs/threading.md, "Reproducible plans").
+  if (given("reproducible")) {
+    c.parallel.expansions_in_flight = 1;
+    c.parallel.edge_parallel = false;
+  }
   check_config(c);
   return c;
 }

@@ -52,13 +52,13 @@ void declare_planner_option(Args& args, const std::string& name, const std::stri
 
 /// The help of the flag --reproducible, which a command declares itself (args.flag) where it plans on threads.
 inline constexpr const char* kReproducibleHelp =
-    "parallel planning that gives the same plan on every run: one expansion at a time, picked as on one thread, "
-    "its candidate steps checked on all --threads";
+    "the same plan on every run with --threads T: the planning search runs one expansion at a time, in the "
+    "one-thread order (no parallel speed-up; the tracking phase still uses its threads)";
 
 /// The configuration of `preset` with every declared planner option that was
-/// given applied (--reproducible: expansions_in_flight 1), checked (check_config); --planner only when the preset has
-/// no planner list (a command that runs several reads its list itself, with
-/// accepted_kind()). Throws UsageError.
+/// given applied (--reproducible: expansions_in_flight 1, edge_parallel off), checked (check_config); --planner only
+/// when the preset has no planner list (a command that runs several reads its list itself, with accepted_kind()).
+/// Throws UsageError.
 [[nodiscard]] PlannerConfig planner_config(const Args& args, const Preset& preset, const Kinds& accepted,
                                            std::string_view command);
 
