@@ -76,6 +76,16 @@ DismountMotion ladder_dismount(const robot::Robot& robot, const ladder::LadderSp
   std::array<int, 2> foot_rung{last[Limb::LeftLeg].rung, last[Limb::RightLeg].rung};
   double hands_z = -1.0;  // the hands are on rungs
   robot::Configuration q = from;
+  // A motion's waypoints after the ones so far (times offset), going to key `key`; the robot is then at its end.
+  const auto append = [&](const fullbody::FullBodyTrajectory& t, std::size_t key) {
+    const double t0 = out.trajectory.waypoints.empty() ? 0.0 : out.trajectory.waypoints.back().time;
+    for (fullbody::Waypoint w : t.waypoints) {
+      w.time += t0;
+      out.trajectory.waypoints.push_back(std::move(w));
+      out.key_of_waypoint.push_back(key);
+    }
+    q = out.trajectory.waypoints.back().q;
+  };
 
   // One contact change: lift the contacts with `limb` at `target`, then move there.
   const auto change = [&](Limb limb, const Eigen::Isometry3d& target, std::size_t touching,
@@ -106,13 +116,7 @@ DismountMotion ladder_dismount(const robot::Robot& robot, const ladder::LadderSp
       return false;
     }
     out.keys.push_back(lift.q);
-    const double t0 = out.trajectory.waypoints.empty() ? 0.0 : out.trajectory.waypoints.back().time;
-    for (fullbody::Waypoint w : m.trajectory.waypoints) {
-      w.time += t0;
-      out.trajectory.waypoints.push_back(std::move(w));
-      out.key_of_waypoint.push_back(out.keys.size() - 1);
-    }
-    q = out.trajectory.waypoints.back().q;
+    append(m.trajectory, out.keys.size() - 1);
     return true;
   };
   // The hands up the rails to `z` (left first), when they are lower.
@@ -188,13 +192,7 @@ DismountMotion ladder_dismount(const robot::Robot& robot, const ladder::LadderSp
     }
     contacts = c;
     out.keys.push_back(lift.q);
-    const double t0 = out.trajectory.waypoints.empty() ? 0.0 : out.trajectory.waypoints.back().time;
-    for (fullbody::Waypoint w : m.trajectory.waypoints) {
-      w.time += t0;
-      out.trajectory.waypoints.push_back(std::move(w));
-      out.key_of_waypoint.push_back(out.keys.size() - 1);
-    }
-    q = out.trajectory.waypoints.back().q;
+    append(m.trajectory, out.keys.size() - 1);
     return true;
   };
   bool on_edge = false;
@@ -275,13 +273,7 @@ DismountMotion ladder_dismount(const robot::Robot& robot, const ladder::LadderSp
       continue;
     }
     out.keys.push_back(released);
-    const double t0 = out.trajectory.waypoints.empty() ? 0.0 : out.trajectory.waypoints.back().time;
-    for (fullbody::Waypoint w : rm.trajectory.waypoints) {
-      w.time += t0;
-      out.trajectory.waypoints.push_back(std::move(w));
-      out.key_of_waypoint.push_back(out.keys.size() - 1);
-    }
-    q = out.trajectory.waypoints.back().q;
+    append(rm.trajectory, out.keys.size() - 1);
     released_ok = true;
     break;
   }
@@ -312,12 +304,7 @@ DismountMotion ladder_dismount(const robot::Robot& robot, const ladder::LadderSp
     out.message = "the feet from the top's edge to the top stance: " + walk_tried;
     return out;
   }
-  const double t0 = out.trajectory.waypoints.empty() ? 0.0 : out.trajectory.waypoints.back().time;
-  for (fullbody::Waypoint w : m.trajectory.waypoints) {
-    w.time += t0;
-    out.trajectory.waypoints.push_back(std::move(w));
-    out.key_of_waypoint.push_back(out.keys.size());
-  }
+  append(m.trajectory, out.keys.size());
   out.ok = true;
   return out;
 }
