@@ -33,6 +33,7 @@
 #include "mrmha/robot/inverse_kinematics.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
+#include "mrmha/world/distance_field.h"
 #include "mrmha/world/scene.h"
 
 namespace {
@@ -53,6 +54,11 @@ const world::CollisionWorld& industrial() {
   static const world::Scene scene = world::load_scene(mrmha::cli::find_data_file("scenes/industrial.yaml"));
   static const world::CollisionWorld w(scene);
   return w;
+}
+
+const world::DistanceField& industrial_field() {
+  static const world::DistanceField f(industrial());
+  return f;
 }
 
 /// Bases in the start region (the ground's extent when the scene has none).
@@ -123,7 +129,7 @@ void finish(benchmark::State& state, std::int64_t hits) {
 
 void full_body(benchmark::State& state, CollisionMode mode, const std::vector<Configuration>& qs, bool world) {
   const robot::Robot& r = robot();
-  auto ctx = r.make_context(world ? &industrial() : nullptr);
+  auto ctx = world ? r.make_context(&industrial(), &industrial_field()) : r.make_context();
   robot::CollisionQuery q = standing_query(mode);
   q.world = world;
   std::size_t i = static_cast<std::size_t>(state.thread_index()) * 997;
@@ -142,6 +148,9 @@ void BM_FullBody_Fast_Random(benchmark::State& s) { full_body(s, CollisionMode::
 void BM_FullBody_Exact_Nominal(benchmark::State& s) { full_body(s, CollisionMode::Exact, nominal_configs(), true); }
 void BM_FullBody_Exact_Random(benchmark::State& s) { full_body(s, CollisionMode::Exact, random_configs(), true); }
 void BM_SelfOnly_Fast_Random(benchmark::State& s) { full_body(s, CollisionMode::Fast, random_configs(), false); }
+void BM_FullBody_Spheres_Nominal(benchmark::State& s) { full_body(s, CollisionMode::Spheres, nominal_configs(), true); }
+void BM_FullBody_Spheres_Random(benchmark::State& s) { full_body(s, CollisionMode::Spheres, random_configs(), true); }
+void BM_SelfOnly_Spheres_Random(benchmark::State& s) { full_body(s, CollisionMode::Spheres, random_configs(), false); }
 
 void BM_ForwardKinematics(benchmark::State& state) {
   const robot::Robot& r = robot();
@@ -208,9 +217,12 @@ void BM_Ik_LeftArm(benchmark::State& s) { ik(s, Limb::LeftArm); }
 
 BENCHMARK(BM_FullBody_Fast_Nominal)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_FullBody_Fast_Random)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_FullBody_Spheres_Nominal)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_FullBody_Spheres_Random)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_FullBody_Exact_Nominal)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_FullBody_Exact_Random)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_SelfOnly_Fast_Random)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_SelfOnly_Spheres_Random)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_ForwardKinematics)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_Ik_LeftLeg)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_Ik_LeftArm)->Threads(1)->Threads(2)->UseRealTime();

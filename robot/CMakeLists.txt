@@ -8,6 +8,7 @@ mrmha_add_library(NAME robot
   SOURCES
     src/mesh.cpp
     src/capsule.cpp
+    src/spheres.cpp
     src/robot_model.cpp
     src/urdf_scan.cpp
     src/robot_description.cpp

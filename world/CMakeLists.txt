@@ -9,6 +9,7 @@ mrmha_add_library(NAME world
     src/fcl_shapes.cpp
     src/support.cpp
     src/collision_world.cpp
+    src/distance_field.cpp
     src/voxel_grid.cpp
     src/svg.cpp
     src/output_file.cpp

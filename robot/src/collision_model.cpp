@@ -99,19 +99,40 @@ RobotCollisionModel::RobotCollisionModel(const RobotModel& model, const RobotDes
   const std::size_t n = link_count_;
   exact_begin_.assign(n + 1, 0);
   capsule_begin_.assign(n + 1, 0);
+  sphere_begin_.assign(n + 1, 0);
+  link_bounds_.assign(n, Sphere{Eigen::Vector3d::Zero(), -1.0});
+  SphereFitOptions sphere_fit;
+  sphere_fit.padding = description.capsule_fit.padding;
   for (std::size_t l = 0; l < n; ++l) {
     const Link& link = model.link(l);
     exact_begin_[l] = exact_.size();
     capsule_begin_[l] = capsules_.size();
+    sphere_begin_[l] = spheres_.size();
     for (std::size_t s = 0; s < link.collision.size(); ++s) {
       const CollisionShape& shape = link.collision[s];
       const std::string what = shape.type == ShapeType::Mesh ? shape.mesh_file.string() : model.urdf_file().string();
       auto geometry = make_exact(shape, what);
       auto prototype = std::make_shared<const fcl::CollisionObjectd>(geometry);
       exact_.push_back(ExactShape{l, std::move(geometry), shape.origin, std::move(prototype)});
-      for (const Capsule& c : fit_shape(shape, description.capsule_fit)) capsules_.push_back(make_link_capsule(l, c));
+      const std::vector<Capsule> caps = fit_shape(shape, description.capsule_fit);
+      for (const Capsule& c : caps) capsules_.push_back(make_link_capsule(l, c));
+      std::vector<Sphere> cover;
+      if (shape.type == ShapeType::Mesh) {
+        TriangleMesh m = *shape.mesh;
+        for (Eigen::Vector3d& v : m.vertices) v = shape.origin * v;
+        cover = cover_mesh(m, caps, sphere_fit);
+      } else {
+        for (const Capsule& c : caps) {
+          for (const Sphere& x : cover_capsule(c, sphere_fit)) cover.push_back(x);
+        }
+      }
+      for (const Sphere& x : cover) spheres_.push_back({l, x});
     }
+    std::vector<Sphere> own;
+    for (std::size_t i = sphere_begin_[l]; i < spheres_.size(); ++i) own.push_back(spheres_[i].sphere);
+    link_bounds_[l] = bounding_sphere(own);
   }
+  sphere_begin_[n] = spheres_.size();
   exact_begin_[n] = exact_.size();
   capsule_begin_[n] = capsules_.size();
   if (capsules_.size() >= (std::size_t{1} << 31)) throw std::length_error("too many capsules");
@@ -152,6 +173,8 @@ RobotCollisionModel::RobotCollisionModel(const RobotModel& model, const RobotDes
       checked_[a * n + b] = checked_[b * n + a] = true;
       const auto pair = static_cast<std::uint32_t>(pairs_.size());
       pairs_.emplace_back(a, b);
+      sphere_pairs_.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
+                               link_bounds_[a].radius + link_bounds_[b].radius});
       const auto [a0, a1] = capsule_range(a);
       const auto [b0, b1] = capsule_range(b);
       for (std::size_t i = a0; i < a1; ++i) {
@@ -160,6 +183,22 @@ RobotCollisionModel::RobotCollisionModel(const RobotModel& model, const RobotDes
         }
       }
     }
+  }
+  index_sphere_links();
+}
+
+void RobotCollisionModel::index_sphere_links() {
+  std::vector<std::size_t> index(link_count_, kNone);
+  for (std::size_t l = 0; l < link_count_; ++l) {
+    if (sphere_begin_[l] == sphere_begin_[l + 1]) continue;
+    index[l] = sphere_links_.size();
+    sphere_links_.push_back(l);
+  }
+  if (sphere_links_.size() > 64) return;  // the pair list only
+  partner_masks_.assign(sphere_links_.size(), 0);
+  for (const SpherePair& p : sphere_pairs_) {
+    if (index[p.a] == kNone || index[p.b] == kNone) continue;
+    partner_masks_[index[p.a]] |= std::uint64_t{1} << index[p.b];
   }
 }
 
@@ -171,6 +210,11 @@ std::pair<std::size_t, std::size_t> RobotCollisionModel::exact_range(std::size_t
 std::pair<std::size_t, std::size_t> RobotCollisionModel::capsule_range(std::size_t link) const {
   if (link >= link_count_) throw std::out_of_range("capsule_range: no such link");
   return {capsule_begin_[link], capsule_begin_[link + 1]};
+}
+
+std::pair<std::size_t, std::size_t> RobotCollisionModel::sphere_range(std::size_t link) const {
+  if (link >= link_count_) throw std::out_of_range("sphere_range: no such link");
+  return {sphere_begin_[link], sphere_begin_[link + 1]};
 }
 
 bool RobotCollisionModel::pair_checked(std::size_t a, std::size_t b) const {

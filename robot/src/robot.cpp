@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <fcl/narrowphase/collision.h>
 
@@ -16,7 +21,88 @@
 
 namespace mrmha::robot {
 
+namespace detail {
+
+struct KinematicStep {
+  enum Kind : std::uint8_t { Fixed, RevoluteX, RevoluteY, RevoluteZ, Revolute, Prismatic };
+  Kind kind = Fixed;
+  bool rotated = false;  // the origin has a rotation (else it is exactly the identity)
+  double sign = 1.0;     // unit axes: +1 or -1
+  std::size_t parent = 0;
+  std::size_t dof = kNone;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // of the origin
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // of the origin
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+};
+
+}  // namespace detail
+
 namespace {
+
+/// sin and cos of v for |v| <= 4: a Cody-Waite reduction by pi/2 (fdlibm's split of pi/2, whose
+/// first part has 33 bits, so q * part is exact for the |q| <= 3 here) and Taylor polynomials on
+/// [-pi/4, pi/4] (the first omitted terms: r^15/15! < 2.1e-14, r^16/16! < 1.1e-15). Branch-free, so
+/// that a loop over the joints pipelines. The poses it gives differ from the exact mode's by at
+/// most about 1e-13 m per metre of arm, far inside the spheres' 1 nm padding.
+inline void sphere_sincos(double v, double& s, double& c) {
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPio2Hi = 1.57079632673412561417e+00;
+  constexpr double kPio2Lo = 6.07710050650619224932e-11;
+  const int t = static_cast<int>(v * kTwoOverPi + 8.5);  // > 0 for |v| <= 4: truncation = floor
+  const int quadrant = t - 8;
+  const double q = quadrant;
+  const double r = (v - q * kPio2Hi) - q * kPio2Lo;
+  const double r2 = r * r;
+  const double sp =
+      r *
+      (1.0 + r2 * (-1.0 / 6 +
+                   r2 * (1.0 / 120 +
+                         r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800)))))));
+  const double cp =
+      1.0 + r2 * (-0.5 + r2 * (1.0 / 24 +
+                               r2 * (-1.0 / 720 +
+                                     r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+                                                               r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200)))))));
+  const unsigned k = static_cast<unsigned>(quadrant) & 3U;
+  const bool swap = (k & 1U) != 0;
+  const double s0 = swap ? cp : sp;
+  const double c0 = swap ? sp : cp;
+  s = (k & 2U) != 0 ? -s0 : s0;
+  c = ((k + 1U) & 2U) != 0 ? -c0 : c0;
+}
+
+std::vector<detail::KinematicStep> kinematic_steps(const RobotModel& model) {
+  std::vector<detail::KinematicStep> out;
+  for (const Joint& j : model.joints()) {
+    detail::KinematicStep k;
+    k.parent = j.parent_link;
+    k.dof = j.dof;
+    k.rotation = j.origin.linear();
+    k.translation = j.origin.translation();
+    k.rotated = !k.rotation.isIdentity(0.0);
+    k.axis = j.axis;
+    switch (j.type) {
+      case JointType::Fixed: k.kind = detail::KinematicStep::Fixed; break;
+      case JointType::Prismatic: k.kind = detail::KinematicStep::Prismatic; break;
+      case JointType::Revolute:
+      case JointType::Continuous: {
+        k.kind = detail::KinematicStep::Revolute;
+        for (int a = 0; a < 3; ++a) {
+          const Eigen::Vector3d e = Eigen::Vector3d::Unit(a);
+          for (const double sg : {1.0, -1.0}) {
+            if (j.axis == sg * e) {
+              k.kind = static_cast<detail::KinematicStep::Kind>(detail::KinematicStep::RevoluteX + a);
+              k.sign = sg;
+            }
+          }
+        }
+        break;
+      }
+    }
+    out.push_back(k);
+  }
+  return out;
+}
 
 std::atomic<std::uint64_t> g_next_robot_id{1};
 
@@ -31,12 +117,20 @@ Eigen::AlignedBox3d capsule_box(const Capsule& c) {
 // RobotContext
 // ---------------------------------------------------------------------------
 
-RobotContext::RobotContext(const Robot& robot, const world::CollisionWorld* world)
+RobotContext::RobotContext(const Robot& robot, const world::CollisionWorld* world, const world::DistanceField* field)
     : scratch_(std::make_unique<Scratch>()) {
   Scratch& s = *scratch_;
   const RobotCollisionModel& cm = robot.collision_model();
   const std::size_t links = robot.model().links().size();
   s.world = world;
+  s.field = field;
+  s.bound_centres.assign(links, Eigen::Vector3d::Zero());
+  s.sphere_centres.assign(cm.spheres().size(), Eigen::Vector3d::Zero());
+  s.sphere_stamp.assign(links, 0);
+  const std::size_t padded = (cm.sphere_links().size() + 3) / 4 * 4;
+  for (std::vector<float>* v : {&s.gx, &s.gy, &s.gz, &s.gr}) v->assign(padded, 0.0F);
+  s.sphere_links = cm.sphere_links();
+  for (const std::size_t l : s.sphere_links) s.bound_radii.push_back(cm.link_bound(l).radius);
   if (world != nullptr) s.world_ctx = world->make_context();
   s.poses.assign(links, Eigen::Isometry3d::Identity());
   s.capsules.resize(cm.capsules().size());
@@ -61,6 +155,7 @@ RobotContext::~RobotContext() = default;
 
 const std::vector<Eigen::Isometry3d>& RobotContext::link_poses() const noexcept { return scratch_->poses; }
 const world::CollisionWorld* RobotContext::world() const noexcept { return scratch_->world; }
+const world::DistanceField* RobotContext::field() const noexcept { return scratch_->field; }
 
 // ---------------------------------------------------------------------------
 // Robot
@@ -70,10 +165,97 @@ Robot::Robot(RobotModel model, RobotDescription description)
     : model_(std::move(model)),
       description_(std::move(description)),
       collision_(model_, description_),
+      steps_(std::make_shared<const std::vector<detail::KinematicStep>>(kinematic_steps(model_))),
       id_(g_next_robot_id.fetch_add(1)) {}
 
+void Robot::sphere_kinematics(const Configuration& q, RobotContext& ctx) const {
+  RobotContext::Scratch& scratch = ctx.scratch();
+  std::vector<Eigen::Isometry3d>& poses = scratch.poses;
+  const auto dofs = static_cast<Eigen::Index>(model_.dof_count());
+  if (q.joints.size() != dofs || poses.size() != model_.links().size() || !(q.joints.cwiseAbs().maxCoeff() <= 4.0)) {
+    model_.forward_kinematics(q, poses);  // the usual error for a wrong size; exact trigonometry beyond 4 rad
+    return;
+  }
+  // Every joint's sine and cosine first: independent, they pipeline.
+  std::vector<double>& sc = scratch.sincos;
+  sc.resize(2 * static_cast<std::size_t>(dofs));
+  for (Eigen::Index d = 0; d < dofs; ++d) {
+    sphere_sincos(q.joints[d], sc[static_cast<std::size_t>(2 * d)], sc[static_cast<std::size_t>(2 * d + 1)]);
+  }
+  poses[0] = q.base;
+  const std::vector<detail::KinematicStep>& steps = *steps_;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const detail::KinematicStep& k = steps[i];
+    // Column-major 4x4 storage: R(r, c) = P[r + 4 c], t = P[12 .. 14]; the last row stays (0 0 0 1).
+    const double* p = poses[k.parent].data();
+    double* o = poses[i + 1].data();
+    for (int r = 0; r < 3; ++r) {
+      o[12 + r] = p[r] * k.translation[0] + p[4 + r] * k.translation[1] + p[8 + r] * k.translation[2] + p[12 + r];
+    }
+    double rot[12];
+    const double* m = p;  // R_parent * R_origin, same layout
+    if (k.rotated) {
+      for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+          rot[r + 4 * c] = p[r] * k.rotation(0, c) + p[4 + r] * k.rotation(1, c) + p[8 + r] * k.rotation(2, c);
+        }
+      }
+      m = rot;
+    }
+    switch (k.kind) {
+      case detail::KinematicStep::Fixed:
+        for (int c = 0; c < 3; ++c) {
+          for (int r = 0; r < 3; ++r) o[r + 4 * c] = m[r + 4 * c];
+        }
+        break;
+      case detail::KinematicStep::Prismatic: {
+        const double v = q.joints[static_cast<Eigen::Index>(k.dof)];
+        for (int c = 0; c < 3; ++c) {
+          for (int r = 0; r < 3; ++r) o[r + 4 * c] = m[r + 4 * c];
+        }
+        for (int r = 0; r < 3; ++r) o[12 + r] += v * (m[r] * k.axis[0] + m[4 + r] * k.axis[1] + m[8 + r] * k.axis[2]);
+        break;
+      }
+      case detail::KinematicStep::Revolute: {
+        const Eigen::Matrix3d turn =
+            Eigen::AngleAxisd(q.joints[static_cast<Eigen::Index>(k.dof)], k.axis).toRotationMatrix();
+        for (int c = 0; c < 3; ++c) {
+          for (int r = 0; r < 3; ++r) {
+            o[r + 4 * c] = m[r] * turn(0, c) + m[4 + r] * turn(1, c) + m[8 + r] * turn(2, c);
+          }
+        }
+        break;
+      }
+      case detail::KinematicStep::RevoluteX:
+      case detail::KinematicStep::RevoluteY:
+      case detail::KinematicStep::RevoluteZ: {
+        const double sn = k.sign * sc[2 * k.dof];
+        const double c = sc[2 * k.dof + 1];
+        // The plane the joint turns in, columns (a, b): R e_a = c e_a + s e_b, R e_b = -s e_a + c e_b.
+        const int axis = k.kind - detail::KinematicStep::RevoluteX;
+        const int a = 4 * ((axis + 1) % 3);
+        const int b = 4 * ((axis + 2) % 3);
+        const int x = 4 * axis;
+        for (int r = 0; r < 3; ++r) {
+          const double ma = m[a + r];
+          const double mb = m[b + r];
+          o[x + r] = m[x + r];
+          o[a + r] = c * ma + sn * mb;
+          o[b + r] = c * mb - sn * ma;
+        }
+        break;
+      }
+    }
+  }
+}
+
 std::unique_ptr<RobotContext> Robot::make_context(const world::CollisionWorld* world) const {
-  std::unique_ptr<RobotContext> ctx(new RobotContext(*this, world));
+  return make_context(world, nullptr);
+}
+
+std::unique_ptr<RobotContext> Robot::make_context(const world::CollisionWorld* world,
+                                                  const world::DistanceField* field) const {
+  std::unique_ptr<RobotContext> ctx(new RobotContext(*this, world, field));
   ctx->scratch().robot_id = id_;
   return ctx;
 }
@@ -174,6 +356,7 @@ void place_capsules(const RobotCollisionModel& cm, RobotContext::Scratch& s) {
 
 bool Robot::collide(const Configuration& q, RobotContext& ctx, const CollisionQuery& query,
                     CollisionReport* report) const {
+  if (query.mode == CollisionMode::Spheres) return collide_spheres(q, ctx, query, report);
   check_context(ctx);
   RobotContext::Scratch& s = ctx.scratch();
   model_.forward_kinematics(q, s.poses);
@@ -253,6 +436,21 @@ double Robot::world_distance(const Configuration& q, RobotContext& ctx, Collisio
   ++s.stamp;
   std::fill(s.exempt.begin(), s.exempt.end(), 0);
   for (const std::size_t l : exempt_links) s.exempt.at(l) = 1;
+  if (mode == CollisionMode::Spheres) {
+    if (s.field == nullptr)
+      throw std::invalid_argument("world_distance: CollisionMode::Spheres needs a distance field");
+    for (std::size_t l = 0; l < model_.links().size(); ++l) {
+      if (s.exempt[l] != 0) continue;
+      const auto [first, last] = collision_.sphere_range(l);
+      for (std::size_t i = first; i < last; ++i) {
+        const Sphere& sp = collision_.spheres()[i].sphere;
+        const double d = s.field->distance_lower_bound(s.poses[l] * sp.centre) - sp.radius;
+        if (d <= 0.0) return 0.0;
+        best = std::min(best, d);
+      }
+    }
+    return best;
+  }
   const world::CollisionWorld& w = *s.world;
   if (mode == CollisionMode::Fast) {
     const auto& caps = collision_.capsules();
@@ -278,6 +476,157 @@ double Robot::world_distance(const Configuration& q, RobotContext& ctx, Collisio
     }
   }
   return best;
+}
+
+namespace {
+
+/// World centres of link l's spheres (once per check).
+void place_spheres(const RobotCollisionModel& cm, RobotContext::Scratch& s, std::size_t l) {
+  if (s.sphere_stamp[l] == s.stamp) return;
+  s.sphere_stamp[l] = s.stamp;
+  const auto [first, last] = cm.sphere_range(l);
+  const Eigen::Isometry3d& pose = s.poses[l];
+  for (std::size_t i = first; i < last; ++i) s.sphere_centres[i] = pose * cm.spheres()[i].sphere.centre;
+}
+
+}  // namespace
+
+namespace {
+
+/// The self-collision of the sphere mode with per-link partner masks: the bounding spheres, as
+/// floats relative to the base, four at a time; every checked pair whose bounding spheres may
+/// meet goes to `touch` (exact, in double), hits to `hit` (true: stop). Conservative: the float
+/// coordinates are within |x| 2^-24 of the exact ones, and the test radius is padded by
+/// 1e-5 m + 1e-6 |x|max, more than the rounding of the coordinates and of the squared distance.
+template <class Touch, class Hit>
+bool self_spheres_filtered(const std::vector<std::uint64_t>& masks, RobotContext::Scratch& s, Touch&& touch,
+                           Hit&& hit) {
+  const std::vector<std::size_t>& links = s.sphere_links;
+  const Eigen::Vector3d base = s.poses[0].translation();
+  double extent = 0.0;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const Eigen::Vector3d c = s.bound_centres[links[i]] - base;
+    s.gx[i] = static_cast<float>(c.x());
+    s.gy[i] = static_cast<float>(c.y());
+    s.gz[i] = static_cast<float>(c.z());
+    s.gr[i] = static_cast<float>(s.bound_radii[i]);
+    extent = std::max(extent, c.cwiseAbs().maxCoeff() + s.bound_radii[i]);
+  }
+  const auto pad = static_cast<float>(1e-5 + 1e-6 * extent);
+  const std::size_t n = s.gx.size();
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    std::uint64_t m = masks[i];
+    if (m == 0) continue;
+    const std::size_t first = (i + 1) / 4 * 4;
+    std::uint64_t bits = 0;
+#if defined(__SSE2__)
+    const __m128 xi = _mm_set1_ps(s.gx[i]);
+    const __m128 yi = _mm_set1_ps(s.gy[i]);
+    const __m128 zi = _mm_set1_ps(s.gz[i]);
+    const __m128 ri = _mm_set1_ps(s.gr[i] + pad);
+    for (std::size_t j = first; j < n; j += 4) {
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&s.gx[j]), xi);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(&s.gy[j]), yi);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(&s.gz[j]), zi);
+      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      const __m128 r = _mm_add_ps(_mm_loadu_ps(&s.gr[j]), ri);
+      bits |= static_cast<std::uint64_t>(_mm_movemask_ps(_mm_cmple_ps(d2, _mm_mul_ps(r, r)))) << j;
+    }
+#else
+    const float ri = s.gr[i] + pad;
+    for (std::size_t j = first; j < n; ++j) {
+      const float dx = s.gx[j] - s.gx[i];
+      const float dy = s.gy[j] - s.gy[i];
+      const float dz = s.gz[j] - s.gz[i];
+      const float r = s.gr[j] + ri;
+      if (dx * dx + dy * dy + dz * dz <= r * r) bits |= std::uint64_t{1} << j;
+    }
+#endif
+    m &= bits;
+    while (m != 0) {
+      const auto j = static_cast<std::size_t>(std::countr_zero(m));
+      m &= m - 1;
+      if (touch(links[i], links[j]) && hit(links[i], links[j])) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool Robot::collide_spheres(const Configuration& q, RobotContext& ctx, const CollisionQuery& query,
+                            CollisionReport* report) const {
+  check_context(ctx);
+  RobotContext::Scratch& s = ctx.scratch();
+  const bool use_world = query.world && s.world != nullptr;
+  if (use_world && s.field == nullptr) {
+    throw std::invalid_argument("CollisionMode::Spheres: the context has a world but no distance field");
+  }
+  sphere_kinematics(q, ctx);
+  ++s.stamp;
+  const std::size_t links = s.poses.size();
+  for (std::size_t l = 0; l < links; ++l) {
+    const Sphere& b = collision_.link_bound(l);
+    if (b.radius >= 0.0) s.bound_centres[l] = s.poses[l] * b.centre;
+  }
+  const auto& spheres = collision_.spheres();
+  bool any = false;
+  auto hit = [&](std::size_t a, std::size_t b) {
+    any = true;
+    if (report != nullptr) report->pairs.push_back({a, b});
+    return !query.all;
+  };
+
+  if (query.self) {
+    // Leaf test of a checked pair whose bounding spheres meet: each sphere of a against b's
+    // bounding sphere, then against b's spheres.
+    auto spheres_touch = [&](std::size_t a, std::size_t b) {
+      place_spheres(collision_, s, a);
+      place_spheres(collision_, s, b);
+      const auto [a0, a1] = collision_.sphere_range(a);
+      const auto [b0, b1] = collision_.sphere_range(b);
+      const Eigen::Vector3d& cb = s.bound_centres[b];
+      const double rb = collision_.link_bound(b).radius;
+      for (std::size_t i = a0; i < a1; ++i) {
+        const Eigen::Vector3d& ci = s.sphere_centres[i];
+        const double ri = spheres[i].sphere.radius;
+        if ((ci - cb).squaredNorm() > (ri + rb) * (ri + rb)) continue;
+        for (std::size_t j = b0; j < b1; ++j) {
+          const double r = ri + spheres[j].sphere.radius;
+          if ((ci - s.sphere_centres[j]).squaredNorm() <= r * r) return true;
+        }
+      }
+      return false;
+    };
+    const std::vector<std::uint64_t>& masks = collision_.partner_masks();
+    if (masks.empty()) {
+      for (const SpherePair& p : collision_.sphere_pairs()) {
+        if ((s.bound_centres[p.a] - s.bound_centres[p.b]).squaredNorm() > p.reach * p.reach) continue;
+        if (spheres_touch(p.a, p.b) && hit(p.a, p.b)) return true;
+      }
+    } else if (self_spheres_filtered(masks, s, spheres_touch, hit)) {
+      return true;
+    }
+  }
+
+  if (use_world) {
+    const world::DistanceField& f = *s.field;
+    std::fill(s.exempt.begin(), s.exempt.end(), 0);
+    for (const std::size_t l : query.world_exempt_links) s.exempt.at(l) = 1;
+    for (std::size_t l = 0; l < links; ++l) {
+      const Sphere& b = collision_.link_bound(l);
+      if (b.radius < 0.0 || s.exempt[l] != 0) continue;
+      if (f.sphere_free(s.bound_centres[l], b.radius)) continue;
+      place_spheres(collision_, s, l);
+      const auto [first, last] = collision_.sphere_range(l);
+      bool blocked = false;
+      for (std::size_t i = first; i < last && !blocked; ++i) {
+        blocked = !f.sphere_free(s.sphere_centres[i], spheres[i].sphere.radius);
+      }
+      if (blocked && hit(l, kNone)) return true;
+    }
+  }
+  return any;
 }
 
 double Robot::self_distance_fast(const Configuration& q, RobotContext& ctx) const {

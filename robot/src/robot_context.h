@@ -17,6 +17,7 @@
 #include "mrmha/robot/capsule.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
+#include "mrmha/world/distance_field.h"
 
 namespace mrmha::robot {
 
@@ -55,6 +56,18 @@ struct RobotContext::Scratch {
   std::unique_ptr<fcl::CollisionObjectd> bound_object;
 
   std::vector<char> exempt;  // per link: left out of the world check
+
+  // Sphere mode: the field, the link bounding spheres' centres (world), the spheres placed lazily.
+  const world::DistanceField* field = nullptr;
+  std::vector<Eigen::Vector3d> bound_centres;
+  std::vector<Eigen::Vector3d> sphere_centres;
+  std::vector<std::uint64_t> sphere_stamp;  // per link: == stamp when its spheres are placed
+  // Bounding spheres of collision_model().sphere_links() relative to the base, as floats, padded
+  // to a multiple of 4 (the self-collision filter).
+  std::vector<float> gx, gy, gz, gr;
+  std::vector<std::size_t> sphere_links;  // collision_model().sphere_links()
+  std::vector<double> bound_radii;        // their bounding radii
+  std::vector<double> sincos;             // per joint value: sine, cosine (sphere kinematics)
 
   IkScratch ik;
 };

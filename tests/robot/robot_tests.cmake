@@ -13,6 +13,7 @@ add_executable(test_robot
   robot/test_decimate.cpp
   robot/test_ik.cpp
   robot/test_collision.cpp
+  robot/test_spheres.cpp
   robot/test_stability.cpp
   robot/test_hostile_robot.cpp)
 target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@ add_executable(test_world
   ${CMAKE_CURRENT_SOURCE_DIR}/world/test_scene_parser.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/test_scene_rules.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/test_collision_world.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/world/test_distance_field.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/test_voxel_grid.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/test_industrial.cpp

@@ -10,6 +10,10 @@
 //    every triangle of the mesh; cylinders and spheres get their exact
 //    bounding capsule). Conservative: the fast mode never reports "free" where
 //    the exact mode reports a collision. For search.
+//  * spheres: sphere sets covering every shape (spheres.h: primitives through their capsules,
+//    meshes triangle by triangle around centres on their capsules' axes), each link's spheres
+//    inside one bounding sphere; conservative in the same sense. For the sphere mode on a
+//    world::DistanceField (robot.h, CollisionMode::Spheres).
 //
 // Self-collision pairs: every pair of links that both have geometry, minus
 // links of one rigid body (joined by fixed joints), minus adjacent bodies
@@ -27,6 +31,7 @@
 #include "mrmha/robot/capsule.h"
 #include "mrmha/robot/robot_description.h"
 #include "mrmha/robot/robot_model.h"
+#include "mrmha/robot/spheres.h"
 
 namespace mrmha::robot {
 
@@ -58,6 +63,18 @@ struct CapsulePair {
   std::uint32_t pair = 0;
 };
 
+struct LinkSphere {
+  std::size_t link = kNone;
+  Sphere sphere;  // in the link frame
+};
+
+/// A checked link pair of the sphere mode with the sum of the two links' bounding radii.
+struct SpherePair {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  double reach = 0.0;
+};
+
 class RobotCollisionModel {
  public:
   RobotCollisionModel() = default;
@@ -72,6 +89,18 @@ class RobotCollisionModel {
     return capsule_range(link).first != capsule_range(link).second;
   }
 
+  /// The sphere sets, link by link, and link l's spheres: spheres()[sphere_range(l)].
+  [[nodiscard]] const std::vector<LinkSphere>& spheres() const noexcept { return spheres_; }
+  [[nodiscard]] std::pair<std::size_t, std::size_t> sphere_range(std::size_t link) const;
+  /// A ball (link frame) containing every sphere of the link; radius < 0 when it has none.
+  [[nodiscard]] const Sphere& link_bound(std::size_t link) const { return link_bounds_.at(link); }
+  /// checked_pairs() for the sphere mode, with their bounding radii summed.
+  [[nodiscard]] const std::vector<SpherePair>& sphere_pairs() const noexcept { return sphere_pairs_; }
+  /// The links with spheres, ascending; with at most 64 of them, partner_masks()[i] has bit j set
+  /// when the pair (sphere_links()[i], sphere_links()[j]) is checked (j > i); empty otherwise.
+  [[nodiscard]] const std::vector<std::size_t>& sphere_links() const noexcept { return sphere_links_; }
+  [[nodiscard]] const std::vector<std::uint64_t>& partner_masks() const noexcept { return partner_masks_; }
+
   /// Link pairs (a < b) checked for self-collision.
   [[nodiscard]] const std::vector<std::pair<std::size_t, std::size_t>>& checked_pairs() const noexcept {
     return pairs_;
@@ -85,11 +114,19 @@ class RobotCollisionModel {
   [[nodiscard]] std::size_t listed_pair_count() const noexcept { return listed_count_; }
 
  private:
+  void index_sphere_links();
+
   std::size_t link_count_ = 0;
   std::vector<ExactShape> exact_;
   std::vector<std::size_t> exact_begin_;  // per link + 1
   std::vector<LinkCapsule> capsules_;
   std::vector<std::size_t> capsule_begin_;
+  std::vector<LinkSphere> spheres_;
+  std::vector<std::size_t> sphere_begin_;
+  std::vector<Sphere> link_bounds_;
+  std::vector<SpherePair> sphere_pairs_;
+  std::vector<std::size_t> sphere_links_;
+  std::vector<std::uint64_t> partner_masks_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
   std::vector<CapsulePair> capsule_pairs_;
   std::vector<bool> checked_;  // link_count^2

@@ -25,6 +25,14 @@
 //  * Exact: the same order, but a capsule test only filters (capsules contain
 //    the meshes: capsules apart means meshes apart); pairs whose capsules
 //    touch are decided with the FCL meshes and primitives.
+//  * Spheres: forward kinematics, then self-collision over the same checked link pairs on the
+//    sphere sets (collision_model.h, spheres.h): the two links' bounding spheres apart, done;
+//    else every sphere pair. Then the world on the context's world::DistanceField: each link's
+//    bounding sphere, and when the field cannot show it free, the link's spheres. No FCL at all.
+//    Conservative like Fast (the spheres contain the meshes, the field never says free where a
+//    solid is within its margin); tests/robot/test_spheres.cpp measures it against Exact. Needs
+//    a context made with a field for the world part (std::invalid_argument otherwise).
+//    Reported world pairs name the link whose spheres the field could not show free.
 // world_exempt_links leaves links out of the world check only (feet standing
 // on the floor touch it by design); self-collision still checks them.
 
@@ -46,12 +54,13 @@
 
 namespace mrmha::world {
 class CollisionWorld;
+class DistanceField;
 class WorldQueryContext;
 }  // namespace mrmha::world
 
 namespace mrmha::robot {
 
-enum class CollisionMode { Fast, Exact };
+enum class CollisionMode { Fast, Exact, Spheres };
 
 struct CollisionQuery {
   CollisionMode mode = CollisionMode::Fast;
@@ -75,6 +84,10 @@ struct CollisionReport {
 
 class Robot;
 
+namespace detail {
+struct KinematicStep;  // robot.cpp: one joint of the sphere mode's forward kinematics
+}  // namespace detail
+
 /// Per-thread scratch of one robot (and optionally one world). Not copyable.
 class RobotContext {
  public:
@@ -85,13 +98,14 @@ class RobotContext {
   /// Link poses of the last forward kinematics computed with this context.
   [[nodiscard]] const std::vector<Eigen::Isometry3d>& link_poses() const noexcept;
   [[nodiscard]] const world::CollisionWorld* world() const noexcept;
+  [[nodiscard]] const world::DistanceField* field() const noexcept;
 
   struct Scratch;  // defined in the library's sources
   [[nodiscard]] Scratch& scratch() noexcept { return *scratch_; }
 
  private:
   friend class Robot;
-  RobotContext(const Robot& robot, const world::CollisionWorld* world);
+  RobotContext(const Robot& robot, const world::CollisionWorld* world, const world::DistanceField* field);
   std::unique_ptr<Scratch> scratch_;
 };
 
@@ -112,6 +126,10 @@ class Robot {
 
   /// A fresh per-thread context; `world` (may be null: self-collision only) must outlive it.
   [[nodiscard]] std::unique_ptr<RobotContext> make_context(const world::CollisionWorld* world = nullptr) const;
+  /// The same with the world's distance field (world/distance_field.h) for CollisionMode::Spheres;
+  /// both (either may be null) must outlive the context. The field should be built from `world`.
+  [[nodiscard]] std::unique_ptr<RobotContext> make_context(const world::CollisionWorld* world,
+                                                           const world::DistanceField* field) const;
 
   /// The description's nominal joints (others 0, clamped), base at the origin
   /// with identity orientation, raised so the lowest sole corner is at z = 0.
@@ -132,7 +150,8 @@ class Robot {
   [[nodiscard]] bool in_collision(const Configuration& q, RobotContext& ctx, const CollisionQuery& query = {}) const;
   [[nodiscard]] CollisionReport check_collision(const Configuration& q, RobotContext& ctx,
                                                 const CollisionQuery& query = {}) const;
-  /// Smallest distance between a link (not exempt) and the world: 0 when any
+  /// Smallest distance between a link (not exempt) and the world (Spheres: a lower bound from the
+  /// sphere sets and the context's field, 0 when near; needs a field): 0 when any
   /// link touches or penetrates it (no penetration depth: FCL 0.7's is
   /// unreliable, and its EPA asserts on some capsule-box penetrations, so it is
   /// never asked); +infinity without a world.
@@ -147,10 +166,17 @@ class Robot {
 
  private:
   bool collide(const Configuration& q, RobotContext& ctx, const CollisionQuery& query, CollisionReport* report) const;
+  bool collide_spheres(const Configuration& q, RobotContext& ctx, const CollisionQuery& query,
+                       CollisionReport* report) const;
+  /// forward_kinematics() for the sphere mode (into ctx's link poses).
+  void sphere_kinematics(const Configuration& q, RobotContext& ctx) const;
 
   RobotModel model_;
   RobotDescription description_;
   RobotCollisionModel collision_;
+  // The kinematic tree precomputed for the sphere mode's forward kinematics (unit-axis joints
+  // rotate two columns; poses equal model().forward_kinematics() up to rounding).
+  std::shared_ptr<const std::vector<detail::KinematicStep>> steps_;
   std::uint64_t id_ = 0;  // identifies this robot's contexts (kept on move)
 };
 

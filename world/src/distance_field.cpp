@@ -1,0 +1,260 @@
+#include "mrmha/world/distance_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "mrmha/world/collision_world.h"
+
+namespace mrmha::world {
+
+namespace distance_field_detail {
+
+/// The largest float <= x (x finite or +-infinity).
+float float_below(double x) {
+  if (x >= static_cast<double>(std::numeric_limits<float>::max())) return std::numeric_limits<float>::max();
+  if (x <= -static_cast<double>(std::numeric_limits<float>::max())) return -std::numeric_limits<float>::infinity();
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
+void check_options(const DistanceFieldOptions& o) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("DistanceField: " + what); };
+  if (!std::isfinite(o.cell) || !(o.cell > 0.0)) bad("cell must be finite and > 0");
+  if (!std::isfinite(o.near) || o.near < 0.0) bad("near must be finite and >= 0");
+  if (!std::isfinite(o.padding) || o.padding < 0.0) bad("padding must be finite and >= 0");
+  if (!std::isfinite(o.margin) || o.margin < 0.0) bad("margin must be finite and >= 0");
+  if (!std::isfinite(o.reach) || o.reach < o.near + 0.5 * std::sqrt(3.0) * o.cell)
+    bad("reach must be finite and at least near + the cell's half diagonal");
+}
+
+DistanceField::FieldSolid field_solid(const Solid& s) {
+  DistanceField::FieldSolid f;
+  f.to_local = s.pose.linear().transpose();
+  f.centre = s.pose.translation();
+  if (s.shape == SolidShape::Box) {
+    f.half = 0.5 * s.size;
+  } else {
+    f.half = Eigen::Vector3d(s.radius(), s.radius(), 0.5 * s.length());
+    f.cylinder = 1;
+  }
+  return f;
+}
+
+/// Distance from p to the box (0 inside).
+double box_distance(const Eigen::AlignedBox3d& b, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = (b.min() - p).cwiseMax(p - b.max()).cwiseMax(0.0);
+  return d.norm();
+}
+
+}  // namespace distance_field_detail
+
+using distance_field_detail::float_below;
+
+double DistanceField::FieldSolid::signed_distance(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d q = to_local * (p - centre);
+  if (cylinder == 0) {
+    const Eigen::Vector3d d = q.cwiseAbs() - half;
+    return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+  }
+  const double dr = std::sqrt(q.x() * q.x() + q.y() * q.y()) - half.x();
+  const double da = std::abs(q.z()) - half.z();
+  const double ox = std::max(dr, 0.0);
+  const double oz = std::max(da, 0.0);
+  return std::sqrt(ox * ox + oz * oz) + std::min(std::max(dr, da), 0.0);
+}
+
+DistanceField::DistanceField(const CollisionWorld& world, const DistanceFieldOptions& options)
+    : DistanceField(std::span<const Solid>(world.solids()), options) {}
+
+DistanceField::DistanceField(std::span<const Solid> solids, const DistanceFieldOptions& options) : options_(options) {
+  distance_field_detail::check_options(options_);
+  inv_cell_ = 1.0 / options_.cell;
+  if (solids.empty()) return;
+  if (solids.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("DistanceField: too many solids");
+  std::vector<Eigen::AlignedBox3d> boxes;
+  boxes.reserve(solids.size());
+  solids_.reserve(solids.size());
+  for (const Solid& s : solids) {
+    solids_.push_back(distance_field_detail::field_solid(s));
+    boxes.push_back(s.aabb());
+    bounds_.extend(boxes.back());
+  }
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(options_.padding);
+  const Eigen::Vector3d lo = bounds_.min() - pad;
+  const Eigen::Vector3d extent = bounds_.max() + pad - lo;
+  double count = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    dims_[a] = std::max(1, static_cast<int>(std::ceil(extent[a] * inv_cell_ - 1e-9)));
+    count *= dims_[a];
+  }
+  if (count > static_cast<double>(options_.max_cells)) {
+    throw std::invalid_argument("DistanceField: " + std::to_string(static_cast<long long>(count)) + " cells at cell " +
+                                std::to_string(options_.cell) + " m, more than the limit of " +
+                                std::to_string(options_.max_cells));
+  }
+  grid_ = Eigen::AlignedBox3d(lo, lo + options_.cell * dims_.cast<double>());
+  const std::size_t n = static_cast<std::size_t>(count);
+  const double h = 0.5 * std::sqrt(3.0) * options_.cell;
+  const double list_limit = h + options_.near;
+  std::vector<double> nearest(n, options_.reach);  // min over all solids of sd_i(c), capped at reach
+  std::vector<double> unlisted(n, options_.reach);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, solid)
+  const std::size_t nx = static_cast<std::size_t>(dims_.x());
+  const std::size_t nxy = nx * static_cast<std::size_t>(dims_.y());
+  for (std::size_t i = 0; i < solids_.size(); ++i) {
+    Eigen::Vector3i first;
+    Eigen::Vector3i last;
+    for (int a = 0; a < 3; ++a) {
+      // Cells whose centre is within reach of the solid's bounds along this axis.
+      const double c0 = (boxes[i].min()[a] - options_.reach - lo[a]) * inv_cell_ - 0.5;
+      const double c1 = (boxes[i].max()[a] + options_.reach - lo[a]) * inv_cell_ - 0.5;
+      first[a] = std::clamp(static_cast<int>(std::ceil(c0)), 0, dims_[a] - 1);
+      last[a] = std::clamp(static_cast<int>(std::floor(c1)), 0, dims_[a] - 1);
+    }
+    for (int z = first.z(); z <= last.z(); ++z) {
+      for (int y = first.y(); y <= last.y(); ++y) {
+        for (int x = first.x(); x <= last.x(); ++x) {
+          const Eigen::Vector3d c = lo + options_.cell * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+          const double d = solids_[i].signed_distance(c);
+          const std::size_t k =
+              static_cast<std::size_t>(x) + nx * static_cast<std::size_t>(y) + nxy * static_cast<std::size_t>(z);
+          nearest[k] = std::min(nearest[k], d);
+          if (d <= list_limit) {
+            entries.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(i));
+          } else {
+            unlisted[k] = std::min(unlisted[k], d);
+          }
+        }
+      }
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  if (entries.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("DistanceField: too many near-list entries");
+  cells_.resize(n);
+  lists_.reserve(entries.size());
+  std::size_t e = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    Cell& cell = cells_[k];
+    cell.lower = float_below(nearest[k] - h);
+    cell.rest = float_below(unlisted[k] - h);
+    cell.first = static_cast<std::uint32_t>(lists_.size());
+    while (e < entries.size() && entries[e].first == k) lists_.push_back(entries[e++].second);
+    cell.count = static_cast<std::uint32_t>(lists_.size() - cell.first);
+    if (cell.count > 0) ++near_cells_;
+  }
+}
+
+DistanceField DistanceField::from_parts(const DistanceFieldOptions& options, const Eigen::AlignedBox3d& grid,
+                                        const Eigen::Vector3i& dims, std::vector<FieldSolid> solids,
+                                        std::vector<Cell> cells, std::vector<std::uint32_t> lists) {
+  auto bad = [](const char* what) { throw std::invalid_argument(std::string("DistanceField parts: ") + what); };
+  distance_field_detail::check_options(options);
+  DistanceField f;
+  f.options_ = options;
+  f.inv_cell_ = 1.0 / options.cell;
+  if (solids.empty()) {
+    if (!cells.empty() || !lists.empty()) bad("cells without solids");
+    return f;
+  }
+  double count = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    if (dims[a] < 1) bad("dimension < 1");
+    count *= dims[a];
+  }
+  if (count > static_cast<double>(options.max_cells) || static_cast<std::size_t>(count) != cells.size())
+    bad("cell count does not match the dimensions");
+  if (!grid.min().allFinite() || !grid.max().allFinite()) bad("grid bounds not finite");
+  const Eigen::Vector3d expect = grid.min() + options.cell * dims.cast<double>();
+  if (((grid.max() - expect).cwiseAbs().array() > 1e-9 * (1.0 + expect.cwiseAbs().array())).any())
+    bad("grid bounds do not match the dimensions");
+  for (const FieldSolid& s : solids) {
+    if (!s.to_local.allFinite() || !s.centre.allFinite() || !s.half.allFinite() || (s.half.array() <= 0.0).any() ||
+        s.cylinder > 1 || !(s.to_local.transpose() * s.to_local).isApprox(Eigen::Matrix3d::Identity(), 1e-9)) {
+      bad("a solid is not valid");
+    }
+  }
+  std::size_t near_cells = 0;
+  for (const Cell& c : cells) {
+    if (std::isnan(c.lower) || std::isnan(c.rest) || c.rest < c.lower) bad("a cell's bounds are not valid");
+    if (static_cast<std::size_t>(c.first) + c.count > lists.size()) bad("a cell's list is out of range");
+    if (c.count > 0) ++near_cells;
+  }
+  for (const std::uint32_t s : lists) {
+    if (s >= solids.size()) bad("a list names no solid");
+  }
+  f.grid_ = grid;
+  f.dims_ = dims;
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(options.padding);
+  f.bounds_ = Eigen::AlignedBox3d(grid.min() + pad, (grid.min() + pad).cwiseMax(grid.max() - pad));
+  f.solids_ = std::move(solids);
+  f.cells_ = std::move(cells);
+  f.lists_ = std::move(lists);
+  f.near_cells_ = near_cells;
+  return f;
+}
+
+std::size_t DistanceField::memory_bytes() const noexcept {
+  return cells_.capacity() * sizeof(Cell) + lists_.capacity() * sizeof(std::uint32_t) +
+         solids_.capacity() * sizeof(FieldSolid);
+}
+
+std::ptrdiff_t DistanceField::locate(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d u = (p - grid_.min()) * inv_cell_;
+  // Written so that NaN fails every comparison and lands outside.
+  if (!(u.x() >= 0.0 && u.y() >= 0.0 && u.z() >= 0.0 && u.x() < dims_.x() && u.y() < dims_.y() && u.z() < dims_.z())) {
+    return -1;
+  }
+  const auto x = static_cast<std::ptrdiff_t>(u.x());
+  const auto y = static_cast<std::ptrdiff_t>(u.y());
+  const auto z = static_cast<std::ptrdiff_t>(u.z());
+  return x + dims_.x() * (y + static_cast<std::ptrdiff_t>(dims_.y()) * z);
+}
+
+bool DistanceField::exterior_free(const Eigen::Vector3d& p, double r) const {
+  if (!p.allFinite()) return false;
+  if (distance_field_detail::box_distance(bounds_, p) > r) return true;
+  for (const FieldSolid& s : solids_) {
+    if (!(s.signed_distance(p) > r)) return false;
+  }
+  return true;
+}
+
+bool DistanceField::sphere_free(const Eigen::Vector3d& centre, double radius) const {
+  const double r = radius + options_.margin;
+  if (solids_.empty()) return centre.allFinite();
+  const std::ptrdiff_t k = locate(centre);
+  if (k < 0) return exterior_free(centre, r);
+  const Cell& c = cells_[static_cast<std::size_t>(k)];
+  if (static_cast<double>(c.lower) > r) return true;
+  if (!(static_cast<double>(c.rest) > r)) return false;
+  const std::uint32_t* list = lists_.data() + c.first;
+  for (std::uint32_t i = 0; i < c.count; ++i) {
+    if (!(solids_[list[i]].signed_distance(centre) > r)) return false;
+  }
+  return true;
+}
+
+double DistanceField::distance_lower_bound(const Eigen::Vector3d& p) const {
+  if (solids_.empty()) return std::numeric_limits<double>::infinity();
+  const std::ptrdiff_t k = locate(p);
+  if (k < 0) {
+    if (!p.allFinite()) return -std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity();
+    for (const FieldSolid& s : solids_) best = std::min(best, s.signed_distance(p));
+    return best;
+  }
+  const Cell& c = cells_[static_cast<std::size_t>(k)];
+  double best = c.rest;
+  const std::uint32_t* list = lists_.data() + c.first;
+  for (std::uint32_t i = 0; i < c.count; ++i) best = std::min(best, solids_[list[i]].signed_distance(p));
+  return std::max(best, static_cast<double>(c.lower));
+}
+
+}  // namespace mrmha::world
