@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -20,6 +21,8 @@
 #include "mrmha/robot/robot.h"
 #include "mrmha/robot/stability.h"
 #include "mrmha/world/collision_world.h"
+#include "mrmha/world/distance_field.h"
+#include "mrmha/world/distance_field_cache.h"
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
 #include "mrmha/world/svg.h"
@@ -50,6 +53,8 @@ int scene_command(int argc, char** argv) {
   args.option("robot", "FILE", "robot description (YAML naming its URDF)", "robots/atlas_v3.yaml");
   args.option("voxels", "RES", "also voxelise the scene at RES metres and report the counts");
   args.option("ppm", "N", "SVG scale in pixels per metre", "50");
+  args.option("cache-dir", "DIR", "keep the scene's distance field in DIR (docs/robot.md, \"Sphere mode\")");
+  args.flag("cache", "keep the distance field in $XDG_CACHE_HOME/mrmha (else ~/.cache/mrmha)");
   args.flag("no-labels", "SVG without element names");
   args.flag("help", "this help");
   if (args.parse_help(argc, argv, 2, "usage: mrmha scene [--scene F] [--svg OUT] [--voxels RES] [options]")) return 0;
@@ -118,6 +123,35 @@ int scene_command(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("voxels       %.3f m: %d x %d x %d = %zu, %zu occupied, %zu standable, built in %.3f s\n", resolution,
                 grid.nx(), grid.ny(), grid.nz(), grid.size(), grid.occupied_count(), grid.standable_count(), seconds);
+  }
+  // The distance field of the sphere mode (world/distance_field.h), built or from the cache.
+  {
+    std::filesystem::path dir;
+    if (args.has("cache-dir")) {
+      dir = args.str("cache-dir");
+    } else if (args.has("cache")) {
+      dir = world::default_cache_dir();
+      if (dir.empty()) throw UsageError("option --cache: neither XDG_CACHE_HOME nor HOME is set; use --cache-dir");
+    }
+    world::CachedField cached;
+    if (dir.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      cached.field = world::DistanceField(collision);
+      cached.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    } else {
+      cached = world::load_or_build_field(collision, dir);
+    }
+    const world::DistanceField& f = cached.field;
+    std::printf(
+        "field        %.3f m cells: %d x %d x %d = %zu, %zu near geometry, %zu list entries, %.2f MB, %s %.3f s\n",
+        f.options().cell, f.dims().x(), f.dims().y(), f.dims().z(), f.cell_count(), f.near_cell_count(),
+        f.list_entries(), static_cast<double>(f.memory_bytes()) / 1e6, cached.from_cache ? "loaded in" : "built in",
+        cached.seconds);
+    if (!dir.empty()) {
+      std::printf("field cache  %s (%s)%s%s\n", cached.file.string().c_str(),
+                  cached.from_cache ? "used" : (cached.written ? "written" : "not written"),
+                  cached.note.empty() ? "" : ": ", cached.note.c_str());
+    }
   }
   // The robot at --pose: its fast-mode capsules in the world, collision and stability.
   world::SvgOverlay overlay;

@@ -10,6 +10,7 @@ mrmha_add_library(NAME world
     src/support.cpp
     src/collision_world.cpp
     src/distance_field.cpp
+    src/distance_field_cache.cpp
     src/voxel_grid.cpp
     src/svg.cpp
     src/output_file.cpp

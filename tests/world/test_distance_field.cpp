@@ -7,10 +7,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <fcl/geometry/shape/sphere.h>
@@ -18,6 +21,7 @@
 
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/distance_field.h"
+#include "mrmha/world/distance_field_cache.h"
 #include "mrmha/world/scene.h"
 
 #include "sanitizer_test_support.h"
@@ -254,6 +258,85 @@ TEST(DistanceField, FromPartsRoundTripAndRefusals) {
     EXPECT_THROW((void)DistanceField::from_parts(f.options(), f.grid_bounds(), f.dims(), s2, c2, l2),
                  std::invalid_argument);
   }
+}
+
+}  // namespace
+}  // namespace mrmha::world
+
+namespace mrmha::world {
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(::testing::TempDir()) / ("mrmha_field_" + name);
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+/// Whether two fields answer alike on seeded balls over f's grid.
+bool same_answers(const DistanceField& f, const DistanceField& g) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 3000; ++i) {
+    Eigen::Vector3d p;
+    for (int a = 0; a < 3; ++a) p[a] = f.grid_bounds().min()[a] + u(rng) * f.grid_bounds().sizes()[a];
+    const double r = 0.4 * u(rng);
+    if (f.sphere_free(p, r) != g.sphere_free(p, r)) return false;
+  }
+  return true;
+}
+
+TEST(DistanceFieldCache, StoredLoadedAndRebuiltWhenBroken) {
+  const Scene scene = load_scene(test::kScenes / "stairs.yaml");
+  const CollisionWorld w(scene);
+  const DistanceField built(w);
+  const std::filesystem::path dir = fresh_dir("cache");
+  const CachedField first = load_or_build_field(w, dir);
+  EXPECT_FALSE(first.from_cache);
+  EXPECT_TRUE(first.written) << first.note;
+  ASSERT_TRUE(std::filesystem::exists(first.file));
+  const CachedField second = load_or_build_field(w, dir);
+  EXPECT_TRUE(second.from_cache) << second.note;
+  EXPECT_EQ(second.file, first.file);
+  EXPECT_TRUE(same_answers(built, second.field));
+  const auto size = std::filesystem::file_size(first.file);
+  auto rewrite = [&](const std::string& bytes) {
+    std::ofstream out(first.file, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  };
+  auto contents = [&] {
+    std::ifstream in(first.file, std::ios::binary);
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    return bytes;
+  };
+  const std::string good = contents();
+  // One flipped bit in the cells, a partial file, an empty file, garbage: never trusted, rebuilt and rewritten.
+  std::string flipped = good;
+  flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x10);
+  for (const std::string& bad : {flipped, good.substr(0, good.size() / 3), std::string(), std::string(5000, 'x')}) {
+    rewrite(bad);
+    const CachedField again = load_or_build_field(w, dir);
+    EXPECT_FALSE(again.from_cache);
+    EXPECT_FALSE(again.note.empty());
+    EXPECT_TRUE(again.written) << again.note;
+    EXPECT_TRUE(same_answers(built, again.field));
+    EXPECT_EQ(std::filesystem::file_size(first.file), size);
+    EXPECT_TRUE(load_or_build_field(w, dir).from_cache);
+  }
+  // Another scene or other options: another file.
+  const Scene other = load_scene(test::kScenes / "industrial.yaml");
+  const CollisionWorld w2(other);
+  EXPECT_NE(distance_field_key(w, {}), distance_field_key(w2, {}));
+  DistanceFieldOptions finer;
+  finer.cell = 0.1;
+  EXPECT_NE(distance_field_key(w, {}), distance_field_key(w, finer));
+  EXPECT_NE(load_or_build_field(w, dir, finer).file, first.file);
+  // A cache directory that cannot be made: the field is built all the same.
+  const CachedField nowhere = load_or_build_field(w, first.file / "sub");
+  EXPECT_FALSE(nowhere.written);
+  EXPECT_FALSE(nowhere.note.empty());
+  EXPECT_TRUE(same_answers(built, nowhere.field));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
