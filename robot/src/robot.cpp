@@ -578,20 +578,32 @@ bool Robot::collide_spheres(const Configuration& q, RobotContext& ctx, const Col
   };
 
   if (query.self) {
-    // Leaf test of a checked pair whose bounding spheres meet: each sphere of a against b's
-    // bounding sphere, then against b's spheres.
+    // Leaf test of a checked pair whose bounding spheres meet: the spheres of each link that
+    // meet the other's bounding sphere, then those pairs.
     auto spheres_touch = [&](std::size_t a, std::size_t b) {
       place_spheres(collision_, s, a);
       place_spheres(collision_, s, b);
       const auto [a0, a1] = collision_.sphere_range(a);
       const auto [b0, b1] = collision_.sphere_range(b);
+      const Eigen::Vector3d& ca = s.bound_centres[a];
+      const double ra = collision_.link_bound(a).radius;
       const Eigen::Vector3d& cb = s.bound_centres[b];
       const double rb = collision_.link_bound(b).radius;
+      std::uint64_t near_b = ~std::uint64_t{0};  // b's spheres meeting a's bound (all when more than 64)
+      if (b1 - b0 <= 64) {
+        near_b = 0;
+        for (std::size_t j = b0; j < b1; ++j) {
+          const double r = ra + spheres[j].sphere.radius;
+          if ((s.sphere_centres[j] - ca).squaredNorm() <= r * r) near_b |= std::uint64_t{1} << (j - b0);
+        }
+        if (near_b == 0) return false;
+      }
       for (std::size_t i = a0; i < a1; ++i) {
         const Eigen::Vector3d& ci = s.sphere_centres[i];
         const double ri = spheres[i].sphere.radius;
         if ((ci - cb).squaredNorm() > (ri + rb) * (ri + rb)) continue;
         for (std::size_t j = b0; j < b1; ++j) {
+          if (j - b0 < 64 && ((near_b >> (j - b0)) & 1U) == 0) continue;
           const double r = ri + spheres[j].sphere.radius;
           if ((ci - s.sphere_centres[j]).squaredNorm() <= r * r) return true;
         }

@@ -1,5 +1,5 @@
 // One Robot, several threads, one RobotContext each (made concurrently): FK,
-// COM, collision checks in both modes against a world, world distance and IK
+// COM, collision checks in the three modes against a world (one shared distance field), world distance and IK
 // give exactly the serial answers. Short on purpose: it also runs under
 // ThreadSanitizer (ctest -L threaded).
 #include <atomic>
@@ -12,6 +12,7 @@
 #include "mrmha/robot/inverse_kinematics.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
+#include "mrmha/world/distance_field.h"
 #include "mrmha/world/scene.h"
 
 #include "robot_test_support.h"
@@ -25,13 +26,14 @@ struct Answer {
   bool fast = false;
   bool exact = false;
   std::vector<CollisionPair> pairs;
+  std::vector<CollisionPair> sphere_pairs;
   double distance = 0.0;
   Eigen::VectorXd ik;
   bool ik_ok = false;
 
   bool operator==(const Answer& o) const {
     return com == o.com && hand == o.hand && fast == o.fast && exact == o.exact && pairs == o.pairs &&
-           distance == o.distance && ik == o.ik && ik_ok == o.ik_ok;
+           sphere_pairs == o.sphere_pairs && distance == o.distance && ik == o.ik && ik_ok == o.ik_ok;
   }
 };
 
@@ -62,6 +64,8 @@ Answer answer(const Robot& r, const Configuration& q, RobotContext& ctx, const E
   cq.all = true;
   a.pairs = r.check_collision(q, ctx, cq).pairs;
   a.exact = !a.pairs.empty();
+  cq.mode = CollisionMode::Spheres;
+  a.sphere_pairs = r.check_collision(q, ctx, cq).pairs;
   a.distance = r.world_distance(q, ctx, CollisionMode::Fast, cq.world_exempt_links);
   Configuration s = q;
   IkOptions o;
@@ -74,13 +78,14 @@ Answer answer(const Robot& r, const Configuration& q, RobotContext& ctx, const E
 TEST(Threads, ContextsPerThreadGiveTheSerialAnswers) {
   const Robot& r = testing::atlas();
   const world::CollisionWorld w(scene());
+  const world::DistanceField field(w);
   const Configuration nominal = r.nominal_configuration();
   std::mt19937_64 rng(31);
   constexpr int kConfigs = 48;
   std::vector<Configuration> qs;
   std::vector<Eigen::Isometry3d> targets;
   {
-    auto ctx = r.make_context(&w);
+    auto ctx = r.make_context(&w, &field);
     for (int i = 0; i < kConfigs; ++i) {
       Eigen::Isometry3d base = nominal.base;
       base.translation().x() = -0.2 + 0.01 * i;
@@ -91,7 +96,7 @@ TEST(Threads, ContextsPerThreadGiveTheSerialAnswers) {
   }
   std::vector<Answer> serial;
   {
-    auto ctx = r.make_context(&w);
+    auto ctx = r.make_context(&w, &field);
     for (int i = 0; i < kConfigs; ++i)
       serial.push_back(answer(r, qs[static_cast<std::size_t>(i)], *ctx, targets[static_cast<std::size_t>(i)]));
   }
@@ -105,7 +110,7 @@ TEST(Threads, ContextsPerThreadGiveTheSerialAnswers) {
     threads.emplace_back([&, t] {
       ready.fetch_add(1);
       while (ready.load() < kThreads) std::this_thread::yield();  // start together
-      auto ctx = r.make_context(&w);                              // contexts made concurrently
+      auto ctx = r.make_context(&w, &field);                      // contexts made concurrently
       const int now = running.fetch_add(1) + 1;
       int seen = max_running.load();
       while (now > seen && !max_running.compare_exchange_weak(seen, now)) {
