@@ -108,8 +108,7 @@ RobotCollisionModel::RobotCollisionModel(const RobotModel& model, const RobotDes
     exact_begin_[l] = exact_.size();
     capsule_begin_[l] = capsules_.size();
     sphere_begin_[l] = spheres_.size();
-    for (std::size_t s = 0; s < link.collision.size(); ++s) {
-      const CollisionShape& shape = link.collision[s];
+    for (const CollisionShape& shape : link.collision) {
       const std::string what = shape.type == ShapeType::Mesh ? shape.mesh_file.string() : model.urdf_file().string();
       auto geometry = make_exact(shape, what);
       auto prototype = std::make_shared<const fcl::CollisionObjectd>(geometry);

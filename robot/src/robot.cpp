@@ -24,8 +24,8 @@ namespace mrmha::robot {
 namespace detail {
 
 struct KinematicStep {
-  enum Kind : std::uint8_t { Fixed, RevoluteX, RevoluteY, RevoluteZ, Revolute, Prismatic };
-  Kind kind = Fixed;
+  enum Kind : std::uint8_t { kFixed, kRevoluteX, kRevoluteY, kRevoluteZ, kRevolute, kPrismatic };
+  Kind kind = kFixed;
   bool rotated = false;  // the origin has a rotation (else it is exactly the identity)
   double sign = 1.0;     // unit axes: +1 or -1
   std::size_t parent = 0;
@@ -82,16 +82,16 @@ std::vector<detail::KinematicStep> kinematic_steps(const RobotModel& model) {
     k.rotated = !k.rotation.isIdentity(0.0);
     k.axis = j.axis;
     switch (j.type) {
-      case JointType::Fixed: k.kind = detail::KinematicStep::Fixed; break;
-      case JointType::Prismatic: k.kind = detail::KinematicStep::Prismatic; break;
+      case JointType::Fixed: k.kind = detail::KinematicStep::kFixed; break;
+      case JointType::Prismatic: k.kind = detail::KinematicStep::kPrismatic; break;
       case JointType::Revolute:
       case JointType::Continuous: {
-        k.kind = detail::KinematicStep::Revolute;
+        k.kind = detail::KinematicStep::kRevolute;
         for (int a = 0; a < 3; ++a) {
           const Eigen::Vector3d e = Eigen::Vector3d::Unit(a);
           for (const double sg : {1.0, -1.0}) {
             if (j.axis == sg * e) {
-              k.kind = static_cast<detail::KinematicStep::Kind>(detail::KinematicStep::RevoluteX + a);
+              k.kind = static_cast<detail::KinematicStep::Kind>(detail::KinematicStep::kRevoluteX + a);
               k.sign = sg;
             }
           }
@@ -203,12 +203,12 @@ void Robot::sphere_kinematics(const Configuration& q, RobotContext& ctx) const {
       m = rot;
     }
     switch (k.kind) {
-      case detail::KinematicStep::Fixed:
+      case detail::KinematicStep::kFixed:
         for (int c = 0; c < 3; ++c) {
           for (int r = 0; r < 3; ++r) o[r + 4 * c] = m[r + 4 * c];
         }
         break;
-      case detail::KinematicStep::Prismatic: {
+      case detail::KinematicStep::kPrismatic: {
         const double v = q.joints[static_cast<Eigen::Index>(k.dof)];
         for (int c = 0; c < 3; ++c) {
           for (int r = 0; r < 3; ++r) o[r + 4 * c] = m[r + 4 * c];
@@ -216,7 +216,7 @@ void Robot::sphere_kinematics(const Configuration& q, RobotContext& ctx) const {
         for (int r = 0; r < 3; ++r) o[12 + r] += v * (m[r] * k.axis[0] + m[4 + r] * k.axis[1] + m[8 + r] * k.axis[2]);
         break;
       }
-      case detail::KinematicStep::Revolute: {
+      case detail::KinematicStep::kRevolute: {
         const Eigen::Matrix3d turn =
             Eigen::AngleAxisd(q.joints[static_cast<Eigen::Index>(k.dof)], k.axis).toRotationMatrix();
         for (int c = 0; c < 3; ++c) {
@@ -226,13 +226,13 @@ void Robot::sphere_kinematics(const Configuration& q, RobotContext& ctx) const {
         }
         break;
       }
-      case detail::KinematicStep::RevoluteX:
-      case detail::KinematicStep::RevoluteY:
-      case detail::KinematicStep::RevoluteZ: {
+      case detail::KinematicStep::kRevoluteX:
+      case detail::KinematicStep::kRevoluteY:
+      case detail::KinematicStep::kRevoluteZ: {
         const double sn = k.sign * sc[2 * k.dof];
         const double c = sc[2 * k.dof + 1];
         // The plane the joint turns in, columns (a, b): R e_a = c e_a + s e_b, R e_b = -s e_a + c e_b.
-        const int axis = k.kind - detail::KinematicStep::RevoluteX;
+        const int axis = k.kind - detail::KinematicStep::kRevoluteX;
         const int a = 4 * ((axis + 1) % 3);
         const int b = 4 * ((axis + 2) % 3);
         const int x = 4 * axis;

@@ -34,13 +34,13 @@ Centres centres(const Capsule& c, const SphereFitOptions& o) {
   const double s = o.spacing * c.radius;
   Centres out;
   if (!(len > 0.0) || !(s > 0.0) || len <= 1e-12) {
-    out.points.push_back(0.5 * (c.a + c.b));
+    out.points.emplace_back(0.5 * (c.a + c.b));
     return out;
   }
   const double want = std::ceil(len / s - 1e-12);
   const int segments = static_cast<int>(std::clamp(want, 1.0, 64.0));
   out.step = len / segments;
-  for (int k = 0; k <= segments; ++k) out.points.push_back(c.a + (c.b - c.a) * (static_cast<double>(k) / segments));
+  for (int k = 0; k <= segments; ++k) out.points.emplace_back(c.a + (c.b - c.a) * (static_cast<double>(k) / segments));
   return out;
 }
 

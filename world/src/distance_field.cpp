@@ -17,7 +17,7 @@ namespace distance_field_detail {
 float float_below(double x) {
   if (x >= static_cast<double>(std::numeric_limits<float>::max())) return std::numeric_limits<float>::max();
   if (x <= -static_cast<double>(std::numeric_limits<float>::max())) return -std::numeric_limits<float>::infinity();
-  float f = static_cast<float>(x);
+  auto f = static_cast<float>(x);
   if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
 }
@@ -71,9 +71,9 @@ double DistanceField::FieldSolid::signed_distance(const Eigen::Vector3d& p) cons
 DistanceField::DistanceField(const CollisionWorld& world, const DistanceFieldOptions& options)
     : DistanceField(std::span<const Solid>(world.solids()), options) {}
 
-DistanceField::DistanceField(std::span<const Solid> solids, const DistanceFieldOptions& options) : options_(options) {
+DistanceField::DistanceField(std::span<const Solid> solids, const DistanceFieldOptions& options)
+    : options_(options), inv_cell_(1.0 / options.cell) {
   distance_field_detail::check_options(options_);
-  inv_cell_ = 1.0 / options_.cell;
   if (solids.empty()) return;
   if (solids.size() >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("DistanceField: too many solids");
@@ -99,13 +99,13 @@ DistanceField::DistanceField(std::span<const Solid> solids, const DistanceFieldO
                                 std::to_string(options_.max_cells));
   }
   grid_ = Eigen::AlignedBox3d(lo, lo + options_.cell * dims_.cast<double>());
-  const std::size_t n = static_cast<std::size_t>(count);
+  const auto n = static_cast<std::size_t>(count);
   const double h = 0.5 * std::sqrt(3.0) * options_.cell;
   const double list_limit = h + options_.near;
   std::vector<double> nearest(n, options_.reach);  // min over all solids of sd_i(c), capped at reach
   std::vector<double> unlisted(n, options_.reach);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, solid)
-  const std::size_t nx = static_cast<std::size_t>(dims_.x());
+  const auto nx = static_cast<std::size_t>(dims_.x());
   const std::size_t nxy = nx * static_cast<std::size_t>(dims_.y());
   for (std::size_t i = 0; i < solids_.size(); ++i) {
     Eigen::Vector3i first;

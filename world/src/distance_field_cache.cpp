@@ -154,7 +154,8 @@ DistanceField read_field_file(const std::filesystem::path& file, std::uint64_t k
   if (size > (std::uintmax_t{1} << 34)) throw std::runtime_error("the file is too large");
   std::ifstream in(file, std::ios::binary);
   std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(size))) throw std::runtime_error("cannot read the file");
+  if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(size)))
+    throw std::runtime_error("cannot read the file");
   if (bytes.size() < sizeof(field_cache::kMagic) + 8 || std::memcmp(bytes.data(), field_cache::kMagic, 8) != 0)
     throw std::runtime_error("not a field file");
   if (bytes.size() < 8 + sizeof(std::uint64_t)) throw std::runtime_error("the file ends early");
