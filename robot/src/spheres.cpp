@@ -129,10 +129,34 @@ std::vector<Sphere> cover_mesh(const TriangleMesh& mesh, std::span<const Capsule
 
 Sphere bounding_sphere(std::span<const Sphere> spheres) {
   if (spheres.empty()) return {Eigen::Vector3d::Zero(), -1.0};
+  auto reach = [&](const Eigen::Vector3d& c) {
+    double r = 0.0;
+    for (const Sphere& s : spheres) r = std::max(r, (s.centre - c).norm() + s.radius);
+    return r;
+  };
+  // From the middle of the centres' box, a pattern search on the (convex) reach: the radius is
+  // recomputed exactly at the end, so the search only makes the ball smaller, never wrong.
   Eigen::AlignedBox3d box;
   for (const Sphere& s : spheres) box.extend(s.centre);
-  Sphere out{box.center(), 0.0};
-  for (const Sphere& s : spheres) out.radius = std::max(out.radius, (s.centre - out.centre).norm() + s.radius);
+  Eigen::Vector3d c = box.center();
+  double best = reach(c);
+  double step = 0.25 * std::max(best, 1e-6);
+  for (int k = 0; k < 200 && step > 1e-7 * best; ++k) {
+    bool moved = false;
+    for (int a = 0; a < 3; ++a) {
+      for (const double sign : {1.0, -1.0}) {
+        const Eigen::Vector3d t = c + sign * step * Eigen::Vector3d::Unit(a);
+        const double r = reach(t);
+        if (r < best) {
+          best = r;
+          c = t;
+          moved = true;
+        }
+      }
+    }
+    if (!moved) step *= 0.5;
+  }
+  Sphere out{c, reach(c)};
   out.radius = out.radius * (1.0 + sphere_fit::kRelativePad) + sphere_fit::kAbsolutePad;
   return out;
 }

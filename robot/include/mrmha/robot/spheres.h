@@ -49,7 +49,8 @@ struct SphereFitOptions {
 [[nodiscard]] std::vector<Sphere> cover_mesh(const TriangleMesh& mesh, std::span<const Capsule> capsules,
                                              const SphereFitOptions& options = {});
 
-/// A ball containing every sphere (centre: the middle of their bounding box). Empty input: radius -1.
+/// A small ball containing every sphere (a pattern search for the centre from the middle of their
+/// bounding box; the radius is the exact farthest reach from it). Empty input: radius -1.
 [[nodiscard]] Sphere bounding_sphere(std::span<const Sphere> spheres);
 
 }  // namespace mrmha::robot
