@@ -29,7 +29,7 @@
 //   2. else, every listed solid has the exact sd_i(p) > R, and rest > R: clear as well.
 //   3. otherwise "not shown free" (false).
 // So sphere_free() never answers true where a solid intersects or touches the ball of radius
-// r + margin. When R <= near, case 2's `rest > R` always holds (rest >= near), and the answer is
+// r + margin. When R < near, case 2's `rest > R` always holds (rest >= near), and the answer is
 // exact: false means some solid truly comes within R of p. For larger balls a false may be
 // conservative. `margin` (1 mm) keeps the answer conservative against FCL, which reports
 // touching boxes (and contacts within its GJK tolerance) as colliding.
@@ -54,7 +54,7 @@ class CollisionWorld;
 
 struct DistanceFieldOptions {
   double cell = 0.2;     // cell edge, metres
-  double near = 0.25;    // balls up to this radius (+ margin) are decided exactly near geometry
+  double near = 0.25;    // balls below this radius (+ margin) are decided exactly near geometry
   double reach = 1.0;    // distances beyond this are only known to be beyond it; >= near + half diagonal
   double padding = 0.5;  // the grid extends this far beyond the solids' bounds
   double margin = 1e-3;  // a ball is free only with this much clearance
