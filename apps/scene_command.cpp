@@ -134,20 +134,28 @@ int scene_command(int argc, char** argv) {
       if (dir.empty()) throw UsageError("option --cache: neither XDG_CACHE_HOME nor HOME is set; use --cache-dir");
     }
     world::CachedField cached;
-    if (dir.empty()) {
-      const auto t0 = std::chrono::steady_clock::now();
-      cached.field = world::DistanceField(collision);
-      cached.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    } else {
-      cached = world::load_or_build_field(collision, dir);
+    bool built = true;
+    try {
+      if (dir.empty()) {
+        const auto t0 = std::chrono::steady_clock::now();
+        cached.field = world::DistanceField(collision);
+        cached.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      } else {
+        cached = world::load_or_build_field(collision, dir);
+      }
+    } catch (const std::invalid_argument& e) {  // a scene too large for the field's cell limit
+      std::printf("field        not built: %s\n", e.what());
+      built = false;
     }
     const world::DistanceField& f = cached.field;
-    std::printf(
-        "field        %.3f m cells: %d x %d x %d = %zu, %zu near geometry, %zu list entries, %.2f MB, %s %.3f s\n",
-        f.options().cell, f.dims().x(), f.dims().y(), f.dims().z(), f.cell_count(), f.near_cell_count(),
-        f.list_entries(), static_cast<double>(f.memory_bytes()) / 1e6, cached.from_cache ? "loaded in" : "built in",
-        cached.seconds);
-    if (!dir.empty()) {
+    if (built) {
+      std::printf(
+          "field        %.3f m cells: %d x %d x %d = %zu, %zu near geometry, %zu list entries, %.2f MB, %s %.3f s\n",
+          f.options().cell, f.dims().x(), f.dims().y(), f.dims().z(), f.cell_count(), f.near_cell_count(),
+          f.list_entries(), static_cast<double>(f.memory_bytes()) / 1e6, cached.from_cache ? "loaded in" : "built in",
+          cached.seconds);
+    }
+    if (built && !dir.empty()) {
       std::printf("field cache  %s (%s)%s%s\n", cached.file.string().c_str(),
                   cached.from_cache ? "used" : (cached.written ? "written" : "not written"),
                   cached.note.empty() ? "" : ": ", cached.note.c_str());

@@ -58,7 +58,7 @@ struct DistanceFieldOptions {
   double reach = 1.0;    // distances beyond this are only known to be beyond it; >= near + half diagonal
   double padding = 0.5;  // the grid extends this far beyond the solids' bounds
   double margin = 1e-3;  // a ball is free only with this much clearance
-  std::size_t max_cells = std::size_t{1} << 26;  // larger grids throw std::invalid_argument
+  std::size_t max_cells = std::size_t{1} << 23;  // 8.4 M cells (134 MB); larger grids throw std::invalid_argument
 };
 
 class DistanceField {
