@@ -33,6 +33,10 @@ struct KinematicStep {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // of the origin
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // of the origin
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  // Unit-axis revolute joints: column offsets (4 per column) of the axis and of the plane it turns.
+  std::uint8_t col_x = 0;
+  std::uint8_t col_a = 0;
+  std::uint8_t col_b = 0;
 };
 
 }  // namespace detail
@@ -93,6 +97,9 @@ std::vector<detail::KinematicStep> kinematic_steps(const RobotModel& model) {
             if (j.axis == sg * e) {
               k.kind = static_cast<detail::KinematicStep::Kind>(detail::KinematicStep::kRevoluteX + a);
               k.sign = sg;
+              k.col_x = static_cast<std::uint8_t>(4 * a);
+              k.col_a = static_cast<std::uint8_t>(4 * ((a + 1) % 3));
+              k.col_b = static_cast<std::uint8_t>(4 * ((a + 2) % 3));
             }
           }
         }
@@ -189,6 +196,33 @@ void Robot::sphere_kinematics(const Configuration& q, RobotContext& ctx) const {
     // Column-major 4x4 storage: R(r, c) = P[r + 4 c], t = P[12 .. 14]; the last row stays (0 0 0 1).
     const double* p = poses[k.parent].data();
     double* o = poses[i + 1].data();
+    const bool unit_axis = k.kind >= detail::KinematicStep::kRevoluteX && k.kind <= detail::KinematicStep::kRevoluteZ;
+    if (unit_axis && !k.rotated) {  // the common case (every joint of Atlas), unrolled
+      const double tx = k.translation[0];
+      const double ty = k.translation[1];
+      const double tz = k.translation[2];
+      o[12] = p[0] * tx + p[4] * ty + p[8] * tz + p[12];
+      o[13] = p[1] * tx + p[5] * ty + p[9] * tz + p[13];
+      o[14] = p[2] * tx + p[6] * ty + p[10] * tz + p[14];
+      const double sn = k.sign * sc[2 * k.dof];
+      const double c = sc[2 * k.dof + 1];
+      const double* ma = p + k.col_a;
+      const double* mb = p + k.col_b;
+      const double* mx = p + k.col_x;
+      double* oa = o + k.col_a;
+      double* ob = o + k.col_b;
+      double* ox = o + k.col_x;
+      ox[0] = mx[0];
+      ox[1] = mx[1];
+      ox[2] = mx[2];
+      oa[0] = c * ma[0] + sn * mb[0];
+      oa[1] = c * ma[1] + sn * mb[1];
+      oa[2] = c * ma[2] + sn * mb[2];
+      ob[0] = c * mb[0] - sn * ma[0];
+      ob[1] = c * mb[1] - sn * ma[1];
+      ob[2] = c * mb[2] - sn * ma[2];
+      continue;
+    }
     for (int r = 0; r < 3; ++r) {
       o[12 + r] = p[r] * k.translation[0] + p[4 + r] * k.translation[1] + p[8 + r] * k.translation[2] + p[12 + r];
     }
