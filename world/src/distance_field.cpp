@@ -251,7 +251,7 @@ double DistanceField::distance_lower_bound(const Eigen::Vector3d& p) const {
     return best;
   }
   const Cell& c = cells_[static_cast<std::size_t>(k)];
-  double best = c.rest;
+  double best = static_cast<double>(c.rest);
   const std::uint32_t* list = lists_.data() + c.first;
   for (std::uint32_t i = 0; i < c.count; ++i) best = std::min(best, solids_[list[i]].signed_distance(p));
   return std::max(best, static_cast<double>(c.lower));
