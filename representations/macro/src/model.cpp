@@ -183,7 +183,9 @@ BilinearModel learn_model(const std::vector<StepSample>& steps, const std::vecto
   }
   m.start /= static_cast<double>(steps.size());
   m.mean_end /= static_cast<double>(steps.size());
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(stacked, Eigen::ComputeThinV);
+  // JacobiSVD (QR-preconditioned for the tall matrix): the same V to rounding, and a third of BDCSVD's compile time
+  // (12 s against 32 s for this file, g++ 12 -O3): docs/testing.md, "CI time".
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(stacked, Eigen::ComputeThinV);
   m.basis = svd.matrixV().leftCols(idx(ks));
   for (const StepSample& s : steps) {
     m.coefficients.push_back(m.project(s.frames));
