@@ -386,6 +386,11 @@ void place_capsules(const RobotCollisionModel& cm, RobotContext::Scratch& s) {
   }
 }
 
+void place_spheres(const RobotCollisionModel& cm, RobotContext::Scratch& s, std::size_t l);
+bool sphere_sets_touch(const RobotCollisionModel& cm, RobotContext::Scratch& s, std::size_t a, std::size_t b);
+bool link_spheres_free(const RobotCollisionModel& cm, RobotContext::Scratch& s, const world::DistanceField& f,
+                       std::size_t l);
+
 }  // namespace
 
 bool Robot::collide(const Configuration& q, RobotContext& ctx, const CollisionQuery& query,
@@ -415,7 +420,14 @@ bool Robot::collide(const Configuration& q, RobotContext& ctx, const CollisionQu
       if (!capsules_overlap(s.capsules[cp.a], s.capsules[cp.b])) continue;
       done_pair = cp.pair;  // the capsules touch: decide this link pair once
       const auto [la, lb] = pairs[cp.pair];
-      if (exact && !exact_pair_collides(collision_, s, la, lb)) continue;
+      if (exact) {
+        // The sphere sets first (they contain the meshes): apart there is apart in exact geometry.
+        s.bound_centres[la] = s.poses[la] * collision_.link_bound(la).centre;
+        s.bound_centres[lb] = s.poses[lb] * collision_.link_bound(lb).centre;
+        const bool spheres = collision_.link_bound(la).radius >= 0.0 && collision_.link_bound(lb).radius >= 0.0;
+        if ((spheres && !sphere_sets_touch(collision_, s, la, lb)) || !exact_pair_collides(collision_, s, la, lb))
+          continue;
+      }
       if (hit(la, lb)) return true;
     }
   }
@@ -446,6 +458,12 @@ bool Robot::collide(const Configuration& q, RobotContext& ctx, const CollisionQu
           if (!w.collides(o, wctx)) continue;
           done_link = l;
           if (exact) {
+            // With a field: the link's spheres shown free there are free in exact geometry (spheres.h,
+            // distance_field.h); else, and when it cannot show them free, the meshes.
+            if (s.field != nullptr && collision_.link_bound(l).radius >= 0.0) {
+              s.bound_centres[l] = s.poses[l] * collision_.link_bound(l).centre;
+              if (link_spheres_free(collision_, s, *s.field, l)) continue;
+            }
             place_exact(collision_, s, l);
             bool hit_world = false;
             const auto [first, last] = collision_.exact_range(l);
@@ -521,6 +539,53 @@ void place_spheres(const RobotCollisionModel& cm, RobotContext::Scratch& s, std:
   const auto [first, last] = cm.sphere_range(l);
   const Eigen::Isometry3d& pose = s.poses[l];
   for (std::size_t i = first; i < last; ++i) s.sphere_centres[i] = pose * cm.spheres()[i].sphere.centre;
+}
+
+/// Whether any sphere of link a meets any sphere of link b (s.poses placed; bounding-sphere centres of both
+/// set): the spheres of each link that meet the other's bounding sphere, then those pairs. The sphere sets
+/// contain the meshes (spheres.h), so false means the meshes are apart.
+bool sphere_sets_touch(const RobotCollisionModel& cm, RobotContext::Scratch& s, std::size_t a, std::size_t b) {
+  place_spheres(cm, s, a);
+  place_spheres(cm, s, b);
+  const auto& spheres = cm.spheres();
+  const auto [a0, a1] = cm.sphere_range(a);
+  const auto [b0, b1] = cm.sphere_range(b);
+  const Eigen::Vector3d& ca = s.bound_centres[a];
+  const double ra = cm.link_bound(a).radius;
+  const Eigen::Vector3d& cb = s.bound_centres[b];
+  const double rb = cm.link_bound(b).radius;
+  std::uint64_t near_b = ~std::uint64_t{0};  // b's spheres meeting a's bound (all when more than 64)
+  if (b1 - b0 <= 64) {
+    near_b = 0;
+    for (std::size_t j = b0; j < b1; ++j) {
+      const double r = ra + spheres[j].sphere.radius;
+      if ((s.sphere_centres[j] - ca).squaredNorm() <= r * r) near_b |= std::uint64_t{1} << (j - b0);
+    }
+    if (near_b == 0) return false;
+  }
+  for (std::size_t i = a0; i < a1; ++i) {
+    const Eigen::Vector3d& ci = s.sphere_centres[i];
+    const double ri = spheres[i].sphere.radius;
+    if ((ci - cb).squaredNorm() > (ri + rb) * (ri + rb)) continue;
+    for (std::size_t j = b0; j < b1; ++j) {
+      if (j - b0 < 64 && ((near_b >> (j - b0)) & 1U) == 0) continue;
+      const double r = ri + spheres[j].sphere.radius;
+      if ((ci - s.sphere_centres[j]).squaredNorm() <= r * r) return true;
+    }
+  }
+  return false;
+}
+
+/// Whether the field shows every sphere of link l free (s.poses placed, l's bounding-sphere centre set).
+bool link_spheres_free(const RobotCollisionModel& cm, RobotContext::Scratch& s, const world::DistanceField& f,
+                       std::size_t l) {
+  const Sphere& b = cm.link_bound(l);
+  if (b.radius < 0.0 || f.sphere_free(s.bound_centres[l], b.radius)) return true;
+  place_spheres(cm, s, l);
+  const auto [first, last] = cm.sphere_range(l);
+  for (std::size_t i = first; i < last; ++i)
+    if (!f.sphere_free(s.sphere_centres[i], cm.spheres()[i].sphere.radius)) return false;
+  return true;
 }
 
 }  // namespace
@@ -603,7 +668,6 @@ bool Robot::collide_spheres(const Configuration& q, RobotContext& ctx, const Col
     const Sphere& b = collision_.link_bound(l);
     if (b.radius >= 0.0) s.bound_centres[l] = s.poses[l] * b.centre;
   }
-  const auto& spheres = collision_.spheres();
   bool any = false;
   auto hit = [&](std::size_t a, std::size_t b) {
     any = true;
@@ -614,36 +678,7 @@ bool Robot::collide_spheres(const Configuration& q, RobotContext& ctx, const Col
   if (query.self) {
     // Leaf test of a checked pair whose bounding spheres meet: the spheres of each link that
     // meet the other's bounding sphere, then those pairs.
-    auto spheres_touch = [&](std::size_t a, std::size_t b) {
-      place_spheres(collision_, s, a);
-      place_spheres(collision_, s, b);
-      const auto [a0, a1] = collision_.sphere_range(a);
-      const auto [b0, b1] = collision_.sphere_range(b);
-      const Eigen::Vector3d& ca = s.bound_centres[a];
-      const double ra = collision_.link_bound(a).radius;
-      const Eigen::Vector3d& cb = s.bound_centres[b];
-      const double rb = collision_.link_bound(b).radius;
-      std::uint64_t near_b = ~std::uint64_t{0};  // b's spheres meeting a's bound (all when more than 64)
-      if (b1 - b0 <= 64) {
-        near_b = 0;
-        for (std::size_t j = b0; j < b1; ++j) {
-          const double r = ra + spheres[j].sphere.radius;
-          if ((s.sphere_centres[j] - ca).squaredNorm() <= r * r) near_b |= std::uint64_t{1} << (j - b0);
-        }
-        if (near_b == 0) return false;
-      }
-      for (std::size_t i = a0; i < a1; ++i) {
-        const Eigen::Vector3d& ci = s.sphere_centres[i];
-        const double ri = spheres[i].sphere.radius;
-        if ((ci - cb).squaredNorm() > (ri + rb) * (ri + rb)) continue;
-        for (std::size_t j = b0; j < b1; ++j) {
-          if (j - b0 < 64 && ((near_b >> (j - b0)) & 1U) == 0) continue;
-          const double r = ri + spheres[j].sphere.radius;
-          if ((ci - s.sphere_centres[j]).squaredNorm() <= r * r) return true;
-        }
-      }
-      return false;
-    };
+    auto spheres_touch = [&](std::size_t a, std::size_t b) { return sphere_sets_touch(collision_, s, a, b); };
     const std::vector<std::uint64_t>& masks = collision_.partner_masks();
     if (masks.empty()) {
       for (const SpherePair& p : collision_.sphere_pairs()) {
@@ -660,16 +695,8 @@ bool Robot::collide_spheres(const Configuration& q, RobotContext& ctx, const Col
     std::fill(s.exempt.begin(), s.exempt.end(), 0);
     for (const std::size_t l : query.world_exempt_links) s.exempt.at(l) = 1;
     for (std::size_t l = 0; l < links; ++l) {
-      const Sphere& b = collision_.link_bound(l);
-      if (b.radius < 0.0 || s.exempt[l] != 0) continue;
-      if (f.sphere_free(s.bound_centres[l], b.radius)) continue;
-      place_spheres(collision_, s, l);
-      const auto [first, last] = collision_.sphere_range(l);
-      bool blocked = false;
-      for (std::size_t i = first; i < last && !blocked; ++i) {
-        blocked = !f.sphere_free(s.sphere_centres[i], spheres[i].sphere.radius);
-      }
-      if (blocked && hit(l, kNone)) return true;
+      if (s.exempt[l] != 0) continue;
+      if (!link_spheres_free(collision_, s, f, l) && hit(l, kNone)) return true;
     }
   }
   return any;

@@ -170,6 +170,7 @@ std::array<Tally, 2> against_exact(const std::string& file, int n, std::uint64_t
   const world::CollisionWorld w(scene);
   const world::DistanceField field(w);
   auto ctx = r.make_context(&w, &field);
+  auto plain = r.make_context(&w);  // exact mode without the field's sphere filters: the ground truth
   const Configuration nominal = r.nominal_configuration();
   const Eigen::AlignedBox3d b = w.bounds();
   std::mt19937_64 rng(seed);
@@ -200,11 +201,13 @@ std::array<Tally, 2> against_exact(const std::string& file, int n, std::uint64_t
     const bool sample = i % 10 < 2;  // both kinds
     if (spheres && !sample) continue;
     query.mode = CollisionMode::Exact;
-    const bool exact = r.in_collision(q, *ctx, query);
+    const bool exact = r.in_collision(q, *plain, query);
     if (!spheres) {
       EXPECT_FALSE(exact) << file << " sample " << i;
     }
     if (sample) {
+      // Exact mode with the field (its links and pairs filtered by the sphere sets first) answers as without.
+      EXPECT_EQ(r.in_collision(q, *ctx, query), exact) << file << " sample " << i;
       ++t.sampled;
       if (!exact) {
         ++t.exact_free;

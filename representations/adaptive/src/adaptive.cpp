@@ -236,7 +236,11 @@ AdaptiveResult adaptive_plan(multirep::MultiPlanner& planner, const AdaptiveRequ
   const auto t0 = Clock::now();
   const world::World& world = planner.graph().world();
   const robot::Robot& robot = planner.graph().robot();
-  fullbody::TrackRequest step = request.track;
+  // One distance field for every iteration's tracking and the regions' step checks.
+  fullbody::TrackRequest track = request.track;
+  std::optional<world::DistanceField> field;
+  fullbody::use_distance_field(world, track, field);
+  fullbody::TrackRequest step = track;
   step.max_expansions = p.step_expansions;
   step.time_limit = p.step_time_limit;
   step.search.parallel.threads = 1;  // the planning search checks its candidates on its own threads
@@ -268,7 +272,7 @@ AdaptiveResult adaptive_plan(multirep::MultiPlanner& planner, const AdaptiveRequ
       out.iterations.push_back(std::move(iter));
       break;
     }
-    iter.tracking = track_multiplan(planner.graph(), iter.plan, request.track, request.track_concurrency);
+    iter.tracking = track_multiplan(planner.graph(), iter.plan, track, request.track_concurrency);
     out.track_seconds += iter.tracking->seconds;
     const PlanTracking& t = *iter.tracking;
     allow_tracked_steps(*regions, t, iter.plan);

@@ -335,7 +335,7 @@ const std::vector<Eigen::Vector2d>& FullBodyGraph::sole_polygon(std::size_t i, F
 
 std::unique_ptr<GraphContext> FullBodyGraph::make_context() const {
   auto c = std::make_unique<Ctx>();
-  c->rc = robot_.make_context(&world_.collision());
+  c->rc = robot_.make_context(&world_.collision(), params_.field);
   return c;
 }
 
@@ -499,11 +499,12 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
   }
   if (swing >= 0) exempt.push_back(g.foot_link(static_cast<Foot>(swing)));  // checked by distance below
   robot::CollisionQuery query;
-  query.mode = robot::CollisionMode::Fast;
   query.world_exempt_links = exempt;
-  // Fast mode; a hit is confirmed in exact mode (the capsules contain the meshes, so fast-free is exact-free;
-  // Atlas's thigh capsules touch on narrow stances whose meshes are apart).
-  if (robot.in_collision(q, rc, query)) {
+  // The sphere sets on the field first (when the graph has one: CollisionMode::Spheres, conservative), then
+  // exact mode, which decides each link and pair by its capsules, then its sphere sets, then its meshes
+  // (robot.h): free in any of them is free in exact geometry, so the answer is exact mode's.
+  query.mode = robot::CollisionMode::Spheres;
+  if (rc.field() == nullptr || robot.in_collision(q, rc, query)) {
     query.mode = robot::CollisionMode::Exact;
     const robot::CollisionReport rep = robot.check_collision(q, rc, query);
     if (rep.collision) {
@@ -518,7 +519,11 @@ bool check_configuration(const FullBodyGraph& g, const Configuration& q, const P
     const std::size_t link = g.foot_link(static_cast<Foot>(swing));
     for (std::size_t l = 0; l < links; ++l)
       if (l != link) exempt.push_back(l);
-    const double d = robot.world_distance(q, rc, robot::CollisionMode::Fast, exempt);
+    // The field's lower bound when it shows the clearance, else the capsules' distance.
+    const double d =
+        rc.field() != nullptr && robot.world_distance(q, rc, robot::CollisionMode::Spheres, exempt) >= P.swing_clearance
+            ? P.swing_clearance
+            : robot.world_distance(q, rc, robot::CollisionMode::Fast, exempt);
     if (d < P.swing_clearance) {
       if (why != nullptr) *why = "the swinging foot is " + num(d) + " m from the world";
       return false;
@@ -645,7 +650,7 @@ FullBodyStart FullBodyGraph::add_start(const Configuration& q) {
     return r;
   }
   r.q = decode(p);
-  auto rc = robot_.make_context(&world_.collision());
+  auto rc = robot_.make_context(&world_.collision(), params_.field);
   std::string why;
   if (!check_end(r.q, 0, false, *rc, &why)) {
     r.message = "the start configuration on the lattice fails: " + why;
@@ -682,7 +687,7 @@ bool held_motion(const FullBodyGraph& g, const Configuration& from, const Config
   if (from.joints.size() != to.joints.size()) return fail("configurations of different robots");
   const robot::Robot& robot = g.robot();
   const FullBodyParams& P = g.params();
-  auto rc = robot.make_context(&g.world().collision());
+  auto rc = robot.make_context(&g.world().collision(), g.params().field);
   const Eigen::Quaterniond ra(from.base.linear());
   const Eigen::Quaterniond rb(to.base.linear());
   double angle = ra.angularDistance(rb);
@@ -775,7 +780,7 @@ FullBodyGraph::Scripted FullBodyGraph::controller_step(const Configuration& from
   const footstep::FootPose& hold = tunnel_.stances[i].foot(stay);
   const footstep::FootPose& a = tunnel_.stances[i].foot(mover);
   const footstep::FootPose& b = tunnel_.stances[i + 1].foot(mover);
-  auto rc = robot_.make_context(&world_.collision());
+  auto rc = robot_.make_context(&world_.collision(), params_.field);
   footstep::LiftOptions lo;
   lo.mode = robot::CollisionMode::Exact;
   lo.stability_margin = params_.stability_margin + params_.slide_tolerance + 0.002;

@@ -25,6 +25,12 @@
 
 namespace mrmha::fullbody {
 
+void use_distance_field(const world::World& world, TrackRequest& request, std::optional<world::DistanceField>& store) {
+  if (!request.distance_field || request.graph.field != nullptr) return;
+  store.emplace(world.collision());
+  request.graph.field = &*store;
+}
+
 using footstep::Foot;
 
 const char* to_string(TrackStatus s) noexcept {

@@ -30,7 +30,10 @@
 //    of place_drops from which both legs reach it.
 // Every edge is checked at every interpolated configuration
 // (trajectory.h's Interpolation), the end state included: joint limits;
-// fast-mode world and self collision (feet in contact are exempt from the
+// world and self collision, first on the sphere sets against the world's
+// distance field when FullBodyParams::field is set (CollisionMode::Spheres:
+// free there is free in exact mode, robot.h), then in fast mode, a fast-mode
+// hit confirmed in exact mode (feet in contact are exempt from the
 // world: their footholds are checked once, in exact mode, by the tracker,
 // and on a tight foothold at every configuration; a foot leaving or
 // reaching its foothold - its sole frame over the foothold's sole polygon,
@@ -41,7 +44,7 @@
 // slide_tolerance of their footholds and no sole corner more than
 // sole_clearance - 0.5 mm below its foothold (so the foot raised by
 // sole_clearance is clear of the surface); a swinging foot at least swing_clearance from the world
-// (fast geometry) except while it leaves or reaches its foothold; the end
+// (the field's lower bound, else the fast geometry's distance) except while it leaves or reaches its foothold; the end
 // state inside the tunnel.
 // Cost of an edge: its primitive's cost (primitive_cost; contact_cost for
 // making or breaking a contact) + com_weight x the COM's travel (metres,
@@ -117,6 +120,13 @@ struct FullBodyParams {
   double contact_cost = 0.5;     // > 0
   double com_weight = 1.0;       // per metre of COM travel, >= 0
   robot::IkOptions ik = default_fullbody_ik();
+  /// Borrowed, optional: the distance field of the graph's world (world/distance_field.h, built from
+  /// world.collision()), which must outlive the graph. When set, every configuration is checked on the
+  /// robot's sphere sets against it first (CollisionMode::Spheres, conservative: what it shows free is
+  /// free in exact mode), and only what it cannot show free goes to the fast and exact checks; the edges
+  /// are those of the unset field (docs/fullbody.md, "Collision checks"). track_plan and
+  /// AdaptivePlanner build one when it is null.
+  const world::DistanceField* field = nullptr;
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };

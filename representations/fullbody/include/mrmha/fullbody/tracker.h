@@ -38,6 +38,7 @@
 #include "mrmha/fullbody/heuristics.h"
 #include "mrmha/fullbody/trajectory.h"
 #include "mrmha/fullbody/tunnel.h"
+#include "mrmha/world/distance_field.h"
 
 namespace mrmha::fullbody {
 
@@ -90,7 +91,15 @@ struct TrackRequest {
   /// footholds, e.g. where the previous segment ended: track_plan). track_segment starts its search from it
   /// snapped to the lattice (the trajectory's first waypoint is the snapped one); execute_segment from it.
   std::optional<robot::Configuration> start;
+  /// Whether track_plan, track_multiplan and adaptive_plan build the world's distance field for the
+  /// graphs' sphere-mode checks when graph.field is null (FullBodyParams::field; use_distance_field).
+  bool distance_field = true;
 };
+
+/// When request.distance_field and request.graph.field is null: builds the distance field of
+/// world.collision() (default options: about 25 ms and 3.5 MB for industrial.yaml) into `store` and points
+/// request.graph.field at it; `store` must outlive every use of the request. Otherwise does nothing.
+void use_distance_field(const world::World& world, TrackRequest& request, std::optional<world::DistanceField>& store);
 
 struct TrackedState {
   std::size_t stance = 0;
