@@ -43,3 +43,11 @@ target_link_libraries(bench_footsteps PRIVATE mrmha_cli_support mrmha::mrmha mrm
 
 add_executable(bench_industrial industrial_experiment.cpp)
 target_link_libraries(bench_industrial PRIVATE mrmha_cli_support mrmha::mrmha mrmha_warnings)
+
+# The scenario harnesses' own code is setup, tables and files; what they measure is in the libraries (-O3). At -O1
+# they compile in a quarter of the time (bench_industrial's unity TU 31.8 s at -O3, 7.6 s at -O1, a loaded
+# machine; docs/testing.md, "CI time"). The Google Benchmark micro programs above keep -O3: their loops and the
+# templates they instantiate (the heap, Boost.Graph) are in their own translation units.
+foreach(harness bench_footsteps bench_industrial bench_tracking)
+  target_compile_options(${harness} PRIVATE $<$<CONFIG:Release>:-O1>)
+endforeach()
