@@ -177,6 +177,46 @@ TEST_F(Support, WhereFlightsAndLaddersLead) {
   EXPECT_EQ(name(s_.support_at({4.2, 2.0}, 0.9, 1.1)), "platform 'p'");
 }
 
+// A flight turned 0.35 rad onto a landing whose centre is written to 4 decimals (as a user writes a turned
+// pose; up to 7e-5 m off where the flight ends) joins it; a landing 1 mm short of the flight's end does not.
+TEST(SupportJoin, TurnedFlightJoinsALandingWrittenWithRoundedCoordinates) {
+  const double yaw = 0.35;
+  const auto scene_with_landing = [&](double gap) {
+    Scene s;
+    Ground g;
+    g.min = {-5, -5};
+    g.max = {10, 10};
+    s.ground = g;
+    Staircase st;
+    st.name = "turned";
+    st.steps = 6;
+    st.rise = 0.16;
+    st.run = 0.28;
+    st.width = 1.4;
+    st.pose.x = 1.0;
+    st.pose.y = 0.6;
+    st.pose.yaw = yaw;
+    s.staircases.push_back(st);
+    Platform p;
+    p.name = "landing";
+    p.size = {1.6, 1.5};
+    const double along = 6 * 0.28 + gap + 0.8;  // the landing's centre along the flight
+    p.pose.x = std::round((1.0 + along * std::cos(yaw)) * 1e4) / 1e4;
+    p.pose.y = std::round((0.6 + along * std::sin(yaw)) * 1e4) / 1e4;
+    p.pose.z = 7 * 0.16;
+    p.pose.yaw = yaw;
+    s.platforms.push_back(p);
+    return s;
+  };
+  for (const double gap : {0.0, 0.001}) {
+    const Scene scene = scene_with_landing(gap);
+    const SupportSurfaces s(scene);
+    const std::optional<SupportHit> top = s.staircase_top(scene.staircases[0]);
+    EXPECT_EQ(top ? s.surfaces()[top->surface].name : std::string("none"), gap == 0.0 ? "platform 'landing'" : "none")
+        << "gap " << gap;
+  }
+}
+
 TEST_F(Support, RefusesBadQueries) {
   const std::vector<Eigen::Vector2d> none;
   EXPECT_THROW((void)s_.support(none, 0, 1), std::invalid_argument);

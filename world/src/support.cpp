@@ -142,13 +142,15 @@ std::optional<SupportHit> SupportSurfaces::support_at(const Vector2d& point, dou
 
 std::optional<SupportHit> SupportSurfaces::staircase_top(const Staircase& s) const {
   const double u0 = s.length();
-  const std::vector<Vector2d> p = strip(s.pose.x, s.pose.y, s.pose.yaw, u0, u0 + s.run, s.width);
+  const std::vector<Vector2d> p =
+      strip(s.pose.x, s.pose.y, s.pose.yaw, u0 + kJoinTolerance, u0 + s.run, s.width - 2.0 * kJoinTolerance);
   const double h = s.pose.z + s.climb();
   return support(p, h - kLevelTolerance, h + kLevelTolerance);
 }
 
 std::optional<SupportHit> SupportSurfaces::staircase_bottom(const Staircase& s) const {
-  const std::vector<Vector2d> p = strip(s.pose.x, s.pose.y, s.pose.yaw, -s.run, 0.0, s.width);
+  const std::vector<Vector2d> p =
+      strip(s.pose.x, s.pose.y, s.pose.yaw, -s.run, -kJoinTolerance, s.width - 2.0 * kJoinTolerance);
   return support(p, s.pose.z - kLevelTolerance, s.pose.z + kLevelTolerance);
 }
 

@@ -72,8 +72,12 @@ class SupportSurfaces {
   /// The surface a staircase's top leads onto: a strip as wide as the flight
   /// and `run` deep just beyond its last tread, at the landing height
   /// (within kLevelTolerance). nullopt when the flight ends in the air.
+  /// The strip is inset by kJoinTolerance on every side, so that a landing
+  /// written with rounded coordinates (a turned flight's, to 4 decimals) still
+  /// joins the flight it meets.
   [[nodiscard]] std::optional<SupportHit> staircase_top(const Staircase& stairs) const;
-  /// The surface the staircase starts from (a strip `run` deep in front of tread 1, at its floor height).
+  /// The surface the staircase starts from (a strip `run` deep in front of tread 1, at its floor height;
+  /// inset by kJoinTolerance likewise).
   [[nodiscard]] std::optional<SupportHit> staircase_bottom(const Staircase& stairs) const;
   /// The surface a ladder's top leads onto: a strip as wide as the rungs and
   /// 0.2 m deep, starting kLadderReach beyond the top rung's axis, on a
@@ -88,6 +92,8 @@ class SupportSurfaces {
   static constexpr double kProbeHeight = 0.01;
   /// How far a landing may be off the height it should have.
   static constexpr double kLevelTolerance = 1e-3;
+  /// How far a landing's edge may be from where a flight ends or starts (0.1 mm), across or along it.
+  static constexpr double kJoinTolerance = 1e-4;
   /// How far beyond the top rung's axis a ladder's landing may begin.
   static constexpr double kLadderReach = 0.4;
 
