@@ -23,13 +23,8 @@ if [[ ! -x $MRMHA ]]; then
   exit 2
 fi
 mkdir -p "$OUT"
-{
-  echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "host: $(uname -srm), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-  echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "git: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  echo "starts: $STARTS, seed: $SEED, threads: $THREADS, wA* budget: $WASTAR_BUDGET"
-} | tee "$OUT/machine.txt"
+source "$ROOT/bench/harness_common.sh"
+harness_machine "$OUT" "$ROOT" "starts: $STARTS, seed: $SEED, threads: $THREADS, wA* budget: $WASTAR_BUDGET"
 : >"$OUT/commands.txt"
 for scene in $SCENES; do
   file=$ROOT/scenes/$scene.yaml
@@ -69,7 +64,8 @@ print("|---|---|---:|---:|---|---:|---:|---:|---:|---|---:|")
 def cells(p):
     n, s, ns, other, e, t = p
     o = ", ".join(f"{k} {v}" for k, v in sorted(other.items())) or "-"
-    return f"{s}/{n} | {ns} | {o} | {e:.0f} | {t:.3f}"
+    num = lambda x, fmt: "-" if x != x else format(x, fmt)  # NaN: no run to take a median of
+    return f"{s}/{n} | {ns} | {o} | {num(e, '.0f')} | {num(t, '.3f')}"
 for (scene, goal), p in sorted(rows.items()):
     m = cells(p["mrmha"]) if "mrmha" in p else "- | - | - | - | -"
     w = cells(p["wastar"]).rsplit(" | ", 1)[0] if "wastar" in p else "- | - | - | -"

@@ -20,13 +20,8 @@ if [[ ! -x $MRMHA ]]; then
   exit 2
 fi
 mkdir -p "$OUT"
-{
-  echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "host: $(uname -srm), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-  echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "git: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  echo "starts: $STARTS, seed: $SEED, threads: $THREADS"
-} | tee "$OUT/machine.txt"
+source "$ROOT/bench/harness_common.sh"
+harness_machine "$OUT" "$ROOT" "starts: $STARTS, seed: $SEED, threads: $THREADS"
 PLANNERS=wastar,smha,mrmha:never:round_robin,mrmha:on_demand:round_robin,mrmha:on_demand:dts
 for scene in "$ROOT"/scenes/*.txt; do
   name=$(basename "$scene" .txt)
