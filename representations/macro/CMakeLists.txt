@@ -7,6 +7,6 @@ if(NOT TARGET NLopt::nlopt_cxx)
                       "(scripts/setup.sh); found ${NLopt_DIR}")
 endif()
 mrmha_add_library(NAME macro
-  SOURCES src/leg_kinematics.cpp src/dataset.cpp src/model.cpp src/generate.cpp src/pursuit.cpp
+  SOURCES src/leg_kinematics.cpp src/dataset.cpp src/model.cpp src/generate.cpp src/pursuit.cpp src/snap.cpp
   PUBLIC_DEPS mrmha::robot mrmha::fullbody
   PRIVATE_DEPS NLopt::nlopt_cxx)

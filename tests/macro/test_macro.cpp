@@ -19,6 +19,7 @@
 #include "mrmha/macro/leg_kinematics.h"
 #include "mrmha/macro/model.h"
 #include "mrmha/macro/pursuit.h"
+#include "mrmha/macro/snap.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/world/scene.h"
 
@@ -390,13 +391,32 @@ TEST(MacroPursuit, GuidesFollowTheTunnelsSteps) {
   EXPECT_LE(set.generated(), 8U);
 }
 
-TEST(MacroPursuit, TrackingWithItKeepsTheAnchorAndTheBound) {
-  const fullbody::Tunnel t = flight().tunnel.window(2, 4);  // two climbing steps
-  const auto set = std::make_shared<const macro::MacroActionSet>(model(Foot::Left), model(Foot::Right), legs());
+/// The macro-action set of the small models (shared by the searches below).
+std::shared_ptr<const macro::MacroActionSet> macro_set() {
+  static const auto set = std::make_shared<const macro::MacroActionSet>(model(Foot::Left), model(Foot::Right), legs());
+  return set;
+}
+
+/// The tracking request of the tests below (a budget the two climbing steps never reach).
+fullbody::TrackRequest two_step_request() {
   fullbody::TrackRequest q;
   q.max_expansions = 20000;
   q.time_limit = 120.0;
-  const fullbody::TrackResult without = fullbody::track_segment(flight().planner->world(), test::atlas(), t, q);
+  return q;
+}
+
+/// Two climbing steps of the flight tracked without macro-actions (once for the tests below).
+const fullbody::TrackResult& tracked_without() {
+  static const fullbody::TrackResult r = fullbody::track_segment(flight().planner->world(), test::atlas(),
+                                                                 flight().tunnel.window(2, 4), two_step_request());
+  return r;
+}
+
+TEST(MacroPursuit, TrackingWithItKeepsTheAnchorAndTheBound) {
+  const fullbody::Tunnel t = flight().tunnel.window(2, 4);  // two climbing steps
+  const auto set = macro_set();
+  fullbody::TrackRequest q = two_step_request();
+  const fullbody::TrackResult& without = tracked_without();
   q.extra_heuristics.push_back(macro::pursuit_heuristic(set));
   const fullbody::TrackResult with = fullbody::track_segment(flight().planner->world(), test::atlas(), t, q);
   ASSERT_EQ(without.status, fullbody::TrackStatus::Tracked) << without.message;
@@ -411,6 +431,126 @@ TEST(MacroPursuit, TrackingWithItKeepsTheAnchorAndTheBound) {
   const fullbody::TrajectoryReport v =
       fullbody::validate_trajectory(flight().planner->world(), test::atlas(), t, with.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
+}
+
+/// The same with the macro-actions: the pursuit heuristic and the snap actions.
+const fullbody::TrackResult& tracked_with() {
+  static const fullbody::TrackResult r = [] {
+    fullbody::TrackRequest q = two_step_request();
+    macro::add_macro_actions(q, macro_set());
+    return fullbody::track_segment(flight().planner->world(), test::atlas(), flight().tunnel.window(2, 4), q);
+  }();
+  return r;
+}
+
+TEST(MacroSnap, SnapEdgesAreTakenValidAndKeepTheAnchorAndTheBound) {
+  const fullbody::Tunnel t = flight().tunnel.window(2, 4);  // two climbing steps
+  const fullbody::TrackResult& with = tracked_with();
+  const fullbody::TrackResult& without = tracked_without();
+  ASSERT_EQ(without.status, fullbody::TrackStatus::Tracked) << without.message;
+  ASSERT_EQ(with.status, fullbody::TrackStatus::Tracked) << with.message;
+  EXPECT_EQ(with.bound, without.bound);
+  EXPECT_EQ(with.start_h, without.start_h);
+  EXPECT_EQ(with.search.queues.front().name, without.search.queues.front().name);  // the anchor first
+  ASSERT_EQ(with.search.queues.size(), without.search.queues.size() + 1);          // + macro_pursuit
+  std::size_t snaps = 0;
+  for (const fullbody::PrimitiveKind k : with.edge_kinds) snaps += k == fullbody::PrimitiveKind::Snap ? 1 : 0;
+  EXPECT_GT(snaps, 0U) << "no snap edge in the tracked motion";
+  // Every edge, the snap edges among them, passes the independent validator.
+  const fullbody::TrajectoryReport v =
+      fullbody::validate_trajectory(flight().planner->world(), test::atlas(), t, with.trajectory);
+  EXPECT_TRUE(v.ok()) << v.summary();
+}
+
+/// The path of `r` (tracked over `g`'s tunnel from its start) replayed in g up to waypoint `upto`: from the first
+/// waypoint (add_start), at each the candidate of the edge's kind that reaches the next one. The state of waypoint
+/// `upto`, or an invalid id (why in *why) when an edge of the path is not an edge of g.
+StateId replay(fullbody::FullBodyGraph& g, const fullbody::TrackResult& r, std::size_t upto, std::string* why) {
+  const std::vector<fullbody::Waypoint>& way = r.trajectory.waypoints;
+  const fullbody::FullBodyStart start = g.add_start(way.at(0).q);
+  if (!start.ok) {
+    *why = start.message;
+    return {};
+  }
+  const auto ctx = g.make_context();
+  StateId s = start.id;
+  for (std::size_t i = 0; i < upto; ++i) {
+    const fullbody::Waypoint& next = way.at(i + 1);
+    bool found = false;
+    Edge e;
+    for (std::size_t k = 0; k < g.candidate_count(s) && !found; ++k) {
+      if (g.candidate_kind(g.swinging(s), k) != r.edge_kinds.at(i) || !g.evaluate_candidate(s, k, *ctx, e)) continue;
+      const fullbody::FullBodyState to = g.state(e.to);
+      found = to.stance == next.stance && to.q.joints == next.q.joints && to.q.base.matrix() == next.q.base.matrix();
+    }
+    if (!found) {
+      *why = "edge " + std::to_string(i) + " (" + fullbody::to_string(r.edge_kinds.at(i)) + ") is not an edge";
+      for (std::size_t k = 0; k < g.candidate_count(s); ++k)  // why each candidate of that kind is not it
+        if (g.candidate_kind(g.swinging(s), k) == r.edge_kinds.at(i)) *why += "\n  " + g.explain_candidate(s, k);
+      return {};
+    }
+    s = e.to;
+  }
+  return s;
+}
+
+TEST(MacroSnap, ASnapCandidateThatCollidesIsRefused) {
+  const fullbody::Tunnel t = flight().tunnel.window(2, 4);
+  const fullbody::TrackResult& with = tracked_with();
+  ASSERT_EQ(with.status, fullbody::TrackStatus::Tracked) << with.message;
+  // The first snap edge of the tracked motion (in its first window, which starts at the first waypoint).
+  std::size_t j = 0;
+  while (j < with.edge_kinds.size() && with.edge_kinds[j] != fullbody::PrimitiveKind::Snap) ++j;
+  ASSERT_LT(j, with.edge_kinds.size());
+  ASSERT_EQ(with.trajectory.waypoints[j + 1].stance, 0U) << "the first snap edge is not in the first window";
+  const auto snap = std::make_shared<const macro::SnapActions>(t, *macro_set());
+  fullbody::FullBodyGraph g(flight().planner->world(), test::atlas(), t);
+  g.add_extra_candidates(snap);
+  std::string why;
+  const StateId parent = replay(g, with, j, &why);
+  ASSERT_TRUE(parent.valid()) << why;
+  ASSERT_TRUE(g.swinging(parent));
+  const std::size_t first = g.primitive_count(true);
+  ASSERT_EQ(g.candidate_count(parent), first + macro::SnapParams{}.offsets.size());
+  // The snap candidate the search took, valid in the scene as it is.
+  const fullbody::FullBodyState st = g.state(parent);
+  std::size_t taken = 0;
+  robot::Configuration target;
+  const auto ctx = g.make_context();
+  const fullbody::Waypoint& next = with.trajectory.waypoints[j + 1];
+  for (std::size_t k = 0; k < snap->count(true) && taken == 0; ++k) {
+    Edge e;
+    if (snap->target(st.stance, true, st.q, st.features, k, target) &&
+        g.evaluate_candidate(parent, first + k, *ctx, e) && g.state(e.to).q.joints == next.q.joints)
+      taken = first + k;
+  }
+  ASSERT_NE(taken, 0U) << "the snap edge taken is not a snap candidate of its state";
+  EXPECT_EQ(g.explain_candidate(parent, taken).rfind("valid:", 0), 0U);
+  EXPECT_EQ(g.candidate_kind(true, taken), fullbody::PrimitiveKind::Snap);
+  // A crate where the target's swinging sole will be.
+  const Foot mover = t.moving[0];
+  auto rc = test::atlas().make_context();
+  const Eigen::Isometry3d sole = test::atlas().end_effector_pose(target, g.foot_effector(mover), *rc);
+  world::Scene scene = world::load_scene(test::kScenes / "stairs.yaml");
+  world::Obstacle crate;
+  crate.name = "crate_in_the_way";
+  crate.size = Eigen::Vector3d(0.06, 0.06, 0.02);  // a flat one, as high as the sole (the shin passes above)
+  crate.pose.x = sole.translation().x();
+  crate.pose.y = sole.translation().y();
+  crate.pose.z = sole.translation().z();
+  scene.obstacles.push_back(crate);
+  const world::World blocked(scene);
+  fullbody::FullBodyGraph gb(blocked, test::atlas(), t);
+  gb.add_extra_candidates(snap);
+  const StateId parent_b = replay(gb, with, j, &why);
+  ASSERT_TRUE(parent_b.valid()) << "the path to the snap edge meets the crate: " << why;
+  EXPECT_EQ(gb.state(parent_b).q.joints, st.q.joints);
+  const std::string refused = gb.explain_candidate(parent_b, taken);
+  EXPECT_EQ(refused.rfind("valid:", 0), std::string::npos) << refused;
+  // By the crate (the only difference): the swing clearance (fast geometry) or a collision naming it.
+  EXPECT_TRUE(refused.find("the swinging foot is") != std::string::npos ||
+              refused.find("crate_in_the_way") != std::string::npos)
+      << refused;
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ const char* to_string(PrimitiveKind k) noexcept {
     case PrimitiveKind::Break: return "break";
     case PrimitiveKind::Make: return "make";
     case PrimitiveKind::Transfer: return "transfer";
+    case PrimitiveKind::Snap: return "snap";
   }
   return "?";
 }
@@ -341,12 +342,74 @@ std::unique_ptr<GraphContext> FullBodyGraph::make_context() const {
 
 robot::RobotContext& FullBodyGraph::robot_context(GraphContext& ctx) { return *context_cast<Ctx>(ctx).rc; }
 
+std::size_t FullBodyGraph::primitive_count(bool swinging) const noexcept {
+  return swinging ? swing_prims_.size() : double_prims_.size();
+}
+
 std::size_t FullBodyGraph::candidate_count(StateId s) const {
-  return packed(s).swinging != 0 ? swing_prims_.size() : double_prims_.size();
+  const bool swinging = packed(s).swinging != 0;
+  std::size_t n = primitive_count(swinging);
+  for (const auto& e : extra_) n += e->count(swinging);
+  return n;
 }
 
 PrimitiveKind FullBodyGraph::candidate_kind(bool swinging, std::size_t k) const {
-  return (swinging ? swing_prims_ : double_prims_).at(k).kind;
+  const std::vector<Primitive>& table = swinging ? swing_prims_ : double_prims_;
+  if (k < table.size()) return table[k].kind;
+  std::size_t extra = 0;
+  for (const auto& e : extra_) extra += e->count(swinging);
+  if (k - table.size() < extra) return PrimitiveKind::Snap;
+  throw std::out_of_range("FullBodyGraph::candidate_kind: no candidate " + std::to_string(k));
+}
+
+void FullBodyGraph::add_extra_candidates(std::shared_ptr<const ExtraCandidates> extra) {
+  if (!extra) throw std::invalid_argument("FullBodyGraph::add_extra_candidates: no candidates");
+  extra_.push_back(std::move(extra));
+}
+
+bool FullBodyGraph::extra_target(std::size_t stance, bool swinging, const Configuration& q, const StateFeatures& f,
+                                 std::size_t j, Configuration& target, std::string* why) const {
+  auto fail = [why](const std::string& w) {
+    if (why != nullptr) *why += w;
+    return false;
+  };
+  for (const auto& e : extra_) {
+    const std::size_t n = e->count(swinging);
+    if (j >= n) {
+      j -= n;
+      continue;
+    }
+    if (!e->target(stance, swinging, q, f, j, target)) return fail("no snap target");
+    if (static_cast<std::size_t>(target.joints.size()) != robot_.dof_count())
+      return fail("a snap target of another robot");
+    const Eigen::VectorXd& lo = robot_.model().lower_limits();
+    const Eigen::VectorXd& hi = robot_.model().upper_limits();
+    for (std::size_t i = 0; i < robot_.dof_count(); ++i) {
+      const auto d = static_cast<Eigen::Index>(i);
+      if (!std::isfinite(target.joints[d])) return fail("a snap target not finite");
+      if (!continuous_[i] && (target.joints[d] < lo[d] - 1e-6 || target.joints[d] > hi[d] + 1e-6))
+        return fail("joint limit");
+    }
+    return true;
+  }
+  return fail("no such candidate");
+}
+
+bool FullBodyGraph::extra_edge(StateId from, StateId to) const {
+  if (extra_.empty()) return false;
+  const PackedBody a = packed(from);
+  const PackedBody b = packed(to);
+  const bool swinging = a.swinging != 0;
+  if (b.stance != a.stance || b.swinging != a.swinging) return false;
+  const Configuration q = decode(a);
+  std::size_t extra = 0;
+  for (const auto& e : extra_) extra += e->count(swinging);
+  Configuration t;
+  PackedBody p;
+  for (std::size_t j = 0; j < extra; ++j)
+    if (extra_target(a.stance, swinging, q, a.features, j, t, nullptr) && pack(t, a.stance, swinging, p) && p == b)
+      return true;
+  return false;
 }
 
 std::string FullBodyGraph::representation_name(RepresentationId /*r*/) const { return "fullbody"; }
@@ -909,8 +972,8 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   const bool swinging = par.swinging != 0;
   const std::size_t stance = par.stance;
   const std::vector<Primitive>& table = swinging ? swing_prims_ : double_prims_;
-  if (k >= table.size()) return fail("no such candidate");
-  const Primitive& pr = table[k];
+  static const Primitive kSnap{PrimitiveKind::Snap, 0, 0.0, 0, -1};  // every extra candidate
+  const Primitive& pr = k < table.size() ? table[k] : kSnap;
   const Foot mover = stance < tunnel_.steps() ? tunnel_.moving[stance] : Foot::Left;
   const int mv = static_cast<int>(mover);
 
@@ -1011,6 +1074,10 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
       end_stance = stance + 1;
       end_swinging = false;
       prim_cost = params_.contact_cost;
+      break;
+    }
+    case PrimitiveKind::Snap: {  // an extra candidate: a target in this phase, checked below as every edge
+      if (!extra_target(stance, swinging, c.q, par.features, k - table.size(), q, why)) return false;
       break;
     }
     case PrimitiveKind::Transfer: return fail("not a primitive");

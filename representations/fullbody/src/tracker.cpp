@@ -170,6 +170,7 @@ WindowRun search_window(const world::World& world, const robot::Robot& robot, co
   const auto t0 = std::chrono::steady_clock::now();
   WindowRun w;
   FullBodyGraph graph(world, robot, tunnel, req.graph);
+  for (const ExtraCandidatesFactory& make : req.extra_candidates) graph.add_extra_candidates(make(graph, tunnel));
   FullBodyStart start = graph.add_start(q0);
   if (arrived != nullptr) {  // q0 is a fresh lift: reach it by a transfer, or start where the last window ended
     if (start.ok) {
@@ -252,7 +253,7 @@ WindowRun search_window(const world::World& world, const robot::Robot& robot, co
           foot = std::max(foot, (p.features.soles[f].head<3>() - prev.features.soles[f].head<3>()).norm());
         const double joint = (wp.q.joints - qa.joints).cwiseAbs().maxCoeff();
         time += std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
-        w.kinds.push_back(edge_kind(prev, p));
+        w.kinds.push_back(graph.extra_edge(path[i - 1], path[i]) ? PrimitiveKind::Snap : edge_kind(prev, p));
       }
       wp.time = time;
       w.waypoints.push_back(std::move(wp));

@@ -50,7 +50,7 @@ using detail::idx;
 
 MacroActionSet::MacroActionSet(BilinearModel left, BilinearModel right, const LegKinematics& legs,
                                MacroRequest defaults)
-    : left_(std::move(left)), right_(std::move(right)), legs_(&legs), defaults_(std::move(defaults)) {
+    : left_(std::move(left)), right_(std::move(right)), legs_(legs), defaults_(std::move(defaults)) {
   if (left_.foot != footstep::Foot::Left || right_.foot != footstep::Foot::Right)
     throw std::invalid_argument("macro: the macro-action set needs a left and a right model");
 }
@@ -74,7 +74,7 @@ StepGuide MacroActionSet::guide(const fullbody::Tunnel& tunnel, std::size_t step
     const std::lock_guard<std::mutex> lock(mutex_);
     auto it = cache_.find(key);
     if (it == cache_.end()) {
-      it = cache_.emplace(key, generate_macro_action(model(moving), *legs_, q)).first;
+      it = cache_.emplace(key, generate_macro_action(model(moving), legs_, q)).first;
       seconds_ += it->second.seconds;
     }
     r = it->second;
@@ -88,10 +88,11 @@ StepGuide MacroActionSet::guide(const fullbody::Tunnel& tunnel, std::size_t step
     return g;
   }
   g.generated = true;
+  g.frames = r.frames;
   const Eigen::Index n = r.frames.rows();
   for (Eigen::Index k = 0; k < n; ++k) {
     const Eigen::VectorXd l = r.frames.row(k).head(idx(kLegJoints)).transpose();
-    const Eigen::Vector3d sole = st * legs_->swing_in_stance(moving, l);
+    const Eigen::Vector3d sole = st * legs_.swing_in_stance(moving, l);
     g.sole.push_back(sole);
     g.com.push_back(st * Eigen::Vector3d(r.frames.row(k).tail(3).transpose()));
   }

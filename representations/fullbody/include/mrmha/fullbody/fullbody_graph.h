@@ -154,8 +154,9 @@ struct FullBodyState {
 
 /// The kinds of primitives, for statistics and output.
 /// Transfer: not a primitive of the graph but FullBodyGraph::transfer's double-support motion between two
-/// windows of a tracked segment (tracker.h).
-enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make, Transfer };
+/// windows of a tracked segment (tracker.h). Snap: an edge of an extra candidate (ExtraCandidates: the
+/// macro-actions' snap actions).
+enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make, Transfer, Snap };
 [[nodiscard]] const char* to_string(PrimitiveKind k) noexcept;
 
 /// Why foot `foot` cannot stand at `pose`, or empty when it can: no support surface holds its whole sole
@@ -168,6 +169,24 @@ enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make, Trans
 /// q with the robot description's tracking_joints set (the tracking phase's
 /// start posture, e.g. Atlas's forearms raised clear of the thighs).
 [[nodiscard]] robot::Configuration with_tracking_posture(const robot::Robot& robot, robot::Configuration q);
+
+/// Extra successor candidates of the graph's states (docs/fullbody.md, "Extra candidates"; the macro-actions'
+/// snap actions, docs/macro_actions.md): target configurations in the state's own phase (the same stance and
+/// contacts: no contact is made or broken, so the anchor's proof holds, heuristics.h). FullBodyGraph checks
+/// each exactly as a primitive's end: joint limits (a target beyond them by more than 1e-6 rad is refused),
+/// snapped to the lattice, every interpolated configuration from the state checked in the search's collision
+/// mode with its stability, contact and clearance rules, the end inside the tunnel; its cost is the graph's
+/// (primitive_cost + com_weight x the COM's travel). Thread-safe: target() is called from the search's workers.
+class ExtraCandidates {
+ public:
+  virtual ~ExtraCandidates() = default;
+  /// How many candidates every state of a phase (swinging or not) has.
+  [[nodiscard]] virtual std::size_t count(bool swinging) const = 0;
+  /// Candidate k (< count(swinging)) of a state at `stance` with configuration q and features f: its target in
+  /// *target (same robot; the stance's contact feet where they must stand); false when it has none.
+  [[nodiscard]] virtual bool target(std::size_t stance, bool swinging, const robot::Configuration& q,
+                                    const StateFeatures& f, std::size_t k, robot::Configuration& target) const = 0;
+};
 
 struct FullBodyStart {
   bool ok = false;
@@ -238,8 +257,15 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
                                          std::string* why = nullptr) const;
   /// Why candidate k of s is not an edge (or "valid: ..."): for diagnostics, not for the search (a context of its own).
   [[nodiscard]] std::string explain_candidate(StateId s, std::size_t k) const;
-  /// The primitive kind of candidate k of a state of this phase.
+  /// The primitive kind of candidate k of a state of this phase (Snap for the extra candidates, after the primitives).
   [[nodiscard]] PrimitiveKind candidate_kind(bool swinging, std::size_t k) const;
+  /// Adds extra candidates (ExtraCandidates) after the primitives of every state; never during a search.
+  void add_extra_candidates(std::shared_ptr<const ExtraCandidates> extra);
+  /// The candidates of the primitives of a phase (the extra ones follow them).
+  [[nodiscard]] std::size_t primitive_count(bool swinging) const noexcept;
+  /// Whether `to` is the lattice point of an extra candidate's target of `from` (the edge's kind is then Snap;
+  /// the cost of an edge depends only on its end states, so an equal primitive's edge costs the same).
+  [[nodiscard]] bool extra_edge(StateId from, StateId to) const;
 
   // Graph
   [[nodiscard]] std::unique_ptr<GraphContext> make_context() const override;
@@ -278,6 +304,10 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
 
  private:
   [[nodiscard]] bool evaluate(StateId s, std::size_t k, GraphContext& ctx, Edge& out, std::string* why) const;
+  /// Extra candidate j's target of a state (the sources in order), within the joint limits; false otherwise.
+  [[nodiscard]] bool extra_target(std::size_t stance, bool swinging, const robot::Configuration& q,
+                                  const StateFeatures& f, std::size_t j, robot::Configuration& target,
+                                  std::string* why) const;
   [[nodiscard]] bool pack(const robot::Configuration& q, std::size_t stance, bool swinging, PackedBody& out) const;
   [[nodiscard]] bool check_end(const robot::Configuration& q, std::size_t stance, bool swinging,
                                robot::RobotContext& rc, std::string* why) const;
@@ -297,6 +327,7 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   std::vector<std::array<bool, 2>> tight_;              // per stance, per foot (tight_foothold())
   std::vector<std::array<double, 2>> tight_clearance_;  // per stance, per foot (tight_clearance())
   std::array<double, 2> foot_reach_{};
+  std::vector<std::shared_ptr<const ExtraCandidates>> extra_;
 };
 
 }  // namespace mrmha::fullbody

@@ -54,12 +54,20 @@ enum class TrackStatus { Tracked, TunnelExhausted, Timeout, ExpansionLimit, Canc
 /// listed ones (the anchor and the bound are unchanged). Called from the thread that runs the window; the
 /// heuristic must be thread-safe to evaluate (Heuristic's contract).
 using ExtraHeuristicFactory = std::function<std::unique_ptr<Heuristic>(const FullBodyGraph&, const Tunnel&)>;
+/// Extra successor candidates of a tracking search (the macro-actions' snap actions, docs/macro_actions.md):
+/// called once per search window with that window's graph and tunnel, before its search; the candidates are
+/// added to the graph (FullBodyGraph::add_extra_candidates: checked as every edge, in the state's phase, so the
+/// anchor and the bound are unchanged); their edges are of kind Snap in the result.
+using ExtraCandidatesFactory =
+    std::function<std::shared_ptr<const ExtraCandidates>(const FullBodyGraph&, const Tunnel&)>;
 
 struct TrackRequest {
   PlannerConfig search = default_tracking_search();
   std::vector<FullBodyHeuristicKind> heuristics = all_fullbody_heuristics();
   /// Extra inadmissible heuristics, each after `heuristics` (empty: none, the default).
   std::vector<ExtraHeuristicFactory> extra_heuristics;
+  /// Extra successor candidates of every state (empty: the primitives alone, the default).
+  std::vector<ExtraCandidatesFactory> extra_candidates;
   FullBodyParams graph;
   FullBodyHeuristicParams heuristic;
   std::uint64_t max_expansions = 200000;

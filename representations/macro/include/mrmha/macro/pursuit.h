@@ -40,18 +40,20 @@ struct StepGuide {
   std::string message;
   std::vector<Eigen::Vector3d> sole;  // the swinging sole, per frame
   std::vector<Eigen::Vector3d> com;   // the COM (the model's COM channel), per frame
+  Eigen::MatrixXd frames;             // the macro-action (F x 15: 12 leg joints, COM), generated only
   double seconds = 0.0;               // generation time
 };
 
 /// The macro-actions of both feet (one model each) and the generation cache.
 class MacroActionSet {
  public:
-  /// Throws std::invalid_argument unless `left` and `right` are models of those feet.
+  /// Throws std::invalid_argument unless `left` and `right` are models of those feet. Keeps a copy of `legs`
+  /// (its robot must outlive the set).
   MacroActionSet(BilinearModel left, BilinearModel right, const LegKinematics& legs, MacroRequest defaults = {});
   [[nodiscard]] const BilinearModel& model(footstep::Foot f) const {
     return f == footstep::Foot::Left ? left_ : right_;
   }
-  [[nodiscard]] const LegKinematics& legs() const noexcept { return *legs_; }
+  [[nodiscard]] const LegKinematics& legs() const noexcept { return legs_; }
   /// Step i of `tunnel` (i < steps()): generated once per (foot, length, width, height) in millimetres.
   [[nodiscard]] StepGuide guide(const fullbody::Tunnel& tunnel, std::size_t step) const;
   /// How many macro-actions were generated (cache misses) and their total time.
@@ -61,7 +63,7 @@ class MacroActionSet {
  private:
   BilinearModel left_;
   BilinearModel right_;
-  const LegKinematics* legs_;
+  LegKinematics legs_;
   MacroRequest defaults_;
   mutable std::mutex mutex_;
   mutable std::map<std::tuple<int, long, long, long>, MacroResult> cache_;
