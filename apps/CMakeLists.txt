@@ -4,7 +4,7 @@ add_subdirectory(support)
 # (plan_file.cpp; third_party_notes/nlohmann_json.md). The tool's own dependency: not exported.
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(mrmha_cli main.cpp grid_command.cpp multi_command.cpp plan_command.cpp plan_bipedal.cpp plan_multi.cpp
-                         plan_draw.cpp scene_command.cpp plan_file.cpp track_command.cpp
+                         plan_draw.cpp scene_command.cpp plan_file.cpp track_command.cpp macro_actions.cpp
                          trajectory_output.cpp plan_track.cpp view_command.cpp viewer_html.cpp macro_command.cpp)
 # The 3D viewer (docs/viewer.md): its script, apps/viewer/viewer.js, embedded at build time; three.js itself is
 # read at run time from Debian's libjs-three (third_party_notes/libjs_three.md), never copied into the repository.

@@ -33,6 +33,7 @@
 #include "mrmha/macro/leg_kinematics.h"
 #include "mrmha/macro/model.h"
 #include "mrmha/macro/pursuit.h"
+#include "mrmha/macro/snap.h"
 #include "mrmha/multirep/planner.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/output_file.h"
@@ -40,6 +41,7 @@
 #include "mrmha/world/svg.h"
 
 #include "commands.h"
+#include "macro_actions.h"
 #include "trajectory_output.h"
 
 namespace mrmha::cli {
@@ -54,7 +56,7 @@ constexpr const char* kUsage =
     "  learn     learn the bilinear bases of one foot's steps (K_t, K_s by held-out reconstruction error)\n"
     "  generate  generate a macro-action for a step length and height with SLSQP\n"
     "  show      draw a generated macro-action (or a data set's step) as SVG\n"
-    "  track     plan a scene and track its stairs in full body without and with the macro-action heuristic\n";
+    "  track     plan a scene and track its stairs in full body without and with the macro-actions\n";
 
 Foot parse_foot(const std::string& s) {
   if (s == "left") return Foot::Left;
@@ -513,14 +515,15 @@ int track(int argc, char** argv) {
   args.option("max-expansions", "N", "expansion budget of each tracking search", "200000");
   args.option("time-limit", "SEC", "time limit of each tracking search", "60");
   args.option("window", "W", "steps per search (0: one search for the segment)", "1");
-  args.option("json", "FILE", "both runs of every segment as JSON ('-': standard output, no text)");
+  args.option("json", "FILE", "the three runs of every segment as JSON ('-': standard output, no text)");
   args.flag("help", "this help");
   if (args.parse_help(
           argc, argv, 3, "usage: mrmha macro track --scene FILE --goal NAME --models LEFT,RIGHT [options]",
           "Plans the goal (all representations, MR-MHA* w1 10 w2 100), then tracks every segment that\n"
-          "needs tracking twice with the same budget: with the six full-body heuristics, and with them\n"
-          "and the macro-actions' pure-pursuit heuristic (docs/macro_actions.md). Anchor and bound are\n"
-          "the same in both; each tracked motion is checked by the trajectory validator.\n"
+          "needs tracking three times with the same budget: with the six full-body heuristics ('without'),\n"
+          "with them and the macro-actions' pure-pursuit heuristic ('pursuit'), and with the heuristic and\n"
+          "the snap actions ('with'; docs/macro_actions.md). Anchor and bound are the same in all; each\n"
+          "tracked motion is checked by the trajectory validator.\n"
           "exit status: 0 done (whatever the tracking outcomes), 3 the plan is not solved, 1 error, 2 usage"))
     return 0;
   for (const char* o : {"scene", "goal", "models"})
@@ -566,31 +569,38 @@ int track(int argc, char** argv) {
     const fullbody::Tunnel tunnel = fullbody::make_bipedal_tunnel(planner.world(), states, {}, s.first, s.element);
     const TrackRun without = run_track(planner.world(), robot, tunnel, tq);
     fullbody::TrackRequest mq = tq;
-    mq.extra_heuristics.push_back(macro::pursuit_heuristic(set));
+    macro::add_macro_actions(mq, set);  // the pursuit heuristic and the snap actions
     const std::size_t generated_before = set->generated();
     const double gen_before = set->generation_seconds();
     const TrackRun with = run_track(planner.world(), robot, tunnel, mq);
     const std::size_t generated = set->generated() - generated_before;
     const double gen_seconds = set->generation_seconds() - gen_before;
+    fullbody::TrackRequest pq = tq;  // the pursuit heuristic alone, for comparison
+    pq.extra_heuristics.push_back(macro::pursuit_heuristic(set));
+    const TrackRun pursuit = run_track(planner.world(), robot, tunnel, pq);
+    const std::initializer_list<std::pair<const char*, const TrackRun*>> runs = {
+        {"without", &without}, {"pursuit", &pursuit}, {"with", &with}};
     w.begin_object().field("element", s.element).field("steps", static_cast<double>(tunnel.steps()));
     w.field("macro_actions_generated", static_cast<double>(generated)).field("generation_seconds", gen_seconds);
-    for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}}) {
+    for (const auto& [name, r] : runs) {
       w.key(name).begin_object().field("status", std::string(fullbody::to_string(r->result.status)));
       w.field("expansions", static_cast<double>(r->result.search.expansions)).field("seconds", r->seconds);
       const bool ok = r->result.status == fullbody::TrackStatus::Tracked;
       w.field("cost", ok ? r->result.cost : std::nan("")).field("bound", ok ? r->result.bound : std::nan(""));
+      w.field("snap_edges", static_cast<double>(macro_use(r->result).snap_edges));
       w.field("validator", r->validator).end_object();
     }
     w.end_object();
     if (text) {
       std::printf("segment      %s (%zu steps; %zu macro-actions generated in %.1f ms)\n", s.element.c_str(),
                   tunnel.steps(), generated, gen_seconds * 1e3);
-      for (const auto& [name, r] : {std::pair<const char*, const TrackRun*>{"without", &without}, {"with", &with}}) {
+      for (const auto& [name, r] : runs) {
         const bool ok = r->result.status == fullbody::TrackStatus::Tracked;
-        std::printf("  %-8s   %-16s %7llu expansions %8.2f s  cost %s  bound %s  validator %s\n", name,
+        std::printf("  %-8s   %-16s %7llu expansions %8.2f s  cost %s  bound %s  snap edges %zu  validator %s\n", name,
                     fullbody::to_string(r->result.status), static_cast<unsigned long long>(r->result.search.expansions),
                     r->seconds, ok ? number_text(r->result.cost).c_str() : "-",
-                    ok ? number_text(r->result.bound).c_str() : "-", r->validator.empty() ? "-" : r->validator.c_str());
+                    ok ? number_text(r->result.bound).c_str() : "-", macro_use(r->result).snap_edges,
+                    r->validator.empty() ? "-" : r->validator.c_str());
       }
       std::fflush(stdout);
     }

@@ -4,6 +4,7 @@
 // footstep::FootstepPlanner) and plan_multi() (bipedal, ladder and crawl with
 // transitions, multirep::MultiPlanner), plus the drawing pieces they share.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "mrmha/engine/search_result.h"
 #include "mrmha/footstep/footstep_set.h"
 #include "mrmha/footstep/types.h"
+#include "mrmha/macro/pursuit.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 #include "mrmha/world/svg.h"
@@ -48,6 +50,10 @@ struct PlanSetup {
   std::uint64_t track_max_expansions = 200000;
   double track_time_limit = 60.0;
   std::uint64_t track_window_expansions = 2000;  // fullbody::TrackRequest::window_max_expansions
+  /// --macro-actions LEFT,RIGHT: the models' pursuit heuristic and snap actions in every tracking search
+  /// (docs/macro_actions.md); the set is loaded with the robot.
+  std::optional<std::string> macro_actions;
+  std::shared_ptr<const macro::MacroActionSet> macro;
   /// The adaptive-dimensionality loop around the two phases (--iterations, --eps-track, --region-radius,
   /// --region-growth, --start-goal-region, --region-step-expansions).
   adaptive::AdaptiveParams adaptive;

@@ -19,6 +19,7 @@
 #include "mrmha/world/scene.h"
 
 #include "commands.h"
+#include "macro_actions.h"
 #include "plan.h"
 
 namespace mrmha::cli {
@@ -72,6 +73,9 @@ void declare_plan_options(Args& args) {
               "expansion budget of one window (one step) of a tracking search: past it the step is not tracked and "
               "adaptive dimensionality plans again (0: the segment's budget)",
               "2000");
+  args.option("macro-actions", "LEFT,RIGHT",
+              "the tracking phase with the macro-actions of these two models (`mrmha macro learn`): their "
+              "pure-pursuit heuristic and snap actions in every tracking search (docs/macro_actions.md)");
   args.option("iterations", "N",
               "adaptive dimensionality: plans at most (each not tracked adds or grows a full-dimensional region and "
               "plans again)",
@@ -131,6 +135,15 @@ PlanSetup parse(const Args& args, bool& bipedal) {
   s.track_time_limit = args.number("track-time-limit");
   if (!(s.track_time_limit > 0.0)) throw UsageError("option --track-time-limit: must be > 0");
   s.track_window_expansions = args.integer("track-window-expansions");
+  if (args.has("macro-actions")) {
+    if (bipedal)
+      throw UsageError(
+          "option --macro-actions: needs the tracking phase (--representations all; bipedal plans are "
+          "not tracked)");
+    if (args.has("no-track")) throw UsageError("option --macro-actions: needs the tracking phase (not --no-track)");
+    (void)macro_action_files(args.str("macro-actions"));
+    s.macro_actions = args.str("macro-actions");
+  }
   adaptive::AdaptiveParams& a = s.adaptive;
   a.max_iterations = args.integer("iterations", 1, 1000);
   a.eps_track = args.str("eps-track") == "inf" ? std::numeric_limits<double>::infinity() : args.number("eps-track");
@@ -177,6 +190,7 @@ int plan_command(int argc, char** argv) {
 
   const HumanoidInputs in = load_humanoid(args);
   require_goal(in.scene, setup.goal);
+  if (setup.macro_actions) setup.macro = load_macro_actions(*setup.macro_actions, in.robot);
   if (setup.random_starts > 0 && !in.scene.start) {
     throw std::runtime_error(in.scene.file + ": the scene has no start region (needed by --random-starts)");
   }

@@ -7,7 +7,9 @@
 #include <utility>
 
 #include "mrmha/fullbody/tunnel.h"
+#include "mrmha/macro/snap.h"
 
+#include "macro_actions.h"
 #include "trajectory_output.h"
 
 namespace mrmha::cli {
@@ -51,6 +53,7 @@ fullbody::TrackRequest track_request(const PlanSetup& setup) {
   q.max_expansions = setup.track_max_expansions;
   q.time_limit = setup.track_time_limit;
   q.window_max_expansions = setup.track_window_expansions;
+  if (setup.macro) macro::add_macro_actions(q, setup.macro);
   return q;
 }
 
@@ -106,6 +109,9 @@ void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
     if (!st.controller_message.empty())
       std::printf("          the controller model failed, so it was tracked: %s\n", st.controller_message.c_str());
     if (st.restarted) std::printf("          made again from the previous segment's end (the join failed)\n");
+    if (const MacroUse u = macro_use(st.result); u.used)
+      std::printf("          macro-actions: pursuit queue %llu expansions, %zu snap edges in the motion\n",
+                  static_cast<unsigned long long>(u.pursuit_expansions), u.snap_edges);
     if (st.result.status != TrackStatus::Tracked && !st.result.message.empty())
       std::printf("          %s\n", st.result.message.c_str());
     if (rep && !rep->ok()) std::printf("          validator %s\n", validator_text(*rep, "            ").c_str());
@@ -148,6 +154,14 @@ void write_tracking(JsonWriter& w, const std::optional<RunTracking>& t, const mu
     w.field("seconds", st.seconds).field("expansions", tr.search.expansions);
     w.field("cost", tr.status == TrackStatus::Tracked ? tr.cost : std::nan("")).field("bound", tr.bound);
     w.field("join_waypoints", u(st.join_waypoints)).field("restarted", st.restarted);
+    w.key("macro_actions");  // null: its searches ran without them (or none ran)
+    if (const MacroUse m = macro_use(tr); m.used)
+      w.begin_object()
+          .field("pursuit_expansions", m.pursuit_expansions)
+          .field("snap_edges", u(m.snap_edges))
+          .end_object();
+    else
+      w.value(std::nan(""));
     w.key("controller_failures").begin_array();
     for (const std::string& why : tr.controller_failures) w.value(why);
     w.end_array();

@@ -29,14 +29,13 @@
 #include "mrmha/fullbody/tracker.h"
 #include "mrmha/fullbody/tunnel.h"
 #include "mrmha/fullbody/validator.h"
-#include "mrmha/macro/leg_kinematics.h"
-#include "mrmha/macro/model.h"
-#include "mrmha/macro/pursuit.h"
+#include "mrmha/macro/snap.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/svg.h"
 #include "mrmha/world/world.h"
 
 #include "commands.h"
+#include "macro_actions.h"
 #include "plan.h"
 #include "plan_file.h"
 #include "trajectory_output.h"
@@ -87,8 +86,8 @@ void declare_track_options(Args& args) {
               std::to_string(defaults.window));
   args.option("json", "FILE", "write the outcome and the trajectory as JSON to FILE ('-': standard output, no text)");
   args.option("macro-actions", "LEFT,RIGHT",
-              "add the macro-actions' pure-pursuit heuristic of these two models (`mrmha macro learn`; "
-              "docs/macro_actions.md)");
+              "add the macro-actions of these two models (`mrmha macro learn`): their pure-pursuit heuristic "
+              "and snap actions (docs/macro_actions.md)");
   args.option("svg", "FILE", "draw the segment's footholds and the tracked motion over the scene as SVG");
   args.option("ppm", "N", "SVG scale in pixels per metre", "100");
   args.flag("help", "this help");
@@ -118,6 +117,7 @@ TrackSetup parse(const Args& args) {
   if (s.ppm < 1.0 || s.ppm > 1000.0) throw UsageError("option --ppm: must be in [1, 1000]");
   if (args.has("json")) s.json = args.str("json");
   if (args.has("svg")) s.svg = args.str("svg");
+  if (args.has("macro-actions")) (void)macro_action_files(args.str("macro-actions"));
   return s;
 }
 
@@ -253,6 +253,9 @@ void print_result(const Inputs& x, const TrackResult& r, const std::optional<ful
   std::printf("time         setup %.3f s (footholds, start, fields), search %.3f s\n", r.setup_seconds,
               r.search_seconds);
   print_queues(r.search);
+  if (const MacroUse u = macro_use(r); u.used)
+    std::printf("macro        pursuit queue %llu expansions; %zu snap edges in the motion\n",
+                static_cast<unsigned long long>(u.pursuit_expansions), u.snap_edges);
   if (r.windows.size() > 1) {
     for (const fullbody::TrackWindow& win : r.windows)
       std::printf("window       stances %zu-%zu: %llu expansions, setup %.3f s, search %.3f s, %s%s\n", win.first,
@@ -418,16 +421,10 @@ int track_command(int argc, char** argv) {
 
   const HumanoidInputs in = load_humanoid(args);
   const world::World world(in.scene);
-  // The macro-actions (docs/macro_actions.md): one more inadmissible queue; the anchor and the bound are unchanged.
-  std::optional<macro::LegKinematics> legs;
-  if (args.has("macro-actions")) {
-    const std::string models = args.str("macro-actions");
-    const std::size_t comma = models.find(',');
-    if (comma == std::string::npos) throw UsageError("option --macro-actions: LEFT,RIGHT (two model files)");
-    legs.emplace(in.robot);
-    request.extra_heuristics.push_back(macro::pursuit_heuristic(std::make_shared<const macro::MacroActionSet>(
-        macro::read_model(models.substr(0, comma)), macro::read_model(models.substr(comma + 1)), *legs)));
-  }
+  // The macro-actions (docs/macro_actions.md): one more inadmissible queue and the snap actions; the anchor and
+  // the bound are unchanged.
+  if (args.has("macro-actions"))
+    macro::add_macro_actions(request, load_macro_actions(args.str("macro-actions"), in.robot));
   fullbody::Tunnel tunnel;
   try {
     tunnel = fullbody::make_bipedal_tunnel(world, states, {}, seg.first, seg.element);
