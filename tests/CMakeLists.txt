@@ -492,8 +492,21 @@ if(TARGET mrmha_cli)
     --segment 1 --macro-actions ${_macro}/left.model,${_macro}/left.model
     STDERR "mrmha track: macro: the macro-action set needs a left and a right model")
   set_tests_properties(cli.track_macro_actions_two_left PROPERTIES FIXTURES_REQUIRED "cli_stairs_plan;macro_model")
+  # mrmha plan --macro-actions: the flight's tracking search runs with the pursuit queue (a short budget, 0.4 s;
+  # the snap edges of a tracked flight are tested in test_macro), and the usage errors.
+  add_test(NAME cli.plan_macro_actions COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs
+                                               --start 1.5,2.5,0 --track-max-expansions 40 --iterations 1
+                                               --macro-actions ${_macro}/left.model,${_macro}/right.model)
+  set_tests_properties(cli.plan_macro_actions PROPERTIES FIXTURES_REQUIRED macro_model PASS_REGULAR_EXPRESSION
+    "1 +bipedal +flight +[0-9]+ tracked +expansion_limit [^\n]*\n +macro-actions: pursuit queue [1-9][0-9]* expansions, [0-9]+ snap edges in the motion")
+  mrmha_cli_expect(cli.plan_macro_actions_one_file EXIT 2 COMMAND plan --scene ${_stairs} --goal upstairs
+    --start 1.5,2.5,0 --macro-actions ${_macro}/left.model
+    STDERR "mrmha plan: option --macro-actions: LEFT,RIGHT (two model files)")
+  mrmha_cli_expect(cli.plan_macro_actions_no_track EXIT 2 COMMAND plan --scene ${_stairs} --goal upstairs
+    --start 1.5,2.5,0 --no-track --macro-actions a.model,b.model
+    STDERR "mrmha plan: option --macro-actions: needs the tracking phase (not --no-track)")
   get_property(_macro_tests DIRECTORY PROPERTY TESTS)
-  list(FILTER _macro_tests INCLUDE REGEX "^cli\\.(macro_|track_macro_)")
+  list(FILTER _macro_tests INCLUDE REGEX "^cli\\.(macro_|track_macro_|plan_macro_)")
   set_tests_properties(${_macro_tests} PROPERTIES LABELS "cli;macro")
 endif()
 
