@@ -511,6 +511,7 @@ int track(int argc, char** argv) {
   args.option("start", "X,Y,THETA", "the start of the plan", "2.0,2.5,0");
   args.option("models", "LEFT,RIGHT", "the left and right models (`mrmha macro learn`; required)");
   args.option("robot", "FILE", "robot description (YAML naming its URDF)", "robots/atlas_v3.yaml");
+  args.option("footsteps", "FILE", "footstep set of the plan (YAML; default: derived from the robot's legs)");
   args.option("threads", "T", "worker threads of each tracking search", "1");
   args.option("max-expansions", "N", "expansion budget of each tracking search", "200000");
   args.option("time-limit", "SEC", "time limit of each tracking search", "60");
@@ -544,7 +545,10 @@ int track(int argc, char** argv) {
   const auto set = std::make_shared<const macro::MacroActionSet>(macro::read_model(models.substr(0, comma)),
                                                                  macro::read_model(models.substr(comma + 1)), legs);
   const world::Scene scene = world::load_scene(args.str("scene"));
-  multirep::MultiPlanner planner(scene, robot, footstep::default_footstep_set(robot));
+  multirep::MultiPlanner planner(scene, robot,
+                                 args.has("footsteps")
+                                     ? footstep::load_footstep_set(find_data_file(args.str("footsteps")))
+                                     : footstep::default_footstep_set(robot));
   multirep::MultiPlanRequest q;
   q.goal = args.str("goal");
   q.x = start.x;

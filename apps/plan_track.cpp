@@ -110,8 +110,11 @@ void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
       std::printf("          the controller model failed, so it was tracked: %s\n", st.controller_message.c_str());
     if (st.restarted) std::printf("          made again from the previous segment's end (the join failed)\n");
     if (const MacroUse u = macro_use(st.result); u.used)
-      std::printf("          macro-actions: pursuit queue %llu expansions, %zu snap edges in the motion\n",
-                  static_cast<unsigned long long>(u.pursuit_expansions), u.snap_edges);
+      std::printf("          macro-actions: pursuit queue %llu expansions, %s\n",
+                  static_cast<unsigned long long>(u.pursuit_expansions),
+                  st.result.status == TrackStatus::Tracked
+                      ? (std::to_string(u.snap_edges) + " snap edges in the motion").c_str()
+                      : "no motion");
     if (st.result.status != TrackStatus::Tracked && !st.result.message.empty())
       std::printf("          %s\n", st.result.message.c_str());
     if (rep && !rep->ok()) std::printf("          validator %s\n", validator_text(*rep, "            ").c_str());

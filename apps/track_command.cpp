@@ -254,8 +254,10 @@ void print_result(const Inputs& x, const TrackResult& r, const std::optional<ful
               r.search_seconds);
   print_queues(r.search);
   if (const MacroUse u = macro_use(r); u.used)
-    std::printf("macro        pursuit queue %llu expansions; %zu snap edges in the motion\n",
-                static_cast<unsigned long long>(u.pursuit_expansions), u.snap_edges);
+    std::printf("macro        pursuit queue %llu expansions; %s\n",
+                static_cast<unsigned long long>(u.pursuit_expansions),
+                r.status == TrackStatus::Tracked ? (std::to_string(u.snap_edges) + " snap edges in the motion").c_str()
+                                                 : "no motion");
   if (r.windows.size() > 1) {
     for (const fullbody::TrackWindow& win : r.windows)
       std::printf("window       stances %zu-%zu: %llu expansions, setup %.3f s, search %.3f s, %s%s\n", win.first,

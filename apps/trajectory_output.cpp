@@ -110,10 +110,11 @@ std::string validator_text(const fullbody::TrajectoryReport& report, const std::
 }
 
 std::string edge_text(const std::vector<fullbody::PrimitiveKind>& kinds) {
-  std::array<std::size_t, 6> n{};
+  std::array<std::size_t, fullbody::kPrimitiveKinds> n{};
   for (const fullbody::PrimitiveKind k : kinds) ++n.at(static_cast<std::size_t>(k));
   std::string out;
   for (std::size_t i = 0; i < n.size(); ++i) {
+    if (i == static_cast<std::size_t>(fullbody::PrimitiveKind::Snap) && n[i] == 0) continue;  // no macro-actions
     out += (i == 0 ? "" : ", ") + std::string(fullbody::to_string(static_cast<fullbody::PrimitiveKind>(i))) + " " +
            std::to_string(n[i]);
   }

@@ -498,7 +498,7 @@ if(TARGET mrmha_cli)
                                                --start 1.5,2.5,0 --track-max-expansions 40 --iterations 1
                                                --macro-actions ${_macro}/left.model,${_macro}/right.model)
   set_tests_properties(cli.plan_macro_actions PROPERTIES FIXTURES_REQUIRED macro_model PASS_REGULAR_EXPRESSION
-    "1 +bipedal +flight +[0-9]+ tracked +expansion_limit [^\n]*\n +macro-actions: pursuit queue [1-9][0-9]* expansions, [0-9]+ snap edges in the motion")
+    "1 +bipedal +flight +[0-9]+ tracked +expansion_limit [^\n]*\n +macro-actions: pursuit queue [1-9][0-9]* expansions, no motion")
   mrmha_cli_expect(cli.plan_macro_actions_one_file EXIT 2 COMMAND plan --scene ${_stairs} --goal upstairs
     --start 1.5,2.5,0 --macro-actions ${_macro}/left.model
     STDERR "mrmha plan: option --macro-actions: LEFT,RIGHT (two model files)")

@@ -34,6 +34,9 @@ struct FullBodyGraph::Primitive {
   int leg = -1;         // Joint: the leg (0 left, 1 right) the dof belongs to, -1 for arms and torso
 };
 
+static_assert(static_cast<std::size_t>(PrimitiveKind::Snap) + 1 == kPrimitiveKinds,
+              "kPrimitiveKinds counts every kind");
+
 const char* to_string(PrimitiveKind k) noexcept {
   switch (k) {
     case PrimitiveKind::Base: return "base";

@@ -157,6 +157,8 @@ struct FullBodyState {
 /// windows of a tracked segment (tracker.h). Snap: an edge of an extra candidate (ExtraCandidates: the
 /// macro-actions' snap actions).
 enum class PrimitiveKind : std::uint8_t { Base, Swing, Joint, Break, Make, Transfer, Snap };
+/// How many kinds there are (PrimitiveKind's values are 0 .. kPrimitiveKinds - 1).
+inline constexpr std::size_t kPrimitiveKinds = 7;
 [[nodiscard]] const char* to_string(PrimitiveKind k) noexcept;
 
 /// Why foot `foot` cannot stand at `pose`, or empty when it can: no support surface holds its whole sole
