@@ -6,8 +6,8 @@
 // with the 12 leg joints of frame k and the base where the stance leg puts it with the stance sole at its
 // foothold (LegKinematics::configuration's rule; the arms, torso and neck keep q's joints). The candidates of
 // a swinging state at stance i are the trajectory states k* + o for o in SnapParams::offsets, k* the frame
-// nearest q in the 12 leg joints: from a search state a snap onto the trajectory (o = 0) and ahead along it,
-// from a trajectory state the states after it.
+// nearest q in the 12 leg joints: from a search state a snap onto the trajectory ahead of where it is nearest
+// (o = 0 would snap onto the nearest frame itself), from a trajectory state the states after it.
 // FullBodyGraph checks each exactly like every other edge (joint limits, every interpolated configuration in
 // the search's collision mode, stability, contacts, swing clearance, the tunnel) and costs it as every edge.
 // Only swinging states have them: in double support the moving foot is in contact, which the frames do not
@@ -32,7 +32,9 @@ namespace mrmha::macro {
 
 struct SnapParams {
   /// Frames past the nearest one (0: the nearest itself). Each is one candidate of every swinging state.
-  std::vector<std::size_t> offsets = {0, 1, 2, 4, 8, 16};
+  /// Measured (docs/macro_actions.md): 0, 1, 2, 4, 8, 16 gave the same expansions or a few fewer and up to 1.7
+  /// times the time per expansion on the thesis's flight.
+  std::vector<std::size_t> offsets = {1, 2, 4, 8};
 };
 
 class SnapActions final : public fullbody::ExtraCandidates {
