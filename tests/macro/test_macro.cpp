@@ -474,22 +474,27 @@ StateId replay(fullbody::FullBodyGraph& g, const fullbody::TrackResult& r, std::
   }
   const auto ctx = g.make_context();
   StateId s = start.id;
-  for (std::size_t i = 0; i < upto; ++i) {
-    const fullbody::Waypoint& next = way.at(i + 1);
-    bool found = false;
+  for (std::size_t i = 0; i < upto;) {
+    const fullbody::PrimitiveKind kind = r.edge_kinds.at(i);
+    // A snap edge's motion is several waypoints (edges of kind snap): its end is one of the next of them.
+    std::size_t last = i + 1;
+    while (kind == fullbody::PrimitiveKind::Snap && last < upto && r.edge_kinds.at(last) == kind) ++last;
+    std::size_t reached = 0;
     Edge e;
-    for (std::size_t k = 0; k < g.candidate_count(s) && !found; ++k) {
-      if (g.candidate_kind(g.swinging(s), k) != r.edge_kinds.at(i) || !g.evaluate_candidate(s, k, *ctx, e)) continue;
+    for (std::size_t k = 0; k < g.candidate_count(s) && reached == 0; ++k) {
+      if (g.candidate_kind(g.swinging(s), k) != kind || !g.evaluate_candidate(s, k, *ctx, e)) continue;
       const fullbody::FullBodyState to = g.state(e.to);
-      found = to.stance == next.stance && to.q.joints == next.q.joints && to.q.base.matrix() == next.q.base.matrix();
+      for (std::size_t n = i + 1; n <= last && reached == 0; ++n)
+        if (to.stance == way.at(n).stance && to.q.joints == way.at(n).q.joints &&
+            to.q.base.matrix() == way.at(n).q.base.matrix())
+          reached = n;
     }
-    if (!found) {
-      *why = "edge " + std::to_string(i) + " (" + fullbody::to_string(r.edge_kinds.at(i)) + ") is not an edge";
-      for (std::size_t k = 0; k < g.candidate_count(s); ++k)  // why each candidate of that kind is not it
-        if (g.candidate_kind(g.swinging(s), k) == r.edge_kinds.at(i)) *why += "\n  " + g.explain_candidate(s, k);
+    if (reached == 0) {
+      *why = "edge " + std::to_string(i) + " (" + fullbody::to_string(kind) + ") is not an edge";
       return {};
     }
     s = e.to;
+    i = reached;
   }
   return s;
 }
@@ -498,11 +503,14 @@ TEST(MacroSnap, ASnapCandidateThatCollidesIsRefused) {
   const fullbody::Tunnel t = flight().tunnel.window(2, 4);
   const fullbody::TrackResult& with = tracked_with();
   ASSERT_EQ(with.status, fullbody::TrackStatus::Tracked) << with.message;
-  // The first snap edge of the tracked motion (in its first window, which starts at the first waypoint).
-  std::size_t j = 0;
-  while (j < with.edge_kinds.size() && with.edge_kinds[j] != fullbody::PrimitiveKind::Snap) ++j;
-  ASSERT_LT(j, with.edge_kinds.size());
-  ASSERT_EQ(with.trajectory.waypoints[j + 1].stance, 0U) << "the first snap edge is not in the first window";
+  // The last snap edge of the tracked motion's first window (which starts at the first waypoint): its state
+  // is furthest along the swing, away from the feet at the start.
+  std::size_t j = with.edge_kinds.size();
+  for (std::size_t i = 0; i + 1 < with.trajectory.waypoints.size() && with.trajectory.waypoints[i + 1].stance == 0; ++i)
+    if (with.edge_kinds[i] == fullbody::PrimitiveKind::Snap &&
+        (i == 0 || with.edge_kinds[i - 1] != fullbody::PrimitiveKind::Snap))
+      j = i;
+  ASSERT_LT(j, with.edge_kinds.size()) << "no snap edge in the first window";
   const auto snap = std::make_shared<const macro::SnapActions>(t, *macro_set());
   fullbody::FullBodyGraph g(flight().planner->world(), test::atlas(), t);
   g.add_extra_candidates(snap);
@@ -512,24 +520,30 @@ TEST(MacroSnap, ASnapCandidateThatCollidesIsRefused) {
   ASSERT_TRUE(g.swinging(parent));
   const std::size_t first = g.primitive_count(true);
   ASSERT_EQ(g.candidate_count(parent), first + macro::SnapParams{}.offsets.size());
-  // The snap candidate the search took, valid in the scene as it is.
+  // The snap candidates of that state that are edges in the scene as it is (the search took one of them), and of
+  // those the one whose swinging sole moves furthest.
   const fullbody::FullBodyState st = g.state(parent);
-  std::size_t taken = 0;
-  robot::Configuration target;
-  const auto ctx = g.make_context();
-  const fullbody::Waypoint& next = with.trajectory.waypoints[j + 1];
-  for (std::size_t k = 0; k < snap->count(true) && taken == 0; ++k) {
-    Edge e;
-    if (snap->target(st.stance, true, st.q, st.features, k, target) &&
-        g.evaluate_candidate(parent, first + k, *ctx, e) && g.state(e.to).q.joints == next.q.joints)
-      taken = first + k;
-  }
-  ASSERT_NE(taken, 0U) << "the snap edge taken is not a snap candidate of its state";
-  EXPECT_EQ(g.explain_candidate(parent, taken).rfind("valid:", 0), 0U);
-  EXPECT_EQ(g.candidate_kind(true, taken), fullbody::PrimitiveKind::Snap);
-  // A crate where the target's swinging sole will be.
   const Foot mover = t.moving[0];
   auto rc = test::atlas().make_context();
+  const Eigen::Vector3d from = test::atlas().end_effector_pose(st.q, g.foot_effector(mover), *rc).translation();
+  std::size_t taken = 0;
+  double moved = 0.0;
+  robot::Configuration target;
+  for (std::size_t k = 0; k < snap->count(true); ++k) {
+    robot::Configuration q;
+    if (!snap->target(st.stance, true, st.q, st.features, k, q) ||
+        g.explain_candidate(parent, first + k).rfind("valid:", 0) != 0)
+      continue;
+    const double d = (test::atlas().end_effector_pose(q, g.foot_effector(mover), *rc).translation() - from).norm();
+    if (d > moved) {
+      moved = d;
+      taken = first + k;
+      target = q;
+    }
+  }
+  ASSERT_NE(taken, 0U) << "no snap candidate of the state before that snap edge is an edge";
+  EXPECT_EQ(g.candidate_kind(true, taken), fullbody::PrimitiveKind::Snap);
+  // A crate where the target's swinging sole will be.
   const Eigen::Isometry3d sole = test::atlas().end_effector_pose(target, g.foot_effector(mover), *rc);
   world::Scene scene = world::load_scene(test::kScenes / "stairs.yaml");
   world::Obstacle crate;

@@ -1107,6 +1107,21 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   }
   for (const int f : {0, 1})
     if (ph.contact[f] && tight_foothold(stance, static_cast<Foot>(f))) ph.raised[f] = true;
+  if (pr.kind == PrimitiveKind::Snap) {  // a held motion: the contact feet by IK at every waypoint (extra_motion)
+    std::vector<Configuration> way;
+    std::vector<double> costs;
+    std::string w;
+    if (!held_motion(*this, c.q, qe, ph, ph, stance, swinging, params_.primitive_cost, way, costs,
+                     why != nullptr ? &w : nullptr))
+      return fail("snap motion: " + w);
+    const std::vector<Eigen::Isometry3d>& poses = robot_.forward_kinematics(qe, rc);
+    const Eigen::Vector3d com = robot_.model().center_of_mass(poses);
+    np.features = features_from(*this, qe, poses, com);
+    out.to = intern(np);
+    out.cost = 0.0;
+    for (const double x : costs) out.cost += x;
+    return true;
+  }
   const std::size_t n = substeps(c.q, qe, params_.interpolation);
   for (std::size_t i = 1; i <= n; ++i) {
     const Configuration qi = i == n ? qe : interpolate(c.q, qe, static_cast<double>(i) / static_cast<double>(n));
@@ -1129,6 +1144,35 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   out.to = intern(np);
   out.cost = prim_cost + params_.com_weight * (com - c.com).norm();
   return true;
+}
+
+FullBodyGraph::Transfer FullBodyGraph::extra_motion(StateId from, StateId to) const {
+  const PackedBody a = packed(from);
+  const PackedBody b = packed(to);
+  const Configuration qa = decode(a);
+  const Configuration qb = decode(b);
+  const bool swinging = a.swinging != 0;
+  const std::size_t stance = a.stance;
+  Phase ph;  // as evaluate()'s for an edge in its phase
+  ph.stance = stance;
+  if (swinging && stance < tunnel_.steps()) {
+    const Foot mover = tunnel_.moving[stance];
+    const int mv = static_cast<int>(mover);
+    ph.contact[mv] = false;
+    auto rc = robot_.make_context();
+    for (const Configuration* q : {&qa, &qb}) {
+      const Eigen::Isometry3d t = robot_.end_effector_pose(*q, foot_ee_[static_cast<std::size_t>(mv)], *rc);
+      if (near_foothold(t, tunnel_.stances[stance].foot(mover), sole_polygon(stance, mover)) ||
+          near_foothold(t, tunnel_.stances[stance + 1].foot(mover), sole_polygon(stance + 1, mover)))
+        ph.raised[mv] = true;
+    }
+  }
+  for (const int f : {0, 1})
+    if (ph.contact[f] && tight_foothold(stance, static_cast<Foot>(f))) ph.raised[f] = true;
+  Transfer out;
+  if (!held_motion(*this, qa, qb, ph, ph, stance, swinging, params_.primitive_cost, out.waypoints, out.costs, nullptr))
+    return Transfer{};
+  return out;
 }
 
 }  // namespace mrmha::fullbody

@@ -157,8 +157,9 @@ struct WindowRun {
   double search_seconds = 0.0;
   std::vector<Waypoint> waypoints;  // solved: the path, time stamps from 0
   std::vector<PrimitiveKind> kinds;
-  TrackedState last;      // solved: the goal state
-  TrackedState furthest;  // not solved: X_end in the window
+  std::vector<double> costs;  // per edge between waypoints (a snap edge's motion: one per sub-edge)
+  TrackedState last;          // solved: the goal state
+  TrackedState furthest;      // not solved: X_end in the window
   std::string furthest_text;
   FullBodyGraph::Transfer transfer;  // from where the last window ended to the start (empty: none)
   std::string transfer_message;      // why there is none
@@ -245,6 +246,31 @@ WindowRun search_window(const world::World& world, const robot::Robot& robot, co
       const Foot mover = p.stance < tunnel.steps() ? tunnel.moving[p.stance] : Foot::Left;
       wp.left_contact = !(sw && mover == Foot::Left);
       wp.right_contact = !(sw && mover == Foot::Right);
+      if (i > 0 && graph.extra_edge(path[i - 1], path[i])) {  // a snap edge: its held motion's waypoints
+        FullBodyGraph::Transfer m = graph.extra_motion(path[i - 1], path[i]);
+        if (m.waypoints.empty())
+          throw std::logic_error("track: a snap edge of the path has no motion (FullBodyGraph::extra_motion)");
+        auto rc = robot.make_context();
+        for (std::size_t k = 0; k < m.waypoints.size(); ++k) {
+          Waypoint sub = wp;  // the phase's contacts
+          if (k + 1 < m.waypoints.size()) sub.q = std::move(m.waypoints[k]);
+          const Waypoint& before = w.waypoints.back();
+          double foot = 0.0;
+          for (const std::size_t f : {std::size_t{0}, std::size_t{1}}) {
+            const std::size_t ee = graph.foot_effector(f == 0 ? Foot::Left : Foot::Right);
+            foot = std::max(foot, (robot.end_effector_pose(sub.q, ee, *rc).translation() -
+                                   robot.end_effector_pose(before.q, ee, *rc).translation())
+                                      .norm());
+          }
+          time = step_time(req, before, sub.q, foot);
+          sub.time = time;
+          w.kinds.push_back(PrimitiveKind::Snap);
+          w.costs.push_back(m.costs[k]);
+          w.waypoints.push_back(std::move(sub));
+        }
+        prev = p;
+        continue;
+      }
       if (i > 0) {
         const robot::Configuration qa = graph.decode(prev);
         const double base = (wp.q.base.translation() - qa.base.translation()).norm();
@@ -253,7 +279,8 @@ WindowRun search_window(const world::World& world, const robot::Robot& robot, co
           foot = std::max(foot, (p.features.soles[f].head<3>() - prev.features.soles[f].head<3>()).norm());
         const double joint = (wp.q.joints - qa.joints).cwiseAbs().maxCoeff();
         time += std::max({base / req.base_speed, foot / req.foot_speed, joint / req.joint_speed, req.min_dt});
-        w.kinds.push_back(graph.extra_edge(path[i - 1], path[i]) ? PrimitiveKind::Snap : edge_kind(prev, p));
+        w.kinds.push_back(edge_kind(prev, p));
+        w.costs.push_back(w.search.edge_costs.at(i - 1));
       }
       wp.time = time;
       w.waypoints.push_back(std::move(wp));
@@ -318,7 +345,7 @@ void append_window(TrackResult& r, WindowRun& w, std::size_t first, const TrackR
     r.trajectory.waypoints.push_back(std::move(wp));
   }
   r.edge_kinds.insert(r.edge_kinds.end(), w.kinds.begin(), w.kinds.end());
-  r.edge_costs.insert(r.edge_costs.end(), w.search.edge_costs.begin(), w.search.edge_costs.end());
+  r.edge_costs.insert(r.edge_costs.end(), w.costs.begin(), w.costs.end());
   r.cost += w.search.cost;
 }
 

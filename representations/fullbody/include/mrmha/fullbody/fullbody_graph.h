@@ -174,11 +174,15 @@ inline constexpr std::size_t kPrimitiveKinds = 7;
 
 /// Extra successor candidates of the graph's states (docs/fullbody.md, "Extra candidates"; the macro-actions'
 /// snap actions, docs/macro_actions.md): target configurations in the state's own phase (the same stance and
-/// contacts: no contact is made or broken, so the anchor's proof holds, heuristics.h). FullBodyGraph checks
-/// each exactly as a primitive's end: joint limits (a target beyond them by more than 1e-6 rad is refused),
-/// snapped to the lattice, every interpolated configuration from the state checked in the search's collision
-/// mode with its stability, contact and clearance rules, the end inside the tunnel; its cost is the graph's
-/// (primitive_cost + com_weight x the COM's travel). Thread-safe: target() is called from the search's workers.
+/// contacts: no contact is made or broken, so the anchor's proof holds, heuristics.h). A target far from the
+/// state is not reached along one straight interpolation, which would let the contact feet slide: the edge is
+/// a held motion (extra_motion(): waypoints every 0.02 m / 0.05 rad, the base, the arm and torso joints and a
+/// swinging sole interpolated, the legs by IK, the contact feet at their footholds), and every edge between
+/// its waypoints is checked as a primitive's edge: joint limits (a target beyond them by more than 1e-6 rad is
+/// refused), every interpolated configuration in the search's collision mode with its stability, contact and
+/// clearance rules, each waypoint inside the tunnel; the target is snapped to the lattice first. Its cost is
+/// the sum of its edges' (primitive_cost + com_weight x the COM's travel each). Thread-safe: target() is
+/// called from the search's workers.
 class ExtraCandidates {
  public:
   virtual ~ExtraCandidates() = default;
@@ -268,6 +272,13 @@ class FullBodyGraph final : public LazyGraph<PackedBody, PackedBodyHash> {
   /// Whether `to` is the lattice point of an extra candidate's target of `from` (the edge's kind is then Snap;
   /// the cost of an edge depends only on its end states, so an equal primitive's edge costs the same).
   [[nodiscard]] bool extra_edge(StateId from, StateId to) const;
+  /// The motion of an extra candidate's edge (extra_edge(from, to)), as the search checked it: waypoints every
+  /// 0.02 m of base or swinging-foot travel and 0.05 rad of base rotation or arm/torso joint change, the base,
+  /// arm and torso joints and the swinging sole interpolated, the legs by IK (the contact feet at their
+  /// footholds), every edge between waypoints checked as the graph's edges are; `to`'s configuration last, and
+  /// each edge's cost (primitive_cost + com_weight x COM travel; their sum is the search's edge cost). Empty
+  /// when it fails.
+  [[nodiscard]] Transfer extra_motion(StateId from, StateId to) const;
 
   // Graph
   [[nodiscard]] std::unique_ptr<GraphContext> make_context() const override;

@@ -57,7 +57,8 @@ using ExtraHeuristicFactory = std::function<std::unique_ptr<Heuristic>(const Ful
 /// Extra successor candidates of a tracking search (the macro-actions' snap actions, docs/macro_actions.md):
 /// called once per search window with that window's graph and tunnel, before its search; the candidates are
 /// added to the graph (FullBodyGraph::add_extra_candidates: checked as every edge, in the state's phase, so the
-/// anchor and the bound are unchanged); their edges are of kind Snap in the result.
+/// anchor and the bound are unchanged); their edges are of kind Snap in the result, each expanded into the
+/// waypoints of its held motion (FullBodyGraph::extra_motion).
 using ExtraCandidatesFactory =
     std::function<std::shared_ptr<const ExtraCandidates>(const FullBodyGraph&, const Tunnel&)>;
 

@@ -8,8 +8,10 @@
 // a swinging state at stance i are the trajectory states k* + o for o in SnapParams::offsets, k* the frame
 // nearest q in the 12 leg joints: from a search state a snap onto the trajectory ahead of where it is nearest
 // (o = 0 would snap onto the nearest frame itself), from a trajectory state the states after it.
-// FullBodyGraph checks each exactly like every other edge (joint limits, every interpolated configuration in
-// the search's collision mode, stability, contacts, swing clearance, the tunnel) and costs it as every edge.
+// FullBodyGraph makes each a held motion (the stance foot by IK at waypoints 0.02 m apart; FullBodyGraph::
+// extra_motion) and checks every edge of it exactly like every other edge (joint limits, every interpolated
+// configuration in the search's collision mode, stability, contacts, swing clearance, the tunnel), its cost
+// the sum of those edges' costs.
 // Only swinging states have them: in double support the moving foot is in contact, which the frames do not
 // keep exactly; breaking and making contacts stays with the primitives (contact_cost each), so the full-body
 // anchor stays consistent and the bound is the search's w1 x w2. A step whose macro-action is infeasible has
@@ -32,8 +34,8 @@ namespace mrmha::macro {
 
 struct SnapParams {
   /// Frames past the nearest one (0: the nearest itself). Each is one candidate of every swinging state.
-  /// Measured (docs/macro_actions.md): 0, 1, 2, 4, 8, 16 gave the same expansions or a few fewer and up to 1.7
-  /// times the time per expansion on the thesis's flight.
+  /// Measured (docs/macro_actions.md, with snaps along one straight interpolation): 0, 1, 2, 4, 8, 16 gave the
+  /// same expansions or a few fewer and up to 1.7 times the time per expansion on the thesis's flight.
   std::vector<std::size_t> offsets = {1, 2, 4, 8};
 };
 
