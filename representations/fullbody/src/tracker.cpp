@@ -246,10 +246,11 @@ WindowRun search_window(const world::World& world, const robot::Robot& robot, co
       const Foot mover = p.stance < tunnel.steps() ? tunnel.moving[p.stance] : Foot::Left;
       wp.left_contact = !(sw && mover == Foot::Left);
       wp.right_contact = !(sw && mover == Foot::Right);
-      if (i > 0 && graph.extra_edge(path[i - 1], path[i])) {  // a snap edge: its held motion's waypoints
-        FullBodyGraph::Transfer m = graph.extra_motion(path[i - 1], path[i]);
-        if (m.waypoints.empty())
-          throw std::logic_error("track: a snap edge of the path has no motion (FullBodyGraph::extra_motion)");
+      // A snap edge: its held motion's waypoints. (A lattice point that is a snap target whose motion fails was
+      // reached by a primitive: an ordinary edge.)
+      FullBodyGraph::Transfer m;
+      if (i > 0 && graph.extra_edge(path[i - 1], path[i])) m = graph.extra_motion(path[i - 1], path[i]);
+      if (!m.waypoints.empty()) {
         auto rc = robot.make_context();
         for (std::size_t k = 0; k < m.waypoints.size(); ++k) {
           Waypoint sub = wp;  // the phase's contacts
