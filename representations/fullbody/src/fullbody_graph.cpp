@@ -34,6 +34,9 @@ struct FullBodyGraph::Primitive {
   int leg = -1;         // Joint: the leg (0 left, 1 right) the dof belongs to, -1 for arms and torso
 };
 
+static_assert(static_cast<std::size_t>(PrimitiveKind::Snap) + 1 == kPrimitiveKinds,
+              "kPrimitiveKinds counts every kind");
+
 const char* to_string(PrimitiveKind k) noexcept {
   switch (k) {
     case PrimitiveKind::Base: return "base";
@@ -42,6 +45,7 @@ const char* to_string(PrimitiveKind k) noexcept {
     case PrimitiveKind::Break: return "break";
     case PrimitiveKind::Make: return "make";
     case PrimitiveKind::Transfer: return "transfer";
+    case PrimitiveKind::Snap: return "snap";
   }
   return "?";
 }
@@ -341,12 +345,74 @@ std::unique_ptr<GraphContext> FullBodyGraph::make_context() const {
 
 robot::RobotContext& FullBodyGraph::robot_context(GraphContext& ctx) { return *context_cast<Ctx>(ctx).rc; }
 
+std::size_t FullBodyGraph::primitive_count(bool swinging) const noexcept {
+  return swinging ? swing_prims_.size() : double_prims_.size();
+}
+
 std::size_t FullBodyGraph::candidate_count(StateId s) const {
-  return packed(s).swinging != 0 ? swing_prims_.size() : double_prims_.size();
+  const bool swinging = packed(s).swinging != 0;
+  std::size_t n = primitive_count(swinging);
+  for (const auto& e : extra_) n += e->count(swinging);
+  return n;
 }
 
 PrimitiveKind FullBodyGraph::candidate_kind(bool swinging, std::size_t k) const {
-  return (swinging ? swing_prims_ : double_prims_).at(k).kind;
+  const std::vector<Primitive>& table = swinging ? swing_prims_ : double_prims_;
+  if (k < table.size()) return table[k].kind;
+  std::size_t extra = 0;
+  for (const auto& e : extra_) extra += e->count(swinging);
+  if (k - table.size() < extra) return PrimitiveKind::Snap;
+  throw std::out_of_range("FullBodyGraph::candidate_kind: no candidate " + std::to_string(k));
+}
+
+void FullBodyGraph::add_extra_candidates(std::shared_ptr<const ExtraCandidates> extra) {
+  if (!extra) throw std::invalid_argument("FullBodyGraph::add_extra_candidates: no candidates");
+  extra_.push_back(std::move(extra));
+}
+
+bool FullBodyGraph::extra_target(std::size_t stance, bool swinging, const Configuration& q, const StateFeatures& f,
+                                 std::size_t j, Configuration& target, std::string* why) const {
+  auto fail = [why](const std::string& w) {
+    if (why != nullptr) *why += w;
+    return false;
+  };
+  for (const auto& e : extra_) {
+    const std::size_t n = e->count(swinging);
+    if (j >= n) {
+      j -= n;
+      continue;
+    }
+    if (!e->target(stance, swinging, q, f, j, target)) return fail("no snap target");
+    if (static_cast<std::size_t>(target.joints.size()) != robot_.dof_count())
+      return fail("a snap target of another robot");
+    const Eigen::VectorXd& lo = robot_.model().lower_limits();
+    const Eigen::VectorXd& hi = robot_.model().upper_limits();
+    for (std::size_t i = 0; i < robot_.dof_count(); ++i) {
+      const auto d = static_cast<Eigen::Index>(i);
+      if (!std::isfinite(target.joints[d])) return fail("a snap target not finite");
+      if (!continuous_[i] && (target.joints[d] < lo[d] - 1e-6 || target.joints[d] > hi[d] + 1e-6))
+        return fail("joint limit");
+    }
+    return true;
+  }
+  return fail("no such candidate");
+}
+
+bool FullBodyGraph::extra_edge(StateId from, StateId to) const {
+  if (extra_.empty()) return false;
+  const PackedBody a = packed(from);
+  const PackedBody b = packed(to);
+  const bool swinging = a.swinging != 0;
+  if (b.stance != a.stance || b.swinging != a.swinging) return false;
+  const Configuration q = decode(a);
+  std::size_t extra = 0;
+  for (const auto& e : extra_) extra += e->count(swinging);
+  Configuration t;
+  PackedBody p;
+  for (std::size_t j = 0; j < extra; ++j)
+    if (extra_target(a.stance, swinging, q, a.features, j, t, nullptr) && pack(t, a.stance, swinging, p) && p == b)
+      return true;
+  return false;
 }
 
 std::string FullBodyGraph::representation_name(RepresentationId /*r*/) const { return "fullbody"; }
@@ -914,8 +980,8 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   const bool swinging = par.swinging != 0;
   const std::size_t stance = par.stance;
   const std::vector<Primitive>& table = swinging ? swing_prims_ : double_prims_;
-  if (k >= table.size()) return fail("no such candidate");
-  const Primitive& pr = table[k];
+  static const Primitive kSnap{PrimitiveKind::Snap, 0, 0.0, 0, -1};  // every extra candidate
+  const Primitive& pr = k < table.size() ? table[k] : kSnap;
   const Foot mover = stance < tunnel_.steps() ? tunnel_.moving[stance] : Foot::Left;
   const int mv = static_cast<int>(mover);
 
@@ -1018,6 +1084,10 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
       prim_cost = params_.contact_cost;
       break;
     }
+    case PrimitiveKind::Snap: {  // an extra candidate: a target in this phase, checked below as every edge
+      if (!extra_target(stance, swinging, c.q, par.features, k - table.size(), q, why)) return false;
+      break;
+    }
     case PrimitiveKind::Transfer: return fail("not a primitive");
   }
 
@@ -1042,6 +1112,21 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   }
   for (const int f : {0, 1})
     if (ph.contact[f] && tight_foothold(stance, static_cast<Foot>(f))) ph.raised[f] = true;
+  if (pr.kind == PrimitiveKind::Snap) {  // a held motion: the contact feet by IK at every waypoint (extra_motion)
+    std::vector<Configuration> way;
+    std::vector<double> costs;
+    std::string w;
+    if (!held_motion(*this, c.q, qe, ph, ph, stance, swinging, params_.primitive_cost, way, costs,
+                     why != nullptr ? &w : nullptr))
+      return fail("snap motion: " + w);
+    const std::vector<Eigen::Isometry3d>& poses = robot_.forward_kinematics(qe, rc);
+    const Eigen::Vector3d com = robot_.model().center_of_mass(poses);
+    np.features = features_from(*this, qe, poses, com);
+    out.to = intern(np);
+    out.cost = 0.0;
+    for (const double x : costs) out.cost += x;
+    return true;
+  }
   const std::size_t n = substeps(c.q, qe, params_.interpolation);
   for (std::size_t i = 1; i <= n; ++i) {
     const Configuration qi = i == n ? qe : interpolate(c.q, qe, static_cast<double>(i) / static_cast<double>(n));
@@ -1064,6 +1149,35 @@ bool FullBodyGraph::evaluate(StateId s, std::size_t k, GraphContext& gctx, Edge&
   out.to = intern(np);
   out.cost = prim_cost + params_.com_weight * (com - c.com).norm();
   return true;
+}
+
+FullBodyGraph::Transfer FullBodyGraph::extra_motion(StateId from, StateId to) const {
+  const PackedBody a = packed(from);
+  const PackedBody b = packed(to);
+  const Configuration qa = decode(a);
+  const Configuration qb = decode(b);
+  const bool swinging = a.swinging != 0;
+  const std::size_t stance = a.stance;
+  Phase ph;  // as evaluate()'s for an edge in its phase
+  ph.stance = stance;
+  if (swinging && stance < tunnel_.steps()) {
+    const Foot mover = tunnel_.moving[stance];
+    const int mv = static_cast<int>(mover);
+    ph.contact[mv] = false;
+    auto rc = robot_.make_context();
+    for (const Configuration* q : {&qa, &qb}) {
+      const Eigen::Isometry3d t = robot_.end_effector_pose(*q, foot_ee_[static_cast<std::size_t>(mv)], *rc);
+      if (near_foothold(t, tunnel_.stances[stance].foot(mover), sole_polygon(stance, mover)) ||
+          near_foothold(t, tunnel_.stances[stance + 1].foot(mover), sole_polygon(stance + 1, mover)))
+        ph.raised[mv] = true;
+    }
+  }
+  for (const int f : {0, 1})
+    if (ph.contact[f] && tight_foothold(stance, static_cast<Foot>(f))) ph.raised[f] = true;
+  Transfer out;
+  if (!held_motion(*this, qa, qb, ph, ph, stance, swinging, params_.primitive_cost, out.waypoints, out.costs, nullptr))
+    return Transfer{};
+  return out;
 }
 
 }  // namespace mrmha::fullbody
