@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -212,6 +213,146 @@ TEST(DistanceField, IndustrialBuildTimeAndMemory) {
       static_cast<double>(f.memory_bytes()) / 1e6, s);
   EXPECT_LT(f.memory_bytes(), std::size_t{16} << 20);
   EXPECT_GT(f.near_cell_count(), 0U);
+}
+
+// --- Boxes (DistanceField::box_free) ---
+
+Eigen::Isometry3d box_pose(const Eigen::Vector3d& c, double yaw = 0.0) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(c);
+  t.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return t;
+}
+
+TEST(DistanceFieldBoxes, CubeAndPipeByHand) {
+  Scene s;
+  s.boxes.push_back(make_box("cube", {0, 0, 0}, {1, 1, 1}));  // [-0.5, 0.5]^3
+  Obstacle pipe;
+  pipe.name = "pipe";
+  pipe.shape = ObstacleShape::Cylinder;
+  pipe.radius = 0.1;
+  pipe.length = 2.0;
+  pipe.pose.x = 3.0;
+  pipe.pose.z = 1.0;
+  pipe.pose.roll = mrmha::test::kPi / 2;  // axis along y
+  s.obstacles.push_back(pipe);
+  const CollisionWorld w(s);
+  const DistanceField f(w);
+  const Eigen::Vector3d h(0.1, 0.1, 0.1);
+  // Face to face along x: the gap 0.6 + x - 0.1 - 0.5; free only beyond the 1 mm margin.
+  EXPECT_TRUE(f.box_free(box_pose({0.8, 0, 0}), h));
+  EXPECT_TRUE(f.box_free(box_pose({0.6011, 0, 0}), h));
+  EXPECT_FALSE(f.box_free(box_pose({0.6009, 0, 0}), h));
+  EXPECT_FALSE(f.box_free(box_pose({0.3, 0, 0}), h));  // overlapping
+  EXPECT_FALSE(f.box_free(box_pose({0, 0, 0}), h));    // inside
+  // Turned 45 degrees: the corner reaches 0.1 sqrt(2) towards the cube.
+  EXPECT_TRUE(f.box_free(box_pose({0.5 + 0.1 * mrmha::test::kSqrt2 + 0.0011, 0, 0}, mrmha::test::kPi / 4), h));
+  EXPECT_FALSE(f.box_free(box_pose({0.5 + 0.1 * mrmha::test::kSqrt2 + 0.0009, 0, 0}, mrmha::test::kPi / 4), h));
+  // A pipe (axis y at x = 3, z = 1, radius 0.1): a box below it, 5 cm under its surface, and
+  // one beside it at 45 degrees about y (the diagonal between the axis and the box's edge).
+  EXPECT_TRUE(f.box_free(box_pose({3.0, 0.2, 1.0 - 0.1 - 0.05 - 0.1}), h));
+  EXPECT_FALSE(f.box_free(box_pose({3.0, 0.2, 1.0 - 0.1 - 0.0009 - 0.1}), h));
+  const double diag = (0.1 + 0.02) / mrmha::test::kSqrt2;  // the box's corner edge 2 cm from the surface
+  EXPECT_TRUE(f.box_free(box_pose({3.0 + diag + 0.1, 0.0, 1.0 + diag + 0.1}), h));
+  EXPECT_FALSE(f.box_free(box_pose({3.0 + 0.15, 0.0, 1.0 + 0.15}), h));  // the box's edge inside the pipe
+  // Empty and non-finite boxes; far away; huge boxes around everything.
+  EXPECT_TRUE(f.box_free(box_pose({0, 0, 0}), Eigen::Vector3d(0.1, 0.0, 0.1)));
+  EXPECT_FALSE(f.box_free(box_pose({mrmha::test::kNaN, 0, 0}), h));
+  EXPECT_TRUE(f.box_free(box_pose({50, 0, 0}), h));
+  EXPECT_FALSE(f.box_free(box_pose({1.5, 0, 0}), Eigen::Vector3d(20, 20, 20)));
+  const DistanceField empty(std::vector<Solid>{});
+  EXPECT_TRUE(empty.box_free(box_pose({0, 0, 0}), h));
+}
+
+struct BoxCounts {
+  int n = 0;
+  int free = 0;              // the field says free (FCL must agree)
+  int fcl_free = 0;          // FCL finds no contact
+  int false_rejections = 0;  // FCL finds no contact, the field does not show the box free
+  double field_seconds = 0.0;
+  double fcl_seconds = 0.0;
+};
+
+/// `n` seeded boxes of the footstep volumes' sizes (edges 0.02-1.4 m): centres in the grid, half
+/// of them near a solid; two in three turned about z only (as the footstep boxes are), the rest
+/// turned arbitrarily. Checked against CollisionWorld::box_collides.
+BoxCounts boxes_against_fcl(const std::string& file, int n, std::uint64_t seed) {
+  const Scene scene = load_scene(test::kScenes / file);
+  const CollisionWorld w(scene);
+  const DistanceField f(w);
+  auto ctx = w.make_context();
+  const std::vector<Solid>& solids = w.solids();
+  const Eigen::AlignedBox3d g = f.grid_bounds();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, solids.size() - 1);
+  BoxCounts c;
+  c.n = n;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d p;
+    if (i % 2 == 0) {
+      for (int a = 0; a < 3; ++a) p[a] = g.min()[a] + u(rng) * g.sizes()[a];
+    } else {
+      const Eigen::AlignedBox3d b = solids[pick(rng)].aabb();
+      for (int a = 0; a < 3; ++a) p[a] = b.min()[a] - 0.4 + u(rng) * (b.sizes()[a] + 0.8);
+    }
+    const Eigen::Vector3d half(0.01 + 0.69 * u(rng) * u(rng), 0.01 + 0.69 * u(rng) * u(rng),
+                               0.01 + 0.69 * u(rng) * u(rng));
+    Eigen::Isometry3d pose = box_pose(p, 2.0 * mrmha::test::kPi * u(rng));
+    if (i % 3 == 2) {
+      const Eigen::Quaterniond q(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+      pose.linear() = q.normalized().toRotationMatrix();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool field_free = f.box_free(pose, half);
+    const auto t1 = std::chrono::steady_clock::now();
+    const bool fcl_hit = w.box_collides(2.0 * half, pose, *ctx);
+    const auto t2 = std::chrono::steady_clock::now();
+    c.field_seconds += std::chrono::duration<double>(t1 - t0).count();
+    c.fcl_seconds += std::chrono::duration<double>(t2 - t1).count();
+    if (field_free) {
+      ++c.free;
+      EXPECT_FALSE(fcl_hit) << file << " box " << i << " at " << p.transpose() << " half " << half.transpose();
+    }
+    if (!fcl_hit) {
+      ++c.fcl_free;
+      if (!field_free) ++c.false_rejections;
+    }
+  }
+  return c;
+}
+
+void print_box_counts(const std::string& file, const BoxCounts& c) {
+  std::printf(
+      "[ field    ] %s: %d boxes, FCL free %d, field free %d, false rejections %d (%.2f%% of the FCL-free), "
+      "field %.3f s, FCL %.3f s\n",
+      file.c_str(), c.n, c.fcl_free, c.free, c.false_rejections, 100.0 * c.false_rejections / std::max(1, c.fcl_free),
+      c.field_seconds, c.fcl_seconds);
+}
+
+TEST(DistanceFieldBoxes, NeverFreeWhereFclCollidesIndustrial) {
+  const int n = mrmha::test::kSanitized ? 10000 : 100000;
+  const BoxCounts c = boxes_against_fcl("industrial.yaml", n, 23);
+  print_box_counts("industrial.yaml", c);
+  EXPECT_GT(c.free, n / 10);
+  EXPECT_GT(c.n - c.free, n / 10);
+  EXPECT_LT(c.false_rejections, c.fcl_free / 20);
+}
+
+// Every other shipped scene, 100 000 boxes each: about 1 s a scene in Release, so only when
+// MRMHA_FIELD_ALL_SCENES is set (docs/footsteps.md gives the command and the numbers).
+TEST(DistanceFieldBoxes, NeverFreeWhereFclCollidesEveryScene) {
+  if (std::getenv("MRMHA_FIELD_ALL_SCENES") == nullptr) GTEST_SKIP() << "set MRMHA_FIELD_ALL_SCENES=1 to run";
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(test::kScenes))
+    if (e.path().extension() == ".yaml" && e.path().filename() != "industrial.yaml")
+      files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  for (const std::string& file : files) {
+    const BoxCounts c = boxes_against_fcl(file, 100000, 29);
+    print_box_counts(file, c);
+    EXPECT_GT(c.free, 0) << file;
+  }
 }
 
 TEST(DistanceField, FromPartsRoundTripAndRefusals) {

@@ -1,6 +1,7 @@
 #include "mrmha/world/distance_field.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -237,6 +238,140 @@ bool DistanceField::sphere_free(const Eigen::Vector3d& centre, double radius) co
   const std::uint32_t* list = lists_.data() + c.first;
   for (std::uint32_t i = 0; i < c.count; ++i) {
     if (!(solids_[list[i]].signed_distance(centre) > r)) return false;
+  }
+  return true;
+}
+
+namespace distance_field_detail {
+
+/// The closest point of the box (world axes `axes`, centre, half extents) to `p`.
+Eigen::Vector3d box_closest(const Eigen::Matrix3d& axes, const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
+                            const Eigen::Vector3d& p) {
+  const Eigen::Vector3d q = (axes.transpose() * (p - centre)).cwiseMax(-half).cwiseMin(half);
+  return centre + axes * q;
+}
+
+/// The closest point of the segment centre +- h a (a unit) to `p`.
+Eigen::Vector3d segment_closest(const Eigen::Vector3d& centre, const Eigen::Vector3d& a, double h,
+                                const Eigen::Vector3d& p) {
+  return centre + std::clamp(a.dot(p - centre), -h, h) * a;
+}
+
+}  // namespace distance_field_detail
+
+bool DistanceField::box_separated(std::uint32_t i, const Eigen::Matrix3d& axes, const Eigen::Vector3d& centre,
+                                  const Eigen::Vector3d& half, double m) const {
+  const FieldSolid& s = solids_[i];
+  const Eigen::Vector3d d = s.centre - centre;
+  const double gap = m + 1e-9;  // rounding of the projections (coordinates of tens of metres: ~1e-13)
+  // The query box's projection radius along unit u.
+  const auto box_radius = [&](const Eigen::Vector3d& u) {
+    return half.x() * std::abs(u.dot(axes.col(0))) + half.y() * std::abs(u.dot(axes.col(1))) +
+           half.z() * std::abs(u.dot(axes.col(2)));
+  };
+  if (s.cylinder == 0) {
+    // The solid's axes in the world: the rows of to_local.
+    const auto solid_radius = [&](const Eigen::Vector3d& u) {
+      return s.half.x() * std::abs(u.dot(s.to_local.row(0))) + s.half.y() * std::abs(u.dot(s.to_local.row(1))) +
+             s.half.z() * std::abs(u.dot(s.to_local.row(2)));
+    };
+    const auto apart = [&](const Eigen::Vector3d& u) {
+      return std::abs(u.dot(d)) > box_radius(u) + solid_radius(u) + gap;
+    };
+    for (int k = 0; k < 3; ++k)
+      if (apart(s.to_local.row(k).transpose())) return true;
+    for (int k = 0; k < 3; ++k)
+      if (apart(axes.col(k))) return true;
+    for (int j = 0; j < 3; ++j) {
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d u = axes.col(j).cross(s.to_local.row(k).transpose());
+        const double n = u.norm();
+        if (n > 1e-6 && apart(u / n)) return true;
+      }
+    }
+    return false;
+  }
+  // Cylinder: radius r = half.x, half length h = half.z, axis a (local z).
+  const Eigen::Vector3d a = s.to_local.row(2).transpose();
+  const double r = s.half.x();
+  const double h = s.half.z();
+  const auto apart = [&](const Eigen::Vector3d& u) {
+    const double ua = u.dot(a);
+    const double cyl = h * std::abs(ua) + r * std::sqrt(std::max(0.0, 1.0 - ua * ua));
+    return std::abs(u.dot(d)) > box_radius(u) + cyl + gap;
+  };
+  const auto try_axis = [&](const Eigen::Vector3d& v) {
+    const double n = v.norm();
+    return n > 1e-9 && apart(v / n);
+  };
+  if (apart(a)) return true;
+  for (int k = 0; k < 3; ++k)
+    if (apart(axes.col(k))) return true;
+  for (int k = 0; k < 3; ++k)
+    if (try_axis(a.cross(axes.col(k)))) return true;
+  if (try_axis(d) || try_axis(d - d.dot(a) * a)) return true;
+  // The direction between the nearest points of the box and the cylinder's axis segment
+  // (alternating projections between the two convex sets: a few rounds come close).
+  Eigen::Vector3d q = centre;
+  Eigen::Vector3d p = distance_field_detail::segment_closest(s.centre, a, h, q);
+  for (int it = 0; it < 4; ++it) {
+    q = distance_field_detail::box_closest(axes, centre, half, p);
+    p = distance_field_detail::segment_closest(s.centre, a, h, q);
+  }
+  return try_axis(p - q);
+}
+
+bool DistanceField::box_free(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) const {
+  if (!pose.matrix().allFinite() || !half.allFinite()) return false;
+  if ((half.array() <= 0.0).any()) return true;
+  if (solids_.empty()) return true;
+  const double m = options_.margin;
+  const Eigen::Matrix3d axes = pose.linear();
+  const Eigen::Vector3d centre = pose.translation();
+  // One cell's bound may clear the whole box: d(p) >= d(centre) - |half| (1-Lipschitz).
+  if (const std::ptrdiff_t k = locate(centre);
+      k >= 0 && static_cast<double>(cells_[static_cast<std::size_t>(k)].lower) > half.norm() + m) {
+    return true;
+  }
+  if (!(options_.padding > m)) {  // the grid's outside does not clear the box: every solid exactly
+    for (std::uint32_t i = 0; i < solids_.size(); ++i)
+      if (!box_separated(i, axes, centre, half, m)) return false;
+    return true;
+  }
+  const Eigen::Vector3d ext = axes.cwiseAbs() * half + Eigen::Vector3d::Constant(m + 1e-9);
+  const Eigen::Vector3d u0 = (centre - ext - grid_.min()) * inv_cell_;
+  const Eigen::Vector3d u1 = (centre + ext - grid_.min()) * inv_cell_;
+  Eigen::Vector3i first;
+  Eigen::Vector3i last;
+  for (int a = 0; a < 3; ++a) {
+    // Wholly outside the grid: every point is farther than padding (> m) from every solid.
+    if (u1[a] < 0.0 || u0[a] >= dims_[a]) return true;
+    first[a] = std::max(0, static_cast<int>(std::floor(u0[a])));
+    last[a] = std::min(dims_[a] - 1, static_cast<int>(std::floor(u1[a])));
+  }
+  constexpr std::size_t kSeen = 32;
+  std::array<std::uint32_t, kSeen> seen{};
+  std::size_t seen_count = 0;
+  const auto nx = static_cast<std::size_t>(dims_.x());
+  const std::size_t nxy = nx * static_cast<std::size_t>(dims_.y());
+  for (int z = first.z(); z <= last.z(); ++z) {
+    for (int y = first.y(); y <= last.y(); ++y) {
+      const std::size_t row = nx * static_cast<std::size_t>(y) + nxy * static_cast<std::size_t>(z);
+      for (int x = first.x(); x <= last.x(); ++x) {
+        const Cell& c = cells_[row + static_cast<std::size_t>(x)];
+        if (static_cast<double>(c.lower) > m) continue;
+        if (!(static_cast<double>(c.rest) > m)) return false;
+        const std::uint32_t* list = lists_.data() + c.first;
+        for (std::uint32_t e = 0; e < c.count; ++e) {
+          const std::uint32_t i = list[e];
+          if (std::find(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(seen_count), i) !=
+              seen.begin() + static_cast<std::ptrdiff_t>(seen_count))
+            continue;
+          if (!box_separated(i, axes, centre, half, m)) return false;
+          if (seen_count < kSeen) seen[seen_count++] = i;  // else tested again: slower, still exact
+        }
+      }
+    }
   }
   return true;
 }

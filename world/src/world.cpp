@@ -22,4 +22,12 @@ World::World(const Scene& scene) : collision_(scene), scene_(collision_.scene())
 
 World::~World() = default;
 
+const DistanceField& World::field() const {
+  std::call_once(field_once_, [this] {
+    field_ = std::make_unique<const DistanceField>(collision_);
+    field_built_.store(true, std::memory_order_release);
+  });
+  return *field_;
+}
+
 }  // namespace mrmha::world

@@ -36,6 +36,29 @@
 // Outside the grid: d(p) >= dist(p, bounds of all solids) (every solid lies inside them), which
 // exceeds `padding`; when that does not decide (R >= padding), every solid is evaluated exactly.
 //
+// Boxes (box_free(pose, half), for the footstep volumes: docs/footsteps.md). B is the box of half
+// extents `half` at `pose`, m = margin; box_free() is true only when every solid is farther than m
+// from B. It visits the cells that overlap B's world bounds (grown by m so that rounding in the
+// indexing cannot drop a cell): a cell with lower > m is skipped in one comparison; a cell with
+// rest <= m answers false; the listed solids of the others (each once) are tested exactly by
+// separating axes: B is clear of solid i when, along some unit axis u, the projections of B and of
+// the solid are more than m + 1e-9 apart (then every point pair is, since |x - y| >= |u.(x - y)|).
+// Axes tried: box vs box, the 15 axes of the separating axis theorem (face normals of both, their
+// pairwise cross products when not parallel); box vs cylinder, B's 3 face normals, the cylinder's
+// axis a, the crosses of a with B's axes, and the directions from the cylinder's centre to B's
+// centre (whole and perpendicular to a); a cylinder's projection radius along u is
+// h |u.a| + r sqrt(1 - (u.a)^2). Any separating axis found is a proof; an axis missed only costs a
+// false rejection (measured: docs/footsteps.md).
+// Why this is conservative: suppose some solid S_i comes within m of B: there are p in B and x in
+// S_i with |p - x| <= m, so sd_i(p) <= m. p lies in B's bounds; if p were outside the grid,
+// sd_i(p) >= dist(p, bounds of the solids) >= padding, so with padding > m p is in a visited cell C
+// (else every solid is tested exactly). In C, lower <= sd_i(p) <= m, so C is not skipped; if i is
+// not in C's list, rest <= sd_i(p) <= m and the answer is false; if it is, the exact test finds no
+// axis separating B and S_i by more than m (there is none: |p - x| <= m) and the answer is false.
+// So box_free() is true only when every solid is farther than m from B.
+// A non-finite pose or half extent is never free; a half extent <= 0 on some axis is an empty box
+// (the caller's convention: footstep boxes with no extent hit nothing) and is free.
+//
 // Memory: 16 bytes a cell plus 4 bytes a near-list entry plus the solids; memory_bytes() says how
 // much (industrial.yaml at 0.2 m: docs/robot.md).
 
@@ -74,6 +97,9 @@ class DistanceField {
   /// True only when the ball of radius `radius` + margin about `centre` is clear of every solid
   /// (see the header comment for the proof). `radius` >= 0; a non-finite centre is never free.
   [[nodiscard]] bool sphere_free(const Eigen::Vector3d& centre, double radius) const;
+  /// True only when every solid is farther than margin from the box of half extents `half` at
+  /// `pose` (proof in the header comment). A half extent <= 0: an empty box, free.
+  [[nodiscard]] bool box_free(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) const;
   /// A lower bound of the distance from `p` to the solids (<= 0 inside or near one; exact
   /// evaluation of the listed solids near geometry).
   [[nodiscard]] double distance_lower_bound(const Eigen::Vector3d& p) const;
@@ -118,6 +144,10 @@ class DistanceField {
 
  private:
   [[nodiscard]] bool exterior_free(const Eigen::Vector3d& p, double r) const;
+  /// Whether solid `i` is shown farther than `m` from the box (rotation `axes` (columns: the
+  /// box's axes in the world), centre, half extents) along one of the tested axes.
+  [[nodiscard]] bool box_separated(std::uint32_t i, const Eigen::Matrix3d& axes, const Eigen::Vector3d& centre,
+                                   const Eigen::Vector3d& half, double m) const;
   /// Index of the cell holding p, or -1 outside the grid.
   [[nodiscard]] std::ptrdiff_t locate(const Eigen::Vector3d& p) const;
 

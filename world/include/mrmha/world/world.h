@@ -1,7 +1,10 @@
 #pragma once
 // World: one scene and what every representation derives from it in the same
 // way, built once: the scene, its CollisionWorld (the FCL broadphase over the
-// scene's solids), its SupportSurfaces and the solid of every ladder rung.
+// scene's solids), its SupportSurfaces, the solid of every ladder rung and, on
+// first use, its DistanceField (distance_field.h, default options): every graph
+// over one World (a footstep graph on its own or inside a multi-representation
+// graph, on any number of threads) shares that one field.
 // Graphs, spaces, validators and heuristics borrow it (`const World&`) instead
 // of each copying the scene and building their own collision world.
 //
@@ -15,11 +18,14 @@
 // WorldHolder: the parameter type of classes that take either a World to
 // borrow or a Scene to build (and own) their World from (validators, planners).
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "mrmha/world/collision_world.h"
+#include "mrmha/world/distance_field.h"
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
 
@@ -36,6 +42,13 @@ class World {
   [[nodiscard]] const Scene& scene() const noexcept { return scene_; }
   [[nodiscard]] const CollisionWorld& collision() const noexcept { return collision_; }
   [[nodiscard]] const SupportSurfaces& surfaces() const noexcept { return surfaces_; }
+  /// The scene's distance field (default DistanceFieldOptions), built on the first call (thread-safe:
+  /// std::call_once; later calls return the same field) and immutable afterwards. Throws what the
+  /// DistanceField constructor throws (std::invalid_argument: a grid above max_cells); a later call
+  /// tries again.
+  [[nodiscard]] const DistanceField& field() const;
+  /// Whether field() has been built.
+  [[nodiscard]] bool has_field() const noexcept { return field_built_.load(std::memory_order_acquire); }
   /// Indices into collision().solids() of the rungs of scene().ladders[ladder], rung k (1..rungs) at k - 1.
   /// Throws std::out_of_range for a ladder index out of range.
   [[nodiscard]] const std::vector<std::size_t>& rung_solids(std::size_t ladder) const {
@@ -47,6 +60,9 @@ class World {
   const Scene& scene_;        // collision_.scene()
   SupportSurfaces surfaces_;
   std::vector<std::vector<std::size_t>> rung_solids_;  // [ladder][rung - 1]
+  mutable std::once_flag field_once_;
+  mutable std::unique_ptr<const DistanceField> field_;  // set once under field_once_
+  mutable std::atomic<bool> field_built_{false};
 };
 
 /// A World either borrowed (from a World, which must outlive the holder) or
