@@ -13,12 +13,22 @@
 // BM_ForwardKinematics: all 34 link poses. BM_Ik_*: one limb solve from the
 // nominal joints to a random reachable target (default IkOptions).
 //
+// BM_FootstepSuccessors_{Fcl,Field}: footstep successors (FootstepGraph::evaluate_candidate, every
+// candidate of a state: support, step limits, the volumes' boxes) on the states of an industrial
+// plan: MR-MHA* (w1 10, w2 100) from the middle of the start region to goal1, 3000 expansions, with
+// FCL checks; up to 3000 of the states it generated, re-registered (add_stance) in one graph per
+// mode over the same World (so the Field graph uses the World's one DistanceField), the states
+// both graphs accept. items = candidates evaluated; `edges` = the share that gave an edge.
+// BM_FootstepSupport: the sole support query alone (SupportSurfaces::support of a sole polygon)
+// at the same states' candidate feet, for the share of it in a successor.
 // ->Threads(1) and ->Threads(2): Google Benchmark threads, one RobotContext
 // each (the Robot and the CollisionWorld are shared, const), wall-clock time.
 // Counters: items_per_second = queries per second over all threads;
 // per_thread = queries per second per thread (the "per core" rate when the
 // threads have a core each); colliding = share of checks that found a collision.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -30,11 +40,15 @@
 #include <benchmark/benchmark.h>
 
 #include "mrmha/cli/data_files.h"
+#include "mrmha/footstep/footstep_graph.h"
+#include "mrmha/footstep/footstep_set.h"
+#include "mrmha/footstep/planner.h"
 #include "mrmha/robot/inverse_kinematics.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/collision_world.h"
 #include "mrmha/world/distance_field.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 namespace {
 
@@ -215,6 +229,116 @@ void ik(benchmark::State& state, Limb limb) {
 void BM_Ik_LeftLeg(benchmark::State& s) { ik(s, Limb::LeftLeg); }
 void BM_Ik_LeftArm(benchmark::State& s) { ik(s, Limb::LeftArm); }
 
+// --- Footstep successors ---
+
+struct FootstepBench {
+  world::World world{world::load_scene(mrmha::cli::find_data_file("scenes/industrial.yaml"))};
+  footstep::FootstepSet steps = footstep::default_footstep_set(robot());
+  std::unique_ptr<footstep::FootstepGraph> fcl;
+  std::unique_ptr<footstep::FootstepGraph> field;
+  std::vector<StateId> fcl_states;  // the same stances in both graphs
+  std::vector<StateId> field_states;
+
+  FootstepBench() {
+    footstep::FootstepParams fcl_params;
+    fcl_params.volume_checks = footstep::VolumeChecks::Fcl;
+    footstep::FootstepParams field_params;
+    field_params.volume_checks = footstep::VolumeChecks::Field;
+    std::vector<footstep::FootstepState> states;
+    {
+      footstep::FootstepPlanner planner(world, robot(), steps, fcl_params);
+      const world::StartRegion& start = *world.scene().start;
+      footstep::PlanRequest req;
+      req.goal = "goal1";
+      req.x = 0.5 * (start.min.x() + start.max.x());
+      req.y = 0.5 * (start.min.y() + start.max.y());
+      req.z = start.z;
+      req.search = PlannerConfig::defaults(PlannerKind::MrMha);
+      req.search.w1 = 10.0;
+      req.search.w2 = 100.0;
+      req.max_expansions = 3000;
+      (void)planner.plan(req);
+      const std::size_t n = planner.graph().state_count();
+      const std::size_t stride = std::max<std::size_t>(1, n / 3000);
+      for (std::size_t i = 0; i < n; i += stride)
+        states.push_back(planner.graph().state(StateId(static_cast<StateId::value_type>(i))));
+    }
+    fcl = std::make_unique<footstep::FootstepGraph>(world, robot(), steps, fcl_params);
+    field = std::make_unique<footstep::FootstepGraph>(world, robot(), steps, field_params);
+    for (const footstep::FootstepState& st : states) {
+      const footstep::StartResult a = fcl->add_stance(st.left, st.right, st.next);
+      const footstep::StartResult c = field->add_stance(st.left, st.right, st.next);
+      if (a.status != footstep::StartStatus::Ok || c.status != footstep::StartStatus::Ok) continue;
+      fcl_states.push_back(a.id);
+      field_states.push_back(c.id);
+    }
+  }
+};
+
+const FootstepBench& footstep_bench() {
+  static const FootstepBench b;
+  return b;
+}
+
+void footstep_successors(benchmark::State& state, bool use_field) {
+  const FootstepBench& b = footstep_bench();
+  const footstep::FootstepGraph& g = use_field ? *b.field : *b.fcl;
+  const std::vector<StateId>& ids = use_field ? b.field_states : b.fcl_states;
+  auto ctx = g.make_context();
+  std::size_t i = static_cast<std::size_t>(state.thread_index()) * 997;
+  const std::size_t k_count = g.candidate_count(ids.front());
+  std::int64_t edges = 0;
+  for (auto _ : state) {
+    const std::size_t at = i % (ids.size() * k_count);
+    Edge e;
+    const bool ok = g.evaluate_candidate(ids[at / k_count], at % k_count, *ctx, e);
+    benchmark::DoNotOptimize(e);
+    edges += ok ? 1 : 0;
+    ++i;
+  }
+  finish(state, edges);
+  state.counters["edges"] = state.counters["colliding"];
+  state.counters.erase("colliding");
+  state.counters["states"] = static_cast<double>(ids.size());
+}
+
+void BM_FootstepSuccessors_Fcl(benchmark::State& s) { footstep_successors(s, false); }
+void BM_FootstepSuccessors_Field(benchmark::State& s) { footstep_successors(s, true); }
+
+void BM_FootstepSupport(benchmark::State& state) {
+  const FootstepBench& b = footstep_bench();
+  const footstep::FootstepGraph& g = *b.fcl;
+  // The candidate soles: each state's moving foot at each primitive (unsnapped), the stance's rules.
+  static const std::vector<std::vector<Eigen::Vector2d>> soles = [&g, &b] {
+    std::vector<std::vector<Eigen::Vector2d>> out;
+    for (const StateId id : b.fcl_states) {
+      const footstep::FootstepState st = g.state(id);
+      const footstep::FootPose& stance = st.foot(footstep::other(st.next));
+      const double side = st.next == footstep::Foot::Left ? 1.0 : -1.0;
+      for (const footstep::StepPrimitive& p : g.footsteps().steps) {
+        footstep::FootPose to = stance;
+        to.x += std::cos(stance.yaw) * p.dx - std::sin(stance.yaw) * side * p.dy;
+        to.y += std::sin(stance.yaw) * p.dx + std::cos(stance.yaw) * side * p.dy;
+        to.yaw = footstep::wrap_angle(stance.yaw + side * p.dtheta);
+        out.push_back(footstep::sole_in_world(to, g.volumes().sole));
+      }
+    }
+    return out;
+  }();
+  std::size_t i = static_cast<std::size_t>(state.thread_index()) * 997;
+  std::int64_t hits = 0;
+  for (auto _ : state) {
+    const auto hit = g.surfaces().support(soles[i % soles.size()], -1.0, 10.0);
+    benchmark::DoNotOptimize(hit);
+    hits += hit ? 1 : 0;
+    ++i;
+  }
+  finish(state, hits);
+}
+
+BENCHMARK(BM_FootstepSuccessors_Fcl)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_FootstepSuccessors_Field)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_FootstepSupport)->Threads(1)->UseRealTime();
 BENCHMARK(BM_FullBody_Fast_Nominal)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_FullBody_Fast_Random)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_FullBody_Spheres_Nominal)->Threads(1)->Threads(2)->UseRealTime();

@@ -1,10 +1,12 @@
 // The footstep set format, the footstep graph's constraints Q, and the
 // consistency of the bipedal anchor heuristic on sampled edges.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "mrmha/footstep/planner.h"
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 #include "footstep_test_support.h"
 #include "humanoid_test_support.h"
@@ -192,6 +195,85 @@ void expect_anchor_consistent(const std::string& scene_file, const std::string& 
   ASSERT_EQ(at.status, StartStatus::Ok) << at.message;
   EXPECT_TRUE(w.planner->at_goal(at.state, gg));
   EXPECT_EQ(h.evaluate(at.id), 0.0);
+}
+
+// Issue 17: the volumes on the World's distance field (VolumeChecks::Field, the default) never accept a step
+// that the FCL boxes (VolumeChecks::Fcl) reject, on every candidate of states sampled by random walks on
+// industrial.yaml; the false rejections (FCL accepts, the field does not) are counted and printed.
+TEST(FootstepGraph, FieldChecksNeverAcceptWhatFclRejects) {
+  const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
+  const world::World world(scene);
+  FootstepParams fcl_params;
+  fcl_params.volume_checks = VolumeChecks::Fcl;
+  FootstepGraph fcl(world, atlas(), footstep::test::steps(), fcl_params);
+  EXPECT_FALSE(world.has_field());
+  const FootstepGraph field(world, atlas(), footstep::test::steps());  // the default: Field
+  EXPECT_EQ(field.params().volume_checks, VolumeChecks::Field);
+  ASSERT_TRUE(world.has_field());
+  const FootstepGraph again(world, atlas(), footstep::test::steps());
+  EXPECT_EQ(&world.field(), &world.field());  // one field per World, shared by every graph
+  const std::vector<StateId> states = sample_states(fcl, scene, 20, 40, 11);
+  ASSERT_GT(states.size(), 200U);
+  auto ctx = world.collision().make_context();
+  const double res = fcl.params().resolution;
+  const double hstep = 2.0 * 3.141592653589793 / fcl.params().headings;
+  std::size_t checked = 0;
+  std::size_t fcl_ok = 0;
+  std::size_t rejected = 0;
+  for (const StateId id : states) {
+    const FootstepState st = fcl.state(id);
+    const Foot moving = st.next;
+    const FootPose& stance = st.foot(other(moving));
+    const double side = moving == Foot::Left ? 1.0 : -1.0;
+    for (const StepPrimitive& p : fcl.footsteps().steps) {
+      const double c = std::cos(stance.yaw);
+      const double sn = std::sin(stance.yaw);
+      FootPose to;
+      to.x = res * std::round((stance.x + c * p.dx - sn * side * p.dy) / res);
+      to.y = res * std::round((stance.y + sn * p.dx + c * side * p.dy) / res);
+      to.yaw = wrap_angle(hstep * std::round(wrap_angle(stance.yaw + side * p.dtheta) / hstep));
+      const auto hit = fcl.surfaces().support(sole_in_world(to, fcl.volumes().sole), stance.z - 0.25, stance.z + 0.25);
+      if (!hit) continue;
+      to.z = hit->height;
+      const StepCheck a = fcl.check_step(stance, moving, st.foot(moving), to, *ctx);
+      const StepCheck b = field.check_step(stance, moving, st.foot(moving), to, *ctx);
+      ++checked;
+      if (b == StepCheck::Ok) {
+        EXPECT_EQ(a, StepCheck::Ok) << fcl.describe(id) << " -> " << to.x << ", " << to.y;
+      }
+      const bool volume =
+          b == StepCheck::LegCollision || b == StepCheck::BodyCollision || b == StepCheck::SwingCollision;
+      if (!volume) {
+        EXPECT_EQ(a, b) << "the other rules do not depend on the mode";
+      }
+      if (a == StepCheck::Ok) {
+        ++fcl_ok;
+        if (b != StepCheck::Ok) ++rejected;
+      }
+    }
+  }
+  std::printf(
+      "[ field    ] industrial.yaml: %zu steps checked, %zu accepted by FCL, %zu of them rejected by the "
+      "field (%.2f%%)\n",
+      checked, fcl_ok, rejected, 100.0 * static_cast<double>(rejected) / static_cast<double>(fcl_ok));
+  EXPECT_GT(fcl_ok, checked / 10);
+  EXPECT_LT(rejected, fcl_ok / 20);
+}
+
+TEST(FootstepGraph, VolumeChecksOptionIsChecked) {
+  EXPECT_EQ(parse_volume_checks("field"), VolumeChecks::Field);
+  EXPECT_EQ(parse_volume_checks("fcl"), VolumeChecks::Fcl);
+  EXPECT_STREQ(to_string(VolumeChecks::Fcl), "fcl");
+  try {
+    (void)parse_volume_checks("spheres", "--footstep-checks");
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--footstep-checks: 'spheres' is neither 'field' nor 'fcl'");
+  }
+  const world::World world(footstep::test::stairs());
+  FootstepParams bad;
+  bad.volume_checks = static_cast<VolumeChecks>(7);
+  EXPECT_THROW(FootstepGraph(world, atlas(), footstep::test::steps(), bad), std::invalid_argument);
 }
 
 TEST(FootstepHeuristics, AnchorIsConsistentOnSampledEdgesOfTheStairsScene) {

@@ -32,6 +32,20 @@ const char* to_string(StepCheck c) noexcept {
   return "?";
 }
 
+const char* to_string(VolumeChecks v) noexcept {
+  switch (v) {
+    case VolumeChecks::Field: return "field";
+    case VolumeChecks::Fcl: return "fcl";
+  }
+  return "?";
+}
+
+VolumeChecks parse_volume_checks(const std::string& text, const std::string& option) {
+  if (text == "field") return VolumeChecks::Field;
+  if (text == "fcl") return VolumeChecks::Fcl;
+  throw std::invalid_argument(option + ": '" + text + "' is neither 'field' nor 'fcl'");
+}
+
 namespace {
 
 class FootstepContext final : public GraphContext {
@@ -174,6 +188,17 @@ FootstepGraph::FootstepGraph(const world::World& world, const robot::Robot& robo
     throw std::invalid_argument("FootstepParams: headings must be a multiple of 4 in [4, 360]");
   if (surfaces().surfaces().size() > UINT16_MAX)
     throw std::invalid_argument("FootstepGraph: too many support surfaces");
+  if (params_.volume_checks == VolumeChecks::Field) {
+    try {
+      field_ = &world_.field();  // built here once per World (every later graph shares it)
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("FootstepParams: volume_checks 'field': the scene's distance field "
+                                              "cannot be built (") +
+                                  e.what() + "); use volume_checks 'fcl'");
+    }
+  } else if (params_.volume_checks != VolumeChecks::Fcl) {
+    throw std::invalid_argument("FootstepParams: volume_checks is neither Field nor Fcl");
+  }
   for (const auto& s : surfaces().surfaces()) surface_heights_.push_back(s.height);
 }
 
@@ -251,17 +276,17 @@ Eigen::Isometry3d planar_frame(const Eigen::Vector2d& xy, double z, double yaw) 
   return t;
 }
 
-/// A box given by its corners in a frame.
-bool box_hits(const world::CollisionWorld& w, const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo,
-              const Eigen::Vector3d& hi, world::WorldQueryContext& ctx) {
+}  // namespace
+
+bool FootstepGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                             world::WorldQueryContext& ctx) const {
   const Eigen::Vector3d size = hi - lo;
   if (size.minCoeff() <= 0.0) return false;
   Eigen::Isometry3d pose = frame;
   pose.translate(0.5 * (lo + hi));
-  return w.box_collides(size, pose, ctx);
+  if (field_ != nullptr) return !field_->box_free(pose, 0.5 * size);
+  return world_.collision().box_collides(size, pose, ctx);
 }
-
-}  // namespace
 
 bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
                                   StepCheck& why) const {
@@ -271,14 +296,14 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
   for (const FootPose* f : {&a, &b}) {
     const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
     const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
-    if (box_hits(world_.collision(), f->transform(), lo, hi, ctx)) {
+    if (box_hits(f->transform(), lo, hi, ctx)) {
       why = StepCheck::LegCollision;
       return false;
     }
   }
   const Eigen::Vector2d mid = 0.5 * (a.planar() + b.planar());
   const double yaw = std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw));
-  if (box_hits(world_.collision(), planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
+  if (box_hits(planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
     why = StepCheck::BodyCollision;
     return false;
   }
@@ -342,8 +367,7 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
         const double yaw =
             std::atan2(std::sin(stance.yaw) + std::sin(from.yaw), std::cos(stance.yaw) + std::cos(from.yaw));
         const BodyVolumes& v = volumes_;
-        if (box_hits(world_.collision(), planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max,
-                     ctx))
+        if (box_hits(planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max, ctx))
           return StepCheck::BodyCollision;
       }
     }
@@ -367,8 +391,7 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
     const double cc = volumes_.column_clearance;
     const Eigen::Vector3d blo(lo.x() + cc, lo.y() + cc, top - stance.z + cc);
     const Eigen::Vector3d bhi(hi.x() - cc, hi.y() - cc, top - stance.z + steps_.swing_height);
-    if (box_hits(world_.collision(), planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx))
-      return StepCheck::SwingCollision;
+    if (box_hits(planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx)) return StepCheck::SwingCollision;
   }
   return StepCheck::Ok;
 }

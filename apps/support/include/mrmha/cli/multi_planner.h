@@ -14,8 +14,9 @@ namespace mrmha::cli {
 /// seconds (+infinity: no limit; a build over heuristics::kFieldProgressSeconds reports its progress).
 /// Past the limit: TimeLimitError (exit status 3) "FILE: the route fields (...): FIELD: not built within the
 /// time limit (OPTION TIME_LIMIT s)", OPTION naming the option that set the limit. Throws what
-/// multirep::MultiPlanner throws.
+/// multirep::MultiPlanner throws. `params`: the graph's parameters (bench_industrial's --footstep-checks).
 [[nodiscard]] multirep::MultiPlanner make_multi_planner(const HumanoidInputs& in, double time_limit,
-                                                        const std::string& option);
+                                                        const std::string& option,
+                                                        const multirep::MultiGraphParams& params = {});
 
 }  // namespace mrmha::cli

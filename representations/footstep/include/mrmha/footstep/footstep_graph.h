@@ -39,9 +39,19 @@ class Robot;
 
 namespace mrmha::footstep {
 
+/// How check_step()/check_stance() test the robot's volumes (leg columns, body box, the sway's body
+/// box, swing volume) against the world: Field, the World's DistanceField (World::field(), built once
+/// per World and shared; box queries DistanceField::box_free, conservative: never clear where FCL
+/// finds a contact), or Fcl, FCL box queries on the CollisionWorld (before issue 17; docs/footsteps.md).
+enum class VolumeChecks { Field, Fcl };
+[[nodiscard]] const char* to_string(VolumeChecks v) noexcept;
+/// "field" or "fcl"; anything else throws std::invalid_argument naming the option (`option`, e.g. "--footstep-checks").
+[[nodiscard]] VolumeChecks parse_volume_checks(const std::string& text, const std::string& option = "volume_checks");
+
 struct FootstepParams {
   double resolution = 0.005;  // lattice spacing of foot positions, metres (<= tread run - sole length)
   int headings = 16;          // foot headings per full turn
+  VolumeChecks volume_checks = VolumeChecks::Field;
 };
 
 /// Collision volumes of the robot for the fast checks, measured from the
@@ -162,6 +172,9 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   [[nodiscard]] std::optional<world::SupportHit> support_of(const FootPose& at, double z_min, double z_max) const;
   [[nodiscard]] bool volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
                                    StepCheck& why) const;
+  /// Whether the box with corners lo, hi in `frame` hits the world (by params_.volume_checks); an empty box never.
+  [[nodiscard]] bool box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                              world::WorldQueryContext& ctx) const;
 
   const world::World& world_;
   const robot::Robot& robot_;
@@ -169,6 +182,7 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   FootstepParams params_;
   BodyVolumes volumes_;
   std::vector<double> surface_heights_;
+  const world::DistanceField* field_ = nullptr;  // world_.field() when params_.volume_checks is Field
 };
 
 }  // namespace mrmha::footstep
