@@ -150,6 +150,22 @@ DistanceField::DistanceField(std::span<const Solid> solids, const DistanceFieldO
     cell.count = static_cast<std::uint32_t>(lists_.size() - cell.first);
     if (cell.count > 0) ++near_cells_;
   }
+  build_bricks();
+}
+
+void DistanceField::build_bricks() {
+  brick_dims_ = Eigen::Vector3i((dims_.x() + kBrick - 1) / kBrick, (dims_.y() + kBrick - 1) / kBrick, dims_.z());
+  brick_lower_.assign(static_cast<std::size_t>(brick_dims_.prod()), std::numeric_limits<float>::infinity());
+  std::size_t k = 0;
+  for (int z = 0; z < dims_.z(); ++z) {
+    for (int y = 0; y < dims_.y(); ++y) {
+      for (int x = 0; x < dims_.x(); ++x, ++k) {
+        float& b =
+            brick_lower_[static_cast<std::size_t>(x / kBrick + brick_dims_.x() * (y / kBrick + brick_dims_.y() * z))];
+        b = std::min(b, cells_[k].lower);
+      }
+    }
+  }
 }
 
 DistanceField DistanceField::from_parts(const DistanceFieldOptions& options, const Eigen::AlignedBox3d& grid,
@@ -198,12 +214,13 @@ DistanceField DistanceField::from_parts(const DistanceFieldOptions& options, con
   f.cells_ = std::move(cells);
   f.lists_ = std::move(lists);
   f.near_cells_ = near_cells;
+  f.build_bricks();
   return f;
 }
 
 std::size_t DistanceField::memory_bytes() const noexcept {
   return cells_.capacity() * sizeof(Cell) + lists_.capacity() * sizeof(std::uint32_t) +
-         solids_.capacity() * sizeof(FieldSolid);
+         solids_.capacity() * sizeof(FieldSolid) + brick_lower_.capacity() * sizeof(float);
 }
 
 std::ptrdiff_t DistanceField::locate(const Eigen::Vector3d& p) const {
@@ -354,22 +371,39 @@ bool DistanceField::box_free(const Eigen::Isometry3d& pose, const Eigen::Vector3
   std::size_t seen_count = 0;
   const auto nx = static_cast<std::size_t>(dims_.x());
   const std::size_t nxy = nx * static_cast<std::size_t>(dims_.y());
-  for (int z = first.z(); z <= last.z(); ++z) {
-    for (int y = first.y(); y <= last.y(); ++y) {
-      const std::size_t row = nx * static_cast<std::size_t>(y) + nxy * static_cast<std::size_t>(z);
-      for (int x = first.x(); x <= last.x(); ++x) {
-        const Cell& c = cells_[row + static_cast<std::size_t>(x)];
-        if (static_cast<double>(c.lower) > m) continue;
-        if (!(static_cast<double>(c.rest) > m)) return false;
-        const std::uint32_t* list = lists_.data() + c.first;
-        for (std::uint32_t e = 0; e < c.count; ++e) {
-          const std::uint32_t i = list[e];
-          if (std::find(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(seen_count), i) !=
-              seen.begin() + static_cast<std::ptrdiff_t>(seen_count))
-            continue;
-          if (!box_separated(i, axes, centre, half, m)) return false;
-          if (seen_count < kSeen) seen[seen_count++] = i;  // else tested again: slower, still exact
+  // The cells of one brick within [first, last].
+  const auto visit = [&](const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) {
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        const std::size_t row = nx * static_cast<std::size_t>(y) + nxy * static_cast<std::size_t>(z);
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const Cell& c = cells_[row + static_cast<std::size_t>(x)];
+          if (static_cast<double>(c.lower) > m) continue;
+          if (!(static_cast<double>(c.rest) > m)) return false;
+          const std::uint32_t* list = lists_.data() + c.first;
+          for (std::uint32_t e = 0; e < c.count; ++e) {
+            const std::uint32_t i = list[e];
+            if (std::find(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(seen_count), i) !=
+                seen.begin() + static_cast<std::ptrdiff_t>(seen_count))
+              continue;
+            if (!box_separated(i, axes, centre, half, m)) return false;
+            if (seen_count < kSeen) seen[seen_count++] = i;  // else tested again: slower, still exact
+          }
         }
+      }
+    }
+    return true;
+  };
+  const Eigen::Vector3i brick_size(kBrick, kBrick, 1);
+  const Eigen::Vector3i b0(first.x() / kBrick, first.y() / kBrick, first.z());
+  const Eigen::Vector3i b1(last.x() / kBrick, last.y() / kBrick, last.z());
+  for (int bz = b0.z(); bz <= b1.z(); ++bz) {
+    for (int by = b0.y(); by <= b1.y(); ++by) {
+      for (int bx = b0.x(); bx <= b1.x(); ++bx) {
+        const float bl = brick_lower_[static_cast<std::size_t>(bx + brick_dims_.x() * (by + brick_dims_.y() * bz))];
+        if (static_cast<double>(bl) > m) continue;  // every cell of the brick has lower > m
+        const Eigen::Vector3i at = Eigen::Vector3i(bx, by, bz).cwiseProduct(brick_size);
+        if (!visit(at.cwiseMax(first), (at + brick_size - Eigen::Vector3i::Ones()).cwiseMin(last))) return false;
       }
     }
   }

@@ -79,21 +79,31 @@ SupportSurfaces::SupportSurfaces(const Scene& scene, bool validate) {
   for (std::size_t i = 0; i < by_height_.size(); ++i) by_height_[i] = i;
   std::stable_sort(by_height_.begin(), by_height_.end(),
                    [this](std::size_t a, std::size_t b) { return surfaces_[a].height > surfaces_[b].height; });
+  surface_axes_.reserve(surfaces_.size());
+  slab_cuts_.resize(surfaces_.size());
+  for (std::size_t j = 0; j < surfaces_.size(); ++j) {
+    surface_axes_.emplace_back(std::cos(surfaces_[j].yaw), std::sin(surfaces_[j].yaw));
+    const double z0 = surfaces_[j].height + kEdgeTolerance;
+    const double z1 = surfaces_[j].height + kProbeHeight;
+    for (std::size_t i = 0; i < solids_.size(); ++i) {
+      const Eigen::AlignedBox3d& b = solid_boxes_[i];
+      if (b.max().z() <= z0 || b.min().z() >= z1) continue;
+      slab_cuts_[j].push_back(
+          {Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>()), footprint_in_band(solids_[i], z0, z1)});
+    }
+  }
 }
 
-bool SupportSurfaces::clear_above(const std::vector<Vector2d>& hull, double height) const {
-  const double z0 = height + kEdgeTolerance;
-  const double z1 = height + kProbeHeight;
+bool SupportSurfaces::clear_above(const std::vector<Vector2d>& hull, std::size_t surface) const {
   Eigen::AlignedBox2d box;
   for (const Vector2d& p : hull) box.extend(p);
-  for (std::size_t i = 0; i < solids_.size(); ++i) {
-    const Eigen::AlignedBox3d& b = solid_boxes_[i];
-    if (b.max().z() <= z0 || b.min().z() >= z1) continue;
+  for (const SlabCut& sc : slab_cuts_[surface]) {
+    const Eigen::AlignedBox2d& b = sc.bounds;
     if (b.max().x() <= box.min().x() || b.min().x() >= box.max().x() || b.max().y() <= box.min().y() ||
         b.min().y() >= box.max().y()) {
       continue;
     }
-    const std::vector<Vector2d> cut = footprint_in_band(solids_[i], z0, z1);
+    const std::vector<Vector2d>& cut = sc.cut;
     if (hull.size() < 3) {
       // A point or a segment: inside the cut's interior?
       bool inside = cut.size() >= 3;
@@ -113,6 +123,26 @@ bool SupportSurfaces::clear_above(const std::vector<Vector2d>& hull, double heig
   return true;
 }
 
+namespace support_detail {
+
+/// Whether a polygon of 3 or 4 vertices is strictly convex and counter-clockwise as convex_hull() sees it
+/// (every turn above its 1e-15, no vertices within its 1e-12): then its hull is itself (the same edges;
+/// with at most 4 left turns it cannot wind twice).
+bool small_convex_ccw(std::span<const Vector2d> p) {
+  const std::size_t n = p.size();
+  if (n < 3 || n > 4) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2d& a = p[i];
+    const Vector2d& b = p[(i + 1) % n];
+    const Vector2d& c = p[(i + 2) % n];
+    if ((b - a).norm() < 1e-12) return false;
+    if ((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) <= 1e-15) return false;
+  }
+  return true;
+}
+
+}  // namespace support_detail
+
 std::optional<SupportHit> SupportSurfaces::support(std::span<const Vector2d> polygon, double z_min,
                                                    double z_max) const {
   if (polygon.empty()) throw std::invalid_argument("support: the polygon has no vertices");
@@ -127,11 +157,21 @@ std::optional<SupportHit> SupportSurfaces::support(std::span<const Vector2d> pol
     const SupportSurface& s = surfaces_[i];
     if (s.height > z_max) continue;
     if (s.height < z_min) break;
-    const bool inside =
-        std::all_of(polygon.begin(), polygon.end(), [&](const Vector2d& p) { return s.contains(p, kEdgeTolerance); });
+    // SupportSurface::contains with the surface's precomputed cos/sin (the same values).
+    const double c = surface_axes_[i].x();
+    const double sn = surface_axes_[i].y();
+    const bool inside = std::all_of(polygon.begin(), polygon.end(), [&](const Vector2d& p) {
+      const Vector2d d = p - s.centre;
+      return std::abs(c * d.x() + sn * d.y()) <= s.half_size.x() + kEdgeTolerance &&
+             std::abs(-sn * d.x() + c * d.y()) <= s.half_size.y() + kEdgeTolerance;
+    });
     if (!inside) continue;
-    if (hull.empty()) hull = convex_hull(std::vector<Vector2d>(polygon.begin(), polygon.end()));
-    if (clear_above(hull, s.height)) return SupportHit{i, s.height};
+    if (hull.empty()) {
+      hull = support_detail::small_convex_ccw(polygon)
+                 ? std::vector<Vector2d>(polygon.begin(), polygon.end())
+                 : convex_hull(std::vector<Vector2d>(polygon.begin(), polygon.end()));
+    }
+    if (clear_above(hull, i)) return SupportHit{i, s.height};
   }
   return std::nullopt;
 }

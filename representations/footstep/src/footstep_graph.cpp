@@ -46,13 +46,16 @@ VolumeChecks parse_volume_checks(const std::string& text, const std::string& opt
   throw std::invalid_argument(option + ": '" + text + "' is neither 'field' nor 'fcl'");
 }
 
-namespace {
+namespace {}  // namespace
 
-class FootstepContext final : public GraphContext {
+class FootstepGraph::Context final : public GraphContext {
  public:
-  explicit FootstepContext(std::unique_ptr<world::WorldQueryContext> w) : world(std::move(w)) {}
+  explicit Context(std::unique_ptr<world::WorldQueryContext> w) : world(std::move(w)) {}
   std::unique_ptr<world::WorldQueryContext> world;
+  StanceSupport stance;
 };
+
+namespace {
 
 /// Signed area test helpers for convex polygons (counter-clockwise).
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -200,16 +203,17 @@ FootstepGraph::FootstepGraph(const world::World& world, const robot::Robot& robo
     throw std::invalid_argument("FootstepParams: volume_checks is neither Field nor Fcl");
   }
   for (const auto& s : surfaces().surfaces()) surface_heights_.push_back(s.height);
+  for (const Eigen::Vector2d& v : volumes_.sole) sole_centre_ += v / static_cast<double>(volumes_.sole.size());
+  for (const Eigen::Vector2d& v : volumes_.sole) sole_radius_ = std::max(sole_radius_, (v - sole_centre_).norm());
+  sole_radius_ += 1e-9;
 }
 
 FootstepGraph::~FootstepGraph() = default;
 
-world::WorldQueryContext& FootstepGraph::world_context(GraphContext& ctx) {
-  return *context_cast<FootstepContext>(ctx).world;
-}
+world::WorldQueryContext& FootstepGraph::world_context(GraphContext& ctx) { return *context_cast<Context>(ctx).world; }
 
 std::unique_ptr<GraphContext> FootstepGraph::make_context() const {
-  return std::make_unique<FootstepContext>(world_.collision().make_context());
+  return std::make_unique<Context>(world_.collision().make_context());
 }
 
 FootPose FootstepGraph::unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const {
@@ -335,18 +339,40 @@ StepCheck planar_limits(const StepLimits& lim, const FootPose& stance, const Foo
 
 }  // namespace
 
+bool FootstepGraph::soles_too_close(const FootPose& a, const FootPose& b) const {
+  const double gap = steps_.limits.foot_gap - kEps;
+  // Each sole lies in the disk of sole_radius_ about its centre, so the soles are at least the centres'
+  // distance minus both radii apart; 1e-9 more than the gap leaves the polygon distance's rounding no say.
+  const auto centre = [this](const FootPose& p) {
+    const double c = std::cos(p.yaw);
+    const double s = std::sin(p.yaw);
+    return Eigen::Vector2d(p.x + c * sole_centre_.x() - s * sole_centre_.y(),
+                           p.y + s * sole_centre_.x() + c * sole_centre_.y());
+  };
+  if ((centre(a) - centre(b)).norm() - 2.0 * sole_radius_ >= gap + 1e-9) return false;
+  return polygon_distance(sole_in_world(a, volumes_.sole), sole_in_world(b, volumes_.sole)) < gap;
+}
+
 StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
                                     world::WorldQueryContext& ctx) const {
+  return check_step_impl(stance, moving, from, to, nullptr, nullptr, ctx);
+}
+
+StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
+                                         const world::SupportHit* to_hit, StanceSupport* memo,
+                                         world::WorldQueryContext& ctx) const {
   const StepLimits& lim = steps_.limits;
   if (const StepCheck q = planar_limits(lim, stance, to, moving == Foot::Left ? 1.0 : -1.0); q != StepCheck::Ok)
     return q;
   if (to.z - stance.z > lim.max_step_up + kEps) return StepCheck::TooHigh;
   if (stance.z - to.z > lim.max_step_down + kEps) return StepCheck::TooLow;
-  const auto hit = support_of(to, to.z - 1e-6, to.z + 1e-6);
+  // The caller's hit is the highest supporting surface of a wider height range with height to.z: the query
+  // below would return the same one (same order of the surfaces, the same tests).
+  const std::optional<world::SupportHit> hit =
+      to_hit != nullptr ? std::optional<world::SupportHit>(*to_hit) : support_of(to, to.z - 1e-6, to.z + 1e-6);
   if (!hit || std::abs(hit->height - to.z) > 1e-6) return StepCheck::Unsupported;
   if (askew_on_tread(to, hit->surface)) return StepCheck::Askew;
-  if (polygon_distance(sole_in_world(to, volumes_.sole), sole_in_world(stance, volumes_.sole)) < lim.foot_gap - kEps)
-    return StepCheck::FeetOverlap;
+  if (soles_too_close(to, stance)) return StepCheck::FeetOverlap;
   StepCheck why = StepCheck::Ok;
   if (!volumes_clear(stance, to, ctx, why)) return why;
   // The weight over the stance foot: before the swing the walking controller moves the COM over the stance
@@ -356,7 +382,14 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
   // tracking phase could not execute 8 of 10 seeded goal2 plans (docs/footsteps.md, "The body's sway"). Not
   // on stair treads, where the 1.4 m flights leave too little play for it.
   if (!on_stairs(hit->surface)) {
-    const auto stance_hit = support_of(stance, stance.z - 1e-6, stance.z + 1e-6);
+    std::optional<world::SupportHit> stance_hit;
+    if (memo != nullptr && memo->valid && memo->pose.x == stance.x && memo->pose.y == stance.y &&
+        memo->pose.z == stance.z && memo->pose.yaw == stance.yaw) {
+      stance_hit = memo->hit;
+    } else {
+      stance_hit = support_of(stance, stance.z - 1e-6, stance.z + 1e-6);
+      if (memo != nullptr) *memo = {true, stance, stance_hit};
+    }
     if (stance_hit && !on_stairs(stance_hit->surface)) {
       constexpr double kSwayInset = 0.04;
       const Eigen::Vector2d mid = 0.5 * (stance.planar() + from.planar());
@@ -406,8 +439,7 @@ StepCheck FootstepGraph::check_stance(const FootPose& left, const FootPose& righ
   const StepLimits& lim = steps_.limits;
   if (const StepCheck q = planar_limits(lim, right, left, 1.0); q != StepCheck::Ok) return q;
   if (std::abs(left.z - right.z) > std::max(lim.max_step_up, lim.max_step_down) + kEps) return StepCheck::TooHigh;
-  if (polygon_distance(sole_in_world(left, volumes_.sole), sole_in_world(right, volumes_.sole)) < lim.foot_gap - kEps)
-    return StepCheck::FeetOverlap;
+  if (soles_too_close(left, right)) return StepCheck::FeetOverlap;
   StepCheck why = StepCheck::Ok;
   if (!volumes_clear(left, right, ctx, why)) return why;
   return StepCheck::Ok;
@@ -511,7 +543,8 @@ bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& g
     const auto hit = support_of(to, z_min, z_max);
     if (!hit) continue;
     to.z = hit->height;
-    if (check_step(stance, moving, from, to, world_context(gctx)) != StepCheck::Ok) return false;
+    auto& fctx = context_cast<Context>(gctx);
+    if (check_step_impl(stance, moving, from, to, &*hit, &fctx.stance, *fctx.world) != StepCheck::Ok) return false;
     PackedStance p;
     const auto put = [&](Foot f, std::int32_t x, std::int32_t y, std::int16_t h, std::size_t surf) {
       if (f == Foot::Left) {

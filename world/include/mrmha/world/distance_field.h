@@ -39,7 +39,9 @@
 // Boxes (box_free(pose, half), for the footstep volumes: docs/footsteps.md). B is the box of half
 // extents `half` at `pose`, m = margin; box_free() is true only when every solid is farther than m
 // from B. It visits the cells that overlap B's world bounds (grown by m so that rounding in the
-// indexing cannot drop a cell): a cell with lower > m is skipped in one comparison; a cell with
+// indexing cannot drop a cell), by bricks of 4 x 4 x 1 cells that store their cells' least
+// `lower` (a brick whose least lower > m is skipped whole: every cell of it would be): a cell with
+// lower > m is skipped in one comparison; a cell with
 // rest <= m answers false; the listed solids of the others (each once) are tested exactly by
 // separating axes: B is clear of solid i when, along some unit axis u, the projections of B and of
 // the solid are more than m + 1e-9 apart (then every point pair is, since |x - y| >= |u.(x - y)|).
@@ -160,6 +162,13 @@ class DistanceField {
   std::vector<Cell> cells_;
   std::vector<std::uint32_t> lists_;
   std::size_t near_cells_ = 0;
+  /// Bricks of kBrick x kBrick x 1 cells (x fastest): the least `lower` of their cells, so that box_free()
+  /// skips a brick of cells clear by more than the margin in one comparison. One cell high: a brick
+  /// reaching down to the floor would never be clear. Derived from cells_ (not cached).
+  static constexpr int kBrick = 4;
+  void build_bricks();
+  Eigen::Vector3i brick_dims_ = Eigen::Vector3i::Zero();
+  std::vector<float> brick_lower_;
 };
 
 }  // namespace mrmha::world

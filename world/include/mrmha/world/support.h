@@ -96,12 +96,23 @@ class SupportSurfaces {
   friend class World;
   /// Without validation: used by the validation itself and by World, on a scene already checked.
   SupportSurfaces(const Scene& scene, bool validate);
-  [[nodiscard]] bool clear_above(const std::vector<Eigen::Vector2d>& hull, double height) const;
+  /// Rule 2 of the header comment for surface `surface` (into surfaces_).
+  [[nodiscard]] bool clear_above(const std::vector<Eigen::Vector2d>& hull, std::size_t surface) const;
+
+  /// A solid that reaches into a surface's probe slab: its bounds in x-y and its cut through the slab.
+  struct SlabCut {
+    Eigen::AlignedBox2d bounds;
+    std::vector<Eigen::Vector2d> cut;  // footprint_in_band(solid, height + kEdgeTolerance, height + kProbeHeight)
+  };
 
   std::vector<SupportSurface> surfaces_;
   std::vector<std::size_t> by_height_;  // surface indices, highest first
   std::vector<Solid> solids_;
   std::vector<Eigen::AlignedBox3d> solid_boxes_;
+  // Precomputed at construction (the same answers, no per-query trigonometry or cuts): each surface's
+  // cos/sin of yaw and the solids in its probe slab, in solid order.
+  std::vector<Eigen::Vector2d> surface_axes_;    // (cos yaw, sin yaw)
+  std::vector<std::vector<SlabCut>> slab_cuts_;  // [surface]
 };
 
 }  // namespace mrmha::world

@@ -168,10 +168,24 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   [[nodiscard]] static world::WorldQueryContext& world_context(GraphContext& ctx);
 
  private:
+  class Context;
   [[nodiscard]] FootPose unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const;
   [[nodiscard]] std::optional<world::SupportHit> support_of(const FootPose& at, double z_min, double z_max) const;
+  /// The last stance whose support check_step asked for, per thread (in the GraphContext): the candidates of one
+  /// state share their stance, so its support query runs once per state instead of once per candidate.
+  struct StanceSupport {
+    bool valid = false;
+    FootPose pose;
+    std::optional<world::SupportHit> hit;
+  };
+  /// check_step(); `to_hit`: the support of `to` when the caller has it (the same query), `memo`: see StanceSupport.
+  [[nodiscard]] StepCheck check_step_impl(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
+                                          const world::SupportHit* to_hit, StanceSupport* memo,
+                                          world::WorldQueryContext& ctx) const;
   [[nodiscard]] bool volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
                                    StepCheck& why) const;
+  /// Whether the soles at `a` and `b` are closer than foot_gap (polygon distance; a disk test first).
+  [[nodiscard]] bool soles_too_close(const FootPose& a, const FootPose& b) const;
   /// Whether the box with corners lo, hi in `frame` hits the world (by params_.volume_checks); an empty box never.
   [[nodiscard]] bool box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                               world::WorldQueryContext& ctx) const;
@@ -183,6 +197,8 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   BodyVolumes volumes_;
   std::vector<double> surface_heights_;
   const world::DistanceField* field_ = nullptr;  // world_.field() when params_.volume_checks is Field
+  Eigen::Vector2d sole_centre_{0.0, 0.0};        // the sole's vertex centroid (sole frame) ...
+  double sole_radius_ = 0.0;                     // ... and a radius about it holding every vertex
 };
 
 }  // namespace mrmha::footstep
