@@ -52,7 +52,7 @@ class FootstepGraph::Context final : public GraphContext {
  public:
   explicit Context(std::unique_ptr<world::WorldQueryContext> w) : world(std::move(w)) {}
   std::unique_ptr<world::WorldQueryContext> world;
-  StanceSupport stance;
+  StanceMemo stance;
 };
 
 namespace {
@@ -292,18 +292,23 @@ bool FootstepGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector
   return world_.collision().box_collides(size, pose, ctx);
 }
 
-bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
-                                  StepCheck& why) const {
+bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx, StepCheck& why,
+                                  int* a_column) const {
   const BodyVolumes& v = volumes_;
   const double cc = v.column_clearance;
   const double in = v.column_inset;
-  for (const FootPose* f : {&a, &b}) {
-    const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
-    const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
-    if (box_hits(f->transform(), lo, hi, ctx)) {
-      why = StepCheck::LegCollision;
-      return false;
-    }
+  const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
+  const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
+  bool a_hit = false;
+  if (a_column != nullptr && *a_column >= 0) {
+    a_hit = *a_column == 1;
+  } else {
+    a_hit = box_hits(a.transform(), lo, hi, ctx);
+    if (a_column != nullptr) *a_column = a_hit ? 1 : 0;
+  }
+  if (a_hit || box_hits(b.transform(), lo, hi, ctx)) {
+    why = StepCheck::LegCollision;
+    return false;
   }
   const Eigen::Vector2d mid = 0.5 * (a.planar() + b.planar());
   const double yaw = std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw));
@@ -317,6 +322,10 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
 namespace {
 
 constexpr double kEps = 1e-9;
+
+bool same_pose(const FootPose& a, const FootPose& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.yaw == b.yaw;
+}
 
 /// The planar constraints of Q on a foot at `to` relative to the other foot at `stance`, for the foot on `side`
 /// (+1 left, -1 right) in the stance foot's frame: length (with the height change), width, rotation, toe-in.
@@ -359,7 +368,7 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
 }
 
 StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
-                                         const world::SupportHit* to_hit, StanceSupport* memo,
+                                         const world::SupportHit* to_hit, StanceMemo* memo,
                                          world::WorldQueryContext& ctx) const {
   const StepLimits& lim = steps_.limits;
   if (const StepCheck q = planar_limits(lim, stance, to, moving == Foot::Left ? 1.0 : -1.0); q != StepCheck::Ok)
@@ -373,8 +382,14 @@ StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, co
   if (!hit || std::abs(hit->height - to.z) > 1e-6) return StepCheck::Unsupported;
   if (askew_on_tread(to, hit->surface)) return StepCheck::Askew;
   if (soles_too_close(to, stance)) return StepCheck::FeetOverlap;
+  if (memo != nullptr && !(memo->valid && same_pose(memo->stance, stance) && same_pose(memo->from, from))) {
+    *memo = StanceMemo{};
+    memo->valid = true;
+    memo->stance = stance;
+    memo->from = from;
+  }
   StepCheck why = StepCheck::Ok;
-  if (!volumes_clear(stance, to, ctx, why)) return why;
+  if (!volumes_clear(stance, to, ctx, why, memo != nullptr ? &memo->column : nullptr)) return why;
   // The weight over the stance foot: before the swing the walking controller moves the COM over the stance
   // sole (fullbody::execute_segment's weight shift), so the body moves sideways from the middle of the stance
   // by about d/2 - kSwayInset. On flat surfaces (ground, platforms) the body box is checked there too: plans
@@ -383,12 +398,14 @@ StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, co
   // on stair treads, where the 1.4 m flights leave too little play for it.
   if (!on_stairs(hit->surface)) {
     std::optional<world::SupportHit> stance_hit;
-    if (memo != nullptr && memo->valid && memo->pose.x == stance.x && memo->pose.y == stance.y &&
-        memo->pose.z == stance.z && memo->pose.yaw == stance.yaw) {
-      stance_hit = memo->hit;
+    if (memo != nullptr && memo->support_known) {
+      stance_hit = memo->support;
     } else {
       stance_hit = support_of(stance, stance.z - 1e-6, stance.z + 1e-6);
-      if (memo != nullptr) *memo = {true, stance, stance_hit};
+      if (memo != nullptr) {
+        memo->support_known = true;
+        memo->support = stance_hit;
+      }
     }
     if (stance_hit && !on_stairs(stance_hit->surface)) {
       constexpr double kSwayInset = 0.04;
@@ -400,8 +417,14 @@ StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, co
         const double yaw =
             std::atan2(std::sin(stance.yaw) + std::sin(from.yaw), std::cos(stance.yaw) + std::cos(from.yaw));
         const BodyVolumes& v = volumes_;
-        if (box_hits(planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max, ctx))
-          return StepCheck::BodyCollision;
+        bool sway_hit = false;
+        if (memo != nullptr && memo->sway >= 0) {
+          sway_hit = memo->sway == 1;
+        } else {
+          sway_hit = box_hits(planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max, ctx);
+          if (memo != nullptr) memo->sway = sway_hit ? 1 : 0;
+        }
+        if (sway_hit) return StepCheck::BodyCollision;
       }
     }
   }

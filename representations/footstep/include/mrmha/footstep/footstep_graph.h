@@ -171,19 +171,27 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   class Context;
   [[nodiscard]] FootPose unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const;
   [[nodiscard]] std::optional<world::SupportHit> support_of(const FootPose& at, double z_min, double z_max) const;
-  /// The last stance whose support check_step asked for, per thread (in the GraphContext): the candidates of one
-  /// state share their stance, so its support query runs once per state instead of once per candidate.
-  struct StanceSupport {
+  /// What check_step found about the parts of a step that depend only on the state (the stance and the moving
+  /// foot's old pose `from`), per thread (in the GraphContext): the candidates of one state share them, so the
+  /// stance's support query, its leg column and the sway's body box run once per state instead of once per
+  /// candidate. Keyed by the two poses (exact comparison); -1 unknown, 0 clear, 1 hit.
+  struct StanceMemo {
     bool valid = false;
-    FootPose pose;
-    std::optional<world::SupportHit> hit;
+    FootPose stance;
+    FootPose from;
+    bool support_known = false;
+    std::optional<world::SupportHit> support;
+    int column = -1;
+    int sway = -1;
   };
-  /// check_step(); `to_hit`: the support of `to` when the caller has it (the same query), `memo`: see StanceSupport.
+  /// check_step(); `to_hit`: the support of `to` when the caller has it (the same query), `memo`: see StanceMemo.
   [[nodiscard]] StepCheck check_step_impl(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
-                                          const world::SupportHit* to_hit, StanceSupport* memo,
+                                          const world::SupportHit* to_hit, StanceMemo* memo,
                                           world::WorldQueryContext& ctx) const;
-  [[nodiscard]] bool volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
-                                   StepCheck& why) const;
+  /// The leg columns of both feet and the body box between them; `a_column`: the known answer for a's column
+  /// (-1 unknown, 0 clear, 1 hit), set when unknown.
+  [[nodiscard]] bool volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx, StepCheck& why,
+                                   int* a_column = nullptr) const;
   /// Whether the soles at `a` and `b` are closer than foot_gap (polygon distance; a disk test first).
   [[nodiscard]] bool soles_too_close(const FootPose& a, const FootPose& b) const;
   /// Whether the box with corners lo, hi in `frame` hits the world (by params_.volume_checks); an empty box never.
