@@ -23,6 +23,7 @@
 
 #include "footstep_test_support.h"
 #include "humanoid_test_support.h"
+#include "sanitizer_test_support.h"
 
 namespace mrmha::footstep {
 namespace {
@@ -212,8 +213,9 @@ TEST(FootstepGraph, FieldChecksNeverAcceptWhatFclRejects) {
   ASSERT_TRUE(world.has_field());
   const FootstepGraph again(world, atlas(), footstep::test::steps());
   EXPECT_EQ(&world.field(), &world.field());  // one field per World, shared by every graph
-  const std::vector<StateId> states = sample_states(fcl, scene, 20, 40, 11);
-  ASSERT_GT(states.size(), 200U);
+  // A third of the walks under a sanitizer (CI time).
+  const std::vector<StateId> states = sample_states(fcl, scene, mrmha::test::kSanitized ? 7 : 20, 40, 11);
+  ASSERT_GT(states.size(), mrmha::test::kSanitized ? 70U : 200U);
   auto ctx = world.collision().make_context();
   const double res = fcl.params().resolution;
   const double hstep = 2.0 * 3.141592653589793 / fcl.params().headings;
