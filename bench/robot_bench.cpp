@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <numbers>
@@ -272,6 +273,33 @@ struct FootstepBench {
       fcl_states.push_back(a.id);
       field_states.push_back(c.id);
     }
+    // The false rejections on these states: candidates that give an edge with FCL and none with the field
+    // (and the other way round, which the field's conservativeness rules out).
+    auto fctx = fcl->make_context();
+    auto gctx = field->make_context();
+    std::size_t candidates = 0;
+    std::size_t fcl_edges = 0;
+    std::size_t field_edges = 0;
+    std::size_t fcl_only = 0;
+    std::size_t field_only = 0;
+    for (std::size_t i = 0; i < fcl_states.size(); ++i) {
+      for (std::size_t k = 0; k < fcl->candidate_count(fcl_states[i]); ++k) {
+        Edge e;
+        const bool a = fcl->evaluate_candidate(fcl_states[i], k, *fctx, e);
+        const bool c = field->evaluate_candidate(field_states[i], k, *gctx, e);
+        ++candidates;
+        fcl_edges += a ? 1 : 0;
+        field_edges += c ? 1 : 0;
+        fcl_only += a && !c ? 1 : 0;
+        field_only += c && !a ? 1 : 0;
+      }
+    }
+    std::fprintf(stderr,
+                 "footstep states %zu, candidates %zu: FCL edges %zu, field edges %zu; FCL only %zu (%.2f%% of the FCL "
+                 "edges: false rejections), field only %zu\n",
+                 fcl_states.size(), candidates, fcl_edges, field_edges, fcl_only,
+                 100.0 * static_cast<double>(fcl_only) / static_cast<double>(std::max<std::size_t>(1, fcl_edges)),
+                 field_only);
   }
 };
 
