@@ -61,7 +61,8 @@
 // A non-finite pose or half extent is never free; a half extent <= 0 on some axis is an empty box
 // (the caller's convention: footstep boxes with no extent hit nothing) and is free.
 //
-// Memory: 16 bytes a cell plus 4 bytes a near-list entry plus the solids; memory_bytes() says how
+// Memory: 16 bytes a cell plus 4 bytes a near-list entry plus the solids, and 4 bytes a brick (16
+// cells); memory_bytes() says how
 // much (industrial.yaml at 0.2 m: docs/robot.md).
 
 #include <cstddef>
