@@ -393,8 +393,10 @@ void declare(cli::Args& args) {
   cli::declare_planner_option(args, "w1", "heuristic inflation of MR-MHA*", preset);
   cli::declare_planner_option(args, "w2", "anchor factor of MR-MHA*", preset);
   cli::declare_planner_option(args, "w", "inflation of weighted A*", preset);
-  args.option("footstep-checks", "MODE",
-              "field | fcl: the footstep volumes against the scene's distance field or FCL (FootstepParams)", "field");
+  args.option("volume-checks", "MODE",
+              "field | fcl: the footstep and crawl volumes against the scene's distance field or FCL "
+              "(FootstepParams, CrawlParams)",
+              "field");
   args.option("max-expansions", "N", "expansion budget of each plan", "30000");
   args.option("time-limit", "SEC", "time limit of each plan", "20");
   args.option("route-fields-time-limit", "SEC",
@@ -465,9 +467,9 @@ void print_header(const Context& cx, const std::vector<Start>& starts, const cli
   std::printf("%zu starts, seed %llu (%d invalid draws redrawn); MR-MHA* w1 %g, w2 %g, sharing %s; wA* w %g\n",
               starts.size(), static_cast<unsigned long long>(cx.settings.seed), cx.redrawn, c.w1, c.w2,
               std::string(mrmha::to_string(c.sharing)).c_str(), c.w);
-  std::printf("%u threads, budget %llu expansions and %g s per plan; footstep checks %s\n", c.parallel.threads,
+  std::printf("%u threads, budget %llu expansions and %g s per plan; volume checks %s\n", c.parallel.threads,
               static_cast<unsigned long long>(cx.settings.budget.max_expansions), cx.settings.budget.time_limit,
-              fs::to_string(cx.planner.graph().params().footstep.volume_checks));
+              mrmha::world::to_string(cx.planner.graph().params().footstep.volume_checks));
   std::fflush(stdout);
 }
 
@@ -521,7 +523,8 @@ int run(int argc, char** argv) {
   // The graph, its portals and the route fields.
   mr::MultiGraphParams graph_params;
   try {
-    graph_params.footstep.volume_checks = fs::parse_volume_checks(args.str("footstep-checks"), "--footstep-checks");
+    graph_params.footstep.volume_checks = fs::parse_volume_checks(args.str("volume-checks"), "--volume-checks");
+    graph_params.crawl.volume_checks = graph_params.footstep.volume_checks;
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(std::string("option ") + e.what());
   }

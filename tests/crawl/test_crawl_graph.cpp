@@ -2,8 +2,10 @@
 // contacts, body box, swept volume of a turn, limits, lattice moves and
 // costs; the parameter checks; and the consistency of the crawl anchor
 // heuristic on sampled edges of both scenes.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <random>
@@ -180,6 +182,56 @@ TEST(CrawlGraph, MovesLimitsSweepAndCosts) {
   g.clear_states();
   EXPECT_EQ(g.state_count(), 0U);
   EXPECT_FALSE(g.is_valid_state(d.id));
+}
+
+// Issue 17: the body box and swept volumes on the World's distance field (the default) never accept what the
+// FCL boxes reject, on seeded random poses and moves over industrial.yaml's ground (its duct and crates).
+TEST(CrawlGraph, FieldChecksNeverAcceptWhatFclRejects) {
+  const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
+  const world::World world(scene);
+  CrawlParams fcl_params;
+  fcl_params.volume_checks = world::VolumeChecks::Fcl;
+  const CrawlGraph fcl(world, atlas(), posture(), fcl_params);
+  const CrawlGraph field(world, atlas(), posture());
+  EXPECT_EQ(field.params().volume_checks, world::VolumeChecks::Field);
+  EXPECT_TRUE(world.has_field());
+  auto ctx = world.collision().make_context();
+  const Eigen::AlignedBox3d b = world.collision().bounds();
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int checked = 0;
+  int fcl_ok = 0;
+  int rejected = 0;
+  for (int i = 0; i < 3000; ++i) {
+    CrawlPose a = pose(b.min().x() + u(rng) * b.sizes().x(), b.min().y() + u(rng) * b.sizes().y(), 0.0,
+                       2.0 * kPi * (u(rng) - 0.5));
+    const auto hit = fcl.support(a, -0.1, 0.1);
+    if (!hit) continue;
+    a.z = hit->height;
+    CrawlPose c = pose(a.x + 0.3 * (u(rng) - 0.5), a.y + 0.3 * (u(rng) - 0.5), a.z, a.yaw + 0.8 * (u(rng) - 0.5));
+    const auto chit = fcl.support(c, a.z - 0.02, a.z + 0.02);
+    if (!chit) continue;
+    c.z = chit->height;
+    for (int k = 0; k < 2; ++k) {
+      const CrawlCheck x = k == 0 ? fcl.check_pose(a, *ctx) : fcl.check_move(a, c, *ctx);
+      const CrawlCheck y = k == 0 ? field.check_pose(a, *ctx) : field.check_move(a, c, *ctx);
+      ++checked;
+      if (y == CrawlCheck::Ok) {
+        EXPECT_EQ(x, CrawlCheck::Ok) << a.x << ", " << a.y << ", " << a.yaw << " -> " << c.x << ", " << c.y;
+      }
+      if (x == CrawlCheck::Ok) {
+        ++fcl_ok;
+        if (y != CrawlCheck::Ok) ++rejected;
+      }
+    }
+  }
+  std::printf(
+      "[ field    ] industrial.yaml crawl: %d poses and moves, %d accepted by FCL, %d of them rejected by the "
+      "field (%.2f%%)\n",
+      checked, fcl_ok, rejected, 100.0 * rejected / std::max(1, fcl_ok));
+  EXPECT_GT(fcl_ok, checked / 10);
+  EXPECT_GT(checked - fcl_ok, checked / 20);
+  EXPECT_LT(rejected, fcl_ok / 20);
 }
 
 TEST(CrawlGraph, ParametersAreChecked) {

@@ -46,6 +46,13 @@ DistanceField::FieldSolid field_solid(const Solid& s) {
   return f;
 }
 
+/// The index of brick (bx, by, bz) of a brick grid of `dims`, x fastest.
+std::size_t brick_index(const Eigen::Vector3i& dims, int bx, int by, int bz) {
+  return static_cast<std::size_t>(bx) +
+         static_cast<std::size_t>(dims.x()) *
+             (static_cast<std::size_t>(by) + static_cast<std::size_t>(dims.y()) * static_cast<std::size_t>(bz));
+}
+
 /// Distance from p to the box (0 inside).
 double box_distance(const Eigen::AlignedBox3d& b, const Eigen::Vector3d& p) {
   const Eigen::Vector3d d = (b.min() - p).cwiseMax(p - b.max()).cwiseMax(0.0);
@@ -160,8 +167,7 @@ void DistanceField::build_bricks() {
   for (int z = 0; z < dims_.z(); ++z) {
     for (int y = 0; y < dims_.y(); ++y) {
       for (int x = 0; x < dims_.x(); ++x, ++k) {
-        float& b =
-            brick_lower_[static_cast<std::size_t>(x / kBrick + brick_dims_.x() * (y / kBrick + brick_dims_.y() * z))];
+        float& b = brick_lower_[distance_field_detail::brick_index(brick_dims_, x / kBrick, y / kBrick, z)];
         b = std::min(b, cells_[k].lower);
       }
     }
@@ -400,7 +406,7 @@ bool DistanceField::box_free(const Eigen::Isometry3d& pose, const Eigen::Vector3
   for (int bz = b0.z(); bz <= b1.z(); ++bz) {
     for (int by = b0.y(); by <= b1.y(); ++by) {
       for (int bx = b0.x(); bx <= b1.x(); ++bx) {
-        const float bl = brick_lower_[static_cast<std::size_t>(bx + brick_dims_.x() * (by + brick_dims_.y() * bz))];
+        const float bl = brick_lower_[distance_field_detail::brick_index(brick_dims_, bx, by, bz)];
         if (static_cast<double>(bl) > m) continue;  // every cell of the brick has lower > m
         const Eigen::Vector3i at = Eigen::Vector3i(bx, by, bz).cwiseProduct(brick_size);
         if (!visit(at.cwiseMax(first), (at + brick_size - Eigen::Vector3i::Ones()).cwiseMin(last))) return false;

@@ -6,6 +6,20 @@
 
 namespace mrmha::world {
 
+const char* to_string(VolumeChecks v) noexcept {
+  switch (v) {
+    case VolumeChecks::Field: return "field";
+    case VolumeChecks::Fcl: return "fcl";
+  }
+  return "?";
+}
+
+VolumeChecks parse_volume_checks(const std::string& text, const std::string& option) {
+  if (text == "field") return VolumeChecks::Field;
+  if (text == "fcl") return VolumeChecks::Fcl;
+  throw std::invalid_argument(option + ": '" + text + "' is neither 'field' nor 'fcl'");
+}
+
 World::World(const Scene& scene) : collision_(scene), scene_(collision_.scene()), surfaces_(collision_.scene(), false) {
   rung_solids_.resize(scene_.ladders.size());
   for (std::size_t i = 0; i < scene_.ladders.size(); ++i)

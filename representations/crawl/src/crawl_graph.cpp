@@ -104,6 +104,17 @@ CrawlGraph::CrawlGraph(const world::World& world, const robot::Robot& robot, Cra
     for (const double y : {posture_.body_min.y(), posture_.body_max.y()})
       corner_radius_ = std::max(corner_radius_, std::hypot(x, y));
   }
+  if (p.volume_checks == world::VolumeChecks::Field) {
+    try {
+      field_ = &world_.field();  // built once per World, shared with every other graph over it
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("crawl graph: volume_checks 'field': the scene's distance field cannot "
+                                              "be built (") +
+                                  e.what() + "); use volume_checks 'fcl'");
+    }
+  } else if (p.volume_checks != world::VolumeChecks::Fcl) {
+    throw std::invalid_argument("crawl graph: volume_checks is neither Field nor Fcl");
+  }
 }
 
 CrawlGraph::~CrawlGraph() = default;
@@ -198,6 +209,7 @@ bool CrawlGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d&
   if (size.minCoeff() <= 0.0) return false;
   Eigen::Isometry3d pose = frame;
   pose.translate(0.5 * (lo + hi));
+  if (field_ != nullptr) return !field_->box_free(pose, 0.5 * size);
   return world_.collision().box_collides(size, pose, ctx);
 }
 

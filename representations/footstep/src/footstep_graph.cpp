@@ -32,20 +32,6 @@ const char* to_string(StepCheck c) noexcept {
   return "?";
 }
 
-const char* to_string(VolumeChecks v) noexcept {
-  switch (v) {
-    case VolumeChecks::Field: return "field";
-    case VolumeChecks::Fcl: return "fcl";
-  }
-  return "?";
-}
-
-VolumeChecks parse_volume_checks(const std::string& text, const std::string& option) {
-  if (text == "field") return VolumeChecks::Field;
-  if (text == "fcl") return VolumeChecks::Fcl;
-  throw std::invalid_argument(option + ": '" + text + "' is neither 'field' nor 'fcl'");
-}
-
 namespace {}  // namespace
 
 class FootstepGraph::Context final : public GraphContext {

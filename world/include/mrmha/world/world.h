@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "mrmha/world/collision_world.h"
@@ -30,6 +31,15 @@
 #include "mrmha/world/support.h"
 
 namespace mrmha::world {
+
+/// How a representation's fast checks test its robot volumes (boxes) against the world: Field, the World's
+/// DistanceField (World::field(); DistanceField::box_free, conservative: never clear where FCL finds a
+/// contact), or Fcl, FCL box queries on the CollisionWorld (as before issue 17). footstep::FootstepParams
+/// and crawl::CrawlParams carry one (docs/footsteps.md, docs/crawl.md).
+enum class VolumeChecks { Field, Fcl };
+[[nodiscard]] const char* to_string(VolumeChecks v) noexcept;
+/// "field" or "fcl"; anything else throws std::invalid_argument naming the option (`option`, e.g. "--volume-checks").
+[[nodiscard]] VolumeChecks parse_volume_checks(const std::string& text, const std::string& option = "volume_checks");
 
 class World {
  public:

@@ -70,6 +70,9 @@ struct CrawlParams {
   CrawlCosts costs;
   CrawlLimits limits;
   int sweep_samples = 8;  // intervals along a turning move for its swept volume
+  /// The body box and swept volumes against the World's distance field (Field, the default: conservative,
+  /// never clear where FCL collides) or FCL boxes (Fcl; world/world.h, docs/crawl.md).
+  world::VolumeChecks volume_checks = world::VolumeChecks::Field;
 };
 
 enum class CrawlCheck {
@@ -184,6 +187,7 @@ class CrawlGraph final : public LazyGraph<PackedCrawlPose, PackedCrawlPoseHash> 
   CrawlParams params_;
   std::vector<int> turn_steps_;  // dtheta of each primitive in headings
   double corner_radius_ = 0.0;   // largest x-y distance of a body box corner from the COM frame's origin
+  const world::DistanceField* field_ = nullptr;  // world_.field() when params_.volume_checks is Field
 };
 
 }  // namespace mrmha::crawl

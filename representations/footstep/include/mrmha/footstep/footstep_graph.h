@@ -39,14 +39,11 @@ class Robot;
 
 namespace mrmha::footstep {
 
-/// How check_step()/check_stance() test the robot's volumes (leg columns, body box, the sway's body
-/// box, swing volume) against the world: Field, the World's DistanceField (World::field(), built once
-/// per World and shared; box queries DistanceField::box_free, conservative: never clear where FCL
-/// finds a contact), or Fcl, FCL box queries on the CollisionWorld (before issue 17; docs/footsteps.md).
-enum class VolumeChecks { Field, Fcl };
-[[nodiscard]] const char* to_string(VolumeChecks v) noexcept;
-/// "field" or "fcl"; anything else throws std::invalid_argument naming the option (`option`, e.g. "--footstep-checks").
-[[nodiscard]] VolumeChecks parse_volume_checks(const std::string& text, const std::string& option = "volume_checks");
+/// How check_step()/check_stance() test the robot's volumes (leg columns, body box, the sway's body box,
+/// swing volume) against the world (world/world.h): Field (the default: World::field(), built once per World
+/// and shared) or Fcl (FCL boxes, before issue 17; docs/footsteps.md).
+using world::parse_volume_checks;
+using world::VolumeChecks;
 
 struct FootstepParams {
   double resolution = 0.005;  // lattice spacing of foot positions, metres (<= tread run - sole length)
