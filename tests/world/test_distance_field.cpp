@@ -24,6 +24,7 @@
 #include "mrmha/world/distance_field.h"
 #include "mrmha/world/distance_field_cache.h"
 #include "mrmha/world/scene.h"
+#include "mrmha/world/world.h"
 
 #include "sanitizer_test_support.h"
 #include "support/test_constants.h"
@@ -262,6 +263,26 @@ TEST(DistanceFieldBoxes, CubeAndPipeByHand) {
   EXPECT_FALSE(f.box_free(box_pose({1.5, 0, 0}), Eigen::Vector3d(20, 20, 20)));
   const DistanceField empty(std::vector<Solid>{});
   EXPECT_TRUE(empty.box_free(box_pose({0, 0, 0}), h));
+}
+
+TEST(DistanceFieldBoxes, WorldsOfOneSceneShareTheirField) {
+  Scene s;
+  s.boxes.push_back(make_box("cube", {0, 0, 0}, {1, 1, 1}));
+  const World a(s);
+  EXPECT_FALSE(a.has_field());
+  const DistanceField& fa = a.field();
+  EXPECT_TRUE(a.has_field());
+  EXPECT_EQ(&a.field(), &fa);
+  {
+    const World b(s);  // the same solids: the same field
+    EXPECT_EQ(&b.field(), &fa);
+  }
+  Scene t = s;
+  t.boxes.front().pose.x = 0.5;  // another geometry: another field
+  const World c(t);
+  EXPECT_NE(&c.field(), &fa);
+  EXPECT_TRUE(c.field().box_free(box_pose({-0.4, 0, 0}), Eigen::Vector3d(0.2, 0.2, 0.2)));
+  EXPECT_FALSE(fa.box_free(box_pose({-0.4, 0, 0}), Eigen::Vector3d(0.2, 0.2, 0.2)));
 }
 
 struct BoxCounts {

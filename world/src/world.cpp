@@ -1,6 +1,9 @@
 #include "mrmha/world/world.h"
 
+#include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "mrmha/world/geometry.h"
 
@@ -36,9 +39,43 @@ World::World(const Scene& scene) : collision_(scene), scene_(collision_.scene())
 
 World::~World() = default;
 
+namespace world_field_registry {
+
+struct Entry {
+  std::vector<Solid> solids;
+  std::weak_ptr<const DistanceField> field;
+};
+
+/// What the field depends on: every solid's shape, sizes and pose.
+bool same_geometry(const std::vector<Solid>& a, const std::vector<Solid>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].shape != b[i].shape || a[i].size != b[i].size || a[i].pose.matrix() != b[i].pose.matrix()) return false;
+  }
+  return true;
+}
+
+/// The field of `w`'s solids: a living one of the same geometry, else built (under the lock: a second
+/// thread asking for the same geometry waits for it instead of building it again).
+std::shared_ptr<const DistanceField> shared_field(const CollisionWorld& w) {
+  static std::mutex mutex;
+  static std::vector<Entry> entries;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::erase_if(entries, [](const Entry& e) { return e.field.expired(); });
+  for (const Entry& e : entries) {
+    if (!same_geometry(e.solids, w.solids())) continue;
+    if (std::shared_ptr<const DistanceField> f = e.field.lock()) return f;
+  }
+  auto f = std::make_shared<const DistanceField>(w);
+  entries.push_back({w.solids(), f});
+  return f;
+}
+
+}  // namespace world_field_registry
+
 const DistanceField& World::field() const {
   std::call_once(field_once_, [this] {
-    field_ = std::make_unique<const DistanceField>(collision_);
+    field_ = world_field_registry::shared_field(collision_);
     field_built_.store(true, std::memory_order_release);
   });
   return *field_;

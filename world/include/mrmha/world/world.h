@@ -53,9 +53,11 @@ class World {
   [[nodiscard]] const CollisionWorld& collision() const noexcept { return collision_; }
   [[nodiscard]] const SupportSurfaces& surfaces() const noexcept { return surfaces_; }
   /// The scene's distance field (default DistanceFieldOptions), built on the first call (thread-safe:
-  /// std::call_once; later calls return the same field) and immutable afterwards. Throws what the
-  /// DistanceField constructor throws (std::invalid_argument: a grid above max_cells); a later call
-  /// tries again.
+  /// std::call_once; later calls return the same field) and immutable afterwards. Worlds whose solids
+  /// are the same (shape, sizes, pose, compared exactly) share one field within a process while any of
+  /// them lives (a registry of weak references), so repeated Worlds of one scene build it once. Throws
+  /// what the DistanceField constructor throws (std::invalid_argument: a grid above max_cells); a later
+  /// call tries again.
   [[nodiscard]] const DistanceField& field() const;
   /// Whether field() has been built.
   [[nodiscard]] bool has_field() const noexcept { return field_built_.load(std::memory_order_acquire); }
@@ -71,7 +73,7 @@ class World {
   SupportSurfaces surfaces_;
   std::vector<std::vector<std::size_t>> rung_solids_;  // [ladder][rung - 1]
   mutable std::once_flag field_once_;
-  mutable std::unique_ptr<const DistanceField> field_;  // set once under field_once_
+  mutable std::shared_ptr<const DistanceField> field_;  // set once under field_once_
   mutable std::atomic<bool> field_built_{false};
 };
 
