@@ -36,34 +36,40 @@
 // Outside the grid: d(p) >= dist(p, bounds of all solids) (every solid lies inside them), which
 // exceeds `padding`; when that does not decide (R >= padding), every solid is evaluated exactly.
 //
-// Boxes (box_free(pose, half), for the footstep volumes: docs/footsteps.md). B is the box of half
-// extents `half` at `pose`, m = margin; box_free() is true only when every solid is farther than m
-// from B. It visits the cells that overlap B's world bounds (grown by m so that rounding in the
-// indexing cannot drop a cell), by bricks of 4 x 4 x 1 cells that store their cells' least
-// `lower` (a brick whose least lower > m is skipped whole: every cell of it would be): a cell with
-// lower > m is skipped in one comparison; a cell with
-// rest <= m answers false; the listed solids of the others (each once) are tested exactly by
-// separating axes: B is clear of solid i when, along some unit axis u, the projections of B and of
-// the solid are more than m + 1e-9 apart (then every point pair is, since |x - y| >= |u.(x - y)|).
-// Axes tried: box vs box, the 15 axes of the separating axis theorem (face normals of both, their
-// pairwise cross products when not parallel); box vs cylinder, B's 3 face normals, the cylinder's
-// axis a, the crosses of a with B's axes, and the directions from the cylinder's centre to B's
-// centre (whole and perpendicular to a); a cylinder's projection radius along u is
-// h |u.a| + r sqrt(1 - (u.a)^2). Any separating axis found is a proof; an axis missed only costs a
-// false rejection (measured: docs/footsteps.md).
-// Why this is conservative: suppose some solid S_i comes within m of B: there are p in B and x in
-// S_i with |p - x| <= m, so sd_i(p) <= m. p lies in B's bounds; if p were outside the grid,
-// sd_i(p) >= dist(p, bounds of the solids) >= padding, so with padding > m p is in a visited cell C
-// (else every solid is tested exactly). In C, lower <= sd_i(p) <= m, so C is not skipped; if i is
-// not in C's list, rest <= sd_i(p) <= m and the answer is false; if it is, the exact test finds no
-// axis separating B and S_i by more than m (there is none: |p - x| <= m) and the answer is false.
-// So box_free() is true only when every solid is farther than m from B.
+// Boxes (box_free(pose, half): the footstep and crawl volumes, docs/footsteps.md). B is the box of
+// half extents `half` at `pose` (a rigid transform), m = margin; box_free() is true only when every
+// solid is farther than m from B. In order:
+//   1. the cell of B's centre c: lower > |half| + m clears B (every p in B has |p - c| <= |half|, so
+//      d(p) >= d(c) - |half| >= lower - |half| > m);
+//   2. B's world bounds wholly outside the grid along an axis: every point of B is outside the grid,
+//      hence farther than padding from every solid (padding > m; else every solid is tested, 4.);
+//   3. the cells under B's world bounds (grown by m + 1e-9 so that rounding in the indexing cannot
+//      drop a cell), in bricks of 4 x 4 x 1 cells that store their cells' least `lower`: a brick
+//      whose least lower > m is skipped (each of its cells would be); a cell with lower > m is
+//      skipped; a cell with rest <= m answers false; the listed solids of the others, each once,
+//      go to 4.;
+//   4. solid i against B by separating axes: B is clear of it when, along some unit axis u, their
+//      projections are more than m + 1e-9 apart (then so is every point pair: |x - y| >= |u.(x - y)|;
+//      the 1e-9 covers the rounding of the projections). Axes tried: box vs box, the 15 axes of the
+//      separating axis theorem (both boxes' face normals, their pairwise crosses when not parallel);
+//      box vs cylinder (axis a, radius r, half length h; its projection radius h |u.a| +
+//      r sqrt(1 - (u.a)^2)), B's face normals, a, the crosses of a with B's axes, the directions from
+//      the cylinder's centre to c (whole and perpendicular to a), and the direction between the
+//      nearest points of B and of the axis segment (four rounds of alternating projections). Any
+//      separating axis found is a proof; an axis missed only costs a false rejection (measured in
+//      docs/footsteps.md: nearly all of them are boxes within m of a solid).
+// Why 3. and 4. are conservative: suppose some solid S_i comes within m of B: there are p in B and
+// x in S_i with |p - x| <= m, so sd_i(p) <= m. p lies in B's bounds and (by 2.) in a visited cell C
+// (outside the grid sd_i(p) >= padding > m). lower(C) <= sd_i(p) <= m (the bound, stored rounded
+// down), so neither C nor its brick (least lower <= lower(C)) is skipped; if i is not in C's list,
+// rest(C) <= sd_i(p) <= m and the answer is false; if it is, no axis separates B and S_i by more
+// than m (|p - x| <= m) and the answer is false. So box_free() is true only when every solid is
+// farther than m from B, and FCL (which reports touching as a contact) finds no contact there.
 // A non-finite pose or half extent is never free; a half extent <= 0 on some axis is an empty box
-// (the caller's convention: footstep boxes with no extent hit nothing) and is free.
+// (the callers' convention: footstep boxes with no extent hit nothing) and is free.
 //
 // Memory: 16 bytes a cell plus 4 bytes a near-list entry plus the solids, and 4 bytes a brick (16
-// cells); memory_bytes() says how
-// much (industrial.yaml at 0.2 m: docs/robot.md).
+// cells); memory_bytes() says how much (industrial.yaml at 0.2 m: docs/robot.md).
 
 #include <cstddef>
 #include <cstdint>
