@@ -32,13 +32,16 @@ const char* to_string(StepCheck c) noexcept {
   return "?";
 }
 
-namespace {
+namespace {}  // namespace
 
-class FootstepContext final : public GraphContext {
+class FootstepGraph::Context final : public GraphContext {
  public:
-  explicit FootstepContext(std::unique_ptr<world::WorldQueryContext> w) : world(std::move(w)) {}
+  explicit Context(std::unique_ptr<world::WorldQueryContext> w) : world(std::move(w)) {}
   std::unique_ptr<world::WorldQueryContext> world;
+  StanceMemo stance;
 };
+
+namespace {
 
 /// Signed area test helpers for convex polygons (counter-clockwise).
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -174,17 +177,29 @@ FootstepGraph::FootstepGraph(const world::World& world, const robot::Robot& robo
     throw std::invalid_argument("FootstepParams: headings must be a multiple of 4 in [4, 360]");
   if (surfaces().surfaces().size() > UINT16_MAX)
     throw std::invalid_argument("FootstepGraph: too many support surfaces");
+  if (params_.volume_checks == VolumeChecks::Field) {
+    try {
+      field_ = &world_.field();  // built here once per World (every later graph shares it)
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("FootstepParams: volume_checks 'field': the scene's distance field "
+                                              "cannot be built (") +
+                                  e.what() + "); use volume_checks 'fcl'");
+    }
+  } else if (params_.volume_checks != VolumeChecks::Fcl) {
+    throw std::invalid_argument("FootstepParams: volume_checks is neither Field nor Fcl");
+  }
   for (const auto& s : surfaces().surfaces()) surface_heights_.push_back(s.height);
+  for (const Eigen::Vector2d& v : volumes_.sole) sole_centre_ += v / static_cast<double>(volumes_.sole.size());
+  for (const Eigen::Vector2d& v : volumes_.sole) sole_radius_ = std::max(sole_radius_, (v - sole_centre_).norm());
+  sole_radius_ += 1e-9;
 }
 
 FootstepGraph::~FootstepGraph() = default;
 
-world::WorldQueryContext& FootstepGraph::world_context(GraphContext& ctx) {
-  return *context_cast<FootstepContext>(ctx).world;
-}
+world::WorldQueryContext& FootstepGraph::world_context(GraphContext& ctx) { return *context_cast<Context>(ctx).world; }
 
 std::unique_ptr<GraphContext> FootstepGraph::make_context() const {
-  return std::make_unique<FootstepContext>(world_.collision().make_context());
+  return std::make_unique<Context>(world_.collision().make_context());
 }
 
 FootPose FootstepGraph::unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const {
@@ -251,34 +266,39 @@ Eigen::Isometry3d planar_frame(const Eigen::Vector2d& xy, double z, double yaw) 
   return t;
 }
 
-/// A box given by its corners in a frame.
-bool box_hits(const world::CollisionWorld& w, const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo,
-              const Eigen::Vector3d& hi, world::WorldQueryContext& ctx) {
+}  // namespace
+
+bool FootstepGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                             world::WorldQueryContext& ctx) const {
   const Eigen::Vector3d size = hi - lo;
   if (size.minCoeff() <= 0.0) return false;
   Eigen::Isometry3d pose = frame;
   pose.translate(0.5 * (lo + hi));
-  return w.box_collides(size, pose, ctx);
+  if (field_ != nullptr) return !field_->box_free(pose, 0.5 * size);
+  return world_.collision().box_collides(size, pose, ctx);
 }
 
-}  // namespace
-
-bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
-                                  StepCheck& why) const {
+bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx, StepCheck& why,
+                                  int* a_column) const {
   const BodyVolumes& v = volumes_;
   const double cc = v.column_clearance;
   const double in = v.column_inset;
-  for (const FootPose* f : {&a, &b}) {
-    const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
-    const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
-    if (box_hits(world_.collision(), f->transform(), lo, hi, ctx)) {
-      why = StepCheck::LegCollision;
-      return false;
-    }
+  const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
+  const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
+  bool a_hit = false;
+  if (a_column != nullptr && *a_column >= 0) {
+    a_hit = *a_column == 1;
+  } else {
+    a_hit = box_hits(a.transform(), lo, hi, ctx);
+    if (a_column != nullptr) *a_column = a_hit ? 1 : 0;
+  }
+  if (a_hit || box_hits(b.transform(), lo, hi, ctx)) {
+    why = StepCheck::LegCollision;
+    return false;
   }
   const Eigen::Vector2d mid = 0.5 * (a.planar() + b.planar());
   const double yaw = std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw));
-  if (box_hits(world_.collision(), planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
+  if (box_hits(planar_frame(mid, std::max(a.z, b.z), yaw), v.body_min, v.body_max, ctx)) {
     why = StepCheck::BodyCollision;
     return false;
   }
@@ -288,6 +308,10 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
 namespace {
 
 constexpr double kEps = 1e-9;
+
+bool same_pose(const FootPose& a, const FootPose& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.yaw == b.yaw;
+}
 
 /// The planar constraints of Q on a foot at `to` relative to the other foot at `stance`, for the foot on `side`
 /// (+1 left, -1 right) in the stance foot's frame: length (with the height change), width, rotation, toe-in.
@@ -310,20 +334,48 @@ StepCheck planar_limits(const StepLimits& lim, const FootPose& stance, const Foo
 
 }  // namespace
 
+bool FootstepGraph::soles_too_close(const FootPose& a, const FootPose& b) const {
+  const double gap = steps_.limits.foot_gap - kEps;
+  // Each sole lies in the disk of sole_radius_ about its centre, so the soles are at least the centres'
+  // distance minus both radii apart; 1e-9 more than the gap leaves the polygon distance's rounding no say.
+  const auto centre = [this](const FootPose& p) {
+    const double c = std::cos(p.yaw);
+    const double s = std::sin(p.yaw);
+    return Eigen::Vector2d(p.x + c * sole_centre_.x() - s * sole_centre_.y(),
+                           p.y + s * sole_centre_.x() + c * sole_centre_.y());
+  };
+  if ((centre(a) - centre(b)).norm() - 2.0 * sole_radius_ >= gap + 1e-9) return false;
+  return polygon_distance(sole_in_world(a, volumes_.sole), sole_in_world(b, volumes_.sole)) < gap;
+}
+
 StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
                                     world::WorldQueryContext& ctx) const {
+  return check_step_impl(stance, moving, from, to, nullptr, nullptr, ctx);
+}
+
+StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
+                                         const world::SupportHit* to_hit, StanceMemo* memo,
+                                         world::WorldQueryContext& ctx) const {
   const StepLimits& lim = steps_.limits;
   if (const StepCheck q = planar_limits(lim, stance, to, moving == Foot::Left ? 1.0 : -1.0); q != StepCheck::Ok)
     return q;
   if (to.z - stance.z > lim.max_step_up + kEps) return StepCheck::TooHigh;
   if (stance.z - to.z > lim.max_step_down + kEps) return StepCheck::TooLow;
-  const auto hit = support_of(to, to.z - 1e-6, to.z + 1e-6);
+  // The caller's hit is the highest supporting surface of a wider height range with height to.z: the query
+  // below would return the same one (same order of the surfaces, the same tests).
+  const std::optional<world::SupportHit> hit =
+      to_hit != nullptr ? std::optional<world::SupportHit>(*to_hit) : support_of(to, to.z - 1e-6, to.z + 1e-6);
   if (!hit || std::abs(hit->height - to.z) > 1e-6) return StepCheck::Unsupported;
   if (askew_on_tread(to, hit->surface)) return StepCheck::Askew;
-  if (polygon_distance(sole_in_world(to, volumes_.sole), sole_in_world(stance, volumes_.sole)) < lim.foot_gap - kEps)
-    return StepCheck::FeetOverlap;
+  if (soles_too_close(to, stance)) return StepCheck::FeetOverlap;
+  if (memo != nullptr && !(memo->valid && same_pose(memo->stance, stance) && same_pose(memo->from, from))) {
+    *memo = StanceMemo{};
+    memo->valid = true;
+    memo->stance = stance;
+    memo->from = from;
+  }
   StepCheck why = StepCheck::Ok;
-  if (!volumes_clear(stance, to, ctx, why)) return why;
+  if (!volumes_clear(stance, to, ctx, why, memo != nullptr ? &memo->column : nullptr)) return why;
   // The weight over the stance foot: before the swing the walking controller moves the COM over the stance
   // sole (fullbody::execute_segment's weight shift), so the body moves sideways from the middle of the stance
   // by about d/2 - kSwayInset. On flat surfaces (ground, platforms) the body box is checked there too: plans
@@ -331,7 +383,16 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
   // tracking phase could not execute 8 of 10 seeded goal2 plans (docs/footsteps.md, "The body's sway"). Not
   // on stair treads, where the 1.4 m flights leave too little play for it.
   if (!on_stairs(hit->surface)) {
-    const auto stance_hit = support_of(stance, stance.z - 1e-6, stance.z + 1e-6);
+    std::optional<world::SupportHit> stance_hit;
+    if (memo != nullptr && memo->support_known) {
+      stance_hit = memo->support;
+    } else {
+      stance_hit = support_of(stance, stance.z - 1e-6, stance.z + 1e-6);
+      if (memo != nullptr) {
+        memo->support_known = true;
+        memo->support = stance_hit;
+      }
+    }
     if (stance_hit && !on_stairs(stance_hit->surface)) {
       constexpr double kSwayInset = 0.04;
       const Eigen::Vector2d mid = 0.5 * (stance.planar() + from.planar());
@@ -342,9 +403,14 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
         const double yaw =
             std::atan2(std::sin(stance.yaw) + std::sin(from.yaw), std::cos(stance.yaw) + std::cos(from.yaw));
         const BodyVolumes& v = volumes_;
-        if (box_hits(world_.collision(), planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max,
-                     ctx))
-          return StepCheck::BodyCollision;
+        bool sway_hit = false;
+        if (memo != nullptr && memo->sway >= 0) {
+          sway_hit = memo->sway == 1;
+        } else {
+          sway_hit = box_hits(planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max, ctx);
+          if (memo != nullptr) memo->sway = sway_hit ? 1 : 0;
+        }
+        if (sway_hit) return StepCheck::BodyCollision;
       }
     }
   }
@@ -367,8 +433,7 @@ StepCheck FootstepGraph::check_step(const FootPose& stance, Foot moving, const F
     const double cc = volumes_.column_clearance;
     const Eigen::Vector3d blo(lo.x() + cc, lo.y() + cc, top - stance.z + cc);
     const Eigen::Vector3d bhi(hi.x() - cc, hi.y() - cc, top - stance.z + steps_.swing_height);
-    if (box_hits(world_.collision(), planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx))
-      return StepCheck::SwingCollision;
+    if (box_hits(planar_frame(stance.planar(), stance.z, stance.yaw), blo, bhi, ctx)) return StepCheck::SwingCollision;
   }
   return StepCheck::Ok;
 }
@@ -383,8 +448,7 @@ StepCheck FootstepGraph::check_stance(const FootPose& left, const FootPose& righ
   const StepLimits& lim = steps_.limits;
   if (const StepCheck q = planar_limits(lim, right, left, 1.0); q != StepCheck::Ok) return q;
   if (std::abs(left.z - right.z) > std::max(lim.max_step_up, lim.max_step_down) + kEps) return StepCheck::TooHigh;
-  if (polygon_distance(sole_in_world(left, volumes_.sole), sole_in_world(right, volumes_.sole)) < lim.foot_gap - kEps)
-    return StepCheck::FeetOverlap;
+  if (soles_too_close(left, right)) return StepCheck::FeetOverlap;
   StepCheck why = StepCheck::Ok;
   if (!volumes_clear(left, right, ctx, why)) return why;
   return StepCheck::Ok;
@@ -488,7 +552,8 @@ bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& g
     const auto hit = support_of(to, z_min, z_max);
     if (!hit) continue;
     to.z = hit->height;
-    if (check_step(stance, moving, from, to, world_context(gctx)) != StepCheck::Ok) return false;
+    auto& fctx = context_cast<Context>(gctx);
+    if (check_step_impl(stance, moving, from, to, &*hit, &fctx.stance, *fctx.world) != StepCheck::Ok) return false;
     PackedStance p;
     const auto put = [&](Foot f, std::int32_t x, std::int32_t y, std::int16_t h, std::size_t surf) {
       if (f == Foot::Left) {

@@ -39,9 +39,16 @@ class Robot;
 
 namespace mrmha::footstep {
 
+/// How check_step()/check_stance() test the robot's volumes (leg columns, body box, the sway's body box,
+/// swing volume) against the world (world/world.h): Field (the default: World::field(), built once per World
+/// and shared) or Fcl (FCL boxes, before issue 17; docs/footsteps.md).
+using world::parse_volume_checks;
+using world::VolumeChecks;
+
 struct FootstepParams {
   double resolution = 0.005;  // lattice spacing of foot positions, metres (<= tread run - sole length)
   int headings = 16;          // foot headings per full turn
+  VolumeChecks volume_checks = VolumeChecks::Field;
 };
 
 /// Collision volumes of the robot for the fast checks, measured from the
@@ -158,10 +165,35 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   [[nodiscard]] static world::WorldQueryContext& world_context(GraphContext& ctx);
 
  private:
+  class Context;
   [[nodiscard]] FootPose unpack(std::int32_t ix, std::int32_t iy, std::int16_t th, std::uint16_t surface) const;
   [[nodiscard]] std::optional<world::SupportHit> support_of(const FootPose& at, double z_min, double z_max) const;
-  [[nodiscard]] bool volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx,
-                                   StepCheck& why) const;
+  /// What check_step found about the parts of a step that depend only on the state (the stance and the moving
+  /// foot's old pose `from`), per thread (in the GraphContext): the candidates of one state share them, so the
+  /// stance's support query, its leg column and the sway's body box run once per state instead of once per
+  /// candidate. Keyed by the two poses (exact comparison); -1 unknown, 0 clear, 1 hit.
+  struct StanceMemo {
+    bool valid = false;
+    FootPose stance;
+    FootPose from;
+    bool support_known = false;
+    std::optional<world::SupportHit> support;
+    int column = -1;
+    int sway = -1;
+  };
+  /// check_step(); `to_hit`: the support of `to` when the caller has it (the same query), `memo`: see StanceMemo.
+  [[nodiscard]] StepCheck check_step_impl(const FootPose& stance, Foot moving, const FootPose& from, const FootPose& to,
+                                          const world::SupportHit* to_hit, StanceMemo* memo,
+                                          world::WorldQueryContext& ctx) const;
+  /// The leg columns of both feet and the body box between them; `a_column`: the known answer for a's column
+  /// (-1 unknown, 0 clear, 1 hit), set when unknown.
+  [[nodiscard]] bool volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx, StepCheck& why,
+                                   int* a_column = nullptr) const;
+  /// Whether the soles at `a` and `b` are closer than foot_gap (polygon distance; a disk test first).
+  [[nodiscard]] bool soles_too_close(const FootPose& a, const FootPose& b) const;
+  /// Whether the box with corners lo, hi in `frame` hits the world (by params_.volume_checks); an empty box never.
+  [[nodiscard]] bool box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                              world::WorldQueryContext& ctx) const;
 
   const world::World& world_;
   const robot::Robot& robot_;
@@ -169,6 +201,9 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   FootstepParams params_;
   BodyVolumes volumes_;
   std::vector<double> surface_heights_;
+  const world::DistanceField* field_ = nullptr;  // world_.field() when params_.volume_checks is Field
+  Eigen::Vector2d sole_centre_{0.0, 0.0};        // the sole's vertex centroid (sole frame) ...
+  double sole_radius_ = 0.0;                     // ... and a radius about it holding every vertex
 };
 
 }  // namespace mrmha::footstep
