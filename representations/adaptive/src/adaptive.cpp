@@ -236,10 +236,9 @@ AdaptiveResult adaptive_plan(multirep::MultiPlanner& planner, const AdaptiveRequ
   const auto t0 = Clock::now();
   const world::World& world = planner.graph().world();
   const robot::Robot& robot = planner.graph().robot();
-  // One distance field for every iteration's tracking and the regions' step checks.
+  // The World's distance field for every iteration's tracking and the regions' step checks.
   fullbody::TrackRequest track = request.track;
-  std::optional<world::DistanceField> field;
-  fullbody::use_distance_field(world, track, field);
+  fullbody::use_distance_field(world, track);
   fullbody::TrackRequest step = track;
   step.max_expansions = p.step_expansions;
   step.time_limit = p.step_time_limit;

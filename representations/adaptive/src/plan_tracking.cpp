@@ -202,8 +202,7 @@ PlanTracking track(const world::World& world, const robot::Robot& robot, const m
                    const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& given, unsigned concurrency) {
   const auto t0 = std::chrono::steady_clock::now();
   fullbody::TrackRequest request = given;
-  std::optional<world::DistanceField> field;
-  fullbody::use_distance_field(world, request, field);
+  fullbody::use_distance_field(world, request);
   PlanTracking out;
   for (std::size_t k = 0; k < plan.segments.size(); ++k) {
     const multirep::Rep r = plan.segments[k].rep;

@@ -25,10 +25,13 @@
 
 namespace mrmha::fullbody {
 
-void use_distance_field(const world::World& world, TrackRequest& request, std::optional<world::DistanceField>& store) {
+void use_distance_field(const world::World& world, TrackRequest& request) {
   if (!request.distance_field || request.graph.field != nullptr) return;
-  store.emplace(world.collision());
-  request.graph.field = &*store;
+  try {
+    request.graph.field = &world.field();
+  } catch (const std::invalid_argument&) {
+    // A grid above DistanceFieldOptions::max_cells: no field, the checks go to exact mode directly.
+  }
 }
 
 using footstep::Foot;

@@ -124,8 +124,8 @@ struct FullBodyParams {
   /// world.collision()), which must outlive the graph. When set, every configuration is checked on the
   /// robot's sphere sets against it first (CollisionMode::Spheres, conservative: what it shows free is
   /// free in exact mode), and only what it cannot show free goes to the fast and exact checks; the edges
-  /// are those of the unset field (docs/fullbody.md, "Collision checks"). track_plan and
-  /// AdaptivePlanner build one when it is null.
+  /// are those of the unset field (docs/fullbody.md). track_plan, track_multiplan and adaptive_plan set
+  /// it to the World's field (World::field()) when it is null.
   const world::DistanceField* field = nullptr;
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

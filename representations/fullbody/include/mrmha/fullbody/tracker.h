@@ -100,15 +100,15 @@ struct TrackRequest {
   /// footholds, e.g. where the previous segment ended: track_plan). track_segment starts its search from it
   /// snapped to the lattice (the trajectory's first waypoint is the snapped one); execute_segment from it.
   std::optional<robot::Configuration> start;
-  /// Whether track_plan, track_multiplan and adaptive_plan build the world's distance field for the
-  /// graphs' sphere-mode checks when graph.field is null (FullBodyParams::field; use_distance_field).
+  /// Whether track_plan, track_multiplan and adaptive_plan give the graphs the World's distance field for
+  /// their sphere-mode checks when graph.field is null (FullBodyParams::field; use_distance_field).
   bool distance_field = true;
 };
 
-/// When request.distance_field and request.graph.field is null: builds the distance field of
-/// world.collision() (default options: about 25 ms and 3.5 MB for industrial.yaml) into `store` and points
-/// request.graph.field at it; `store` must outlive every use of the request. Otherwise does nothing.
-void use_distance_field(const world::World& world, TrackRequest& request, std::optional<world::DistanceField>& store);
+/// When request.distance_field and request.graph.field is null: points request.graph.field at world.field()
+/// (built on first use and shared by every graph over the World; world.h). A scene whose field would exceed
+/// DistanceFieldOptions::max_cells gets none (the checks then go to exact mode directly). Otherwise does nothing.
+void use_distance_field(const world::World& world, TrackRequest& request);
 
 struct TrackedState {
   std::size_t stance = 0;
