@@ -34,6 +34,8 @@ for scene in $SCENES; do
     for planner in mrmha wastar; do
       extra=()
       [[ $planner == wastar ]] && extra=(--max-expansions "$WASTAR_BUDGET")
+      # The thesis's 0.25 m risers need the footstep set whose steps climb 0.26 m (docs/macro_actions.md).
+      [[ $scene == stairs_thesis ]] && extra+=(--footsteps "$ROOT/robots/atlas_v3_footsteps_rise25.yaml")
       cmd=("$MRMHA" plan --scene "$file" --goal "$goal" --random-starts "$STARTS" --seed "$SEED" --threads "$THREADS"
         --no-track --quiet --planner "$planner" "${extra[@]}" --json "$OUT/$scene.$goal.$planner.json")
       echo "\$ ${cmd[*]}" >>"$OUT/commands.txt"
