@@ -22,10 +22,13 @@ namespace mrmha {
 namespace {
 
 TEST(GraphConformance, MovingAiGrids) {
-  const grid::MovingAiMap map = grid::parse_map(std::string(MRMHA_DATA_DIR) + "/movingai/arena.map");
+  // Paths joined by operator/ (std::string's operator+ here trips g++ 12's false -Warray-bounds with the
+  // precompiled header, tests/CMakeLists.txt).
+  const std::filesystem::path dir = std::filesystem::path(MRMHA_DATA_DIR) / "movingai";
+  const grid::MovingAiMap map = grid::parse_map(dir / "arena.map");
   for (const auto c : {heuristics::Connectivity::Eight, heuristics::Connectivity::Four}) {
     const grid::GridGraph g(map.grid, c);
-    const grid::ScenarioProblem p = grid::parse_scenario(std::string(MRMHA_DATA_DIR) + "/movingai/arena.map.scen")[5];
+    const grid::ScenarioProblem p = grid::parse_scenario(dir / "arena.map.scen")[5];
     test::ConformanceOptions o;
     o.roots = {g.state_of(p.start), g.state_of(p.goal)};
     o.walk_steps = 200;
