@@ -41,7 +41,7 @@ target_link_libraries(bench_macro PRIVATE mrmha_cli_support mrmha::mrmha benchma
 add_executable(bench_footsteps footstep_experiment.cpp)
 target_link_libraries(bench_footsteps PRIVATE mrmha_cli_support mrmha::mrmha mrmha_warnings)
 
-add_executable(bench_industrial industrial_experiment.cpp)
+add_executable(bench_industrial industrial_experiment.cpp experiment_plot.cpp)
 target_link_libraries(bench_industrial PRIVATE mrmha_cli_support mrmha::mrmha mrmha_warnings)
 
 # The scenario harnesses' own code is setup, tables and files; what they measure is in the libraries (-O3). At -O1

@@ -64,6 +64,8 @@
 #include "mrmha/robot/robot.h"
 #include "mrmha/world/scene.h"
 
+#include "experiment_plot.h"
+
 namespace {
 
 namespace cli = mrmha::cli;
@@ -403,6 +405,8 @@ void declare(cli::Args& args) {
               "time limit of building the scene's route fields (once, before the first plan; exit 3 past it)", "600");
   args.option("csv", "FILE", "every run as CSV");
   args.option("json", "FILE", "every run and the summary as JSON");
+  args.option("svg", "FILE",
+              "a plot of the success rates and the time distributions per phase, the thesis's values beside them");
   args.flag("markdown", "also print the summary as a Markdown table (--markdown=FILE: write it to FILE)");
   args.flag("validate", "check every solved plan with the independent validator (multirep/validator.h)");
   args.flag("track",
@@ -508,6 +512,46 @@ void print_summary(const Context& cx, const std::vector<Trial>& trials, bool mar
   std::cout.flush();
 }
 
+/// --svg: the plot of experiment_plot.h.
+void write_plot(const std::string& path, const Context& cx, const std::vector<Trial>& trials,
+                std::size_t starts) {
+  std::vector<mrmha::bench::PlotRow> rows;
+  for (const Trial& t : trials) {
+    mrmha::bench::PlotRow row;
+    row.planner = planner_of(t);
+    row.goal = t.problem;
+    row.runs = t.runs.size();
+    row.solved = t.solved();
+    for (const Record& r : t.runs) {
+      if (!r.solved()) continue;
+      row.planning.push_back(r.plan_seconds);
+      if (cx.settings.track) {
+        row.tracking.push_back(r.track_seconds);
+        row.total.push_back(r.total_seconds());
+      }
+    }
+    row.thesis = mrmha::bench::thesis_values(cx.scene.name, row.planner, row.goal);
+    rows.push_back(std::move(row));
+  }
+  const PlannerConfig& c = cx.settings.search;
+  mrmha::bench::PlotOptions o;
+  o.track = cx.settings.track;
+  o.title = std::string(kProgram) + " on " + cx.scene.name + (o.track ? ": both phases" : ": planning phase") +
+            " (thesis Tables 2.1-2.2 beside)";
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "%zu starts, seed %llu; %u threads; MR-MHA* w1 %g, w2 %g, sharing %s; wA* w %g; %llu expansions "
+                "and %g s per plan; all runs %.0f s wall",
+                starts, static_cast<unsigned long long>(cx.settings.seed), c.parallel.threads, c.w1, c.w2,
+                std::string(mrmha::to_string(c.sharing)).c_str(), c.w,
+                static_cast<unsigned long long>(cx.settings.budget.max_expansions), cx.settings.budget.time_limit,
+                cx.wall);
+  o.subtitle = b;
+  cli::OutputStream file(path);  // all or nothing, checked
+  file.stream() << mrmha::bench::render_experiment_svg(rows, o);
+  file.commit();
+}
+
 int run(int argc, char** argv) {
   cli::Args args;
   declare(args);
@@ -611,6 +655,7 @@ int run(int argc, char** argv) {
   print_summary(cx, experiment.trials(), args.has("markdown"));
   if (args.has("csv")) write_csv(args.str("csv"), drawn.starts, experiment.trials());
   if (args.has("json")) write_json(args.str("json"), cx, experiment);
+  if (args.has("svg")) write_plot(args.str("svg"), cx, experiment.trials(), drawn.starts.size());
   return 0;
 }
 

@@ -348,7 +348,9 @@ endif()
 
 # The tool's option parser, outputs and JSON writer (mrmha_cli_support), without running a command.
 if(TARGET mrmha_cli_support)
-  add_executable(test_cli cli/test_cli_support.cpp)
+  # bench_industrial's plot (bench/experiment_plot.cpp) is tested here: it has no library of its own.
+  add_executable(test_cli cli/test_cli_support.cpp cli/test_experiment_plot.cpp ${CMAKE_SOURCE_DIR}/bench/experiment_plot.cpp)
+  target_include_directories(test_cli PRIVATE ${CMAKE_SOURCE_DIR}/bench)
   target_link_libraries(test_cli PRIVATE mrmha_cli_support GTest::gtest_main mrmha_warnings)
   mrmha_register_gtest(test_cli unit)
 endif()
