@@ -82,8 +82,8 @@ std::string text(double x, double y, const std::string& s, const char* anchor = 
 
 std::string line(double x1, double y1, double x2, double y2, const char* stroke, double width = 1.0,
                  const char* extra = "") {
-  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) +
-         "\" stroke=\"" + stroke + "\" stroke-width=\"" + num(width) + "\"" + extra + "/>\n";
+  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) + "\" stroke=\"" +
+         stroke + "\" stroke-width=\"" + num(width) + "\"" + extra + "/>\n";
 }
 
 std::string diamond(double x, double y, double r) {
@@ -133,8 +133,9 @@ std::string render_experiment_svg(const std::vector<PlotRow>& rows, const PlotOp
   s += text(12, 40, options.subtitle, "start", 11, "#555");
   s += text(kSuccessLeft, kTop - 14, "success (% of all runs)", "start", 12);
   s += text(kTimeLeft, kTop - 14,
-            options.track ? "time per solved run (s, log scale): planning, tracking, total" : "planning time per solved "
-                                                                                               "run (s, log scale)",
+            options.track ? "time per solved run (s, log scale): planning, tracking, total"
+                          : "planning time per solved "
+                            "run (s, log scale)",
             "start", 12);
   // Grids: success every 25 %, time every decade.
   const double y0 = kTop - 6;
@@ -175,8 +176,9 @@ std::string render_experiment_svg(const std::vector<PlotRow>& rows, const PlotOp
         const double med = quantile(sorted, 0.5);
         const double q3 = quantile(sorted, 0.75);
         s += line(tx(sorted.front()), cy, tx(sorted.back()), cy, colour, 1.0);
-        s += "<rect x=\"" + num(tx(q1)) + "\" y=\"" + num(cy - 7) + "\" width=\"" + num(std::max(1.0, tx(q3) - tx(q1))) +
-             "\" height=\"14\" fill=\"" + colour + "\" fill-opacity=\"0.35\" stroke=\"" + colour + "\"/>\n";
+        s += "<rect x=\"" + num(tx(q1)) + "\" y=\"" + num(cy - 7) + "\" width=\"" +
+             num(std::max(1.0, tx(q3) - tx(q1))) + "\" height=\"14\" fill=\"" + colour +
+             "\" fill-opacity=\"0.35\" stroke=\"" + colour + "\"/>\n";
         for (const double t : v) {
           s += "<circle cx=\"" + num(tx(t)) + "\" cy=\"" + num(cy) + "\" r=\"1.6\" fill=\"" + colour +
                "\" fill-opacity=\"0.5\"/>\n";

@@ -513,8 +513,7 @@ void print_summary(const Context& cx, const std::vector<Trial>& trials, bool mar
 }
 
 /// --svg: the plot of experiment_plot.h.
-void write_plot(const std::string& path, const Context& cx, const std::vector<Trial>& trials,
-                std::size_t starts) {
+void write_plot(const std::string& path, const Context& cx, const std::vector<Trial>& trials, std::size_t starts) {
   std::vector<mrmha::bench::PlotRow> rows;
   for (const Trial& t : trials) {
     mrmha::bench::PlotRow row;

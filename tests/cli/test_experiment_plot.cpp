@@ -56,9 +56,9 @@ TEST(ExperimentPlot, DrawsEveryRunAndTheThesisMarks) {
   EXPECT_NE(svg.find("MR-MHA* goal1"), std::string::npos);
   EXPECT_NE(svg.find("75.0 %"), std::string::npos);
   EXPECT_NE(svg.find("0.0 %"), std::string::npos);
-  EXPECT_EQ(count(svg, "r=\"1.6\""), 9U);         // a dot per run and phase
+  EXPECT_EQ(count(svg, "r=\"1.6\""), 9U);                      // a dot per run and phase
   EXPECT_EQ(count(svg, "fill=\"none\" stroke=\"#000\""), 3U);  // a mean ring per phase with runs
-  EXPECT_EQ(count(svg, "no solved run"), 3U);      // wA*'s three phases
+  EXPECT_EQ(count(svg, "no solved run"), 3U);                  // wA*'s three phases
   // Diamonds: row a's success and three means, row b's success (no times in the thesis), the legend's.
   EXPECT_EQ(count(svg, "fill=\"#000\"/>"), 6U);
   // Without --track only the planning row.
