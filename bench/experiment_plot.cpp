@@ -61,6 +61,7 @@ std::string escape(const std::string& s) {
 
 std::string planner_name(const std::string& p) {
   if (p == "mrmha") return "MR-MHA*";
+  if (p == "mrmha_sod") return "MR-MHA* SoD";
   if (p == "wastar") return "wA*";
   if (p == "astar") return "A*";
   return p;

@@ -130,7 +130,11 @@ std::string solvable_success(const Trial& c) {
   return n == 0 ? "n/a" : fixed(100.0 * static_cast<double>(c.solved()) / static_cast<double>(n), 1) + "%";
 }
 
-std::string planner_of(const Trial& t) { return std::string(mrmha::to_string(t.search.kind)); }
+/// The planner's name in the tables: its kind's, "mrmha_sod" for MR-MHA* with Sharing-on-Demand.
+std::string planner_of(const Trial& t) {
+  if (t.search.kind == PlannerKind::MrMha && t.search.sharing == mrmha::SharingMode::OnDemand) return "mrmha_sod";
+  return std::string(mrmha::to_string(t.search.kind));
+}
 std::string label(const Trial& t) { return planner_of(t) + "/" + t.problem; }
 
 /// Counts, most frequent first: "stairs_a 150; ladder_a 60" (join_counts).
@@ -322,7 +326,8 @@ void write_summary(cli::JsonWriter& jw, const Trial& c, bool track) {
 /// The options, checked.
 struct Settings {
   std::vector<std::string> goals;
-  std::vector<PlannerKind> planners;
+  /// The planners in the given order, each with the sharing mode it runs with (mrmha_sod: on_demand).
+  std::vector<std::pair<PlannerKind, mrmha::SharingMode>> planners;
   std::uint64_t starts = 0;
   std::uint64_t seed = 1;
   PlannerConfig search;  // every planner's weights, sharing, scheduler and threads
@@ -383,7 +388,10 @@ void declare(cli::Args& args) {
   const std::vector<const cli::Preset*> preset = {&cli::preset("bench_industrial")};
   args.option("scene", "FILE", "humanoid scene", "scenes/industrial.yaml");
   args.option("goals", "LIST", "comma-separated goals of the scene", "goal1,goal2");
-  cli::declare_planner_option(args, "planners", "comma-separated planners: " + cli::kinds_text(kKinds), preset);
+  cli::declare_planner_option(args, "planners",
+                              "comma-separated planners: " + cli::kinds_text(kKinds) +
+                                  " | mrmha_sod (MR-MHA* with sharing on_demand, beside mrmha's --sharing)",
+                              preset);
   args.option("robot", "FILE", "robot description", "robots/atlas_v3.yaml");
   args.option("footsteps", "FILE", "footstep set (default: derived from the robot's legs)");
   args.option("starts", "N", "valid random starts on the ground, in the scene's start region", "220");
@@ -434,9 +442,20 @@ Settings parse(const cli::Args& args) {
   s.seed = args.integer("seed");
   s.search = cli::planner_config(args, cli::preset("bench_industrial"), kKinds, kProgram);
   for (const std::string& p : cli::split_list(args.str("planners"), "planners")) {
-    s.planners.push_back(cli::accepted_kind(p, kKinds, kProgram, "planners"));
+    if (p == "mrmha_sod") {
+      s.planners.emplace_back(PlannerKind::MrMha, mrmha::SharingMode::OnDemand);
+    } else {
+      try {
+        (void)mrmha::parse_planner_kind(p);
+      } catch (const std::invalid_argument&) {
+        throw cli::UsageError("option --planners: unknown planner '" + p + "' (expected " + cli::kinds_text(kKinds) +
+                              " or mrmha_sod)");
+      }
+      s.planners.emplace_back(cli::accepted_kind(p, kKinds, kProgram, "planners"), s.search.sharing);
+    }
     PlannerConfig c = s.search;
-    c.kind = s.planners.back();
+    c.kind = s.planners.back().first;
+    c.sharing = s.planners.back().second;
     cli::check_config(c);
   }
   s.budget = {args.integer("max-expansions"), args.number("time-limit")};
@@ -590,9 +609,10 @@ int run(int argc, char** argv) {
 
   cli::Experiment<Record> experiment(kProgram, drawn.starts);
   for (const std::string& g : s.goals) {  // goal by goal, planners in the given order
-    for (const PlannerKind k : s.planners) {
+    for (const auto& [k, sharing] : s.planners) {
       PlannerConfig c = s.search;
       c.kind = k;
+      c.sharing = sharing;
       experiment.add(Trial{"", g, c, s.budget, {}});
     }
   }

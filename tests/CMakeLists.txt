@@ -541,6 +541,9 @@ if(MRMHA_BUILD_BENCH)
     COMMAND --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml --robot ${CMAKE_SOURCE_DIR}/robots/test_biped.yaml
     --csv ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/runs.csv
     STDERR "bench_industrial: option --csv: ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/runs.csv: the directory ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir does not exist")
+  add_test(NAME cli.bench_industrial_unknown_planner COMMAND bench_industrial --planners mrmha,mrmha_x)
+  set_tests_properties(cli.bench_industrial_unknown_planner PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION
+                       "option --planners: unknown planner 'mrmha_x' \\(expected astar \\| wastar \\| mrmha or mrmha_sod\\)")
   # The route fields are built once, within their own limit (issue 15, point 3): past it, exit 3 naming it.
   mrmha_cli_expect(cli.hostile_bench_route_fields_time_limit EXIT 3 PROGRAM bench_industrial
     COMMAND --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml
