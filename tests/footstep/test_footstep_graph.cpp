@@ -107,6 +107,25 @@ TEST(FootstepGraph, StartsAreClassified) {
   EXPECT_EQ(off.status, StartStatus::Unsupported) << off.message;
 }
 
+// Beside a wall the weight shift onto the wall-side sole puts the body into the wall: a stance 0.7 m north of
+// room_wall_north_1 facing north-east has no step of its left foot (bench_industrial's seed-1 start 7, once a
+// proven no_solution after one expansion); add_start_movable lets the right foot move first.
+TEST(FootstepGraph, AStartBesideAWallMovesTheFootThatCanMove) {
+  World w = make("industrial.yaml");
+  FootstepGraph& g = w.planner->graph();
+  const StartResult left = g.add_start(1.813260, 5.363326, 0.0, 0.928634, Foot::Left);
+  ASSERT_EQ(left.status, StartStatus::Ok) << left.message;
+  EXPECT_FALSE(g.has_step(left.id));
+  const StartResult movable = g.add_start_movable(1.813260, 5.363326, 0.0, 0.928634);
+  ASSERT_EQ(movable.status, StartStatus::Ok) << movable.message;
+  EXPECT_EQ(movable.state.next, Foot::Right);
+  EXPECT_TRUE(g.has_step(movable.id));
+  // In the open the left foot moves first, as add_start's default.
+  const StartResult open = g.add_start_movable(10.0, 3.0, 0.0, 0.928634);
+  ASSERT_EQ(open.status, StartStatus::Ok) << open.message;
+  EXPECT_EQ(open.state.next, Foot::Left);
+}
+
 TEST(FootstepGraph, StrideWithTheRiseAndSolesAcrossATreadAreRefused) {
   // scenes/stairs.yaml: the first riser at x = 4 (tread 1 x 4.0 .. 4.28, 0.15 high, climbing +x).
   World w = make("stairs.yaml");

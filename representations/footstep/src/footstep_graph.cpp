@@ -523,6 +523,22 @@ StartResult FootstepGraph::add_start(double x, double y, double z, double yaw, F
   return add_stance(l, r, first);
 }
 
+StartResult FootstepGraph::add_start_movable(double x, double y, double z, double yaw) {
+  StartResult left = add_start(x, y, z, yaw, Foot::Left);
+  if (left.status != StartStatus::Ok || has_step(left.id)) return left;
+  StartResult right = add_start(x, y, z, yaw, Foot::Right);
+  return right.status == StartStatus::Ok && has_step(right.id) ? right : left;
+}
+
+bool FootstepGraph::has_step(StateId s) const {
+  const std::unique_ptr<GraphContext> ctx = make_context();
+  Edge e;
+  for (std::size_t k = 0; k < candidate_count(s); ++k) {
+    if (evaluate_candidate(s, k, *ctx, e)) return true;
+  }
+  return false;
+}
+
 std::size_t FootstepGraph::candidate_count(StateId /*s*/) const { return steps_.steps.size(); }
 
 bool FootstepGraph::evaluate_candidate(StateId s, std::size_t k, GraphContext& gctx, Edge& out) const {

@@ -112,14 +112,14 @@ PlanReport FootstepPlanner::plan(const PlanRequest& req) {
     rep.status = PlanStatus::Timeout;
     rep.message = field_timeout_message(req.goal, e, req.time_limit);
     graph_->clear_states();
-    rep.start = graph_->add_start(req.x, req.y, req.z, req.yaw, Foot::Left).state;  // for the report
+    rep.start = graph_->add_start_movable(req.x, req.y, req.z, req.yaw).state;  // for the report
     return rep;
   }
   const GoalFields& f = *fp;
   rep.field_seconds = cached ? 0.0 : seconds_since(tf);
 
   graph_->clear_states();  // earlier plans' states would only grow every planner's side tables
-  const StartResult start = graph_->add_start(req.x, req.y, req.z, req.yaw, Foot::Left);
+  const StartResult start = graph_->add_start_movable(req.x, req.y, req.z, req.yaw);
   rep.start = start.state;
   if (start.status != StartStatus::Ok) {
     rep.status = start.status == StartStatus::InCollision ? PlanStatus::StartInCollision : PlanStatus::StartUnsupported;

@@ -312,7 +312,7 @@ void MultiGraph::clear_states() {
 }
 
 footstep::StartResult MultiGraph::add_start(double x, double y, double z, double yaw) {
-  footstep::StartResult r = bipedal_->add_start(x, y, z, yaw, footstep::Foot::Left);
+  footstep::StartResult r = bipedal_->add_start_movable(x, y, z, yaw);
   if (r.status == footstep::StartStatus::Ok) r.id = joint_bipedal(r.id);
   return r;
 }

@@ -125,6 +125,14 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
   /// Places the robot standing at (x, y) facing yaw, feet nominal_width apart
   /// on the highest surface within [z - 0.3, z + 0.3], `first` moving first.
   [[nodiscard]] StartResult add_start(double x, double y, double z, double yaw, Foot first = Foot::Left);
+  /// add_start with the first moving foot chosen: the left, unless the left-first stance has no valid step and
+  /// the right-first one has. Beside a wall the weight shift onto the wall-side sole moves the body into the wall
+  /// (the sway of check_step), so every step of the other foot fails there: that foot has to stand while the
+  /// wall-side one moves first. Without this the start was a proven no_solution after one expansion
+  /// (bench_industrial's seed-1 starts 7, 159, 180, 188, 201 and 212 to goal2). The planners start here.
+  [[nodiscard]] StartResult add_start_movable(double x, double y, double z, double yaw);
+  /// Whether state s has at least one valid step (its candidates evaluated in order until one is an edge).
+  [[nodiscard]] bool has_step(StateId s) const;
   /// Registers an explicit stance (snapped to the lattice); checks it like add_start.
   [[nodiscard]] StartResult add_stance(const FootPose& left, const FootPose& right, Foot next);
 
