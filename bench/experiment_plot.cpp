@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "mrmha/world/input_text.h"
+
 namespace mrmha::bench {
 
 std::optional<ThesisValues> thesis_values(const std::string& scene, const std::string& planner,
@@ -45,20 +47,6 @@ std::string num(double v) {
   return b;
 }
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
 std::string planner_name(const std::string& p) {
   if (p == "mrmha") return "MR-MHA*";
   if (p == "mrmha_sod") return "MR-MHA* SoD";
@@ -78,7 +66,7 @@ double quantile(const std::vector<double>& sorted, double p) {
 std::string text(double x, double y, const std::string& s, const char* anchor = "start", int size = 12,
                  const char* fill = "#222") {
   return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" font-size=\"" + std::to_string(size) + "\" text-anchor=\"" +
-         anchor + "\" fill=\"" + fill + "\">" + escape(s) + "</text>\n";
+         anchor + "\" fill=\"" + fill + "\">" + world::markup_text(s) + "</text>\n";
 }
 
 std::string line(double x1, double y1, double x2, double y2, const char* stroke, double width = 1.0,
