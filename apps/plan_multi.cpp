@@ -570,6 +570,19 @@ int plan_multi(const PlanSetup& setup, const HumanoidInputs& in) {
   });
   if (setup.text()) print_header(setup, in, planner, starts);
   const std::vector<MultiRun> runs = run_plans(setup, planner, starts.starts);
+  if (setup.text() && !runs.empty() && runs.front().report.status != footstep::PlanStatus::Timeout) {
+    // The goal's fields are cached by now (built by the first plan).
+    const multirep::JointGoalFields& f = planner.fields(setup.goal);
+    if (f.heading) {
+      const heuristics::HeadingField& h = *f.heading;
+      std::printf(
+          "heading field %.2f m x %d headings on the floor at z %.2f: %zu nodes (%zu free, %zu reach the goal), "
+          "%.1f MB (%.1f MB while built), built in %.3f s\n",
+          h.resolution(), h.options().headings, h.floor_z(), h.node_count(), h.free_count(), h.reachable_count(),
+          static_cast<double>(h.memory_bytes()) / 1e6, static_cast<double>(h.build_peak_bytes()) / 1e6,
+          h.build_seconds());
+    }
+  }
   MultiLift lifted;
   if (runs.size() == 1 && runs.front().solved()) lifted = lift_all(planner.graph(), runs.front().report);
   if (setup.text() && runs.size() == 1) print_single(runs.front(), lifted, setup.quiet);

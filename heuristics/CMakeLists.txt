@@ -10,4 +10,5 @@ mrmha_add_library(NAME heuristics
     src/misleading.cpp
     src/distance_field.cpp
     src/inflation.cpp
+    src/heading_field.cpp
   PUBLIC_DEPS mrmha::engine mrmha::world)

@@ -208,6 +208,33 @@ TEST(MultiRoutes, CableTrayIsWalkedRound) {
   }
 }
 
+// Heading in tight spaces (issue 16, point 5): the heading field (heuristics::HeadingField: a Dijkstra over x, y
+// and heading with the body's footprint per heading) leads the walking queues into scenes/aisle_door.yaml's 1.3 m
+// aisle backwards where the goal faces back along it (the body does not turn there), and round to the north
+// leg's open end, where it turns, and backs in. Before it (walk_heading, walk_stairs) both goals failed from
+// every seeded start at 200 000 expansions; with it each of these takes about 100 (docs/multirep.md).
+TEST(MultiRoutes, AisleGoalsFacingBackAreReached) {
+  if (test::kSanitized) GTEST_SKIP() << "Release only (CI time): a heuristic's guidance, not memory or threads";
+  const world::Scene scene = world::load_scene(kScenes / "aisle_door.yaml");
+  MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));
+  const std::vector<std::vector<JointHeuristicKind>> kinds = default_heuristic_kinds(planner.graph());
+  const auto& bipedal = kinds[static_cast<std::size_t>(Rep::Bipedal)];
+  EXPECT_NE(std::find(bipedal.begin(), bipedal.end(), JointHeuristicKind::HeadingField), bipedal.end());
+  struct Case {
+    const char* goal;
+    double x, y, yaw;
+  };
+  for (const Case& c : {Case{"east_leg_back", 1.144, 3.509, -2.392}, Case{"north_leg", 1.770, 3.403, 0.353}}) {
+    MultiPlanRequest q = mrmha_request(c.goal, c.x, c.y, c.yaw);
+    q.max_expansions = 3000;
+    const MultiPlanReport r = planner.plan(q);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << c.goal << ": " << r.message;
+    EXPECT_LT(r.search.expansions, 3000U) << c.goal;
+    expect_consistent_report(planner, r, c.goal);
+    ASSERT_TRUE(planner.fields(c.goal).heading != nullptr);
+  }
+}
+
 TEST(MultiRoutes, StairsOnlyTakesTheFlight) {
   const world::Scene scene = world::load_scene(kScenes / "stairs.yaml");
   MultiPlanner planner(scene, atlas(), footstep::default_footstep_set(atlas()));

@@ -394,7 +394,6 @@ StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, co
       }
     }
     if (stance_hit && !on_stairs(stance_hit->surface)) {
-      constexpr double kSwayInset = 0.04;
       const Eigen::Vector2d mid = 0.5 * (stance.planar() + from.planar());
       const Eigen::Vector2d toward = stance.planar() - mid;
       const double half = toward.norm();

@@ -1,6 +1,7 @@
 #include "mrmha/footstep/heuristics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -26,6 +27,50 @@ heuristics::WalkFieldOptions walk_field_options(const FootstepGraph& graph, heur
     const double sagittal = std::max(b.body_max.x(), -b.body_min.x());
     base.body_clearance = std::max(0.0, std::min(lateral, sagittal));
   }
+  return base;
+}
+
+heuristics::HeadingFieldOptions heading_field_options(const FootstepGraph& graph,
+                                                      heuristics::HeadingFieldOptions base) {
+  const BodyVolumes& v = graph.volumes();
+  const FootstepSet& set = graph.footsteps();
+  const double w = v.nominal_width;
+  base.body_min = v.body_min;
+  base.body_max = v.body_max;
+  base.sway = std::max(0.0, 0.5 * w - kSwayInset);
+  base.legs_min = Eigen::Vector2d(v.sole_min.x(), -0.5 * w + v.sole_min.y());
+  base.legs_max = Eigen::Vector2d(v.sole_max.x(), 0.5 * w + v.sole_max.y());
+  base.step_height = std::min(set.limits.max_step_up, 0.5 * v.knee_height);
+  base.headings = graph.params().headings;
+  // Per metre (turn: per radian) in the set's costs: walking forwards and backwards, a step of dx moves the foot
+  // 2 dx and the stance's middle dx; a sidestep of s (dy = w + s) and the other foot's step after it move the
+  // middle s; a turn in place of dtheta takes two steps.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double forward = kInf;
+  double backward = kInf;
+  double sideways = kInf;
+  double turn = kInf;
+  const double c = set.costs.step;
+  for (const StepPrimitive& p : set.steps) {
+    const bool straight = std::abs(p.dtheta) < 1e-9;
+    if (straight && p.dx > 1e-9) forward = std::min(forward, (c + 2.0 * p.dx) / p.dx);
+    if (straight && p.dx < -1e-9) backward = std::min(backward, (c - 2.0 * p.dx) / -p.dx);
+    if (straight && std::abs(p.dx) < 1e-9 && p.dy - w > 1e-9) {
+      const double side = p.dy - w;
+      sideways = std::min(sideways, 2.0 * (c + side) / side);
+    }
+    if (!straight && std::abs(p.dx) < 1e-9)
+      turn = std::min(turn, 2.0 * (c + std::hypot(p.dx, p.dy - w)) / std::abs(p.dtheta));
+  }
+  if (!std::isfinite(forward)) forward = 2.0 + c / std::max(1e-3, set.limits.max_length);
+  if (!std::isfinite(backward)) backward = 3.0 * forward;
+  if (!std::isfinite(sideways)) sideways = 3.0 * forward;
+  if (!std::isfinite(turn)) turn = forward;
+  const double scale = 2.0 / forward;  // the walk field's units: the sum over both feet, 2 per metre
+  base.forward = 2.0;
+  base.backward = scale * backward;
+  base.sideways = scale * sideways;
+  base.turn = scale * turn;
   return base;
 }
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "mrmha/engine/termination.h"
 #include "mrmha/footstep/planner.h"
@@ -185,6 +187,19 @@ JointGoalFields make_joint_goal_fields(const MultiGraph& graph, const RouteField
   options.anchor.progress = progress;
   options.walk.progress = progress;
   f.bipedal = footstep::make_goal_fields(graph.bipedal(), f.point, foot_radius, options);
+  {
+    heuristics::HeadingFieldOptions ho = footstep::heading_field_options(graph.bipedal());
+    ho.tolerance_xy = g.tolerance_xy;
+    ho.tolerance_yaw = g.tolerance_yaw;
+    ho.deadline = deadline;
+    ho.progress = progress;
+    try {
+      f.heading = std::make_unique<heuristics::HeadingField>(graph.scene(), graph.bipedal().surfaces(), f.point,
+                                                             g.pose.yaw, ho);
+    } catch (const std::invalid_argument&) {
+      f.heading = nullptr;  // heading_field falls back to walk_heading
+    }
+  }
   const footstep::FootHeuristic walk(graph.bipedal(), f.bipedal, footstep::FootHeuristicKind::Walk);
   const TransitionParams& tp = graph.params().transitions;
   const double per_metre = graph.params().crawl.costs.distance;
@@ -257,6 +272,8 @@ const char* to_string(JointHeuristicKind k) noexcept {
     case JointHeuristicKind::ViaPassage: return "via_passage";
     case JointHeuristicKind::LadderDijkstra: return "ladder_dijkstra";
     case JointHeuristicKind::CrawlDijkstra: return "crawl_dijkstra";
+    case JointHeuristicKind::HeadingField: return "heading_field";
+    case JointHeuristicKind::HeadingStairs: return "heading_stairs";
   }
   return "?";
 }
@@ -265,6 +282,8 @@ Rep rep_of(JointHeuristicKind k) noexcept {
   switch (k) {
     case JointHeuristicKind::Walk:
     case JointHeuristicKind::WalkHeading:
+    case JointHeuristicKind::HeadingField:
+    case JointHeuristicKind::HeadingStairs:
     case JointHeuristicKind::WalkStairs:
     case JointHeuristicKind::ViaLadder:
     case JointHeuristicKind::ViaPassage: return Rep::Bipedal;
@@ -279,12 +298,12 @@ JointHeuristic::JointHeuristic(const MultiGraph& graph, const RouteFields& route
     : graph_(graph), routes_(routes), goal_(goal), kind_(kind) {
   if (routes.approach.size() != graph.ladder_portals().size() || routes.stand.size() != graph.passage_portals().size())
     throw std::invalid_argument("JointHeuristic: route fields of another graph");
-  if (kind == JointHeuristicKind::Walk || kind == JointHeuristicKind::WalkHeading ||
-      kind == JointHeuristicKind::WalkStairs)
-    walk_ = std::make_unique<footstep::FootHeuristic>(graph.bipedal(), goal.bipedal,
-                                                      kind == JointHeuristicKind::WalkStairs
-                                                          ? footstep::FootHeuristicKind::Stairs
-                                                          : footstep::FootHeuristicKind::Walk);
+  const bool stairs = kind == JointHeuristicKind::WalkStairs || kind == JointHeuristicKind::HeadingStairs;
+  if (stairs || kind == JointHeuristicKind::Walk || kind == JointHeuristicKind::WalkHeading ||
+      kind == JointHeuristicKind::HeadingField)
+    walk_ = std::make_unique<footstep::FootHeuristic>(
+        graph.bipedal(), goal.bipedal,
+        stairs ? footstep::FootHeuristicKind::Stairs : footstep::FootHeuristicKind::Walk);
   if (kind == JointHeuristicKind::LadderDijkstra) {
     for (std::size_t i = 0; i < graph.ladder_portals().size(); ++i) {
       const LadderPortal& p = graph.ladder_portals()[i];
@@ -296,36 +315,58 @@ JointHeuristic::JointHeuristic(const MultiGraph& graph, const RouteFields& route
   }
 }
 
+double JointHeuristic::walk_heading(const footstep::FootstepState& s) const {
+  const double h = walk_->evaluate(s);
+  if (!std::isfinite(h)) return h;
+  const heuristics::WalkField& w = *goal_.bipedal.walk;
+  // The midpoint at the higher foot's height: between a floor and a tread the mean height lies inside the
+  // step, where the field has no value, and the way up the flight would look like no way at all.
+  Eigen::Vector3d mid = 0.5 * (s.left.position() + s.right.position());
+  mid.z() = std::max(s.left.z, s.right.z);
+  const double here = w.at(mid);
+  double best = here;
+  double best_dir = 0.0;
+  constexpr int kDirections = 16;
+  constexpr double kReach = 0.3;
+  for (int k = 0; k < kDirections; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kDirections;
+    const double v = w.at(mid + kReach * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+    if (v < best) {
+      best = v;
+      best_dir = a;
+    }
+  }
+  if (!(best < here)) return h;
+  const double heading =
+      std::atan2(std::sin(s.left.yaw) + std::sin(s.right.yaw), std::cos(s.left.yaw) + std::cos(s.right.yaw));
+  return h + kTurnCostPerRadian * std::abs(footstep::wrap_angle(best_dir - heading));
+}
+
+std::optional<double> JointHeuristic::on_heading_floor(const footstep::FootstepState& b) const {
+  if (!goal_.heading) return std::nullopt;
+  const double mx = 0.5 * (b.left.x + b.right.x);
+  const double my = 0.5 * (b.left.y + b.right.y);
+  if (!goal_.heading->covers(Eigen::Vector3d(mx, my, std::max(b.left.z, b.right.z)))) return std::nullopt;
+  const double heading =
+      std::atan2(std::sin(b.left.yaw) + std::sin(b.right.yaw), std::cos(b.left.yaw) + std::cos(b.right.yaw));
+  // +inf where the field finds no way: the state leaves this queue (the anchor keeps it). Falling back to the walk
+  // field's values there (a scale without the turns) made pits the queues sank into.
+  return goal_.heading->at(mx, my, heading);
+}
+
 double JointHeuristic::evaluate(const JointState& s) const {
   if (s.rep != rep_of(kind_)) return kInf;
   switch (kind_) {
     case JointHeuristicKind::Walk:
     case JointHeuristicKind::WalkStairs: return walk_->evaluate(s.bipedal);
-    case JointHeuristicKind::WalkHeading: {
-      const double h = walk_->evaluate(s.bipedal);
-      if (!std::isfinite(h)) return h;
-      const heuristics::WalkField& w = *goal_.bipedal.walk;
-      // The midpoint at the higher foot's height: between a floor and a tread the mean height lies inside the
-      // step, where the field has no value, and the way up the flight would look like no way at all.
-      Eigen::Vector3d mid = 0.5 * (s.bipedal.left.position() + s.bipedal.right.position());
-      mid.z() = std::max(s.bipedal.left.z, s.bipedal.right.z);
-      const double here = w.at(mid);
-      double best = here;
-      double best_dir = 0.0;
-      constexpr int kDirections = 16;
-      constexpr double kReach = 0.3;
-      for (int k = 0; k < kDirections; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / kDirections;
-        const double v = w.at(mid + kReach * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
-        if (v < best) {
-          best = v;
-          best_dir = a;
-        }
-      }
-      if (!(best < here)) return h;
-      const double heading = std::atan2(std::sin(s.bipedal.left.yaw) + std::sin(s.bipedal.right.yaw),
-                                        std::cos(s.bipedal.left.yaw) + std::cos(s.bipedal.right.yaw));
-      return h + kTurnCostPerRadian * std::abs(footstep::wrap_angle(best_dir - heading));
+    case JointHeuristicKind::WalkHeading: return walk_heading(s.bipedal);
+    case JointHeuristicKind::HeadingField: {
+      const std::optional<double> v = on_heading_floor(s.bipedal);
+      return v ? *v : walk_heading(s.bipedal);
+    }
+    case JointHeuristicKind::HeadingStairs: {
+      const std::optional<double> v = on_heading_floor(s.bipedal);
+      return v ? *v : walk_->evaluate(s.bipedal);
     }
     case JointHeuristicKind::ViaLadder: {
       double best = kInf;
@@ -373,8 +414,10 @@ std::vector<std::vector<JointHeuristicKind>> default_heuristic_kinds(const Multi
                                   [](const LadderPortal& p) { return p.mount && p.dismount; });
   const bool passage = !graph.passage_portals().empty();
   auto& b = k[static_cast<std::size_t>(Rep::Bipedal)];
-  b.push_back(JointHeuristicKind::WalkHeading);
-  b.push_back(JointHeuristicKind::WalkStairs);
+  // The heading-aware field on the goal's floor (issue 16, point 5; docs/multirep.md, "The heading field"): both
+  // walking queues take its value there, walk_heading's and walk_stairs' elsewhere.
+  b.push_back(JointHeuristicKind::HeadingField);
+  b.push_back(JointHeuristicKind::HeadingStairs);
   if (ladder) b.push_back(JointHeuristicKind::ViaLadder);
   if (passage) b.push_back(JointHeuristicKind::ViaPassage);
   if (ladder) k[static_cast<std::size_t>(Rep::Ladder)].push_back(JointHeuristicKind::LadderDijkstra);

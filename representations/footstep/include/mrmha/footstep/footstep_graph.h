@@ -65,6 +65,10 @@ struct BodyVolumes {
   Eigen::Vector3d body_max{0.0, 0.0, 0.0};  // x forward, y left, origin midway between the soles on the higher surface
 };
 
+/// The body's sway: on flat ground check_step() checks the body box moved from the stance's middle towards the
+/// stance sole by d/2 - kSwayInset (d: the distance between the soles; docs/footsteps.md, "The body's sway").
+inline constexpr double kSwayInset = 0.04;
+
 enum class StepCheck {
   Ok,
   Unsupported,      // the sole is not fully on one horizontal surface

@@ -20,6 +20,7 @@
 #include "mrmha/engine/heuristic.h"
 #include "mrmha/footstep/footstep_graph.h"
 #include "mrmha/heuristics/distance_field.h"
+#include "mrmha/heuristics/heading_field.h"
 #include "mrmha/heuristics/inflation.h"
 
 namespace mrmha::footstep {
@@ -68,6 +69,16 @@ struct FieldOptions {
 /// phase does not track within its budget.
 [[nodiscard]] heuristics::WalkFieldOptions walk_field_options(const FootstepGraph& graph,
                                                               heuristics::WalkFieldOptions base = body_walk_options());
+
+/// The heading field's options for `graph`'s robot and footstep set (docs/heuristics.md, "HeadingField"), the
+/// rest from `base`: the body box (BodyVolumes::body_min/max) and its sway at the nominal stance (nominal_width / 2
+/// - kSwayInset), the legs' rectangle (both soles at the nominal stance, above the step height: max_step_up), the
+/// headings of the lattice (FootstepParams::headings), and the costs in the walk field's units (the sum over both
+/// feet: 2 per metre walked forwards), the others in the footstep set's ratio to walking forwards: its longest
+/// forward and backward steps, its widest sideways step (two steps per sidestep) and its largest turn in place (two
+/// steps per turn), each step costing costs.step + the foot's travel.
+[[nodiscard]] heuristics::HeadingFieldOptions heading_field_options(const FootstepGraph& graph,
+                                                                    heuristics::HeadingFieldOptions base = {});
 
 /// Builds the fields for `goal` (the point between the feet on its surface).
 /// Throws std::invalid_argument when the set's step cost is below the anchor

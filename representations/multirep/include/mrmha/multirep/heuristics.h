@@ -10,10 +10,10 @@
 //    states the reachability analysis (JointReach) finds dead, a set closed
 //    under predecessors: an unreachable goal ends as no_solution at once.
 //  Inadmissible (JointHeuristicKind): bipedal walk, walk_heading, walk_stairs,
-//    via_ladder, via_passage; ladder ladder_dijkstra; crawl crawl_dijkstra;
-//    goal-independent fields in RouteFields (built once per graph), the goal's
-//    in JointGoalFields, whose route constants chain portals (any sequence of
-//    ladders and passages, relaxed over the graph of portals).
+//    heading_field and heading_stairs (the goal's heuristics::HeadingField on its
+//    floor, walk_heading / walk_stairs elsewhere), via_ladder, via_passage; ladder ladder_dijkstra; crawl
+//    crawl_dijkstra; goal-independent fields in RouteFields (built once per graph), the goal's in JointGoalFields,
+//    whose route constants chain portals (any sequence of ladders and passages, relaxed over the graph of portals).
 // The proof edge by edge and every heuristic's definition: docs/multirep.md,
 // "Heuristics".
 // Thread safety: immutable after construction; evaluate() is thread-safe.
@@ -93,6 +93,9 @@ struct JointGoalFields {
   Eigen::Vector3d point{0.0, 0.0, 0.0};
   double radius = 0.0;  // r of the anchor
   footstep::GoalFields bipedal;
+  /// The heading-aware field of the goal's floor (heuristics::HeadingField; heading_field); null when it could not
+  /// be built (the goal off the scene's bounds), and heading_field falls back to walk_heading.
+  std::unique_ptr<heuristics::HeadingField> heading;
   // Route constants, through any sequence of portals (the walk to the goal, or to another portal and on):
   std::vector<double> after_ladder;   // [ladder portal] dismount + onward from the top stance (+inf: none)
   std::vector<double> after_passage;  // [passage portal] stand + onward from its out stance (+inf: none)
@@ -128,8 +131,19 @@ class JointAnchor final : public Heuristic {
   const JointReach* reach_;
 };
 
-enum class JointHeuristicKind { Walk, WalkHeading, WalkStairs, ViaLadder, ViaPassage, LadderDijkstra, CrawlDijkstra };
-/// "walk", "walk_heading", "walk_stairs", "via_ladder", "via_passage", "ladder_dijkstra", "crawl_dijkstra".
+enum class JointHeuristicKind {
+  Walk,
+  WalkHeading,
+  WalkStairs,
+  ViaLadder,
+  ViaPassage,
+  LadderDijkstra,
+  CrawlDijkstra,
+  HeadingField,
+  HeadingStairs
+};
+/// "walk", "walk_heading", "walk_stairs", "via_ladder", "via_passage", "ladder_dijkstra", "crawl_dijkstra",
+/// "heading_field", "heading_stairs".
 [[nodiscard]] const char* to_string(JointHeuristicKind k) noexcept;
 /// The representation a kind belongs to.
 [[nodiscard]] Rep rep_of(JointHeuristicKind k) noexcept;
@@ -149,6 +163,9 @@ class JointHeuristic final : public Heuristic {
   [[nodiscard]] JointHeuristicKind kind() const noexcept { return kind_; }
 
  private:
+  [[nodiscard]] double walk_heading(const footstep::FootstepState& s) const;
+  /// The heading field's value of a stance on the floor it covers; nullopt elsewhere (or without the field).
+  [[nodiscard]] std::optional<double> on_heading_floor(const footstep::FootstepState& s) const;
   const MultiGraph& graph_;
   const RouteFields& routes_;
   const JointGoalFields& goal_;
@@ -158,7 +175,7 @@ class JointHeuristic final : public Heuristic {
 };
 
 /// The kinds that make sense on this graph, per representation (bipedal:
-/// walk, walk_stairs, via_ladder with a ladder portal, via_passage with a passage
+/// heading_field, heading_stairs, via_ladder with a ladder portal, via_passage with a passage
 /// portal; ladder: ladder_dijkstra with a ladder portal; crawl: crawl_dijkstra
 /// with a passage portal).
 [[nodiscard]] std::vector<std::vector<JointHeuristicKind>> default_heuristic_kinds(const MultiGraph& graph);
