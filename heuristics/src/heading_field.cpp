@@ -131,10 +131,12 @@ HeadingField::HeadingField(const world::Scene& scene, const world::SupportSurfac
       const double base = hit ? hit->height : floor_z_;  // obstacles of the legs' band are above it
       for (int iz = 0; iz < grid.nz(); ++iz) {
         if (!grid.occupied(ix, iy, iz)) continue;
-        const double centre = oz + v * (iz + 0.5);
+        const double bottom = oz + v * iz;
+        const double centre = bottom + 0.5 * v;
         if (centre >= floor_z_ + options_.body_min.z() && centre <= floor_z_ + options_.body_max.z()) {
           bits |= 2U;
-        } else if (centre > base + 1e-9 && centre < floor_z_ + options_.body_min.z()) {
+        } else if (bottom >= base - 1e-9 && centre < floor_z_ + options_.body_min.z()) {
+          // Wholly above the surface: the voxel a surface between voxel faces (z 1.12 at 0.05) lies in is not one.
           bits |= 4U;
         }
       }
