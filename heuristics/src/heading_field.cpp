@@ -76,8 +76,8 @@ struct FootRect {
 }  // namespace
 
 HeadingField::HeadingField(const world::Scene& scene, const world::SupportSurfaces& surfaces,
-                           const Eigen::Vector3d& goal, double goal_yaw, const HeadingFieldOptions& options)
-    : options_(options) {
+                           const Eigen::Vector3d& goal, double goal_yaw, HeadingFieldOptions options)
+    : options_(std::move(options)) {
   const auto t0 = std::chrono::steady_clock::now();
   check_heading_options(options_);
   if (!goal.allFinite() || !std::isfinite(goal_yaw))
@@ -293,7 +293,9 @@ HeadingField::HeadingField(const world::Scene& scene, const world::SupportSurfac
   }
   std::size_t pops = 0;
   while (!heap.empty()) {
-    const auto [d, id] = heap.top();
+    const Entry top = heap.top();
+    const float d = top.first;
+    const std::uint32_t id = top.second;
     heap.pop();
     if ((++pops & 4095U) == 0) clock.check();
     if (d > dist_[id]) continue;
@@ -304,7 +306,7 @@ HeadingField::HeadingField(const world::Scene& scene, const world::SupportSurfac
     const auto relax = [&](int ux, int uy, int uk, double w) {
       // Compared as stored (float): a double below the stored value that rounds back to it is no decrease.
       const std::size_t u = index(ux, uy, uk);
-      const float nd = static_cast<float>(static_cast<double>(d) + w);
+      const auto nd = static_cast<float>(static_cast<double>(d) + w);
       if (nd < dist_[u]) {
         dist_[u] = nd;
         heap.emplace(nd, static_cast<std::uint32_t>(u));

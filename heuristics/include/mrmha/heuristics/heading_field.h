@@ -73,7 +73,7 @@ class HeadingField {
   /// Builds the field of the goal pose (goal: a point on its floor, yaw its heading) in `scene`, whose support
   /// surfaces are `surfaces`.
   HeadingField(const world::Scene& scene, const world::SupportSurfaces& surfaces, const Eigen::Vector3d& goal,
-               double goal_yaw, const HeadingFieldOptions& options = {});
+               double goal_yaw, HeadingFieldOptions options = {});
 
   /// Whether a stance at `p` (its midpoint, z: the higher sole's height) is on the field's floor: inside the
   /// grid and at a height in [floor_z - voxel, floor_z + step_height].

@@ -165,7 +165,7 @@ class JointHeuristic final : public Heuristic {
  private:
   [[nodiscard]] double walk_heading(const footstep::FootstepState& s) const;
   /// The heading field's value of a stance on the floor it covers; nullopt elsewhere (or without the field).
-  [[nodiscard]] std::optional<double> on_heading_floor(const footstep::FootstepState& s) const;
+  [[nodiscard]] std::optional<double> on_heading_floor(const footstep::FootstepState& b) const;
   const MultiGraph& graph_;
   const RouteFields& routes_;
   const JointGoalFields& goal_;
