@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "mrmha/fullbody/tunnel.h"
@@ -45,6 +47,22 @@ const char* ladder_status(const adaptive::LadderTracking& l) {
   return !l.tracked ? "not_tracked" : l.dismount ? "tracked" : "climbed";
 }
 
+/// The crawl segment k's full-body motion, when the phase ran its model (nullptr: none).
+const adaptive::CrawlTracking* find_crawl(const RunTracking& t, std::size_t k) {
+  for (const adaptive::CrawlTracking& c : t.crawls)
+    if (c.segment == k) return &c;
+  return nullptr;
+}
+
+/// "tracked" (with its transitions), "crawled" (the crawl, no transitions), "not_tracked".
+const char* crawl_status(const adaptive::CrawlTracking& c) {
+  return !c.tracked ? "not_tracked" : c.transitions ? "tracked" : "crawled";
+}
+
+std::string report_text(const std::optional<fullbody::TrajectoryReport>& r) {
+  return r ? (r->ok() ? "ok" : std::to_string(r->violations.size()) + " violations") : "-";
+}
+
 }  // namespace
 
 fullbody::TrackRequest track_request(const PlanSetup& setup) {
@@ -72,6 +90,12 @@ void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
     waypoints += l.trajectory.waypoints.size();
     if (!l.trajectory.waypoints.empty()) duration += l.trajectory.waypoints.back().time;
   }
+  for (const adaptive::CrawlTracking& c : t.crawls) {
+    if (!c.tracked) continue;
+    cost += c.cost;
+    waypoints += c.trajectory.waypoints.size();
+    if (!c.trajectory.waypoints.empty()) duration += c.trajectory.waypoints.back().time;
+  }
   std::printf("tracking     %s in %.3f s, %llu expansions%s%s\n", t.status.c_str(), t.seconds,
               static_cast<unsigned long long>(t.expansions), t.message.empty() ? "" : ": ", t.message.c_str());
   std::printf("  %-7s %-8s %-24s %5s %-10s %-16s %8s %10s  %s\n", "segment", "rep", "element", "steps", "motion",
@@ -82,13 +106,21 @@ void print_tracking(const RunTracking& t, const multirep::MultiPlanReport& r) {
     if (const adaptive::LadderTracking* l = find_ladder(t, k)) {
       std::printf("  %-7zu %-8s %-24s %5zu %-10s %-16s %8.3f %10d  %s\n", k, multirep::to_string(s.rep),
                   s.element.c_str(), s.last - s.first, "controller", ladder_status(*l), l->seconds, 0,
-                  l->report
-                      ? (l->report->ok() ? "ok" : std::to_string(l->report->violations.size()) + " violations").c_str()
-                      : "-");
+                  report_text(l->report).c_str());
       if (!l->tracked) std::printf("          %s\n", l->message.c_str());
       if (l->tracked && !l->dismount) std::printf("          no dismount: %s\n", l->dismount_message.c_str());
       if (l->report && !l->report->ok())
         std::printf("          validator %s\n", validator_text(*l->report, "            ").c_str());
+      continue;
+    }
+    if (const adaptive::CrawlTracking* c = find_crawl(t, k)) {
+      std::printf("  %-7zu %-8s %-24s %5zu %-10s %-16s %8.3f %10d  %s\n", k, multirep::to_string(s.rep),
+                  s.element.c_str(), s.last - s.first, "controller", crawl_status(*c), c->seconds, 0,
+                  report_text(c->report).c_str());
+      if (!c->tracked) std::printf("          %s\n", c->message.c_str());
+      if (c->tracked && !c->transitions) std::printf("          no transitions: %s\n", c->transition_message.c_str());
+      if (c->report && !c->report->ok())
+        std::printf("          validator %s\n", validator_text(*c->report, "            ").c_str());
       continue;
     }
     if (f.chain == nullptr) {
@@ -142,6 +174,16 @@ void write_tracking(JsonWriter& w, const std::optional<RunTracking>& t, const mu
       w.field("cost", l->tracked ? l->cost : std::nan("")).field("waypoints", u(l->trajectory.waypoints.size()));
       w.key("validator");
       write_validator(w, l->report);
+      w.end_object();
+      continue;
+    }
+    if (const adaptive::CrawlTracking* c = find_crawl(*t, k)) {
+      w.field("motion", "controller").field("status", crawl_status(*c)).field("message", c->message);
+      w.field("transitions", c->transitions).field("transition_message", c->transition_message);
+      w.field("seconds", c->seconds).field("samples", u(c->samples));
+      w.field("cost", c->tracked ? c->cost : std::nan("")).field("waypoints", u(c->trajectory.waypoints.size()));
+      w.key("validator");
+      write_validator(w, c->report);
       w.end_object();
       continue;
     }
@@ -202,6 +244,16 @@ void write_tracking(JsonWriter& w, const std::optional<RunTracking>& t, const mu
       w.value(std::nan(""));
     w.end_object();
   }
+  // The crawl segments' motions (the crawl controller's model): from the first crawl state's lift to the last's.
+  w.end_array().key("crawls").begin_array();
+  for (const adaptive::CrawlTracking& c : t->crawls) {
+    w.begin_object().field("segment", u(c.segment)).field("status", crawl_status(c)).key("trajectory");
+    if (c.tracked)
+      write_trajectory(w, c.trajectory, {}, {}, joint_names);
+    else
+      w.value(std::nan(""));
+    w.end_object();
+  }
   w.end_array().end_object();
 }
 
@@ -213,6 +265,8 @@ void draw_tracking(world::SvgOverlay& overlay, const robot::Robot& robot, const 
   }
   for (const adaptive::LadderTracking& l : t.ladders)
     if (l.tracked) draw_motion(overlay, robot, l.trajectory.waypoints, kRobotsPerSegment);
+  for (const adaptive::CrawlTracking& c : t.crawls)
+    if (c.tracked) draw_motion(overlay, robot, c.trajectory.waypoints, kRobotsPerSegment);
 }
 
 }  // namespace mrmha::cli

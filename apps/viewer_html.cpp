@@ -325,8 +325,8 @@ json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* 
   out["transitions"] = std::move(transitions);
   out["sole"] = doc.contains("sole") ? doc.at("sole") : json(nullptr);
 
-  // The frames: every waypoint of every tracked chain and ladder motion (runs[].tracking.ladders), in the
-  // order of their first segments.
+  // The frames: every waypoint of every tracked chain, ladder and crawl motion (runs[].tracking.ladders,
+  // runs[].tracking.crawls), in the order of their first segments.
   json frames = json::array();
   json frame_segment = json::array();
   const json* tracking = run.contains("tracking") && run.at("tracking").is_object() ? &run.at("tracking") : nullptr;
@@ -335,30 +335,35 @@ json plan_data(const json& doc, std::size_t run_index, const robot::RobotModel* 
     const json empty = json::array();
     const json& tsegs = tracking->contains("segments") ? tracking->at("segments") : empty;
     const json& ladders = tracking->contains("ladders") ? tracking->at("ladders") : empty;
+    const json& crawls = tracking->contains("crawls") ? tracking->at("crawls") : empty;
     struct Motion {
       long long segment = 0;       // its first segment
-      const json* item = nullptr;  // the chain or ladder object
+      const json* item = nullptr;  // the chain, ladder or crawl object
       std::size_t index = 0;
-      bool ladder = false;
+      const char* array = "chains";  // "chains", "ladders", "crawls"
     };
     std::vector<Motion> motions;
     for (std::size_t c = 0; c < chains.size(); ++c) {
       const json& chain_segs = chains[c].contains("segments") ? chains[c].at("segments") : empty;
-      motions.push_back({chain_segs.empty() ? 0 : chain_segs.at(0).get<long long>(), &chains[c], c, false});
+      motions.push_back({chain_segs.empty() ? 0 : chain_segs.at(0).get<long long>(), &chains[c], c, "chains"});
     }
     for (std::size_t l = 0; l < ladders.size(); ++l)
-      motions.push_back({ladders[l].at("segment").get<long long>(), &ladders[l], l, true});
+      motions.push_back({ladders[l].at("segment").get<long long>(), &ladders[l], l, "ladders"});
+    for (std::size_t l = 0; l < crawls.size(); ++l)
+      motions.push_back({crawls[l].at("segment").get<long long>(), &crawls[l], l, "crawls"});
     std::stable_sort(motions.begin(), motions.end(),
                      [](const Motion& a, const Motion& b) { return a.segment < b.segment; });
     double offset = 0.0;
     for (const Motion& m : motions) {
-      const std::string cp = rp + ".tracking." + (m.ladder ? "ladders[" : "chains[") + std::to_string(m.index) + "]";
+      const bool chain = std::string(m.array) == "chains";
+      const std::string cp = rp + ".tracking." + m.array + "[" + std::to_string(m.index) + "]";
       const json& traj = at(*m.item, "trajectory", cp);
       if (!traj.is_object()) continue;  // not tracked
       const json& way = at(traj, "waypoints", cp + ".trajectory");
-      // Which segment each waypoint belongs to: a ladder's, or the tracking segments of this chain, first_waypoint on.
+      // Which segment each waypoint belongs to: a ladder's or crawl's, or the tracking segments of this chain,
+      // first_waypoint on.
       std::vector<long long> seg_of(way.size(), m.segment);
-      if (!m.ladder) {
+      if (chain) {
         for (const json& ts : tsegs) {
           if (!ts.contains("chain") || !ts.contains("first_waypoint") || !ts.contains("waypoints")) continue;
           if (ts.at("chain").get<std::size_t>() != m.index) continue;

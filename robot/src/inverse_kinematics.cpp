@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -239,6 +241,123 @@ IkResult solve_limb_ik(const Robot& robot, Limb limb, const Eigen::Isometry3d& t
   result.orientation_error = final_error.rotation_error.norm();
   result.success = converged(final_error, options);
   return result;
+}
+
+IkResult solve_points_ik(const Robot& robot, const std::vector<PointTarget>& targets,
+                         const std::vector<std::size_t>& dofs, Configuration& q, RobotContext& ctx,
+                         const PointIkOptions& options) {
+  robot.check_context(ctx);
+  const RobotModel& model = robot.model();
+  if (static_cast<std::size_t>(q.joints.size()) != model.dof_count())
+    throw std::invalid_argument("solve_points_ik: configuration has the wrong number of joints");
+  for (const PointTarget& t : targets) {
+    if (t.link >= model.links().size())
+      throw std::invalid_argument("solve_points_ik: no link " + std::to_string(t.link));
+    if (!t.target.allFinite() || !t.point.allFinite() || !(t.weight > 0.0) || !std::isfinite(t.weight))
+      throw std::invalid_argument("solve_points_ik: a target is not finite");
+  }
+  for (const std::size_t d : dofs)
+    if (d >= model.dof_count()) throw std::invalid_argument("solve_points_ik: no joint dof " + std::to_string(d));
+  if (!(options.tolerance > 0.0) || options.max_iterations < 0 || !(options.damping >= 0.0) || !(options.delta > 0.0))
+    throw std::invalid_argument("solve_points_ik: bad options");
+  const Eigen::VectorXd& lo = model.lower_limits();
+  const Eigen::VectorXd& hi = model.upper_limits();
+  const auto nj = static_cast<Eigen::Index>(dofs.size());
+  const Eigen::Index nb = (options.base_height ? 1 : 0) + (options.base_tilt ? 2 : 0);
+  const Eigen::Index n = nj + nb;
+  const auto m = static_cast<Eigen::Index>(3 * targets.size());
+  // Variable k of c moved by v: a joint (clamped into its limits), the base's z, its turn about world x, y.
+  const auto move = [&](Configuration& c, Eigen::Index k, double v) {
+    if (k < nj) {
+      const auto d = static_cast<Eigen::Index>(dofs[static_cast<std::size_t>(k)]);
+      c.joints[d] = std::clamp(c.joints[d] + v, lo[d], hi[d]);
+      return;
+    }
+    Eigen::Index b = k - nj;
+    if (!options.base_height) ++b;
+    if (b == 0) {
+      c.base.translation().z() += v;
+    } else {
+      const Eigen::Vector3d axis = b == 1 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      c.base.linear() = Eigen::AngleAxisd(v, axis).toRotationMatrix() * c.base.linear();
+    }
+  };
+  // The weighted errors, stacked.
+  const auto error = [&](const Configuration& c) {
+    const std::vector<Eigen::Isometry3d>& p = robot.forward_kinematics(c, ctx);
+    Eigen::VectorXd e(m);
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      e.segment<3>(static_cast<Eigen::Index>(3 * i)) =
+          targets[i].weight * (targets[i].target - p[targets[i].link] * targets[i].point);
+    return e;
+  };
+  const auto worst = [&](const Eigen::VectorXd& e) {
+    double w = 0.0;
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      w = std::max(w, e.segment<3>(static_cast<Eigen::Index>(3 * i)).norm() / targets[i].weight);
+    return w;
+  };
+  IkResult r;
+  Eigen::VectorXd e = error(q);
+  Eigen::MatrixXd jac(m, n);
+  for (int it = 0; it < options.max_iterations && worst(e) > options.tolerance; ++it) {
+    ++r.iterations;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Configuration c = q;
+      // Joints are differenced towards the inside of their limits.
+      double h = options.delta;
+      if (k < nj && c.joints[static_cast<Eigen::Index>(dofs[static_cast<std::size_t>(k)])] + h >
+                        hi[static_cast<Eigen::Index>(dofs[static_cast<std::size_t>(k)])])
+        h = -h;
+      move(c, k, h);
+      jac.col(k) = (e - error(c)) / h;  // d(point)/dk, weighted (e = w (target - point))
+    }
+    // Joints at a limit whose step points outward leave the system (as in solve_limb_ik), a few rounds.
+    Eigen::VectorXd step;
+    for (int round = 0; round < 4; ++round) {
+      const Eigen::MatrixXd a =
+          jac * jac.transpose() + options.damping * options.damping * Eigen::MatrixXd::Identity(m, m);
+      step = jac.transpose() * a.ldlt().solve(e);
+      bool dropped = false;
+      for (Eigen::Index k = 0; k < nj; ++k) {
+        const auto d = static_cast<Eigen::Index>(dofs[static_cast<std::size_t>(k)]);
+        const bool out =
+            (step[k] > 0.0 && q.joints[d] >= hi[d] - 1e-9) || (step[k] < 0.0 && q.joints[d] <= lo[d] + 1e-9);
+        if (out && jac.col(k).squaredNorm() > 0.0) {
+          jac.col(k).setZero();
+          dropped = true;
+        }
+      }
+      if (!dropped) break;
+    }
+    for (Eigen::Index k = 0; k < nj; ++k) {  // what is left pointing outward is clamped away
+      const auto d = static_cast<Eigen::Index>(dofs[static_cast<std::size_t>(k)]);
+      if ((step[k] > 0.0 && q.joints[d] >= hi[d] - 1e-9) || (step[k] < 0.0 && q.joints[d] <= lo[d] + 1e-9))
+        step[k] = 0.0;
+    }
+    bool improved = false;
+    for (double s = 1.0; s >= 1.0 / 64.0; s *= 0.5) {
+      Configuration c = q;
+      for (Eigen::Index k = 0; k < n; ++k) move(c, k, s * step[k]);
+      const Eigen::VectorXd e2 = error(c);
+      if (e2.norm() < e.norm()) {
+        q = std::move(c);
+        e = e2;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) break;
+  }
+  r.position_error = worst(e);
+  r.success = r.position_error <= options.tolerance;
+  return r;
+}
+
+IkResult solve_point_ik(const Robot& robot, std::size_t link, const Eigen::Vector3d& point,
+                        const std::vector<std::size_t>& dofs, const Eigen::Vector3d& target, Configuration& q,
+                        RobotContext& ctx, const PointIkOptions& options) {
+  return solve_points_ik(robot, {PointTarget{link, point, target, 1.0}}, dofs, q, ctx, options);
 }
 
 }  // namespace mrmha::robot

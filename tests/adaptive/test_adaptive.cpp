@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "mrmha/adaptive/adaptive.h"
+#include "mrmha/adaptive/crawl_motion.h"
 #include "mrmha/adaptive/plan_tracking.h"
 #include "mrmha/fullbody/fullbody_graph.h"
 #include "mrmha/fullbody/tracker.h"
@@ -359,6 +360,51 @@ TEST(LadderMotion, VerticalLadderFailsAtAMoveAndSaysWhere) {
   EXPECT_GT(t.ladders.front().samples, 50u);
   EXPECT_TRUE(t.chains.front().result.tracked);
   EXPECT_TRUE(t.chains.back().result.tracked);
+}
+
+// The crawl controller's model (crawl_motion.h, adaptive::track_crawl_segment) on crawl_only.yaml's crawl_gap:
+// every crawl state lifted and the gait between them (each limb lifted, moved and put down while the others hold
+// their contacts) have a full-body motion the validator accepts with the knees as resting contacts; the bipedal
+// chains on both sides are tracked. The validator refuses the motion with the body 3 cm in the floor at one
+// waypoint (a forearm, no contact link, in the ground), and the motion itself without the knees as contacts.
+TEST(CrawlMotion, CrawlOfCrawlGapIsValid) {
+  if (test::kSanitized) GTEST_SKIP() << "Release only (CI time: 2.4 s here, about ten times that under ASan)";
+  multirep::MultiPlanner& planner = test::planner_of("crawl_only.yaml");
+  const LadderRun run = run_ladder("crawl_only.yaml", "east", 1.5, 2.5);
+  const multirep::MultiPlanReport& plan = run.plan;
+  ASSERT_EQ(plan.status, footstep::PlanStatus::Solved) << plan.message;
+  ASSERT_EQ(plan.route, "crawl_gap");
+  ASSERT_EQ(plan.segments.size(), 3u);
+  ASSERT_EQ(plan.segments[1].rep, multirep::Rep::Crawl);
+  const PlanTracking& t = run.tracking;
+  ASSERT_EQ(t.crawls.size(), 1u) << t.message;
+  const CrawlTracking& c = t.crawls.front();
+  ASSERT_TRUE(c.tracked) << c.message;
+  ASSERT_TRUE(c.report.has_value());
+  EXPECT_TRUE(c.report->ok()) << c.report->summary();
+  // Every state lifted, and the intermediate poses of the gait cycles (at most 3 cm of a contact's travel each).
+  EXPECT_GT(c.keys.size(), plan.segments[1].last - plan.segments[1].first + 1);
+  EXPECT_GT(c.cost, 0.0);
+  EXPECT_TRUE(t.chains.front().result.tracked);
+  EXPECT_TRUE(t.chains.back().result.tracked);
+  // Ends at the last crawl state's lift.
+  EXPECT_TRUE(c.trajectory.waypoints.back().q.joints == c.keys.back().joints);
+  // The validator, on a tampered copy, and without the knees as resting contacts.
+  const robot::Robot& robot = test::atlas();
+  fullbody::ContactTrajectoryOptions vo;
+  vo.resting = c.resting;
+  fullbody::FullBodyTrajectory sunk = c.trajectory;
+  robot::Configuration& q = sunk.waypoints[sunk.waypoints.size() / 2].q;
+  q.base.translation().z() -= 0.03;  // the whole body 3 cm into the floor (the lowest other link: 2.7 cm above it)
+  const fullbody::TrajectoryReport bad =
+      fullbody::validate_contact_trajectory(planner.world(), robot, c.keys, sunk, vo);
+  ASSERT_EQ(bad.violations.size(), 1u) << bad.summary();
+  EXPECT_TRUE(bad.has("collides with ground")) << bad.summary();  // a forearm: no contact link
+  const fullbody::TrajectoryReport no_knees =
+      fullbody::validate_contact_trajectory(planner.world(), robot, c.keys, c.trajectory, {});
+  EXPECT_TRUE(no_knees.has("_uleg' collides with ground")) << no_knees.summary();
+  std::printf("crawl: %zu keys, %zu waypoints, %.2f s of motion, %zu samples, %.3f s\n", c.keys.size(),
+              c.trajectory.waypoints.size(), c.trajectory.waypoints.back().time, c.samples, c.seconds);
 }
 
 }  // namespace

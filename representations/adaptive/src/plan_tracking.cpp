@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "mrmha/adaptive/crawl_motion.h"
 #include "mrmha/fullbody/tunnel.h"
 #include "mrmha/fullbody/validator.h"
 #include "mrmha/ladder/lift.h"
@@ -41,25 +42,6 @@ std::vector<fullbody::LimbMove> ladder_moves(const ladder::LadderState& a, const
   for (const robot::Limb l : robot::kAllLimbs)
     if (!(a[l] == b[l])) out.push_back({l, false, false});
   return out;
-}
-
-/// The path length of a motion: per waypoint the largest end-effector displacement plus the base's (metres).
-double motion_length(const robot::Robot& robot, const robot::Configuration& from, const fullbody::FullBodyTrajectory& t,
-                     robot::RobotContext& ctx) {
-  const robot::RobotDescription& d = robot.description();
-  double len = 0.0;
-  std::vector<Eigen::Isometry3d> prev = robot.forward_kinematics(from, ctx);
-  Eigen::Vector3d base = from.base.translation();
-  for (const fullbody::Waypoint& w : t.waypoints) {
-    const std::vector<Eigen::Isometry3d> p = robot.forward_kinematics(w.q, ctx);
-    double ee = 0.0;
-    for (const robot::EndEffector& e : d.end_effectors)
-      ee = std::max(ee, (p[e.link].translation() - prev[e.link].translation()).norm());
-    len += ee + (w.q.base.translation() - base).norm();
-    prev = p;
-    base = w.q.base.translation();
-  }
-  return len;
 }
 
 }  // namespace
@@ -182,10 +164,48 @@ LadderTracking track_ladder_segment(const multirep::MultiGraph& g, const multire
                                   " violations: " + out.report->first_message());
 }
 
+CrawlTracking track_crawl_segment(const multirep::MultiGraph& g, const multirep::MultiPlanReport& plan, std::size_t k) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CrawlTracking out;
+  out.segment = k;
+  const multirep::Segment& seg = plan.segments.at(k);
+  const robot::Robot& robot = g.robot();
+  const auto finish = [&](std::string message) {
+    out.message = std::move(message);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  std::vector<crawl::CrawlPose> poses;
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    const multirep::JointState& s = plan.states.at(i);
+    if (s.rep != multirep::Rep::Crawl) return finish("plan state " + std::to_string(i) + " is not a crawl state");
+    poses.push_back(s.crawl.pose);
+  }
+  auto ctx = robot.make_context(&g.world().collision());
+  CrawlMotion m = crawl_segment_motion(robot, g.world(), g.posture(), poses, seg.first, *ctx);
+  out.samples = m.samples;
+  out.keys = std::move(m.keys);
+  if (!m.ok) return finish(std::move(m.message));
+  out.trajectory = std::move(m.trajectory);
+  out.cost = m.cost;
+  out.resting = crawl_knees(robot, g.posture()).resting;
+  fullbody::ContactTrajectoryOptions vo;
+  vo.resting = out.resting;
+  out.report = fullbody::validate_contact_trajectory(g.world(), robot, out.keys, out.trajectory, vo);
+  out.tracked = out.report->ok();
+  out.transition_message =
+      "the kneel_down and stand_up transitions (the standing stance at the passage's portal to the crawling posture "
+      "and back) have no full-body model: not built";
+  return finish(out.tracked ? ""
+                            : "the validator found " + std::to_string(out.report->violations.size()) +
+                                  " violations: " + out.report->first_message());
+}
+
 double PlanTracking::fullbody_cost() const {
   double c = 0.0;
   for (const ChainTracking& ch : chains) c += ch.result.cost;
   for (const LadderTracking& l : ladders) c += l.cost;
+  for (const CrawlTracking& l : crawls) c += l.cost;
   return c;
 }
 
@@ -206,7 +226,7 @@ PlanTracking track(const world::World& world, const robot::Robot& robot, const m
   PlanTracking out;
   for (std::size_t k = 0; k < plan.segments.size(); ++k) {
     const multirep::Rep r = plan.segments[k].rep;
-    if (r == multirep::Rep::Crawl || (r == multirep::Rep::Ladder && graph == nullptr)) out.not_built.push_back(k);
+    if (r != multirep::Rep::Bipedal && graph == nullptr) out.not_built.push_back(k);
   }
   for (const std::vector<std::size_t>& chain : bipedal_chains(plan)) {
     ChainTracking c;
@@ -260,6 +280,10 @@ PlanTracking track(const world::World& world, const robot::Robot& robot, const m
                                                  after->result.segments.front().result.trajectory.waypoints.front().q));
     }
   }
+  // Crawl segments: the crawl controller's model between their states (its transitions: CrawlTracking).
+  if (graph != nullptr && chains_tracked)
+    for (std::size_t k = 0; k < plan.segments.size(); ++k)
+      if (plan.segments[k].rep == multirep::Rep::Crawl) out.crawls.push_back(track_crawl_segment(*graph, plan, k));
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const ChainTracking& c : out.chains) {
     if (!c.result.tracked) {
@@ -295,18 +319,36 @@ PlanTracking track(const world::World& world, const robot::Robot& robot, const m
     else if (!l.dismount)
       ladder_gap = which + ": mount and climb in full body, the dismount not: " + l.dismount_message;
   }
-  if (out.not_built.empty() && ladder_gap.empty()) {
+  // The same for crawl segments: a motion the validator refuses is invalid; a model that fails, or transitions
+  // without a motion, leave the segment partial.
+  std::string crawl_gap;
+  for (const CrawlTracking& l : out.crawls) {
+    const multirep::Segment& seg = plan.segments[l.segment];
+    const std::string which = "segment " + std::to_string(l.segment) + " (crawl '" + seg.element + "', plan states " +
+                              std::to_string(seg.first) + ".." + std::to_string(seg.last) + ")";
+    if (l.report && !l.report->ok()) {
+      out.status = "invalid";
+      out.message = which + ": " + l.message;
+      return out;
+    }
+    if (!crawl_gap.empty()) continue;
+    if (!l.tracked)
+      crawl_gap = which + " has no full-body motion: the crawl controller's model fails at " + l.message;
+    else if (!l.transitions)
+      crawl_gap = which + ": the crawl in full body, its transitions not: " + l.transition_message;
+  }
+  std::string gap = ladder_gap;
+  if (!crawl_gap.empty()) gap += (gap.empty() ? "" : "; ") + crawl_gap;
+  if (out.not_built.empty() && gap.empty()) {
     out.status = "tracked";
   } else if (out.not_built.empty()) {
     out.status = "partial";
-    out.message = ladder_gap;
+    out.message = gap;
   } else {
     out.status = "partial";
     out.message = std::to_string(out.not_built.size()) +
-                  (graph != nullptr ? " crawl segments have no full-body motion: the full-body model of the crawl "
-                                      "controller is not built (their states lift: 'full body' above)"
-                                    : " ladder or crawl segments have no full-body motion: without the plan's graph "
-                                      "their controllers' full-body models are not run");
+                  " ladder or crawl segments have no full-body motion: without the plan's graph their controllers' "
+                  "full-body models are not run";
   }
   return out;
 }

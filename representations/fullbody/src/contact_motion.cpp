@@ -34,7 +34,9 @@ Eigen::Isometry3d blend(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, 
 struct LimbInfo {
   bool present = false;
   std::size_t ee = 0;
-  std::size_t link = 0;
+  std::size_t link = 0;                 // the end effector's link, or the contact point's
+  const ContactPoint* point = nullptr;  // the contact point (nullptr: the end effector)
+  std::vector<std::size_t> links;       // the links checked as the limb's contact
   std::vector<std::size_t> dofs;
   Eigen::Isometry3d t0 = Eigen::Isometry3d::Identity();  // end effector at q0, q1
   Eigen::Isometry3d t1 = Eigen::Isometry3d::Identity();
@@ -60,14 +62,41 @@ class Motion {
       i.present = true;
       i.ee = chain.end_effector;
       i.link = d.end_effectors[chain.end_effector].link;
+      i.links = {i.link};
+      if (const std::optional<ContactPoint>& cp = o.contact_points[at(l)]) {
+        i.point = &*cp;
+        i.link = cp->link;
+        i.links = cp->links;
+      }
       i.dofs = chain.dofs;
       for (const std::size_t k : chain.dofs) limb_dof_.at(k) = true;
-      i.t0 = robot.end_effector_pose(p0, i.ee);
-      i.t1 = robot.end_effector_pose(p1, i.ee);
-      i.touch0 = robot::link_world_hits(robot, i.link, p0[i.link], robot::CollisionMode::Exact, world, *wctx_);
-      i.touch1 = robot::link_world_hits(robot, i.link, p1[i.link], robot::CollisionMode::Exact, world, *wctx_);
-      exempt_.push_back(i.link);
+      i.t0 = pose(i, p0);
+      i.t1 = pose(i, p1);
+      i.touch0 = hits(i, p0);
+      i.touch1 = hits(i, p1);
+      exempt_.insert(exempt_.end(), i.links.begin(), i.links.end());
     }
+  }
+
+  /// The limb's contact frame at `poses`: its end effector's, or its contact point with its link's orientation.
+  [[nodiscard]] Eigen::Isometry3d pose(const LimbInfo& i, const std::vector<Eigen::Isometry3d>& poses) const {
+    if (i.point == nullptr) return robot_.end_effector_pose(poses, i.ee);
+    return poses[i.link] * Eigen::Translation3d(i.point->point);
+  }
+  [[nodiscard]] Eigen::Isometry3d pose(Limb l, const Configuration& c) {
+    return pose(limbs_[at(l)], robot_.forward_kinematics(c, ctx_));
+  }
+  /// The solids the limb's contact links touch at `poses` (exact mode), ascending, once each.
+  [[nodiscard]] std::vector<std::size_t> hits(const LimbInfo& i, const std::vector<Eigen::Isometry3d>& poses) const {
+    std::vector<std::size_t> out;
+    for (const std::size_t link : i.links) {
+      const std::vector<std::size_t> h =
+          robot::link_world_hits(robot_, link, poses[link], robot::CollisionMode::Exact, world_, *wctx_);
+      out.insert(out.end(), h.begin(), h.end());
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
   LimbInfo& limb(Limb l) { return limbs_[at(l)]; }
@@ -107,18 +136,45 @@ class Motion {
     }
     for (Eigen::Index k = 0; k < c.joints.size(); ++k)
       if (!limb_dof_[static_cast<std::size_t>(k)]) c.joints[k] = (1.0 - p) * q0_.joints[k] + p * q1_.joints[k];
+    // The contact points first, all at once (their IK may move the base), then the end effectors.
+    std::vector<robot::PointTarget> points;
+    std::vector<std::size_t> point_dofs;
+    // When that IK moves the base, the end effectors' positions join it (a folded arm cannot follow a base
+    // that moves away from its hand), their orientations refined by their own IK after it.
+    const bool base_moves = o_.point_ik.base_height || o_.point_ik.base_tilt;
+    for (const Limb l : robot::kAllLimbs) {
+      const LimbInfo& i = limbs_[at(l)];
+      if (!i.present || (i.point == nullptr && !base_moves) || (l != moving && i.free)) continue;
+      const Eigen::Isometry3d& goal = l == moving ? target : (i.moved ? i.t1 : i.t0);
+      const double weight = l == moving ? o_.moving_point_weight : 1.0;
+      if (i.point != nullptr) {
+        points.push_back({i.link, i.point->point, goal.translation(), weight});
+        point_dofs.insert(point_dofs.end(), i.point->dofs.begin(), i.point->dofs.end());
+      } else {
+        const robot::EndEffector& ee = robot_.description().end_effectors[i.ee];
+        points.push_back({ee.link, ee.frame.translation(), goal.translation(), weight});
+        point_dofs.insert(point_dofs.end(), i.dofs.begin(), i.dofs.end());
+      }
+    }
+    if (points.size() == 1 && limbs_[at(moving)].point == nullptr) points.clear();  // no contact point: nothing to do
+    if (!points.empty()) (void)robot::solve_points_ik(robot_, points, point_dofs, c, ctx_, o_.point_ik);
     for (const Limb l : robot::kAllLimbs) {
       LimbInfo& i = limbs_[at(l)];
       if (!i.present) continue;
       if (l != moving && i.free) continue;  // a free limb keeps its joints
       const Eigen::Isometry3d& goal = l == moving ? target : (i.moved ? i.t1 : i.t0);
-      const robot::IkResult ik = robot::solve_limb_ik(
-          robot_, l, goal, c, ctx_, (l != moving || o_.arm_ik_moving) && o_.arm_ik && !is_leg(l) ? *o_.arm_ik : o_.ik);
+      robot::IkResult ik;
+      if (i.point != nullptr)
+        ik.position_error = (pose(l, c).translation() - goal.translation()).norm();
+      else
+        ik = robot::solve_limb_ik(robot_, l, goal, c, ctx_,
+                                  (l != moving || o_.arm_ik_moving) && o_.arm_ik && !is_leg(l) ? *o_.arm_ik : o_.ik);
       // The moving limb's path away from its contacts is a guide: it may miss it by via_tolerance.
       const double tolerance = l == moving && allowed.empty() ? o_.via_tolerance : o_.ik_tolerance;
       if (ik.position_error > tolerance) {
-        out_.message = what + ": " + robot::to_string(l) + " IK: the end effector stays " + text(ik.position_error) +
-                       " m from its target";
+        out_.message = what + ": " + robot::to_string(l) +
+                       " IK: " + (i.point != nullptr ? "its contact point" : "the end effector") + " stays " +
+                       text(ik.position_error) + " m from its target";
         return Sampled::Failed;
       }
     }
@@ -191,14 +247,13 @@ class Motion {
                                            : i.free               ? none_
                                            : i.moved              ? i.touch1
                                                                   : i.touch0;
-      std::vector<std::size_t> hits = robot::link_world_hits(robot_, i.link, (is_leg(l) ? up : poses)[i.link],
-                                                             robot::CollisionMode::Exact, world_, *wctx_);
+      std::vector<std::size_t> hits = this->hits(i, is_leg(l) ? up : poses);
       std::erase_if(hits, [&](std::size_t h) { return std::find(ok.begin(), ok.end(), h) != ok.end(); });
       // Within grasp_radius of one of its contacts an end effector closes on it (rigid closed hands overlap a
       // rung before their frame reaches it: validator.h, ContactTrajectoryOptions::contact_radius).
       const bool moving_limb = moving && *moving == l;
       if (!hits.empty() && (!i.free || moving_limb)) {
-        const Eigen::Vector3d e = robot_.end_effector_pose(poses, i.ee).translation();
+        const Eigen::Vector3d e = pose(i, poses).translation();
         if ((e - i.t0.translation()).norm() <= o_.grasp_radius || (e - i.t1.translation()).norm() <= o_.grasp_radius)
           hits.clear();
       }
@@ -284,7 +339,7 @@ ContactMotion contact_motion(const robot::Robot& robot, const world::CollisionWo
     const auto attempt = [&](double scale) -> bool {
       // The path of its end effector: from its pose now to the offset pose by the old contact, to the offset
       // pose by the new one, to the new contact.
-      const Eigen::Isometry3d from = robot.end_effector_pose(m.q(), i.ee, ctx);
+      const Eigen::Isometry3d from = m.pose(mv.limb, m.q());
       const auto offset = [&](const Eigen::Isometry3d& t, const Eigen::Isometry3d& base) {
         Eigen::Vector3d in = o.away.norm() > 1e-9 ? o.away : Eigen::Vector3d(base.translation() - t.translation());
         in.z() = 0.0;

@@ -680,21 +680,46 @@ TrajectoryReport check_contact_trajectory(const world::World& world, const robot
     return rep;
   }
   const robot::RobotDescription& d = robot.description();
-  std::vector<std::size_t> ee;  // end effectors of the limbs
+  // The contacts C3 knows: every limb's end effector (its frame), then the resting contacts (their points).
+  struct Contact {
+    std::string what;                // "end effector 'l_hand'", "resting contact 'left_knee'"
+    std::vector<std::size_t> links;  // checked against the world (exempt from C2)
+    std::size_t link = 0;            // the reference frame: link pose * frame
+    Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+    bool raised = false;                // checked sole_clearance above
+    std::vector<Eigen::Vector3d> keys;  // the reference point in every key configuration
+  };
+  std::vector<Contact> contacts;
   for (const robot::Limb l : robot::kAllLimbs) {
     const robot::LimbChain& c = d.limb(l);
-    if (!c.joints.empty() && c.end_effector < d.end_effectors.size()) ee.push_back(c.end_effector);
+    if (c.joints.empty() || c.end_effector >= d.end_effectors.size()) continue;
+    const robot::EndEffector& eff = d.end_effectors[c.end_effector];
+    contacts.push_back({"end effector '" + eff.name + "'",
+                        {eff.link},
+                        eff.link,
+                        eff.frame,
+                        eff.kind == robot::EndEffectorKind::Foot,
+                        {}});
+  }
+  for (const RestingContact& r : o.resting) {
+    for (const std::size_t l : r.links)
+      if (l >= robot.model().links().size())
+        throw std::invalid_argument("validate_contact_trajectory: resting contact '" + r.name + "': no link " +
+                                    std::to_string(l));
+    if (r.link >= robot.model().links().size() || r.links.empty() || !r.point.allFinite())
+      throw std::invalid_argument("validate_contact_trajectory: resting contact '" + r.name + "': a bad link or point");
+    Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+    frame.translation() = r.point;
+    contacts.push_back({"resting contact '" + r.name + "'", r.links, r.link, frame, true, {}});
   }
   auto ctx = robot.make_context(&world.collision());
   const auto wctx = world.collision().make_context();
-  // The contact poses: every end effector's frame in every key configuration.
-  std::vector<std::vector<Eigen::Vector3d>> contact(ee.size());
   for (const Configuration& q : keys) {
     const std::vector<Eigen::Isometry3d> p = robot.forward_kinematics(q, *ctx);
-    for (std::size_t e = 0; e < ee.size(); ++e) contact[e].push_back(robot.end_effector_pose(p, ee[e]).translation());
+    for (Contact& c : contacts) c.keys.push_back((p[c.link] * c.frame).translation());
   }
   std::vector<std::size_t> exempt;
-  for (const std::size_t e : ee) exempt.push_back(d.end_effectors[e].link);
+  for (const Contact& c : contacts) exempt.insert(exempt.end(), c.links.begin(), c.links.end());
   const Configuration* prev = &keys.front();
   double prev_time = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < t.waypoints.size(); ++k) {
@@ -716,18 +741,22 @@ TrajectoryReport check_contact_trajectory(const world::World& world, const robot
     raised.base.translation().z() += o.sole_clearance;
     const std::vector<Eigen::Isometry3d> p = robot.forward_kinematics(q, *ctx);
     const std::vector<Eigen::Isometry3d> up = robot.forward_kinematics(raised, *ctx);
-    for (std::size_t e = 0; e < ee.size(); ++e) {
-      const robot::EndEffector& eff = d.end_effectors[ee[e]];
-      const bool foot = eff.kind == robot::EndEffectorKind::Foot;
-      const std::vector<std::size_t> hits = robot::link_world_hits(
-          robot, eff.link, (foot ? up : p)[eff.link], robot::CollisionMode::Exact, world.collision(), *wctx);
+    for (const Contact& ct : contacts) {
+      std::vector<std::size_t> hits;
+      for (const std::size_t l : ct.links) {
+        const std::vector<std::size_t> h = robot::link_world_hits(
+            robot, l, (ct.raised ? up : p)[l], robot::CollisionMode::Exact, world.collision(), *wctx);
+        hits.insert(hits.end(), h.begin(), h.end());
+      }
       if (hits.empty()) continue;
-      const Eigen::Vector3d at = robot.end_effector_pose(p, ee[e]).translation();
+      std::sort(hits.begin(), hits.end());
+      hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+      const Eigen::Vector3d at = (p[ct.link] * ct.frame).translation();
       bool in_contact = false;
-      for (const Eigen::Vector3d& x : contact[e]) in_contact = in_contact || (x - at).norm() <= o.contact_radius;
+      for (const Eigen::Vector3d& x : ct.keys) in_contact = in_contact || (x - at).norm() <= o.contact_radius;
       if (!in_contact)
-        add(k, "end effector '" + eff.name + "' touches " + robot::solid_names(world.collision(), hits) +
-                   " away from every contact of the motion (" + num((at - contact[e].front()).norm()) +
+        add(k, ct.what + " touches " + robot::solid_names(world.collision(), hits) +
+                   " away from every contact of the motion (" + num((at - ct.keys.front()).norm()) +
                    " m from the first)");
     }
     double jump = 0.0;  // C4

@@ -4,8 +4,9 @@
 // (the controller model for executable segments, a tracking search in the tunnel for the others, joined by
 // checked transfers); every segment's motion is then checked by the independent validator
 // (fullbody::validate_trajectory, exact mode). With the plan's graph, ladder segments get the ladder
-// controller's model (LadderTracking, validated by fullbody::validate_contact_trajectory); crawl segments get no
-// full-body motion: the crawl controller's model is not built (status `partial`). A failed chain ends the phase.
+// controller's model (LadderTracking, validated by fullbody::validate_contact_trajectory), and crawl segments the
+// crawl controller's (CrawlTracking: the gait of src/crawl_motion.h, validated by the same validator with the knees
+// as resting contacts). A failed chain ends the phase.
 // Threads: one call per caller thread; inside, up to `concurrency` segments at once (track_plan).
 #include <cstddef>
 #include <cstdint>
@@ -47,15 +48,36 @@ struct LadderTracking {
   double cost = 0.0;  // the end effectors' and the base's path length (metres), the motion's full-body cost
 };
 
+/// A crawl segment in full body (the crawl controller's model, src/crawl_motion.h): every crawl state lifted, the
+/// quasi-static gait between consecutive ones (one limb at a time, the others holding their contacts by IK, exact
+/// checks at every sample); checked by fullbody::validate_contact_trajectory (the knees as resting contacts). Its
+/// transitions (KneelDown from the chain before, StandUp to the chain after) are reported apart: `transitions`.
+struct CrawlTracking {
+  std::size_t segment = 0;
+  bool tracked = false;                           // the crawl between its states has a validated motion
+  bool transitions = false;                       // ... and its KneelDown and StandUp too
+  std::string message;                            // why not tracked
+  std::string transition_message;                 // why the transitions have no motion
+  fullbody::FullBodyTrajectory trajectory;        // the first crawl state's lift, then the gait; times from 0
+  std::vector<robot::Configuration> keys;         // the lifted crawl states
+  std::vector<fullbody::RestingContact> resting;  // the knees, for the validator
+  std::optional<fullbody::TrajectoryReport> report;
+  std::size_t samples = 0;  // configurations the model checked
+  double seconds = 0.0;
+  double cost = 0.0;  // the moving limbs' and the base's path length (metres)
+};
+
 struct PlanTracking {
-  /// tracked: every segment has a validated motion; partial: every bipedal and ladder segment has one but
-  /// crawl segments have none (not built) or a ladder's dismount failed; not_tracked: a segment has no motion or
-  /// two do not join; invalid: the validator found a violation.
+  /// tracked: every segment has a validated motion; partial: every bipedal segment has one, but a ladder or
+  /// crawl segment's model failed, a ladder's dismount or a crawl's transitions have none, or (without the plan's
+  /// graph) the ladder and crawl models were not run; not_tracked: a bipedal segment has no motion or two do not
+  /// join; invalid: the validator found a violation.
   std::string status = "not_tracked";
   std::string message;
   std::vector<ChainTracking> chains;
   std::vector<LadderTracking> ladders;  // ladder segments, in plan order (with a graph: track_multiplan)
-  std::vector<std::size_t> not_built;   // crawl segments (and ladder segments without a graph)
+  std::vector<CrawlTracking> crawls;    // crawl segments, in plan order (with a graph)
+  std::vector<std::size_t> not_built;   // ladder and crawl segments without a graph
   double seconds = 0.0;
   std::uint64_t expansions = 0;
   [[nodiscard]] bool ok() const { return status == "tracked" || status == "partial"; }
@@ -70,6 +92,10 @@ struct PlanTracking {
                                                   const robot::Configuration& before,
                                                   const robot::Configuration& after);
 
+/// Crawl segment k of `plan` in full body (CrawlTracking).
+[[nodiscard]] CrawlTracking track_crawl_segment(const multirep::MultiGraph& graph,
+                                                const multirep::MultiPlanReport& plan, std::size_t k);
+
 /// The tunnel of bipedal segment k of `plan` (fullbody::make_bipedal_tunnel over its states).
 [[nodiscard]] fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::MultiPlanReport& plan,
                                               std::size_t k);
@@ -80,7 +106,8 @@ struct PlanTracking {
 [[nodiscard]] PlanTracking track_multiplan(const world::World& world, const robot::Robot& robot,
                                            const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& request,
                                            unsigned concurrency);
-/// The same with the plan's graph: its ladder segments get their full-body motion too (LadderTracking).
+/// The same with the plan's graph: its ladder and crawl segments get their full-body motion too (LadderTracking,
+/// CrawlTracking).
 [[nodiscard]] PlanTracking track_multiplan(const multirep::MultiGraph& graph, const multirep::MultiPlanReport& plan,
                                            const fullbody::TrackRequest& request, unsigned concurrency);
 

@@ -12,8 +12,15 @@
 // checked in exact mode: no self-collision, no link but the end effectors touching the world, and an end effector
 // touching only the solids it touches at q0 (before it moved) or at q1 (after), feet checked `sole_clearance` above
 // their soles. With `snap`, the last waypoint is q1 itself (see ContactMotionOptions::snap); without, the last sample,
-// which holds q1's contacts. Threads: a pure function of its arguments and the caller's context.
+// which holds q1's contacts. A limb may make its contact with a point of one of its links instead of its end
+// effector (ContactMotionOptions::contact_points: a crawling robot's knees, docs/crawl.md): that point is then
+// the limb's "end effector" (moved and held by position-only IK, robot::solve_points_ik, which may also adjust
+// the base's height and tilt), and the links resting there are checked as the limb's instead of its end-effector
+// link (which joins the rest of the body).
+// Threads: a pure function of its arguments and the caller's context.
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +39,14 @@ struct LimbMove {
   robot::Limb limb = robot::Limb::LeftArm;
   bool from_free = false;  // no contact at q0
   bool to_free = false;    // no contact at q1
+};
+
+/// A limb's contact made by a point of one of its links rather than by its end effector (see the header comment).
+struct ContactPoint {
+  std::size_t link = 0;                  // the link carrying the point
+  Eigen::Vector3d point{0.0, 0.0, 0.0};  // in that link's frame
+  std::vector<std::size_t> dofs;         // the joints that place it (Configuration::joints indices)
+  std::vector<std::size_t> links;        // the links that rest on the world there (checked as the limb's)
 };
 
 /// The base's path from q0 to q1 over the motion: a straight line, or its height first (the first half) and
@@ -70,6 +85,13 @@ struct ContactMotionOptions {
   /// (ladder::default_ladder_arm_ik()).
   std::optional<robot::IkOptions> arm_ik;
   bool arm_ik_moving = false;  // arm_ik for the moving arm too
+  /// Per limb (robot::Limb order): its contact point when not its end effector (a knee), else nullopt.
+  std::array<std::optional<ContactPoint>, robot::kLimbCount> contact_points{};
+  /// The IK of those points: all of them at once (the held ones at weight 1, the moving one at
+  /// moving_point_weight), over their joints and, with point_ik.base_height / base_tilt, the base's height and
+  /// tilt (a knee is a point of the thigh, at a fixed distance from the hip: the base must follow it).
+  robot::PointIkOptions point_ik;
+  double moving_point_weight = 0.3;
 };
 
 struct ContactMotion {

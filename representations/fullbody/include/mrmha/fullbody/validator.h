@@ -110,11 +110,21 @@ struct TrajectoryReport {
 ///  C1 joints within their limits (+ tolerance);
 ///  C2 no self-collision, and no link but the end effectors' touching the world;
 ///  C3 an end-effector link touches the world only where its end-effector frame is within `contact_radius`
-///     of its pose in some key configuration (a contact of the motion), feet raised by sole_clearance;
+///     of its pose in some key configuration (a contact of the motion), feet raised by sole_clearance; the
+///     links of a resting contact (options.resting: a crawling robot's knees, which are no end effectors) the
+///     same, their point standing for the frame, raised by sole_clearance; no other link touches the world (C2);
 ///  C4 continuity: no joint moves more than `max_joint_jump` and the base no more than `max_base_jump`
 ///     between consecutive waypoints, the first waypoint being compared with keys.front();
 ///  C5 the last waypoint is keys.back() (exactly; unless end_at_last_key is false) and times increase.
 /// Stability is not checked (the climbing and mounting controllers keep it; the lifted states are stable).
+/// A contact the robot makes with links that carry no end effector (a crawling robot's knee: docs/crawl.md).
+struct RestingContact {
+  std::string name;                      // for the messages ("left_knee")
+  std::vector<std::size_t> links;        // the links that rest on the world there
+  std::size_t link = 0;                  // the link carrying its reference point
+  Eigen::Vector3d point{0.0, 0.0, 0.0};  // that point, in the link's frame
+};
+
 struct ContactTrajectoryOptions {
   /// Metres. The robot's hands are rigid meshes with closed fingers, which overlap a rung well before the
   /// grasp frame reaches it (a real hand opens its fingers): within this of a contact is its grasp.
@@ -124,6 +134,7 @@ struct ContactTrajectoryOptions {
   double max_base_jump = 0.06;
   bool end_at_last_key = true;  // C5's first half (false: a motion that ends where it ends, e.g. on a ladder)
   double tolerance = 1e-9;
+  std::vector<RestingContact> resting;  // C3: contacts by links that are no end effectors (none by default)
 };
 [[nodiscard]] TrajectoryReport validate_contact_trajectory(const world::World& world, const robot::Robot& robot,
                                                            const std::vector<robot::Configuration>& keys,
