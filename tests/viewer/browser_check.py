@@ -7,7 +7,7 @@ takes a screenshot.
 Checks that the page finished (ready=1) with no JavaScript error, that its own forward kinematics agree with
 the tool's (fk=ok when it has frames), that the counts equal those computed here from the plan's JSON
 (independently of the tool: distinct (foot, pose) over the run's bipedal states and those of them in
-non-executable segments; the waypoints of the tracked chains and ladder motions; distinct ladder contacts; crawl states;
+non-executable segments; the waypoints of the tracked chains, ladder and crawl motions; distinct ladder contacts; crawl states;
 transitions), that the page loads no other file (no src or href outside its inline scripts), and that the
 screenshot is not blank where only WebGL draws (right of the HTML panel).
 
@@ -132,7 +132,7 @@ def expected_counts(plan_path, run):
     frames = 0
     tracking = r.get("tracking")
     if isinstance(tracking, dict):
-        for c in tracking["chains"] + tracking.get("ladders", []):
+        for c in tracking["chains"] + tracking.get("ladders", []) + tracking.get("crawls", []):
             if isinstance(c.get("trajectory"), dict):
                 frames += len(c["trajectory"]["waypoints"])
     contacts = set()

@@ -19,7 +19,8 @@ function(mrmha_viewer_test name timeout)
                        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 
-# Walk, crawl under the lintel, walk (crawl poses and two labelled transitions; the crawl segment has no motion).
+# Walk, crawl under the lintel, walk (crawl poses and two labelled transitions; the crawl segment's motion, its
+# transitions have none).
 mrmha_viewer_test(viewer.plan_crawl 60 ${_check} --html ${_v}/crawl.html --plan ${_v}/crawl.json
   --expect crawl=13 --expect transitions=2 --expect solids=7 -- ${_tool} plan --scene scenes/crawl_only.yaml
   --goal east --start 1.5,2.5,0 --quiet --json ${_v}/crawl.json --html ${_v}/crawl.html)

@@ -113,10 +113,11 @@ CrawlMotion crawl_segment_motion(const robot::Robot& robot, const world::World& 
   mo.point_ik.base_height = true;  // a knee is a point of the thigh: the hips follow the knees
   mo.point_ik.base_tilt = true;
   mo.point_ik.tolerance = 1e-4;
-  // The hands hold their contact points; the palm may roll on the ground (the folded arms are near their
-  // elbows' limits and cannot keep its orientation while the base moves).
+  // The hands hold their contact points first and their orientation as far as it goes (0.05 m per radian: the
+  // folded arms are near their elbows' limits and cannot keep it exactly while the base moves; without any
+  // orientation term the redundant arm drifts to another branch within a cycle, measured).
   robot::IkOptions arm = mo.ik;
-  arm.orientation_weight = 0.0;
+  arm.orientation_weight = 0.05;
   mo.arm_ik = arm;
   mo.arm_ik_moving = true;
   for (std::size_t side = 0; side < 2; ++side)
