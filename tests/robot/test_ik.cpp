@@ -1,9 +1,14 @@
 // Inverse kinematics per limb: round trips (FK of the solution reaches the
 // target within tolerance, joint limits kept, other joints untouched) for many
 // seeded random reachable targets on every Atlas limb; unreachable targets
-// fail with an honest residual; position-only mode on the 3-joint biped legs.
+// fail with an honest residual; position-only mode on the 3-joint biped legs;
+// solve_points_ik: a point of Atlas's thigh (the crawl's knee) placed by the hip's joints, two points at once
+// with the base's height and tilt, limits kept, the unreachable reported.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -138,6 +143,60 @@ TEST(Ik, BadInputIsRefused) {
   auto cctx = c.make_context();
   Configuration cq = c.model().zero_configuration();
   EXPECT_THROW((void)solve_limb_ik(c, Limb::LeftLeg, Eigen::Isometry3d::Identity(), cq, *cctx), std::invalid_argument);
+}
+
+TEST(Ik, PointsOfLinksByTheirJointsAndTheBase) {
+  const Robot& r = testing::atlas();
+  auto ctx = r.make_context();
+  const RobotModel& m = r.model();
+  const std::size_t thigh = m.link_index("l_uleg");
+  const Eigen::Vector3d knee(0.06, 0.03, -0.35);  // near the knee, in the thigh's frame
+  std::vector<std::size_t> hip;
+  for (const char* j : {"l_leg_hpz", "l_leg_hpx", "l_leg_hpy"}) hip.push_back(m.joint(m.joint_index(j)).dof);
+  std::mt19937_64 rng(5);
+  const Configuration nominal = r.nominal_configuration();
+  for (int i = 0; i < 30; ++i) {
+    Configuration goal = nominal;
+    std::uniform_real_distribution<double> u(-0.15, 0.15);  // inside the limits (hpz: [-0.17, 1.22])
+    for (const std::size_t d : hip) goal.joints[static_cast<Eigen::Index>(d)] += u(rng);
+    m.clamp_to_limits(goal);
+    const Eigen::Vector3d target = r.forward_kinematics(goal, *ctx)[thigh] * knee;
+    Configuration q = nominal;
+    const IkResult res = solve_point_ik(r, thigh, knee, hip, target, q, *ctx);
+    EXPECT_TRUE(res.success) << i << ": " << res.position_error << " after " << res.iterations;
+    EXPECT_LE((r.forward_kinematics(q, *ctx)[thigh] * knee - target).norm(), 1e-4);
+    EXPECT_TRUE(m.within_limits(q));
+    for (Eigen::Index k = 0; k < q.joints.size(); ++k) {  // only the hip moved
+      if (std::find(hip.begin(), hip.end(), static_cast<std::size_t>(k)) == hip.end()) {
+        EXPECT_EQ(q.joints[k], nominal.joints[k]);
+      }
+    }
+  }
+  // A point on a sphere around the hip cannot move along its radius by the hip alone; with the base's height it can.
+  const Eigen::Vector3d at = r.forward_kinematics(nominal, *ctx)[thigh] * knee;
+  const std::size_t rthigh = m.link_index("r_uleg");
+  const Eigen::Vector3d rknee(0.06, -0.03, -0.35);
+  const Eigen::Vector3d rat = r.forward_kinematics(nominal, *ctx)[rthigh] * rknee;
+  std::vector<std::size_t> both = hip;
+  for (const char* j : {"r_leg_hpz", "r_leg_hpx", "r_leg_hpy"}) both.push_back(m.joint(m.joint_index(j)).dof);
+  const std::vector<PointTarget> up = {{thigh, knee, at + Eigen::Vector3d(0, 0, 0.05), 1.0},
+                                       {rthigh, rknee, rat + Eigen::Vector3d(0, 0, 0.05), 1.0}};
+  Configuration fixed = nominal;
+  EXPECT_FALSE(solve_points_ik(r, up, both, fixed, *ctx).success);
+  Configuration moving = nominal;
+  PointIkOptions o;
+  o.base_height = true;
+  o.base_tilt = true;
+  const IkResult res = solve_points_ik(r, up, both, moving, *ctx, o);
+  EXPECT_TRUE(res.success) << res.position_error;
+  EXPECT_NEAR(moving.base.translation().z() - nominal.base.translation().z(), 0.05, 0.01);
+  EXPECT_DOUBLE_EQ(moving.base.translation().x(), nominal.base.translation().x());
+  // Bad input.
+  Configuration q = nominal;
+  EXPECT_THROW((void)solve_point_ik(r, m.links().size(), knee, hip, at, q, *ctx), std::invalid_argument);
+  EXPECT_THROW((void)solve_point_ik(r, thigh, knee, {r.dof_count()}, at, q, *ctx), std::invalid_argument);
+  EXPECT_THROW((void)solve_point_ik(r, thigh, knee, hip, Eigen::Vector3d::Constant(std::nan("")), q, *ctx),
+               std::invalid_argument);
 }
 
 }  // namespace

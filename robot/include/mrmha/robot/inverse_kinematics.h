@@ -55,8 +55,8 @@ struct IkResult {
 /// clamped into the joint limits and halved while it does not reduce the weighted error.
 struct PointIkOptions {
   double tolerance = 1e-4;  // metres (every point)
-  int max_iterations = 40;
-  double damping = 0.01;     // metres
+  int max_iterations = 100;
+  double damping = 0.003;    // metres
   double delta = 1e-6;       // radians (metres), of the finite differences
   bool base_height = false;  // the base's z may move
   bool base_tilt = false;    // the base may turn about the world's x and y axes (through its origin)
