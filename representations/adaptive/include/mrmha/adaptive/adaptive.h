@@ -12,7 +12,8 @@
 // executes: there are many others, and a search of each candidate made planning in a region 100x slower,
 // measured). So the planning search expands full-body states inside regions, and the
 // next plan avoids what could not be tracked. Outside regions the graph is the low-dimensional one. Ladder and
-// crawl edges and the transitions are not checked in full body (their full-body models are not built).
+// crawl edges and the transitions are not checked in full body (their controllers' models run in the tracking
+// phase only; a crawl's kneel_down and stand_up have no full-body model).
 //
 // The loop (Fig. 2.2): plan (request.plan, its time limit per iteration). Not solved: the plan's status ends
 // the loop. Track the plan (track_multiplan, request.track per segment). Not tracked: X_end is the stance where
@@ -135,7 +136,7 @@ class FullDimRegions final : public multirep::BipedalEdgeCheck {
 
 enum class AdaptiveStatus {
   Solved,                  // every segment tracked, c_ad within eps_track
-  Partial,                 // every bipedal segment tracked; ladder and crawl segments not (not built)
+  Partial,                 // every bipedal segment tracked; a ladder or crawl segment's model failed or is incomplete
   NoSolution,              // the planning phase: no plan in G^ad
   StartUnsupported,        // ... the start stance stands on no surface
   StartInCollision,        // ... it hits the world
