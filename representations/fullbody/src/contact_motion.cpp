@@ -142,12 +142,14 @@ class Motion {
     // When that IK moves the base, the end effectors' positions join it (a folded arm cannot follow a base
     // that moves away from its hand), their orientations refined by their own IK after it.
     const bool base_moves = o_.point_ik.base_height || o_.point_ik.base_tilt;
+    bool any_point = false;
     for (const Limb l : robot::kAllLimbs) {
       const LimbInfo& i = limbs_[at(l)];
       if (!i.present || (i.point == nullptr && !base_moves) || (l != moving && i.free)) continue;
       const Eigen::Isometry3d& goal = l == moving ? target : (i.moved ? i.t1 : i.t0);
       const double weight = l == moving ? o_.moving_point_weight : 1.0;
       if (i.point != nullptr) {
+        any_point = true;
         points.push_back({i.link, i.point->point, goal.translation(), weight});
         point_dofs.insert(point_dofs.end(), i.point->dofs.begin(), i.point->dofs.end());
       } else {
@@ -156,8 +158,7 @@ class Motion {
         point_dofs.insert(point_dofs.end(), i.dofs.begin(), i.dofs.end());
       }
     }
-    if (points.size() == 1 && limbs_[at(moving)].point == nullptr) points.clear();  // no contact point: nothing to do
-    if (!points.empty()) (void)robot::solve_points_ik(robot_, points, point_dofs, c, ctx_, o_.point_ik);
+    if (any_point) (void)robot::solve_points_ik(robot_, points, point_dofs, c, ctx_, o_.point_ik);
     for (const Limb l : robot::kAllLimbs) {
       LimbInfo& i = limbs_[at(l)];
       if (!i.present) continue;
