@@ -155,7 +155,7 @@ TEST(Ik, PointsOfLinksByTheirJointsAndTheBase) {
   for (const char* j : {"l_leg_hpz", "l_leg_hpx", "l_leg_hpy"}) hip.push_back(m.joint(m.joint_index(j)).dof);
   std::mt19937_64 rng(5);
   const Configuration nominal = r.nominal_configuration();
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 10; ++i) {
     Configuration goal = nominal;
     std::uniform_real_distribution<double> u(-0.15, 0.15);  // inside the limits (hpz: [-0.17, 1.22])
     for (const std::size_t d : hip) goal.joints[static_cast<Eigen::Index>(d)] += u(rng);

@@ -3,24 +3,27 @@
 // sequence of COM poses of the rigid crawling posture (crawl/posture.h); the controller crawls between them in a
 // quasi-static gait, as fullbody::contact_motion models contact changes:
 //  - the keys: every crawl state lifted (crawl::lift_crawl_state: the posture placed, exact collisions,
-//    stability over the four contacts);
-//  - between two keys, the four limbs one at a time in the order left knee, left hand, right knee, right hand
-//    (each side's hind limb, then its fore limb: the lateral-sequence crawl), each lifted `lift` straight up
-//    from its contact at state i, carried to the same height over its contact at state i + 1 and put down,
-//    while the base moves linearly from state i's pose to state i + 1's over the four moves and the other three
-//    limbs hold their contacts by IK: the hands by the arm's IK (frame), the knees, which are no end effectors,
-//    by position-only IK of the knee's contact point with the hip's joints (robot::solve_point_ik), the knee and
-//    ankle kept as in the posture; samples at most `max_step` apart; every sample checked in exact mode (no
-//    self-collision; no link but the four contacts' links touching the world, those only near their contacts;
-//    knees raised 2 mm); the motion then ends at the next key itself through a joint interpolation the held
+//    stability over the four contacts), and between two states the intermediate poses of the gait cycles,
+//    lifted the same way: a plan move is crawled in cycles of at most `max_cycle` of the fastest contact's travel;
+//  - per cycle the four limbs one at a time in the order left knee, left hand, right knee, right hand (each
+//    side's hind limb, then its fore limb: the lateral-sequence crawl), each lifted `lift` straight up from its
+//    contact, carried at that height over its next contact and put down, while the base moves from the cycle's
+//    first pose to its last over the four moves and the other three limbs hold their contacts by IK: the knees,
+//    which are no end effectors, by position-only IK of their contact point (a point of the thigh) with the hip's
+//    joints, solved together with the hands' positions and the base's height and tilt (robot::solve_points_ik:
+//    a held knee keeps its hip on a sphere around it), then the hands' orientation (arm IK at 0.05 m/rad); the
+//    knee and ankle joints keep the posture's angles; samples at most `max_step` apart; every sample checked in
+//    exact mode (no self-collision; no link but the four contacts' links touching the world, those only near
+//    their contacts; knees raised 2 mm); each cycle ends at its key itself through a joint interpolation the held
 //    limbs must be within 0.15 rad of (contact_motion's snap);
-//  - a pose the posture does not lift, or a move that fails, fails the segment with the state, the limb and why.
+//  - a pose the posture does not lift, or a move that fails, fails the segment with the plan states, the cycle,
+//    the limb and why.
 // Stability while a limb is in the air is the controller's (the keys are stable; not checked during the motion,
 // as for the ladder model). The keys and the knees' contact points are returned for the validator
 // (fullbody::validate_contact_trajectory with RestingContacts).
 //
-// The transitions (KneelDown: the standing stance at a passage portal to the posture at crawl_in; StandUp: back)
-// are keyframed motions: see crawl_transition() below.
+// Not built: the transitions (KneelDown: the standing stance at a passage portal to the posture at crawl_in;
+// StandUp: back); docs/fullbody.md, "Crawl segments", says why.
 // Threads: pure functions of their arguments and the caller's context.
 #include <array>
 #include <cstddef>
@@ -40,7 +43,7 @@ namespace mrmha::adaptive {
 
 struct CrawlGaitOptions {
   double lift = 0.04;          // metres a limb rises above its contact while it moves
-  double max_step = 0.03;      // metres between samples of the moving limb and of the base
+  double max_step = 0.05;      // metres between samples of the moving limb and of the base
   double ik_tolerance = 0.01;  // metres: a held contact further from its place fails the motion
   /// Metres of the fastest contact's travel per gait cycle: a move longer than this is crawled in several
   /// cycles between intermediate poses (each lifted as a key). A knee holding its contact keeps the hip on a
