@@ -108,11 +108,11 @@ struct TrajectoryReport {
 /// transitions), written apart from its generator. `keys` are the configurations the motion is made to pass
 /// through (its start, the lifted states, its end). Per waypoint, exact mode:
 ///  C1 joints within their limits (+ tolerance);
-///  C2 no self-collision, and no link but the end effectors' touching the world;
+///  C2 no self-collision, and no link but the end effectors' and the resting contacts' touching the world;
 ///  C3 an end-effector link touches the world only where its end-effector frame is within `contact_radius`
 ///     of its pose in some key configuration (a contact of the motion), feet raised by sole_clearance; the
 ///     links of a resting contact (options.resting: a crawling robot's knees, which are no end effectors) the
-///     same, their point standing for the frame, raised by sole_clearance; no other link touches the world (C2);
+///     same, their point standing for the frame, raised by sole_clearance;
 ///  C4 continuity: no joint moves more than `max_joint_jump` and the base no more than `max_base_jump`
 ///     between consecutive waypoints, the first waypoint being compared with keys.front();
 ///  C5 the last waypoint is keys.back() (exactly; unless end_at_last_key is false) and times increase.
