@@ -368,7 +368,8 @@ TEST(LadderMotion, VerticalLadderFailsAtAMoveAndSaysWhere) {
 // chains on both sides are tracked. The validator refuses the motion with the body 3 cm in the floor at one
 // waypoint (a forearm, no contact link, in the ground), and the motion itself without the knees as contacts.
 TEST(CrawlMotion, CrawlOfCrawlGapIsValid) {
-  if (test::kSanitized) GTEST_SKIP() << "Release only (CI time: 1.3-1.7 s in Release, 19 s of CPU under ASan+UBSan, measured)";
+  if (test::kSanitized)
+    GTEST_SKIP() << "Release only (CI time: 1.3-1.7 s in Release, 19 s of CPU under ASan+UBSan, measured)";
   multirep::MultiPlanner& planner = test::planner_of("crawl_only.yaml");
   const LadderRun run = run_ladder("crawl_only.yaml", "east", 1.5, 2.5);
   const multirep::MultiPlanReport& plan = run.plan;
