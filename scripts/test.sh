@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite, exactly as CI runs it (.ci/run calls this script):
-#   1. Release build with warnings as errors; every test (ctest; every 2nd Moving AI problem).
+#   1. Release build with warnings as errors; every test (ctest; every 4th Moving AI problem).
 #   2. Formatting check (clang-format) of every project source.
 #   3. The installed CMake package: a consumer project builds and plans against it.
 #   4. AddressSanitizer + UndefinedBehaviorSanitizer build (UBSan without its null
 #      and alignment checks, below); every test but the threaded ones and the CLI
 #      tool's (both run in step 1; the threaded ones in step 5 too), with the Moving
 #      AI sweeps thinned to every 20th problem (MRMHA_SCEN_STRIDE; the Release run
-#      does every 2nd).
+#      does every 4th).
 #   5. ThreadSanitizer: libtbb rebuilt with TSan from Debian's own source
 #      package (docs/threading.md says why), the threaded tests built with
 #      -fsanitize=thread against it and run with halt_on_error; no suppressions.
@@ -45,9 +45,10 @@ step "1/5 Release build (-Werror) and the whole suite"
 mrmha_configure build/release -DCMAKE_BUILD_TYPE=Release -DMRMHA_WERROR=ON
 cmake --build build/release -j"$JOBS"
 step_done "1 Release build"
-# Every 2nd problem of the Moving AI sweeps (MRMHA_SCEN_STRIDE=2): every map and length bucket, half the
-# problems; they were 110 of the 187 CPU-s of this step. `ctest --test-dir build/release` alone runs all.
-MRMHA_SCEN_STRIDE=2 ctest --test-dir build/release -j"$JOBS" --output-on-failure --timeout 900
+# Every 4th problem of the Moving AI sweeps (MRMHA_SCEN_STRIDE=4): every map and length bucket (2-3 of each
+# bucket's 10 problems); at every 2nd they were 66 of the 179 CPU-s of this step (2026-12-25).
+# `ctest --test-dir build/release` alone runs all.
+MRMHA_SCEN_STRIDE=4 ctest --test-dir build/release -j"$JOBS" --output-on-failure --timeout 900
 step_done "1 Release tests"
 
 step "2/5 Formatting (clang-format)"
