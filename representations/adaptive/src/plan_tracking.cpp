@@ -218,6 +218,31 @@ fullbody::Tunnel segment_tunnel(const world::World& world, const multirep::Multi
 
 namespace {
 
+/// The first gap among the motions of a kind of controller segment (ladder or crawl): "" when each has its whole
+/// motion; a motion the validator refused sets `invalid` (its segment and why). `missing(l)` says what a tracked
+/// motion lacks ("" when nothing: a ladder's dismount, a crawl's transitions).
+template <class Tracking, class Missing>
+std::string controller_gap(const std::vector<Tracking>& records, const multirep::MultiPlanReport& plan,
+                           const char* kind, std::string& invalid, Missing missing) {
+  std::string gap;
+  for (const Tracking& l : records) {
+    const multirep::Segment& seg = plan.segments[l.segment];
+    const std::string which = "segment " + std::to_string(l.segment) + " (" + kind + " '" + seg.element +
+                              "', plan states " + std::to_string(seg.first) + ".." + std::to_string(seg.last) + ")";
+    if (l.report && !l.report->ok()) {
+      invalid = which + ": " + l.message;
+      return gap;
+    }
+    if (!gap.empty()) continue;
+    if (!l.tracked) {
+      gap = which + " has no full-body motion: the " + kind + " controller's model fails at " + l.message;
+    } else if (const std::string m = missing(l); !m.empty()) {
+      gap = which + m;
+    }
+  }
+  return gap;
+}
+
 PlanTracking track(const world::World& world, const robot::Robot& robot, const multirep::MultiGraph* graph,
                    const multirep::MultiPlanReport& plan, const fullbody::TrackRequest& given, unsigned concurrency) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -302,40 +327,23 @@ PlanTracking track(const world::World& world, const robot::Robot& robot, const m
     }
   }
   // A motion the validator refuses is invalid; a ladder segment whose model fails, or whose dismount it cannot
-  // execute, has no (whole) motion: partial, with the reason.
-  std::string ladder_gap;
-  for (const LadderTracking& l : out.ladders) {
-    const multirep::Segment& seg = plan.segments[l.segment];
-    const std::string which = "segment " + std::to_string(l.segment) + " (ladder '" + seg.element + "', plan states " +
-                              std::to_string(seg.first) + ".." + std::to_string(seg.last) + ")";
-    if (l.report && !l.report->ok()) {
-      out.status = "invalid";
-      out.message = which + ": " + l.message;
-      return out;
-    }
-    if (!ladder_gap.empty()) continue;
-    if (!l.tracked)
-      ladder_gap = which + " has no full-body motion: the ladder controller's model fails at " + l.message;
-    else if (!l.dismount)
-      ladder_gap = which + ": mount and climb in full body, the dismount not: " + l.dismount_message;
-  }
-  // The same for crawl segments: a motion the validator refuses is invalid; a model that fails, or transitions
-  // without a motion, leave the segment partial.
+  // execute, has no (whole) motion, and so has a crawl segment whose model fails or whose transitions have no
+  // motion: partial, with the reason.
+  std::string invalid;
+  const std::string ladder_gap =
+      controller_gap(out.ladders, plan, "ladder", invalid, [](const LadderTracking& l) -> std::string {
+        return l.dismount ? std::string() : ": mount and climb in full body, the dismount not: " + l.dismount_message;
+      });
   std::string crawl_gap;
-  for (const CrawlTracking& l : out.crawls) {
-    const multirep::Segment& seg = plan.segments[l.segment];
-    const std::string which = "segment " + std::to_string(l.segment) + " (crawl '" + seg.element + "', plan states " +
-                              std::to_string(seg.first) + ".." + std::to_string(seg.last) + ")";
-    if (l.report && !l.report->ok()) {
-      out.status = "invalid";
-      out.message = which + ": " + l.message;
-      return out;
-    }
-    if (!crawl_gap.empty()) continue;
-    if (!l.tracked)
-      crawl_gap = which + " has no full-body motion: the crawl controller's model fails at " + l.message;
-    else if (!l.transitions)
-      crawl_gap = which + ": the crawl in full body, its transitions not: " + l.transition_message;
+  if (invalid.empty()) {
+    crawl_gap = controller_gap(out.crawls, plan, "crawl", invalid, [](const CrawlTracking& l) -> std::string {
+      return l.transitions ? std::string() : ": the crawl in full body, its transitions not: " + l.transition_message;
+    });
+  }
+  if (!invalid.empty()) {
+    out.status = "invalid";
+    out.message = invalid;
+    return out;
   }
   std::string gap = ladder_gap;
   if (!crawl_gap.empty()) gap += (gap.empty() ? "" : "; ") + crawl_gap;
