@@ -155,6 +155,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot/robot_tests.cmake)
 add_executable(test_heuristics heuristics/test_distance_field.cpp heuristics/test_heading_field.cpp)
 target_link_libraries(test_heuristics PRIVATE mrmha::heuristics GTest::gtest_main mrmha_warnings)
 target_compile_definitions(test_heuristics PRIVATE MRMHA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_include_directories(test_heuristics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 mrmha_register_gtest(test_heuristics unit)
 # Representation packages (footstep, crawl, ladder, multirep): tests/representation_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/representation_tests.cmake)

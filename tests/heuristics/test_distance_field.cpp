@@ -22,6 +22,8 @@
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
 
+#include "world/world_test_support.h"
+
 namespace mrmha::heuristics {
 namespace {
 
@@ -87,16 +89,6 @@ world::Scene flat_scene(double sx, double sy) {
   return s;
 }
 
-world::Box make_box(const std::string& name, const Vector3d& centre, const Vector3d& size) {
-  world::Box b;
-  b.name = name;
-  b.size = size;
-  b.pose.x = centre.x();
-  b.pose.y = centre.y();
-  b.pose.z = centre.z();
-  return b;
-}
-
 /// Ground 10 x 10 with a floating 2 x 2 deck (top 1.0 m, x 4..6, y 4..6); with
 /// `stairs`, a flight of 4 steps (rise 0.2, run 0.3) climbing +x onto its west edge.
 world::Scene deck_scene(bool stairs) {
@@ -128,8 +120,8 @@ world::Scene deck_scene(bool stairs) {
 world::Scene wall_scene(bool gap) {
   world::Scene s = flat_scene(10.0, 6.0);
   const double length = gap ? 4.5 : 6.0;
-  s.boxes.push_back(make_box("wall", Vector3d(5.0, 0.5 * length, 1.0), Vector3d(0.2, length, 2.0)));
-  s.boxes.push_back(make_box("crate", Vector3d(2.0, 4.5, 0.5), Vector3d(1.0, 1.0, 1.0)));
+  s.boxes.push_back(world::test::make_box("wall", Vector3d(5.0, 0.5 * length, 1.0), Vector3d(0.2, length, 2.0)));
+  s.boxes.push_back(world::test::make_box("crate", Vector3d(2.0, 4.5, 0.5), Vector3d(1.0, 1.0, 1.0)));
   return s;
 }
 
@@ -234,8 +226,8 @@ world::Scene stepping_stones() {
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       const double h = 0.1 + 0.05 * level(rng) + ((i + j) % 2 == 0 ? 0.0 : 0.017);
-      s.boxes.push_back(make_box("stone_" + std::to_string(i) + "_" + std::to_string(j),
-                                 Vector3d(1.1 * i, 1.1 * j, 0.5 * h), Vector3d(0.5, 0.5, h)));
+      s.boxes.push_back(world::test::make_box("stone_" + std::to_string(i) + "_" + std::to_string(j),
+                                              Vector3d(1.1 * i, 1.1 * j, 0.5 * h), Vector3d(0.5, 0.5, h)));
     }
   }
   return s;
@@ -264,8 +256,8 @@ TEST(AnchorField, JoinsStonesAlmostMaxHopApart) {
   // cells, whose centres are 1.0 m apart in x (1.005 m in 3D), so only the
   // sqrt(3) r of slack in the edge length joins the stones.
   world::Scene scene;
-  scene.boxes.push_back(make_box("a", Vector3d(0.24995, 0.25, 0.15), Vector3d(0.4999, 0.5, 0.3)));
-  scene.boxes.push_back(make_box("b", Vector3d(1.6501, 0.25, 0.2), Vector3d(0.5, 0.5, 0.4)));
+  scene.boxes.push_back(world::test::make_box("a", Vector3d(0.24995, 0.25, 0.15), Vector3d(0.4999, 0.5, 0.3)));
+  scene.boxes.push_back(world::test::make_box("b", Vector3d(1.6501, 0.25, 0.2), Vector3d(0.5, 0.5, 0.4)));
   const world::SupportSurfaces surfaces(scene);
   AnchorFieldOptions o;
   o.max_hop = 0.95;
@@ -517,11 +509,15 @@ TEST(WalkField, CrateTopAndRaisedDeckAreUnreachableByWalking) {
 world::Scene slot_scene(bool shelf) {
   world::Scene s = flat_scene(10.0, 6.0);
   const double low = shelf ? 0.35 : 0.21;  // half the slot's width below 1 m
-  s.boxes.push_back(make_box("wall_s", Vector3d(5.0, 0.5 * (3.0 - low), 1.0), Vector3d(0.2, 3.0 - low, 2.0)));
-  s.boxes.push_back(make_box("wall_n", Vector3d(5.0, 6.0 - 0.5 * (3.0 - low), 1.0), Vector3d(0.2, 3.0 - low, 2.0)));
+  s.boxes.push_back(
+      world::test::make_box("wall_s", Vector3d(5.0, 0.5 * (3.0 - low), 1.0), Vector3d(0.2, 3.0 - low, 2.0)));
+  s.boxes.push_back(
+      world::test::make_box("wall_n", Vector3d(5.0, 6.0 - 0.5 * (3.0 - low), 1.0), Vector3d(0.2, 3.0 - low, 2.0)));
   if (shelf) {
-    s.boxes.push_back(make_box("shelf_s", Vector3d(5.0, 3.0 - 0.35 + 0.07, 1.5), Vector3d(0.2, 0.14, 1.0)));
-    s.boxes.push_back(make_box("shelf_n", Vector3d(5.0, 3.0 + 0.35 - 0.07, 1.5), Vector3d(0.2, 0.14, 1.0)));
+    s.boxes.push_back(
+        world::test::make_box("shelf_s", Vector3d(5.0, 3.0 - 0.35 + 0.07, 1.5), Vector3d(0.2, 0.14, 1.0)));
+    s.boxes.push_back(
+        world::test::make_box("shelf_n", Vector3d(5.0, 3.0 + 0.35 - 0.07, 1.5), Vector3d(0.2, 0.14, 1.0)));
   }
   return s;
 }

@@ -14,20 +14,12 @@
 #include "mrmha/world/scene.h"
 #include "mrmha/world/support.h"
 
+#include "world/world_test_support.h"
+
 namespace mrmha::heuristics {
 namespace {
 
 constexpr double kNoWay = std::numeric_limits<double>::infinity();
-
-world::Box corridor_wall(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& size) {
-  world::Box b;
-  b.name = name;
-  b.size = size;
-  b.pose.x = centre.x();
-  b.pose.y = centre.y();
-  b.pose.z = centre.z();
-  return b;
-}
 
 /// Ground 10 x 4; a corridor `width` wide (clear between its 2 m walls) along x from a closed end at x = 2 to an
 /// open end at x = 8, centred on y = 2; the open floor east of it (x 8..10) is 4 m across.
@@ -39,9 +31,12 @@ world::Scene corridor(double width) {
   g.max = Eigen::Vector2d(10.0, 4.0);
   s.ground = g;
   const double half = 0.5 * width + 0.1;
-  s.boxes.push_back(corridor_wall("south", Eigen::Vector3d(5.0, 2.0 - half, 1.0), Eigen::Vector3d(6.0, 0.2, 2.0)));
-  s.boxes.push_back(corridor_wall("north", Eigen::Vector3d(5.0, 2.0 + half, 1.0), Eigen::Vector3d(6.0, 0.2, 2.0)));
-  s.boxes.push_back(corridor_wall("end", Eigen::Vector3d(1.9, 2.0, 1.0), Eigen::Vector3d(0.2, width + 0.4, 2.0)));
+  s.boxes.push_back(
+      world::test::make_box("south", Eigen::Vector3d(5.0, 2.0 - half, 1.0), Eigen::Vector3d(6.0, 0.2, 2.0)));
+  s.boxes.push_back(
+      world::test::make_box("north", Eigen::Vector3d(5.0, 2.0 + half, 1.0), Eigen::Vector3d(6.0, 0.2, 2.0)));
+  s.boxes.push_back(
+      world::test::make_box("end", Eigen::Vector3d(1.9, 2.0, 1.0), Eigen::Vector3d(0.2, width + 0.4, 2.0)));
   return s;
 }
 
