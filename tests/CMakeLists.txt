@@ -214,7 +214,7 @@ if(TARGET mrmha_cli)
     add_test(NAME cli.plan_stairs COMMAND mrmha_cli plan --scene ${_stairs} ${_atlas} --goal upstairs --start 1.5,2.5,0
                                           --quiet)
     set_tests_properties(cli.plan_stairs PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION
-      "status       solved\n.*tracking     tracked in [^\n]*\n[^\n]*\n  0 +bipedal +ground +6 controller +tracked [^\n]* ok\n  1 +bipedal +flight +12 tracked +tracked [^\n]* ok\n  2 +bipedal +platform 'landing' +3 controller +tracked [^\n]* ok\ntrajectory +[0-9]+ waypoints")
+      "status       solved\n.*tracking     tracked in [^\n]*\n[^\n]*\n  0 +bipedal +ground +6 controller +tracked [^\n]* ok\n  1 +bipedal +flight +10 tracked +tracked [^\n]* ok\n  2 +bipedal +platform 'landing' +3 controller +tracked [^\n]* ok\ntrajectory +[0-9]+ waypoints")
   endif()
   # The default mode plans over all representations: the ladder-only scene is solved through its ladder.
   add_test(NAME cli.plan_ladder_route COMMAND mrmha_cli plan --scene ${CMAKE_SOURCE_DIR}/scenes/ladder_only.yaml ${_atlas}
@@ -315,12 +315,12 @@ if(TARGET mrmha_cli)
     add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 150
                                            --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
     set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..18, 12 steps[^\n]*\n.*status       expansion_limit\n.*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*furthest     stance [0-9]+ of 12")
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n.*status       expansion_limit\n.*window       stances 1-2: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*furthest     stance [0-9]+ of 10")
   else()
     add_test(NAME cli.track_stairs COMMAND ${_track} --segment 1 --max-expansions 20000
                                            --json ${CMAKE_CURRENT_BINARY_DIR}/cli_stairs_track.json)
     set_tests_properties(cli.track_stairs PROPERTIES LABELS "cli" FIXTURES_REQUIRED cli_stairs_plan TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..18, 12 steps[^\n]*\n.*status       tracked\n.*window       stances 11-12: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*validator    ok \\(")
+                         PASS_REGULAR_EXPRESSION "segment      1: bipedal on flight, plan states 6..16, 10 steps[^\n]*\n.*status       tracked\n.*window       stances 9-10: [0-9]+ expansions[^\n]*Solved, transfer of [0-9]+\n.*validator    ok \\(")
   endif()
 endif()
 
@@ -410,13 +410,13 @@ if(TARGET mrmha_cli)
   mrmha_cli_expect(cli.plan_not_tracked EXIT 4 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
     --iterations 1
-    STDERR "" STDOUT_REGEX "tracking     not_tracked in [^\n]*: segment 1 \\(plan states 6..18\\): expansion_limit: expansion budget exhausted after 5 expansions")
+    STDERR "" STDOUT_REGEX "tracking     not_tracked in [^\n]*: segment 1 \\(plan states 6..16\\): expansion_limit: expansion budget exhausted after 5 expansions")
   # Adaptive dimensionality (docs/adaptive.md): the step where tracking stopped is marked, a region added there,
   # and the second plan avoids the step (its flight starts one state later); still not tracked: exit 4.
   mrmha_cli_expect(cli.plan_adaptive_region EXIT 4 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/stairs.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal upstairs --start 1.5,2.5,0 --quiet --track-max-expansions 5
     --iterations 2
-    STDERR "" STDOUT_REGEX "adaptive     not_tracked after 2 iterations, 1 region: iteration 2, tracking: segment 1 \\(plan states 7..19\\)[^\n]*\n  iteration 1: plan solved [^\n]*; tracking not_tracked[^\n]*\n    added region 0 at X_end = plan state 6 \\(3.683, 2.5, 0\\), radius 0.25 m \\(step 6 -> 7 marked infeasible\\)\n  iteration 2: plan solved [^\n]*region edge checks [1-9]")
+    STDERR "" STDOUT_REGEX "adaptive     not_tracked after 2 iterations, 1 region: iteration 2, tracking: segment 1 \\(plan states 7..18\\)[^\n]*\n  iteration 1: plan solved [^\n]*; tracking not_tracked[^\n]*\n    added region 0 at X_end = plan state 6 \\(3.683, 2.5, 0\\), radius 0.25 m \\(step 6 -> 7 marked infeasible\\)\n  iteration 2: plan solved [^\n]*region edge checks [1-9]")
   # A goal nothing leads to (docs/multirep.md, "Reachability"): no_solution before any expansion, exit 3.
   mrmha_cli_expect(cli.plan_unreachable_goal EXIT 3 COMMAND plan --scene ${CMAKE_SOURCE_DIR}/scenes/unreachable_island.yaml
     --robot ${CMAKE_SOURCE_DIR}/robots/atlas_v3.yaml --goal island_goal --start 1,2.5,0 --quiet

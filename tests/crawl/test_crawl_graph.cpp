@@ -184,9 +184,10 @@ TEST(CrawlGraph, MovesLimitsSweepAndCosts) {
   EXPECT_FALSE(g.is_valid_state(d.id));
 }
 
-// Issue 17: the body box and swept volumes on the World's distance field (the default) never accept what the
-// FCL boxes reject, on seeded random poses and moves over industrial.yaml's ground (its duct and crates).
-TEST(CrawlGraph, FieldChecksNeverAcceptWhatFclRejects) {
+// Issue 17: the body box and swept volumes on the World's distance field (the default: the field clears what it
+// can, FCL decides the rest) give exactly the FCL boxes' answers, on seeded random poses and moves over
+// industrial.yaml's ground (its duct and crates).
+TEST(CrawlGraph, FieldChecksGiveFclsAnswers) {
   const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
   const world::World world(scene);
   CrawlParams fcl_params;
@@ -216,9 +217,7 @@ TEST(CrawlGraph, FieldChecksNeverAcceptWhatFclRejects) {
       const CrawlCheck x = k == 0 ? fcl.check_pose(a, *ctx) : fcl.check_move(a, c, *ctx);
       const CrawlCheck y = k == 0 ? field.check_pose(a, *ctx) : field.check_move(a, c, *ctx);
       ++checked;
-      if (y == CrawlCheck::Ok) {
-        EXPECT_EQ(x, CrawlCheck::Ok) << a.x << ", " << a.y << ", " << a.yaw << " -> " << c.x << ", " << c.y;
-      }
+      EXPECT_EQ(x, y) << a.x << ", " << a.y << ", " << a.yaw << " -> " << c.x << ", " << c.y;
       if (x == CrawlCheck::Ok) {
         ++fcl_ok;
         if (y != CrawlCheck::Ok) ++rejected;
@@ -231,7 +230,7 @@ TEST(CrawlGraph, FieldChecksNeverAcceptWhatFclRejects) {
       checked, fcl_ok, rejected, 100.0 * rejected / std::max(1, fcl_ok));
   EXPECT_GT(fcl_ok, checked / 10);
   EXPECT_GT(checked - fcl_ok, checked / 20);
-  EXPECT_LT(rejected, fcl_ok / 20);
+  EXPECT_EQ(rejected, 0);
 }
 
 TEST(CrawlGraph, ParametersAreChecked) {

@@ -107,16 +107,18 @@ TEST(FootstepGraph, StartsAreClassified) {
   EXPECT_EQ(off.status, StartStatus::Unsupported) << off.message;
 }
 
-// Beside a wall the weight shift onto the wall-side sole puts the body into the wall: a stance 0.7 m north of
-// room_wall_north_1 facing north-east has no step of its left foot (bench_industrial's seed-1 start 7, once a
-// proven no_solution after one expansion); add_start_movable lets the right foot move first.
+// Beside a wall the weight shift onto the wall-side sole puts the body into the wall: such a stance has no step
+// of its left foot (bench_industrial's seed-1 start 7 was one, a proven no_solution after one expansion, before
+// the sway was checked on the body's parts); add_start_movable lets the right foot move first.
 TEST(FootstepGraph, AStartBesideAWallMovesTheFootThatCanMove) {
   World w = make("industrial.yaml");
   FootstepGraph& g = w.planner->graph();
-  const StartResult left = g.add_start(1.813260, 5.363326, 0.0, 0.928634, Foot::Left);
+  // 0.47 m north of room_wall_north_1 (its face at y 4.65), facing east along it: the sway onto the right
+  // (wall-side) sole puts the right arm into the wall, onto the left sole it does not.
+  const StartResult left = g.add_start(1.4, 5.12, 0.0, 0.0, Foot::Left);
   ASSERT_EQ(left.status, StartStatus::Ok) << left.message;
   EXPECT_FALSE(g.has_step(left.id));
-  const StartResult movable = g.add_start_movable(1.813260, 5.363326, 0.0, 0.928634);
+  const StartResult movable = g.add_start_movable(1.4, 5.12, 0.0, 0.0);
   ASSERT_EQ(movable.status, StartStatus::Ok) << movable.message;
   EXPECT_EQ(movable.state.next, Foot::Right);
   EXPECT_TRUE(g.has_step(movable.id));
@@ -124,6 +126,32 @@ TEST(FootstepGraph, AStartBesideAWallMovesTheFootThatCanMove) {
   const StartResult open = g.add_start_movable(10.0, 3.0, 0.0, 0.928634);
   ASSERT_EQ(open.status, StartStatus::Ok) << open.message;
   EXPECT_EQ(open.state.next, Foot::Left);
+}
+
+// The sway onto a sole is checked on the body's parts (a box per capsule above the knees), not on the one body box
+// that also holds the room between the forearms and the shoulders: 0.6 m from the cabinet's corner, facing it
+// (start 212 of `bench_industrial --starts 220 --seed 1`), the box swayed onto either sole hits the cabinet and
+// the start was a proven no_solution after 7 expansions; the parts leave it a step.
+TEST(FootstepGraph, TheSwayIsCheckedOnTheBodysParts) {
+  World w = make("industrial.yaml");
+  FootstepGraph& g = w.planner->graph();
+  const BodyVolumes& v = g.volumes();
+  ASSERT_GE(v.body_parts.size(), 8U);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9);
+  Eigen::Vector3d hi = -lo;
+  for (const BodyVolumes::Part& p : v.body_parts) {
+    EXPECT_TRUE((p.min.array() >= v.body_min.array() - 1e-12).all() &&
+                (p.max.array() <= v.body_max.array() + 1e-12).all());
+    EXPECT_TRUE((p.min.array() < p.max.array()).all());
+    lo = lo.cwiseMin(p.min);
+    hi = hi.cwiseMax(p.max);
+  }
+  // The box is the parts' bounds (so their union holds what the box holds of the body).
+  EXPECT_LT((lo - v.body_min).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((hi - v.body_max).cwiseAbs().maxCoeff(), 1e-9);
+  const StartResult r = g.add_start_movable(18.697134, 5.484149, 0.0, 0.946711);
+  ASSERT_EQ(r.status, StartStatus::Ok) << r.message;
+  EXPECT_TRUE(g.has_step(r.id));
 }
 
 TEST(FootstepGraph, StrideWithTheRiseAndSolesAcrossATreadAreRefused) {
@@ -217,10 +245,11 @@ void expect_anchor_consistent(const std::string& scene_file, const std::string& 
   EXPECT_EQ(h.evaluate(at.id), 0.0);
 }
 
-// Issue 17: the volumes on the World's distance field (VolumeChecks::Field, the default) never accept a step
-// that the FCL boxes (VolumeChecks::Fcl) reject, on every candidate of states sampled by random walks on
-// industrial.yaml; the false rejections (FCL accepts, the field does not) are counted and printed.
-TEST(FootstepGraph, FieldChecksNeverAcceptWhatFclRejects) {
+// Issue 17: the volumes on the World's distance field (VolumeChecks::Field, the default: the field clears what
+// it can, FCL decides the rest) give exactly the FCL boxes' answers (VolumeChecks::Fcl) on every candidate of
+// states sampled by random walks on industrial.yaml: never accepted where FCL rejects, never rejected where
+// FCL accepts (a field-only check rejected 0.35 % of the FCL edges and boxed some starts in).
+TEST(FootstepGraph, FieldChecksGiveFclsAnswers) {
   const world::Scene scene = world::load_scene(kScenes / "industrial.yaml");
   const world::World world(scene);
   FootstepParams fcl_params;
@@ -259,14 +288,7 @@ TEST(FootstepGraph, FieldChecksNeverAcceptWhatFclRejects) {
       const StepCheck a = fcl.check_step(stance, moving, st.foot(moving), to, *ctx);
       const StepCheck b = field.check_step(stance, moving, st.foot(moving), to, *ctx);
       ++checked;
-      if (b == StepCheck::Ok) {
-        EXPECT_EQ(a, StepCheck::Ok) << fcl.describe(id) << " -> " << to.x << ", " << to.y;
-      }
-      const bool volume =
-          b == StepCheck::LegCollision || b == StepCheck::BodyCollision || b == StepCheck::SwingCollision;
-      if (!volume) {
-        EXPECT_EQ(a, b) << "the other rules do not depend on the mode";
-      }
+      EXPECT_EQ(a, b) << fcl.describe(id) << " -> " << to.x << ", " << to.y;
       if (a == StepCheck::Ok) {
         ++fcl_ok;
         if (b != StepCheck::Ok) ++rejected;
@@ -278,7 +300,7 @@ TEST(FootstepGraph, FieldChecksNeverAcceptWhatFclRejects) {
       "field (%.2f%%)\n",
       checked, fcl_ok, rejected, 100.0 * static_cast<double>(rejected) / static_cast<double>(fcl_ok));
   EXPECT_GT(fcl_ok, checked / 10);
-  EXPECT_LT(rejected, fcl_ok / 20);
+  EXPECT_EQ(rejected, 0U);
 }
 
 TEST(FootstepGraph, VolumeChecksOptionIsChecked) {

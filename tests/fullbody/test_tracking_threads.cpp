@@ -68,7 +68,7 @@ TEST_P(TrackingThreads, WholeFlightEqualsTheSerialSearch) {
   EXPECT_EQ(r.cost, r1.cost);
   EXPECT_EQ(r.search.expansions, r1.search.expansions);
   EXPECT_EQ(r.trajectory.waypoints.size(), r1.trajectory.waypoints.size());
-  EXPECT_EQ(r.windows.size(), 12u);
+  EXPECT_EQ(r.windows.size(), 10u);
   const TrajectoryReport v = validate_trajectory(w, test::atlas(), s.tunnel, r.trajectory);
   EXPECT_TRUE(v.ok()) << v.summary();
 }

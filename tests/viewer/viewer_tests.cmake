@@ -37,9 +37,9 @@ mrmha_viewer_test(viewer.scene_odd_name 30 ${_check} --html ${_v}/odd.html
 # The plans of Atlas up the stairs and of the main job take a few seconds to plan and track in a Release build,
 # many more under the sanitizers: Release (unsanitized) builds only. The three tests above run everywhere.
 if(NOT MRMHA_SANITIZER)
-  # A tracked plan of Atlas up the stairs (21 states, 1137 frames): every count of the page against its JSON.
+  # A tracked plan of Atlas up the stairs (21 states, 1101 frames): every count of the page against its JSON.
   mrmha_viewer_test(viewer.plan_stairs 60 ${_check} --html ${_v}/stairs.html --plan ${_v}/stairs.json
-    --expect solids=23 --expect expanded=37
+    --expect solids=23 --expect expanded=27
     -- ${_tool} plan --scene scenes/stairs.yaml --goal upstairs --start 1.5,2.5,0 --quiet
        --json ${_v}/stairs.json --html ${_v}/stairs.html)
   # The main job's first plan (scripts/run.sh: industrial, goal1 from (10, 4), planning on 1 thread, tracking on

@@ -265,6 +265,29 @@ TEST(DistanceFieldBoxes, CubeAndPipeByHand) {
   EXPECT_TRUE(empty.box_free(box_pose({0, 0, 0}), h));
 }
 
+// world::box_collides (what the footstep and crawl graphs ask): the field clears what it can, FCL decides the
+// rest, so a box inside the field's 1 mm margin but clear of the solid is free (FCL's answer), not refused.
+TEST(DistanceFieldBoxes, BoxCollidesIsFclsAnswer) {
+  Scene s;
+  s.boxes.push_back(make_box("cube", {0, 0, 0}, {1, 1, 1}));  // [-0.5, 0.5]^3
+  const World w(s);
+  const DistanceField& f = w.field();
+  auto ctx = w.collision().make_context();
+  const Eigen::Isometry3d frame(Eigen::Translation3d(0.6, 0.0, 0.0));  // the boxes' frame
+  const Eigen::Vector3d lo(-0.1, -0.1, -0.1);
+  // Gap 0.6 + x - 0.1 - 0.5 = x: 0.5 mm (inside the margin), 2 mm, overlapping by 1 cm; an empty box.
+  for (const double x : {0.0005, 0.002, -0.01}) {
+    const Eigen::Vector3d hi(0.1, 0.1, 0.1);
+    const Eigen::Isometry3d at = frame * Eigen::Translation3d(x, 0.0, 0.0);
+    const bool fcl = w.collision().box_collides(hi - lo, at, *ctx);
+    EXPECT_EQ(box_collides(w.collision(), &f, at, lo, hi, *ctx), fcl) << x;
+    EXPECT_EQ(box_collides(w.collision(), nullptr, at, lo, hi, *ctx), fcl) << x;
+    EXPECT_EQ(fcl, x < 0.0) << x;
+  }
+  EXPECT_FALSE(f.box_free(frame * Eigen::Translation3d(0.0005, 0.0, 0.0), Eigen::Vector3d(0.1, 0.1, 0.1)));
+  EXPECT_FALSE(box_collides(w.collision(), &f, frame, lo, Eigen::Vector3d(0.1, -0.1, 0.1), *ctx));
+}
+
 TEST(DistanceFieldBoxes, WorldsOfOneSceneShareTheirField) {
   Scene s;
   s.boxes.push_back(make_box("cube", {0, 0, 0}, {1, 1, 1}));

@@ -9,6 +9,16 @@
 
 namespace mrmha::world {
 
+bool box_collides(const CollisionWorld& collision, const DistanceField* field, const Eigen::Isometry3d& frame,
+                  const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, WorldQueryContext& ctx) {
+  const Eigen::Vector3d size = hi - lo;
+  if (size.minCoeff() <= 0.0) return false;  // (NaN goes on: the field and FCL refuse it)
+  Eigen::Isometry3d pose = frame;
+  pose.translate(0.5 * (lo + hi));
+  if (field != nullptr && field->box_free(pose, 0.5 * size)) return false;
+  return collision.box_collides(size, pose, ctx);
+}
+
 const char* to_string(VolumeChecks v) noexcept {
   switch (v) {
     case VolumeChecks::Field: return "field";

@@ -205,12 +205,7 @@ double CrawlGraph::move_cost(const CrawlPose& from, const CrawlPose& to) const {
 
 bool CrawlGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                           world::WorldQueryContext& ctx) const {
-  const Eigen::Vector3d size = hi - lo;
-  if (size.minCoeff() <= 0.0) return false;
-  Eigen::Isometry3d pose = frame;
-  pose.translate(0.5 * (lo + hi));
-  if (field_ != nullptr) return !field_->box_free(pose, 0.5 * size);
-  return world_.collision().box_collides(size, pose, ctx);
+  return world::box_collides(world_.collision(), field_, frame, lo, hi, ctx);
 }
 
 CrawlCheck CrawlGraph::check_pose(const CrawlPose& pose, world::WorldQueryContext& ctx) const {

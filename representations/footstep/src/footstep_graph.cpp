@@ -162,6 +162,21 @@ BodyVolumes measure_volumes(const robot::Robot& robot) {
   v.body_min = lo - Eigen::Vector3d::Constant(kMargin);
   v.body_max = hi + Eigen::Vector3d::Constant(kMargin);
   v.body_min.z() = std::max(v.body_min.z(), v.knee_height);
+  // The parts: each capsule above the knees as its box in this frame (its ends' bounds plus its radius), clipped
+  // below at the knees, plus the 3 cm: their union holds every capsule point above the knees as the one box
+  // does (it is their bounds), without the room between the forearms, the shoulders and the hips.
+  for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
+    if (lower[c.link]) continue;
+    const Eigen::Vector3d a = poses[c.link] * c.capsule.a - mid;
+    const Eigen::Vector3d b = poses[c.link] * c.capsule.b - mid;
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(c.capsule.radius + kMargin);
+    BodyVolumes::Part part;
+    part.min = a.cwiseMin(b) - r;
+    part.max = a.cwiseMax(b) + r;
+    part.min.z() = std::max(part.min.z(), v.knee_height);
+    if (part.min.z() >= part.max.z()) continue;  // wholly below the knees
+    v.body_parts.push_back(part);
+  }
   return v;
 }
 
@@ -270,12 +285,16 @@ Eigen::Isometry3d planar_frame(const Eigen::Vector2d& xy, double z, double yaw) 
 
 bool FootstepGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                              world::WorldQueryContext& ctx) const {
-  const Eigen::Vector3d size = hi - lo;
-  if (size.minCoeff() <= 0.0) return false;
-  Eigen::Isometry3d pose = frame;
-  pose.translate(0.5 * (lo + hi));
-  if (field_ != nullptr) return !field_->box_free(pose, 0.5 * size);
-  return world_.collision().box_collides(size, pose, ctx);
+  return world::box_collides(world_.collision(), field_, frame, lo, hi, ctx);
+}
+
+bool FootstepGraph::body_parts_hit(const Eigen::Isometry3d& frame, world::WorldQueryContext& ctx) const {
+  const BodyVolumes& v = volumes_;
+  if (!box_hits(frame, v.body_min, v.body_max, ctx)) return false;
+  if (v.body_parts.empty()) return true;
+  for (const BodyVolumes::Part& p : v.body_parts)
+    if (box_hits(frame, p.min, p.max, ctx)) return true;
+  return false;
 }
 
 bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::WorldQueryContext& ctx, StepCheck& why,
@@ -401,12 +420,11 @@ StepCheck FootstepGraph::check_step_impl(const FootPose& stance, Foot moving, co
         const Eigen::Vector2d centre = mid + toward * ((half - kSwayInset) / half);
         const double yaw =
             std::atan2(std::sin(stance.yaw) + std::sin(from.yaw), std::cos(stance.yaw) + std::cos(from.yaw));
-        const BodyVolumes& v = volumes_;
         bool sway_hit = false;
         if (memo != nullptr && memo->sway >= 0) {
           sway_hit = memo->sway == 1;
         } else {
-          sway_hit = box_hits(planar_frame(centre, std::max(stance.z, from.z), yaw), v.body_min, v.body_max, ctx);
+          sway_hit = body_parts_hit(planar_frame(centre, std::max(stance.z, from.z), yaw), ctx);
           if (memo != nullptr) memo->sway = sway_hit ? 1 : 0;
         }
         if (sway_hit) return StepCheck::BodyCollision;

@@ -33,13 +33,23 @@
 namespace mrmha::world {
 
 /// How a representation's fast checks test its robot volumes (boxes) against the world: Field, the World's
-/// DistanceField (World::field(); DistanceField::box_free, conservative: never clear where FCL finds a
-/// contact), or Fcl, FCL box queries on the CollisionWorld (as before issue 17). footstep::FootstepParams
-/// and crawl::CrawlParams carry one (docs/footsteps.md, docs/crawl.md).
+/// DistanceField first (World::field(); DistanceField::box_free, conservative: never clear where FCL finds a
+/// contact) and FCL for the boxes it does not show free, or Fcl, FCL box queries alone (as before issue 17).
+/// Both give FCL's answer (box_collides below); Field is faster. footstep::FootstepParams and
+/// crawl::CrawlParams carry one (docs/footsteps.md, docs/crawl.md).
 enum class VolumeChecks { Field, Fcl };
 [[nodiscard]] const char* to_string(VolumeChecks v) noexcept;
 /// "field" or "fcl"; anything else throws std::invalid_argument naming the option (`option`, e.g. "--volume-checks").
 [[nodiscard]] VolumeChecks parse_volume_checks(const std::string& text, const std::string& option = "volume_checks");
+
+/// Whether the box with corners `lo`, `hi` given in `frame` (axis-aligned there) hits the world: exactly
+/// collision.box_collides() of that box (an empty box never hits). With a field (of the same solids) it answers
+/// "free" from the field wherever DistanceField::box_free() shows the box free (a few cell reads; never true
+/// where FCL finds a contact, distance_field.h) and asks FCL only for the others: the field saves time without
+/// rejecting what FCL accepts (no false rejections) or accepting what it rejects.
+[[nodiscard]] bool box_collides(const CollisionWorld& collision, const DistanceField* field,
+                                const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                WorldQueryContext& ctx);
 
 class World {
  public:

@@ -63,10 +63,21 @@ struct BodyVolumes {
   double column_inset = 0.005;     // leg columns are this much narrower than the sole per side (docs/footsteps.md)
   Eigen::Vector3d body_min{0.0, 0.0, 0.0};  // body box (everything above the knees) in the stance frame:
   Eigen::Vector3d body_max{0.0, 0.0, 0.0};  // x forward, y left, origin midway between the soles on the higher surface
+  /// The body's parts: every capsule above the knees as a box in the same frame (its ends' bounds plus its
+  /// radius and the 3 cm, cut at the knees). Their union holds the body as the box does (the box is their
+  /// bounds), without the room between the forearms, the shoulders and the hips that the one box takes. The
+  /// body's sway (below) is checked by the box first and, where the box hits the world, by the parts; a
+  /// stance's body by the box alone (docs/footsteps.md, "The body's sway").
+  struct Part {
+    Eigen::Vector3d min{0.0, 0.0, 0.0};
+    Eigen::Vector3d max{0.0, 0.0, 0.0};
+  };
+  std::vector<Part> body_parts;
 };
 
-/// The body's sway: on flat ground check_step() checks the body box moved from the stance's middle towards the
-/// stance sole by d/2 - kSwayInset (d: the distance between the soles; docs/footsteps.md, "The body's sway").
+/// The body's sway: on flat ground check_step() checks the body's parts (BodyVolumes::body_parts) moved from the
+/// stance's middle towards the stance sole by d/2 - kSwayInset (d: the distance between the soles;
+/// docs/footsteps.md, "The body's sway").
 inline constexpr double kSwayInset = 0.04;
 
 enum class StepCheck {
@@ -203,6 +214,8 @@ class FootstepGraph final : public LazyGraph<PackedStance, PackedStanceHash> {
                                    int* a_column = nullptr) const;
   /// Whether the soles at `a` and `b` are closer than foot_gap (polygon distance; a disk test first).
   [[nodiscard]] bool soles_too_close(const FootPose& a, const FootPose& b) const;
+  /// Whether the body's parts in `frame` hit the world (BodyVolumes: the box first, then its parts).
+  [[nodiscard]] bool body_parts_hit(const Eigen::Isometry3d& frame, world::WorldQueryContext& ctx) const;
   /// Whether the box with corners lo, hi in `frame` hits the world (by params_.volume_checks); an empty box never.
   [[nodiscard]] bool box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                               world::WorldQueryContext& ctx) const;
