@@ -154,6 +154,20 @@ TEST(FootstepGraph, TheSwayIsCheckedOnTheBodysParts) {
   EXPECT_TRUE(g.has_step(r.id));
 }
 
+// The foot box: a sole flush against the side of industrial.yaml's pallet (its face at x 16.1; the right sole
+// 0.13 m wide, centred at 16.165) has its foot mesh in the pallet (the validator refused such a plan of a threads-2
+// run: "foot link 'r_foot' intersects box 'pallet'"); the leg column, 5 mm narrower than the sole, missed it.
+TEST(FootstepGraph, AFootFlushAgainstAStepsSideIsRefused) {
+  World w = make("industrial.yaml");
+  FootstepGraph& g = w.planner->graph();
+  auto ctx = g.world().collision().make_context();
+  const auto at = footstep::test::pose;
+  const double up = 1.5707963267948966;
+  EXPECT_GT(g.volumes().foot_top, 0.05);
+  EXPECT_EQ(g.check_stance(at(15.745, 5.665, 0.15, up), at(16.165, 5.665, 0.0, up), *ctx), StepCheck::LegCollision);
+  EXPECT_EQ(g.check_stance(at(15.745, 5.665, 0.15, up), at(16.175, 5.665, 0.0, up), *ctx), StepCheck::Ok);
+}
+
 TEST(FootstepGraph, StrideWithTheRiseAndSolesAcrossATreadAreRefused) {
   // scenes/stairs.yaml: the first riser at x = 4 (tread 1 x 4.0 .. 4.28, 0.15 high, climbing +x).
   World w = make("stairs.yaml");

@@ -145,6 +145,14 @@ BodyVolumes measure_volumes(const robot::Robot& robot) {
     }
   }
   v.knee_height = knee_z - sole_z;
+  // The feet's top above the sole: the highest point of the foot links' capsules (which contain the meshes).
+  v.foot_top = kFootLift;
+  for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
+    if (c.link != d.end_effector(Limb::LeftLeg).link && c.link != d.end_effector(Limb::RightLeg).link) continue;
+    for (const Eigen::Vector3d& p : {c.capsule.a, c.capsule.b})
+      v.foot_top = std::max(v.foot_top, (poses[c.link] * p).z() + c.capsule.radius - sole_z);
+  }
+  v.foot_top = std::min(v.foot_top, v.knee_height);
   // Body box: every capsule of the other links, in the mid-sole frame (yaw of the base).
   const Eigen::Vector3d mid(0.5 * (left.translation().x() + right.translation().x()),
                             0.5 * (left.translation().y() + right.translation().y()), sole_z);
@@ -304,14 +312,21 @@ bool FootstepGraph::volumes_clear(const FootPose& a, const FootPose& b, world::W
   const double in = v.column_inset;
   const Eigen::Vector3d lo(v.sole_min.x() + in, v.sole_min.y() + in, cc);
   const Eigen::Vector3d hi(v.sole_max.x() - in, v.sole_max.y() - in, v.knee_height);
+  const Eigen::Vector3d foot_lo(v.sole_min.x() - kFootOverhang, v.sole_min.y() - kFootOverhang, kFootLift);
+  const Eigen::Vector3d foot_hi(v.sole_max.x() + kFootOverhang, v.sole_max.y() + kFootOverhang, v.foot_top);
+  // The leg above a sole: its column, and the foot itself (the sole's outline, from just above the sole up to
+  // the foot's top), which the column's inset leaves out.
+  const auto leg_hits = [&](const FootPose& f) {
+    return box_hits(f.transform(), lo, hi, ctx) || box_hits(f.transform(), foot_lo, foot_hi, ctx);
+  };
   bool a_hit = false;
   if (a_column != nullptr && *a_column >= 0) {
     a_hit = *a_column == 1;
   } else {
-    a_hit = box_hits(a.transform(), lo, hi, ctx);
+    a_hit = leg_hits(a);
     if (a_column != nullptr) *a_column = a_hit ? 1 : 0;
   }
-  if (a_hit || box_hits(b.transform(), lo, hi, ctx)) {
+  if (a_hit || leg_hits(b)) {
     why = StepCheck::LegCollision;
     return false;
   }

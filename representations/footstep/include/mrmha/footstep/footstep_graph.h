@@ -16,6 +16,7 @@
 // Errors: std::invalid_argument for an invalid set or params.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -61,6 +62,7 @@ struct BodyVolumes {
   double knee_height = 0.5;        // top of the leg columns above the sole
   double column_clearance = 0.02;  // leg columns start this far above the sole (and the swing box this much narrower)
   double column_inset = 0.005;     // leg columns are this much narrower than the sole per side (docs/footsteps.md)
+  double foot_top = 0.1;           // the foot box (the sole's outline + kFootOverhang) from kFootLift up to this
   Eigen::Vector3d body_min{0.0, 0.0, 0.0};  // body box (everything above the knees) in the stance frame:
   Eigen::Vector3d body_max{0.0, 0.0, 0.0};  // x forward, y left, origin midway between the soles on the higher surface
   /// The body's parts: every capsule above the knees as a box in the same frame (its ends' bounds plus its
@@ -79,6 +81,11 @@ struct BodyVolumes {
 /// stance's middle towards the stance sole by d/2 - kSwayInset (d: the distance between the soles;
 /// docs/footsteps.md, "The body's sway").
 inline constexpr double kSwayInset = 0.04;
+/// The foot box (BodyVolumes::foot_top): the sole's outline grown by kFootOverhang per side (Atlas's foot meshes reach
+/// 1 mm beyond their sole polygons), from kFootLift above the sole (the validator's sole clearance, which is where it
+/// checks a foot at its foothold) up to the foot's top; a foot flush against a step's side hits it.
+inline constexpr double kFootOverhang = 0.001;
+inline constexpr double kFootLift = 0.002;
 
 enum class StepCheck {
   Ok,
@@ -106,6 +113,13 @@ struct FootstepState {
   std::size_t right_surface = 0;
   Foot next = Foot::Left;  // the foot that moves next
   [[nodiscard]] const FootPose& foot(Foot f) const { return f == Foot::Left ? left : right; }
+  /// The circular mean of the feet's headings (the left foot's where they point opposite ways).
+  [[nodiscard]] double heading() const {
+    const double sn = std::sin(left.yaw) + std::sin(right.yaw);
+    const double c = std::cos(left.yaw) + std::cos(right.yaw);
+    if (sn * sn + c * c < 1e-18) return wrap_angle(left.yaw);
+    return std::atan2(sn, c);
+  }
 };
 
 /// How a start pose was placed.
