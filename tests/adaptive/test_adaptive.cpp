@@ -302,7 +302,9 @@ TEST(LadderMotion, MountClimbAndDismountOfLadderAAreValid) {
   if (test::kSanitized)
     GTEST_SKIP() << "Release only (17 s under ASan): LadderMotion.VerticalLadder runs the model there";
   multirep::MultiPlanner& planner = test::planner_of("industrial.yaml");
-  const LadderRun run = run_ladder("industrial.yaml", "goal1", 10.0, 4.0);
+  // From (16, 4), 4 m in front of ladder_a, the plan climbs it (from the main job's (10, 4) it takes stairs_a since
+  // the portals' heading term, docs/multirep.md).
+  const LadderRun run = run_ladder("industrial.yaml", "goal1", 16.0, 4.0);
   const multirep::MultiPlanReport& plan = run.plan;
   ASSERT_EQ(plan.status, footstep::PlanStatus::Solved) << plan.message;
   ASSERT_EQ(plan.route, "ladder_a");

@@ -293,7 +293,7 @@ TEST(MultiAnchor, ConsistentOnPlanEdgesAndRandomWalks) {
   std::map<std::string, int> kinds;
   auto ctx = g.make_context();
   for (const auto& [x, y, yaw] :
-       std::vector<std::tuple<double, double, double>>{{10.0, 4.0, 0.0}, {3.5, 2.5, 1.5707963267948966}}) {
+       std::vector<std::tuple<double, double, double>>{{16.0, 4.0, 0.0}, {3.5, 2.5, 1.5707963267948966}}) {
     const MultiPlanReport r = p.plan(request("goal1", x, y, yaw));
     ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
     const JointGoalFields& f = p.fields("goal1");

@@ -43,10 +43,10 @@ if(NOT MRMHA_SANITIZER)
     -- ${_tool} plan --scene scenes/stairs.yaml --goal upstairs --start 1.5,2.5,0 --quiet
        --json ${_v}/stairs.json --html ${_v}/stairs.html)
   # The main job's first plan (scripts/run.sh: industrial, goal1 from (10, 4), planning on 1 thread, tracking on
-  # 2): ladder contacts and transitions too. Its screenshot is the README's (scripts/viewer_screenshot.sh copies
+  # 2): up stairs_a, tracked in full body. Its screenshot is the README's (scripts/viewer_screenshot.sh copies
   # it to docs/images/viewer_industrial.png).
   mrmha_viewer_test(viewer.industrial_goal1 90 ${_check} --html ${_v}/industrial_goal1.html
-    --plan ${_v}/industrial_goal1.json --expect transitions=2 --expect ladder=16 --frame 3000 --size 1200,800
+    --plan ${_v}/industrial_goal1.json --expect transitions=0 --expect ladder=0 --frame 1300 --size 1200,800
     --screenshot ${_v}/industrial_goal1.png
     -- ${_tool} plan --scene scenes/industrial.yaml --goal goal1 --start 10,4,0 --threads 1 --track-threads 2 --quiet
        --json ${_v}/industrial_goal1.json --html ${_v}/industrial_goal1.html)

@@ -315,10 +315,11 @@ JointHeuristic::JointHeuristic(const MultiGraph& graph, const RouteFields& route
   }
 }
 
-double JointHeuristic::walk_heading(const footstep::FootstepState& s) const {
-  const double h = walk_->evaluate(s);
-  if (!std::isfinite(h)) return h;
-  const heuristics::WalkField& w = *goal_.bipedal.walk;
+namespace {
+
+/// The turn towards the direction in which `w` descends fastest from the stance's midpoint (16 directions, 0.3 m
+/// out), at kTurnCostPerRadian per radian; 0 where it descends nowhere (at its source).
+double descent_turn(const heuristics::WalkField& w, const footstep::FootstepState& s) {
   // The midpoint at the higher foot's height: between a floor and a tread the mean height lies inside the
   // step, where the field has no value, and the way up the flight would look like no way at all.
   Eigen::Vector3d mid = 0.5 * (s.left.position() + s.right.position());
@@ -336,10 +337,33 @@ double JointHeuristic::walk_heading(const footstep::FootstepState& s) const {
       best_dir = a;
     }
   }
-  if (!(best < here)) return h;
-  const double heading =
-      std::atan2(std::sin(s.left.yaw) + std::sin(s.right.yaw), std::cos(s.left.yaw) + std::cos(s.right.yaw));
-  return h + kTurnCostPerRadian * std::abs(footstep::wrap_angle(best_dir - heading));
+  if (!(best < here)) return 0.0;
+  return kTurnCostPerRadian * std::abs(footstep::wrap_angle(best_dir - s.heading()));
+}
+
+/// The turn a stance still makes to arrive at a portal (its standing point `point`, facing `yaw` within
+/// `tolerance`, as MultiGraph::check_transition asks): within kPortalTurnRadius of the point, towards `yaw` (past
+/// the tolerance), farther out towards the route field's descent, blended linearly in between. Without it every
+/// stance near the point looks like the portal's (feet_sum ~ 0) whatever its heading, and a search that arrives
+/// facing away fills that plateau (22 013 kneel_down checks refused for the heading in 30 000 expansions from
+/// industrial.yaml's pump-room start (2.11, 0.95, -1.98)).
+double portal_turn(const heuristics::WalkField& w, const footstep::FootstepState& s, const Eigen::Vector3d& point,
+                   double yaw, double tolerance) {
+  constexpr double kPortalTurnRadius = 0.6;
+  const double d = (0.5 * (s.left.position() + s.right.position()) - point).head<2>().norm();
+  const double near = std::clamp(1.0 - d / kPortalTurnRadius, 0.0, 1.0);
+  const double facing =
+      near > 0.0 ? kTurnCostPerRadian * std::max(0.0, std::abs(footstep::wrap_angle(yaw - s.heading())) - tolerance)
+                 : 0.0;
+  return near * facing + (1.0 - near) * (near < 1.0 ? descent_turn(w, s) : 0.0);
+}
+
+}  // namespace
+
+double JointHeuristic::walk_heading(const footstep::FootstepState& s) const {
+  const double h = walk_->evaluate(s);
+  if (!std::isfinite(h)) return h;
+  return h + descent_turn(*goal_.bipedal.walk, s);
 }
 
 std::optional<double> JointHeuristic::on_heading_floor(const footstep::FootstepState& b) const {
@@ -347,8 +371,7 @@ std::optional<double> JointHeuristic::on_heading_floor(const footstep::FootstepS
   const double mx = 0.5 * (b.left.x + b.right.x);
   const double my = 0.5 * (b.left.y + b.right.y);
   if (!goal_.heading->covers(Eigen::Vector3d(mx, my, std::max(b.left.z, b.right.z)))) return std::nullopt;
-  const double heading =
-      std::atan2(std::sin(b.left.yaw) + std::sin(b.right.yaw), std::cos(b.left.yaw) + std::cos(b.right.yaw));
+  const double heading = b.heading();
   // +inf where the field finds no way: the state leaves this queue (the anchor keeps it). Falling back to the walk
   // field's values there (a scale without the turns) made pits the queues sank into.
   return goal_.heading->at(mx, my, heading);
@@ -356,6 +379,7 @@ std::optional<double> JointHeuristic::on_heading_floor(const footstep::FootstepS
 
 double JointHeuristic::evaluate(const JointState& s) const {
   if (s.rep != rep_of(kind_)) return kInf;
+  const double region_yaw = graph_.params().transitions.region_yaw;
   switch (kind_) {
     case JointHeuristicKind::Walk:
     case JointHeuristicKind::WalkStairs: return walk_->evaluate(s.bipedal);
@@ -373,8 +397,10 @@ double JointHeuristic::evaluate(const JointState& s) const {
       for (std::size_t i = 0; i < routes_.approach.size(); ++i) {
         if (!routes_.approach[i] || !std::isfinite(routes_.ladder_climb[i]) || !std::isfinite(goal_.after_ladder[i]))
           continue;
+        const LadderPortal& p = graph_.ladder_portals()[i];
         best =
-            std::min(best, feet_sum(*routes_.approach[i], s.bipedal) + routes_.ladder_climb[i] + goal_.after_ladder[i]);
+            std::min(best, feet_sum(*routes_.approach[i], s.bipedal) + routes_.ladder_climb[i] + goal_.after_ladder[i] +
+                               portal_turn(*routes_.approach[i], s.bipedal, p.approach, p.yaw, region_yaw));
       }
       return best;
     }
@@ -382,7 +408,9 @@ double JointHeuristic::evaluate(const JointState& s) const {
       double best = kInf;
       for (std::size_t e = 0; e < routes_.stand.size(); ++e) {
         if (!std::isfinite(goal_.via_passage[e])) continue;
-        best = std::min(best, feet_sum(*routes_.stand[e], s.bipedal) + goal_.via_passage[e]);
+        const PassagePortal& p = graph_.passage_portals()[e];
+        best = std::min(best, feet_sum(*routes_.stand[e], s.bipedal) + goal_.via_passage[e] +
+                                  portal_turn(*routes_.stand[e], s.bipedal, p.point, p.inward_yaw, region_yaw));
       }
       return best;
     }

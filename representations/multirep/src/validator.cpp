@@ -50,14 +50,6 @@ double wrap(double a) { return footstep::wrap_angle(a); }
 
 Eigen::Vector2d midpoint(const footstep::FootstepState& s) { return 0.5 * (s.left.planar() + s.right.planar()); }
 
-/// Circular mean of the feet's headings.
-double stance_heading(const footstep::FootstepState& s) {
-  const double sn = std::sin(s.left.yaw) + std::sin(s.right.yaw);
-  const double c = std::cos(s.left.yaw) + std::cos(s.right.yaw);
-  if (sn * sn + c * c < 1e-18) return wrap(s.left.yaw);
-  return std::atan2(sn, c);
-}
-
 std::string describe_rep(const JointState& s, const world::Scene& scene) {
   std::string out = to_string(s.rep);
   if (s.rep == Rep::Ladder)
@@ -522,10 +514,10 @@ void MultiPlanValidator::check_passage(Pass& p, std::size_t i, TransitionKind ki
   const double apart = (mid - cp.planar()).norm();
   if (apart > o.passage_xy + kEps)
     p.fail(i, kn + ": stance midpoint and crawl COM " + num(apart) + " m apart (x-y), more than " + num(o.passage_xy));
-  const double dyaw = std::abs(wrap(stance_heading(st) - cp.yaw));
+  const double dyaw = std::abs(wrap(st.heading() - cp.yaw));
   if (dyaw > o.passage_yaw + kEps)
-    p.fail(i, kn + ": stance heading " + num(stance_heading(st)) + " and crawl heading " + num(cp.yaw) + " " +
-                  num(dyaw) + " rad apart, more than " + num(o.passage_yaw));
+    p.fail(i, kn + ": stance heading " + num(st.heading()) + " and crawl heading " + num(cp.yaw) + " " + num(dyaw) +
+                  " rad apart, more than " + num(o.passage_yaw));
   std::optional<PassageEnd> end;
   if (record) {
     end = parse_portal(scene_, record->portal);
