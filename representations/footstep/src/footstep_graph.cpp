@@ -153,26 +153,15 @@ BodyVolumes measure_volumes(const robot::Robot& robot) {
       v.foot_top = std::max(v.foot_top, (poses[c.link] * p).z() + c.capsule.radius - sole_z);
   }
   v.foot_top = std::min(v.foot_top, v.knee_height);
-  // Body box: every capsule of the other links, in the mid-sole frame (yaw of the base).
+  // The body's parts: each capsule of the other links as its box in the mid-sole frame (yaw of the base; its ends'
+  // bounds plus its radius and the margin), cut at the knees; the body box is their bounds, so their union holds
+  // every capsule point above the knees as the box does, without the room between the forearms, the shoulders
+  // and the hips.
   const Eigen::Vector3d mid(0.5 * (left.translation().x() + right.translation().x()),
                             0.5 * (left.translation().y() + right.translation().y()), sole_z);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
-    if (lower[c.link]) continue;
-    for (const Eigen::Vector3d& p : {c.capsule.a, c.capsule.b}) {
-      const Eigen::Vector3d w = poses[c.link] * p - mid;
-      lo = lo.cwiseMin(w - Eigen::Vector3d::Constant(c.capsule.radius));
-      hi = hi.cwiseMax(w + Eigen::Vector3d::Constant(c.capsule.radius));
-    }
-  }
   constexpr double kMargin = 0.03;  // the body sways between stances; the lifted poses are checked exactly
-  v.body_min = lo - Eigen::Vector3d::Constant(kMargin);
-  v.body_max = hi + Eigen::Vector3d::Constant(kMargin);
-  v.body_min.z() = std::max(v.body_min.z(), v.knee_height);
-  // The parts: each capsule above the knees as its box in this frame (its ends' bounds plus its radius), clipped
-  // below at the knees, plus the 3 cm: their union holds every capsule point above the knees as the one box
-  // does (it is their bounds), without the room between the forearms, the shoulders and the hips.
+  v.body_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  v.body_max = -v.body_min;
   for (const robot::LinkCapsule& c : robot.collision_model().capsules()) {
     if (lower[c.link]) continue;
     const Eigen::Vector3d a = poses[c.link] * c.capsule.a - mid;
@@ -184,6 +173,12 @@ BodyVolumes measure_volumes(const robot::Robot& robot) {
     part.min.z() = std::max(part.min.z(), v.knee_height);
     if (part.min.z() >= part.max.z()) continue;  // wholly below the knees
     v.body_parts.push_back(part);
+    v.body_min = v.body_min.cwiseMin(part.min);
+    v.body_max = v.body_max.cwiseMax(part.max);
+  }
+  if (v.body_parts.empty()) {  // nothing above the knees: an empty box (it never hits)
+    v.body_min = Eigen::Vector3d(0.0, 0.0, v.knee_height);
+    v.body_max = v.body_min;
   }
   return v;
 }
@@ -299,7 +294,6 @@ bool FootstepGraph::box_hits(const Eigen::Isometry3d& frame, const Eigen::Vector
 bool FootstepGraph::body_parts_hit(const Eigen::Isometry3d& frame, world::WorldQueryContext& ctx) const {
   const BodyVolumes& v = volumes_;
   if (!box_hits(frame, v.body_min, v.body_max, ctx)) return false;
-  if (v.body_parts.empty()) return true;
   for (const BodyVolumes::Part& p : v.body_parts)
     if (box_hits(frame, p.min, p.max, ctx)) return true;
   return false;
